@@ -1,0 +1,4 @@
+//! Closed-form solutions used by the tests and offered to users.
+
+pub mod newmark;
+pub mod two_span;

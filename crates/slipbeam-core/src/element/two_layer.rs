@@ -1,0 +1,265 @@
+//! The two-layer element in its local frame (theory.md §1): for local displacements q,
+//!
+//! f_l = ∫₀ᴸ Bᵀ Σ dx,   K_l = ∫₀ᴸ Bᵀ k B dx,   k = blockdiag(k_a, k_b, C_c),
+//!
+//! with Σ = [N_a, M_a, N_b, M_b, D, V] from the section of each layer and the connector at each
+//! integration point. With quadratic axial interpolation the two bubble DOFs are solved inside
+//! the element (inner Newton to ‖r_i‖ ≤ 1e-13·‖f‖) and condensed out, so the element always
+//! presents 12 nodal DOFs to the assembly.
+
+use super::condense::{bubble_correction, condense_bubbles};
+use super::quadrature::Quadrature;
+use super::shape::{fill_b, BMatrix, ALL, NODAL, STRAINS};
+use super::{Mat12, Transform, Vec12};
+use crate::connector::Connector;
+use crate::section::Section;
+use crate::spec::AxialInterpolation;
+use std::sync::Arc;
+
+/// Maximum inner iterations of the bubble condensation.
+const MAX_INNER: usize = 20;
+/// Relative tolerance of the internal (bubble) residual.
+const INNER_TOL: f64 = 1e-13;
+
+/// Geometry of one element.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ElementGeometry {
+    /// Initial length L [mm].
+    pub length: f64,
+    /// Global x of node i [mm].
+    pub x_start: f64,
+    /// Steel reference axis to interface [mm].
+    pub h_a: f64,
+    /// Interface to slab reference axis [mm].
+    pub h_b: f64,
+}
+
+/// Generalised strains and stresses at one integration point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PointState {
+    /// Global position [mm].
+    pub x: f64,
+    /// [ε_a, κ_a (1/mm), ε_b, κ_b (1/mm), s (mm), g (mm)].
+    pub strain: [f64; STRAINS],
+    /// [N_a (N), M_a (N·mm), N_b (N), M_b (N·mm), D (N/mm), V (N/mm)].
+    pub force: [f64; STRAINS],
+}
+
+/// Element failure during state determination.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ElementError {
+    /// The bubble stiffness K_ii is singular.
+    SingularBubble,
+    /// The bubble inner iteration did not converge.
+    BubbleNotConverged,
+}
+
+/// Two-layer element with its integration-point states.
+#[derive(Debug, Clone)]
+pub struct TwoLayerElement {
+    geom: ElementGeometry,
+    axial: AxialInterpolation,
+    transform: Transform,
+    quad: Arc<Quadrature>,
+    sections_a: Vec<Section>,
+    sections_b: Vec<Section>,
+    connectors: Vec<Connector>,
+    bubble: [f64; 2],
+    bubble_committed: [f64; 2],
+    b: BMatrix,
+}
+
+impl TwoLayerElement {
+    /// New element; the section and connector prototypes are copied to every point.
+    pub fn new(
+        geom: ElementGeometry,
+        axial: AxialInterpolation,
+        transform: Transform,
+        quad: Arc<Quadrature>,
+        section_a: &Section,
+        section_b: &Section,
+        connector: &Connector,
+    ) -> Self {
+        let n = quad.len();
+        Self {
+            geom,
+            axial,
+            transform,
+            quad,
+            sections_a: vec![section_a.clone(); n],
+            sections_b: vec![section_b.clone(); n],
+            connectors: vec![connector.clone(); n],
+            bubble: [0.0; 2],
+            bubble_committed: [0.0; 2],
+            b: [[0.0; ALL]; STRAINS],
+        }
+    }
+
+    /// Geometry.
+    pub fn geometry(&self) -> &ElementGeometry {
+        &self.geom
+    }
+
+    /// Global internal force and tangent for global element displacements `p`. Updates the
+    /// trial state of every point (and the bubble DOFs).
+    pub fn evaluate(&mut self, p: &Vec12, f: &mut Vec12, k: &mut Mat12) -> Result<(), ElementError> {
+        let mut q = [0.0; ALL];
+        let mut d_l = [0.0; NODAL];
+        self.transform.local_displacements(p, &mut d_l);
+        q[..NODAL].copy_from_slice(&d_l);
+        let mut f14 = [0.0; ALL];
+        let mut k14 = [[0.0; ALL]; ALL];
+        match self.axial {
+            AxialInterpolation::Linear => {
+                self.integrate(&q, &mut f14, &mut k14, false);
+                for r in 0..NODAL {
+                    f[r] = f14[r];
+                    k[r].copy_from_slice(&k14[r][..NODAL]);
+                }
+            }
+            AxialInterpolation::Quadratic => {
+                self.solve_bubbles(&mut q, &mut f14, &mut k14)?;
+                condense_bubbles(&f14, &k14, f, k).ok_or(ElementError::SingularBubble)?;
+            }
+        }
+        self.transform.to_global(p, f, k);
+        Ok(())
+    }
+
+    /// Inner Newton on the bubble DOFs, starting from the current trial values.
+    fn solve_bubbles(
+        &mut self,
+        q: &mut [f64; ALL],
+        f14: &mut [f64; ALL],
+        k14: &mut [[f64; ALL]; ALL],
+    ) -> Result<(), ElementError> {
+        for _ in 0..MAX_INNER {
+            q[12] = self.bubble[0];
+            q[13] = self.bubble[1];
+            self.integrate(q, f14, k14, true);
+            let scale = f14.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+            if f14[12].abs().max(f14[13].abs()) <= INNER_TOL * scale {
+                return Ok(());
+            }
+            let d = bubble_correction(f14, k14).ok_or(ElementError::SingularBubble)?;
+            self.bubble[0] += d[0];
+            self.bubble[1] += d[1];
+        }
+        Err(ElementError::BubbleNotConverged)
+    }
+
+    /// Σ over the points of w L Bᵀ Σ and w L Bᵀ k B (14 DOFs; bubble columns zero if unused).
+    fn integrate(&mut self, q: &[f64; ALL], f: &mut [f64; ALL], k: &mut [[f64; ALL]; ALL], bubbles: bool) {
+        *f = [0.0; ALL];
+        *k = [[0.0; ALL]; ALL];
+        let g = self.geom;
+        let ncol = if bubbles { ALL } else { NODAL };
+        for ip in 0..self.quad.len() {
+            let (xi, wl) = (self.quad.xi[ip], self.quad.weight[ip] * g.length);
+            fill_b(&mut self.b, xi, g.length, g.h_a, g.h_b);
+            let mut e = [0.0; STRAINS];
+            for (er, row) in e.iter_mut().zip(&self.b) {
+                *er = row[..ncol].iter().zip(&q[..ncol]).map(|(a, b)| a * b).sum();
+            }
+            let (s, c) = self.point_response(ip, &e);
+            // kB = c · B (6×14), c block-diagonal in 2×2 blocks
+            let mut kb = [[0.0; ALL]; STRAINS];
+            for blk in 0..3 {
+                let r0 = 2 * blk;
+                for col in 0..ncol {
+                    let (b0, b1) = (self.b[r0][col], self.b[r0 + 1][col]);
+                    kb[r0][col] = c[blk][0][0] * b0 + c[blk][0][1] * b1;
+                    kb[r0 + 1][col] = c[blk][1][0] * b0 + c[blk][1][1] * b1;
+                }
+            }
+            for r in 0..ncol {
+                let mut fr = 0.0;
+                for m in 0..STRAINS {
+                    fr += self.b[m][r] * s[m];
+                }
+                f[r] += wl * fr;
+                for col in 0..ncol {
+                    let mut v = 0.0;
+                    for m in 0..STRAINS {
+                        v += self.b[m][r] * kb[m][col];
+                    }
+                    k[r][col] += wl * v;
+                }
+            }
+        }
+    }
+
+    /// Sets the trial state of point `ip` and returns Σ and the three 2×2 tangent blocks.
+    fn point_response(&mut self, ip: usize, e: &[f64; STRAINS]) -> ([f64; STRAINS], [[[f64; 2]; 2]; 3]) {
+        let sa = &mut self.sections_a[ip];
+        sa.set_trial([e[0], e[1]]);
+        let sb = &mut self.sections_b[ip];
+        sb.set_trial([e[2], e[3]]);
+        let cn = &mut self.connectors[ip];
+        cn.set_trial(e[4], e[5]);
+        let (fa, fb, fc) = (
+            self.sections_a[ip].force(),
+            self.sections_b[ip].force(),
+            self.connectors[ip].force(),
+        );
+        (
+            [fa[0], fa[1], fb[0], fb[1], fc[0], fc[1]],
+            [
+                self.sections_a[ip].tangent(),
+                self.sections_b[ip].tangent(),
+                self.connectors[ip].tangent(),
+            ],
+        )
+    }
+
+    /// Strains and stresses at every integration point for the (converged) displacements `p`.
+    /// Uses the trial state set by the last [`Self::evaluate`] at `p`.
+    pub fn point_states(&self, p: &Vec12) -> Vec<PointState> {
+        let mut q = [0.0; ALL];
+        let mut d_l = [0.0; NODAL];
+        self.transform.local_displacements(p, &mut d_l);
+        q[..NODAL].copy_from_slice(&d_l);
+        if self.axial == AxialInterpolation::Quadratic {
+            q[12] = self.bubble[0];
+            q[13] = self.bubble[1];
+        }
+        let g = self.geom;
+        let mut b = [[0.0; ALL]; STRAINS];
+        (0..self.quad.len())
+            .map(|ip| {
+                let xi = self.quad.xi[ip];
+                fill_b(&mut b, xi, g.length, g.h_a, g.h_b);
+                let mut strain = [0.0; STRAINS];
+                for (er, row) in strain.iter_mut().zip(&b) {
+                    *er = row.iter().zip(&q).map(|(a, b)| a * b).sum();
+                }
+                let (fa, fb, fc) = (
+                    self.sections_a[ip].force(),
+                    self.sections_b[ip].force(),
+                    self.connectors[ip].force(),
+                );
+                PointState {
+                    x: g.x_start + xi * g.length,
+                    strain,
+                    force: [fa[0], fa[1], fb[0], fb[1], fc[0], fc[1]],
+                }
+            })
+            .collect()
+    }
+
+    /// Accepts the trial state of every point and the bubble DOFs.
+    pub fn commit(&mut self) {
+        self.sections_a.iter_mut().for_each(Section::commit);
+        self.sections_b.iter_mut().for_each(Section::commit);
+        self.connectors.iter_mut().for_each(Connector::commit);
+        self.bubble_committed = self.bubble;
+    }
+
+    /// Returns every point and the bubble DOFs to the last committed state.
+    pub fn revert(&mut self) {
+        self.sections_a.iter_mut().for_each(Section::revert);
+        self.sections_b.iter_mut().for_each(Section::revert);
+        self.connectors.iter_mut().for_each(Connector::revert);
+        self.bubble = self.bubble_committed;
+    }
+}

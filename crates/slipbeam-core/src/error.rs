@@ -1,0 +1,102 @@
+//! Error types. One enum per concern; every variant carries what a user needs to fix the input
+//! or understand why the analysis stopped.
+
+use std::fmt;
+use thiserror::Error;
+
+/// One problem found in a model, located by its field path (e.g. `connection.shear.k`).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Issue {
+    /// Dotted field path; empty for the document root.
+    pub path: String,
+    /// What is wrong and what was expected.
+    pub message: String,
+}
+
+impl Issue {
+    /// Creates an issue at `path`.
+    pub fn new(path: impl Into<String>, message: impl Into<String>) -> Self {
+        Self {
+            path: path.into(),
+            message: message.into(),
+        }
+    }
+}
+
+impl fmt::Display for Issue {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.path.is_empty() {
+            write!(f, "{}", self.message)
+        } else {
+            write!(f, "{}: {}", self.path, self.message)
+        }
+    }
+}
+
+/// Errors in the model description (before any solving).
+#[derive(Debug, Clone, Error, PartialEq)]
+pub enum ModelError {
+    /// The text is not valid TOML / JSON.
+    #[error("{format} syntax error: {message}")]
+    Syntax {
+        /// "TOML" or "JSON".
+        format: &'static str,
+        /// Parser message with position.
+        message: String,
+    },
+    /// Fields with wrong types or values.
+    #[error("{}", join_issues(issues))]
+    Invalid {
+        /// All problems found.
+        issues: Vec<Issue>,
+    },
+    /// The supports and connection leave a rigid-body motion free.
+    #[error("the model is a mechanism: {message}")]
+    Mechanism {
+        /// The free motion in words and how to restrain it.
+        message: String,
+    },
+}
+
+fn join_issues(issues: &[Issue]) -> String {
+    let lines: Vec<String> = issues.iter().map(Issue::to_string).collect();
+    lines.join("; ")
+}
+
+/// Why an analysis stopped before reaching its target.
+#[derive(Debug, Clone, Error, PartialEq)]
+pub enum SolveError {
+    /// Newton did not converge within the allowed iterations.
+    #[error(
+        "step {step} (load factor {load_factor:.6}) did not converge in {iterations} iterations: \
+         residual {residual:.3e} N (tolerance {tolerance:.3e} N)"
+    )]
+    NotConverged {
+        /// 1-based step number.
+        step: usize,
+        /// Load factor attempted.
+        load_factor: f64,
+        /// Iterations performed.
+        iterations: usize,
+        /// Last residual norm [N].
+        residual: f64,
+        /// Required residual norm [N].
+        tolerance: f64,
+    },
+    /// The tangent stiffness could not be factorised.
+    #[error("step {step}: the tangent stiffness is singular ({detail})")]
+    Singular {
+        /// 1-based step number.
+        step: usize,
+        /// Where / why.
+        detail: String,
+    },
+    /// A state produced NaN or infinity.
+    #[error("step {step}: {what} is not finite")]
+    NonFinite {
+        /// 1-based step number.
+        step: usize,
+        /// Which quantity.
+        what: String,
+    },
+}

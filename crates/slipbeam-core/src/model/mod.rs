@@ -1,0 +1,133 @@
+//! A validated, meshed model ready to solve, built from a [`ModelSpec`].
+
+pub mod dofs;
+pub mod limits;
+mod loads;
+pub mod mechanism;
+pub mod mesh;
+mod validate;
+
+use crate::connector::{Connector, LinearLaw};
+use crate::element::quadrature::Quadrature;
+use crate::error::ModelError;
+use crate::section::{ElasticSection, Section};
+use crate::spec::{AnalysisSpec, AxialInterpolation, LayerSpec, ModelSpec, SectionSpec, ShearLawSpec, UpliftLawSpec};
+pub use mesh::Mesh;
+
+/// Everything the solver needs.
+#[derive(Debug, Clone)]
+pub struct Model {
+    /// Title from the model file.
+    pub title: String,
+    /// Span lengths [mm].
+    pub spans: Vec<f64>,
+    /// Steel reference axis to interface, h_a [mm].
+    pub h_a: f64,
+    /// Interface to slab reference axis, h_b [mm].
+    pub h_b: f64,
+    /// Steel section prototype (copied to every integration point).
+    pub section_a: Section,
+    /// Concrete section prototype.
+    pub section_b: Section,
+    /// Connector prototype.
+    pub connector: Connector,
+    /// Nodes and elements.
+    pub mesh: Mesh,
+    /// Restrained global DOFs, increasing, without repeats.
+    pub restrained: Vec<usize>,
+    /// Reference load vector (6 per node) [N, N·mm].
+    pub load: Vec<f64>,
+    /// Axial interpolation.
+    pub axial: AxialInterpolation,
+    /// Integration rule.
+    pub quadrature: Quadrature,
+    /// Solution procedure.
+    pub analysis: AnalysisSpec,
+}
+
+impl Model {
+    /// Validates `spec` and builds the model; all field problems are reported together, then a
+    /// mechanism check runs on the supports.
+    pub fn from_spec(spec: &ModelSpec) -> Result<Self, ModelError> {
+        let issues = validate::check(spec);
+        if !issues.is_empty() {
+            return Err(ModelError::Invalid { issues });
+        }
+        let mesh = mesh::build(spec);
+        let restrained = restrained_dofs(spec, &mesh);
+        let (ks, kv) = connection_stiffness(spec);
+        let length: f64 = spec.beam.spans.iter().sum();
+        let coupling = mechanism::Coupling {
+            shear: ks > 0.0,
+            normal: kv > 0.0,
+        };
+        let (h_a, h_b) = (spec.layers.steel.h, spec.layers.concrete.h);
+        if let Some(message) = mechanism::find(&restrained, &mesh.nodes, h_a, h_b, coupling, length) {
+            return Err(ModelError::Mechanism { message });
+        }
+        Ok(Self {
+            title: spec.title.clone(),
+            spans: spec.beam.spans.clone(),
+            h_a,
+            h_b,
+            section_a: section(&spec.layers.steel),
+            section_b: section(&spec.layers.concrete),
+            connector: Connector::Uncoupled {
+                shear: LinearLaw::new(ks),
+                uplift: LinearLaw::new(kv),
+            },
+            load: loads::load_vector(&spec.loads, &mesh),
+            mesh,
+            restrained,
+            axial: spec.element.axial,
+            quadrature: Quadrature::new(spec.element.integration.rule, spec.element.integration.points),
+            analysis: spec.analysis.clone(),
+        })
+    }
+
+    /// Total length [mm].
+    pub fn length(&self) -> f64 {
+        self.spans.iter().sum()
+    }
+
+    /// Number of global DOFs.
+    pub fn n_dofs(&self) -> usize {
+        dofs::PER_NODE * self.mesh.nodes.len()
+    }
+}
+
+fn section(layer: &LayerSpec) -> Section {
+    match layer.section {
+        SectionSpec::Elastic { e, a, i } => Section::Elastic(ElasticSection::new(e, a, i)),
+    }
+}
+
+fn connection_stiffness(spec: &ModelSpec) -> (f64, f64) {
+    let ks = match spec.connection.shear {
+        ShearLawSpec::Linear { k } => k,
+    };
+    let kv = match spec.connection.uplift {
+        UpliftLawSpec::Linear { k } => k,
+    };
+    (ks, kv)
+}
+
+fn restrained_dofs(spec: &ModelSpec, mesh: &Mesh) -> Vec<usize> {
+    let mut out = Vec::new();
+    for s in &spec.supports {
+        let Some(node) = mesh.node_at(s.x) else {
+            continue;
+        };
+        let list = match (&s.preset, &s.restrain) {
+            (Some(p), _) => p.dofs().to_vec(),
+            (None, Some(l)) => l.clone(),
+            (None, None) => Vec::new(),
+        };
+        for &layer in s.layer.layers() {
+            out.extend(list.iter().map(|&d| dofs::index(node, layer, d)));
+        }
+    }
+    out.sort_unstable();
+    out.dedup();
+    out
+}

@@ -1,0 +1,210 @@
+//! Field-by-field validation of a [`ModelSpec`]: every problem is reported with its path.
+
+use super::limits::{MAX_ELEMENTS, MAX_STEPS};
+use crate::element::quadrature::MAX_POINTS;
+use crate::error::Issue;
+use crate::spec::{
+    AnalysisSpec, LayerSpec, LoadSpec, MeshSpec, ModelSpec, QuadratureRule, SectionSpec, ShearLawSpec, SupportSpec,
+    UpliftLawSpec,
+};
+
+/// Collects issues with their paths.
+#[derive(Default)]
+pub(super) struct Checker {
+    pub issues: Vec<Issue>,
+}
+
+impl Checker {
+    fn push(&mut self, path: impl Into<String>, message: impl Into<String>) {
+        self.issues.push(Issue::new(path, message));
+    }
+
+    fn positive(&mut self, path: &str, v: f64, unit: &str) {
+        if !(v.is_finite() && v > 0.0) {
+            self.push(path, format!("must be a finite number > 0 {unit}, got {v}"));
+        }
+    }
+
+    fn non_negative(&mut self, path: &str, v: f64, unit: &str) {
+        if !(v.is_finite() && v >= 0.0) {
+            self.push(path, format!("must be a finite number ≥ 0 {unit}, got {v}"));
+        }
+    }
+
+    fn finite(&mut self, path: &str, v: f64) {
+        if !v.is_finite() {
+            self.push(path, format!("must be a finite number, got {v}"));
+        }
+    }
+
+    fn on_beam(&mut self, path: &str, x: f64, length: f64) {
+        if !x.is_finite() || x < -tol(length) || x > length + tol(length) {
+            self.push(path, format!("must lie on the beam (0 ≤ x ≤ {length} mm), got {x}"));
+        }
+    }
+}
+
+/// Positions closer than this are the same point [mm].
+pub(super) fn tol(length: f64) -> f64 {
+    1e-9 * length.abs().max(1.0)
+}
+
+/// Checks everything that can be checked field by field.
+pub(super) fn check(spec: &ModelSpec) -> Vec<Issue> {
+    let mut c = Checker::default();
+    if spec.beam.spans.is_empty() {
+        c.push("beam.spans", "must list at least one span length [mm]");
+    }
+    for (i, &l) in spec.beam.spans.iter().enumerate() {
+        c.positive(&format!("beam.spans[{i}]"), l, "[mm]");
+    }
+    let length: f64 = spec.beam.spans.iter().sum();
+    check_layer(&mut c, "layers.steel", &spec.layers.steel);
+    check_layer(&mut c, "layers.concrete", &spec.layers.concrete);
+    match spec.connection.shear {
+        ShearLawSpec::Linear { k } => c.non_negative("connection.shear.k", k, "[N/mm²]"),
+    }
+    match spec.connection.uplift {
+        UpliftLawSpec::Linear { k } => c.non_negative("connection.uplift.k", k, "[N/mm²]"),
+    }
+    if spec.supports.is_empty() {
+        c.push(
+            "supports",
+            "no supports: add at least a pin and a roller (e.g. [[supports]] x = 0, type = \"pin\")",
+        );
+    }
+    for (i, s) in spec.supports.iter().enumerate() {
+        check_support(&mut c, &format!("supports[{i}]"), s, length);
+    }
+    for (i, l) in spec.loads.iter().enumerate() {
+        check_load(&mut c, &format!("loads[{i}]"), l, length);
+    }
+    check_mesh(&mut c, &spec.mesh, spec);
+    check_integration(&mut c, spec);
+    check_analysis(&mut c, &spec.analysis);
+    c.issues
+}
+
+fn check_layer(c: &mut Checker, path: &str, layer: &LayerSpec) {
+    c.non_negative(&format!("{path}.h"), layer.h, "[mm]");
+    match layer.section {
+        SectionSpec::Elastic { e, a, i } => {
+            c.positive(&format!("{path}.section.E"), e, "[MPa]");
+            c.positive(&format!("{path}.section.A"), a, "[mm²]");
+            c.positive(&format!("{path}.section.I"), i, "[mm⁴]");
+        }
+    }
+}
+
+fn check_support(c: &mut Checker, path: &str, s: &SupportSpec, length: f64) {
+    c.on_beam(&format!("{path}.x"), s.x, length);
+    match (&s.preset, &s.restrain) {
+        (Some(_), Some(_)) => c.push(path, "give either `type` (pin, roller, fixed) or `restrain`, not both"),
+        (None, None) => c.push(
+            path,
+            "missing `type` (pin, roller, fixed) or `restrain` (a list of u, v, theta)",
+        ),
+        (None, Some(list)) if list.is_empty() => {
+            c.push(format!("{path}.restrain"), "must name at least one of u, v, theta")
+        }
+        _ => {}
+    }
+}
+
+fn check_load(c: &mut Checker, path: &str, l: &LoadSpec, length: f64) {
+    match *l {
+        LoadSpec::Point { x, fx, fy, m, .. } => {
+            c.on_beam(&format!("{path}.x"), x, length);
+            c.finite(&format!("{path}.fx"), fx);
+            c.finite(&format!("{path}.fy"), fy);
+            c.finite(&format!("{path}.m"), m);
+        }
+        LoadSpec::Uniform { from, to, qy, .. } => {
+            c.on_beam(&format!("{path}.from"), from, length);
+            if let Some(to) = to {
+                c.on_beam(&format!("{path}.to"), to, length);
+            }
+            let to = to.unwrap_or(length);
+            if from.is_finite() && to.is_finite() && to <= from + tol(length) {
+                c.push(
+                    format!("{path}.to"),
+                    format!("must be greater than `from` ({from} mm), got {to}"),
+                );
+            }
+            c.finite(&format!("{path}.qy"), qy);
+        }
+    }
+}
+
+fn check_mesh(c: &mut Checker, mesh: &MeshSpec, spec: &ModelSpec) {
+    match (mesh.elements_per_span, mesh.element_length) {
+        (Some(_), Some(_)) => c.push("mesh", "give either `elements_per_span` or `element_length`, not both"),
+        (Some(n), None) => {
+            if n == 0 || n.saturating_mul(spec.beam.spans.len()) > MAX_ELEMENTS {
+                c.push(
+                    "mesh.elements_per_span",
+                    format!("must be between 1 and {MAX_ELEMENTS} in all, got {n}"),
+                );
+            }
+        }
+        (None, Some(h)) => {
+            c.positive("mesh.element_length", h, "[mm]");
+            let length: f64 = spec.beam.spans.iter().sum();
+            if h.is_finite() && h > 0.0 && length / h > MAX_ELEMENTS as f64 {
+                c.push(
+                    "mesh.element_length",
+                    format!("gives more than {MAX_ELEMENTS} elements on a {length} mm beam; use a longer element"),
+                );
+            }
+        }
+        (None, None) => {}
+    }
+}
+
+fn check_integration(c: &mut Checker, spec: &ModelSpec) {
+    let ig = spec.element.integration;
+    let min = match ig.rule {
+        QuadratureRule::GaussLegendre => 1,
+        QuadratureRule::GaussLobatto => 2,
+    };
+    if ig.points < min || ig.points > MAX_POINTS {
+        c.push(
+            "element.integration.points",
+            format!(
+                "must be between {min} and {MAX_POINTS} for {:?}, got {}",
+                ig.rule, ig.points
+            ),
+        );
+    }
+}
+
+fn check_analysis(c: &mut Checker, a: &AnalysisSpec) {
+    match *a {
+        AnalysisSpec::LoadControl {
+            steps,
+            target,
+            max_iterations,
+            tolerance,
+        } => {
+            if steps == 0 || steps > MAX_STEPS {
+                c.push(
+                    "analysis.steps",
+                    format!("must be between 1 and {MAX_STEPS}, got {steps}"),
+                );
+            }
+            c.finite("analysis.target", target);
+            if max_iterations == 0 || max_iterations > 1000 {
+                c.push(
+                    "analysis.max_iterations",
+                    format!("must be between 1 and 1000, got {max_iterations}"),
+                );
+            }
+            if !(tolerance.is_finite() && tolerance > 0.0 && tolerance < 1.0) {
+                c.push(
+                    "analysis.tolerance",
+                    format!("must be a number in (0, 1), got {tolerance}"),
+                );
+            }
+        }
+    }
+}

@@ -1,0 +1,55 @@
+//! Linear elastic layer section: N = E·A·ε, M = E·I·κ (E in MPa, A in mm², I in mm⁴).
+
+use super::{Mat2, Vec2};
+
+/// Elastic section with axial rigidity `ea` [N] and flexural rigidity `ei` [N·mm²] about the
+/// reference axis (the centroid, so there is no axial–bending coupling).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ElasticSection {
+    ea: f64,
+    ei: f64,
+    trial: Vec2,
+    committed: Vec2,
+}
+
+impl ElasticSection {
+    /// Section from E [MPa], A [mm²], I [mm⁴].
+    pub fn new(e: f64, a: f64, i: f64) -> Self {
+        Self {
+            ea: e * a,
+            ei: e * i,
+            trial: [0.0; 2],
+            committed: [0.0; 2],
+        }
+    }
+
+    /// Axial rigidity EA [N].
+    pub fn ea(&self) -> f64 {
+        self.ea
+    }
+
+    /// Flexural rigidity EI [N·mm²].
+    pub fn ei(&self) -> f64 {
+        self.ei
+    }
+
+    pub(super) fn set_trial(&mut self, e: Vec2) {
+        self.trial = e;
+    }
+
+    pub(super) fn force(&self) -> Vec2 {
+        [self.ea * self.trial[0], self.ei * self.trial[1]]
+    }
+
+    pub(super) fn tangent(&self) -> Mat2 {
+        [[self.ea, 0.0], [0.0, self.ei]]
+    }
+
+    pub(super) fn commit(&mut self) {
+        self.committed = self.trial;
+    }
+
+    pub(super) fn revert(&mut self) {
+        self.trial = self.committed;
+    }
+}

@@ -1,0 +1,188 @@
+//! The structure: elements on the beam line, the map from global DOFs to equations (supports
+//! eliminated), and assembly of the internal force vector and the tangent stiffness.
+
+use super::linear_system::{LinearError, SparseSystem};
+use crate::element::shape::{TA, TB};
+use crate::element::{ElementGeometry, Mat12, Transform, TwoLayerElement, Vec12};
+use crate::model::dofs::{describe, PER_NODE};
+use crate::model::Model;
+use std::sync::Arc;
+
+/// Marks a restrained DOF in the equation map.
+const FIXED: usize = usize::MAX;
+
+/// Elements, equation numbering and the global system.
+pub struct Structure {
+    /// Elements in beam order.
+    pub elements: Vec<TwoLayerElement>,
+    connectivity: Vec<[usize; 2]>,
+    node_x: Vec<f64>,
+    eq: Vec<usize>,
+    moment_weight: f64,
+    /// The tangent on the free DOFs.
+    pub system: SparseSystem,
+}
+
+/// An element failed during state determination.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ElementFailure {
+    /// Element index.
+    pub element: usize,
+    /// What failed.
+    pub reason: String,
+}
+
+impl Structure {
+    /// Builds the elements of `model` with the given kinematics.
+    pub fn new(model: &Model, transform: Transform) -> Result<Self, LinearError> {
+        let quad = Arc::new(model.quadrature.clone());
+        let nodes = &model.mesh.nodes;
+        let elements = model
+            .mesh
+            .elements
+            .iter()
+            .map(|&[i, j]| {
+                let geom = ElementGeometry {
+                    length: nodes[j] - nodes[i],
+                    x_start: nodes[i],
+                    h_a: model.h_a,
+                    h_b: model.h_b,
+                };
+                TwoLayerElement::new(
+                    geom,
+                    model.axial,
+                    transform,
+                    quad.clone(),
+                    &model.section_a,
+                    &model.section_b,
+                    &model.connector,
+                )
+            })
+            .collect();
+        let mut eq = vec![0; model.n_dofs()];
+        for &r in &model.restrained {
+            eq[r] = FIXED;
+        }
+        let mut neq = 0;
+        for e in eq.iter_mut().filter(|e| **e != FIXED) {
+            *e = neq;
+            neq += 1;
+        }
+        let connectivity = model.mesh.elements.clone();
+        let mut entries = Vec::new();
+        for &c in &connectivity {
+            let dofs = element_dofs(c);
+            for &r in &dofs {
+                for &col in &dofs {
+                    if eq[r] != FIXED && eq[col] != FIXED {
+                        entries.push((eq[r], eq[col]));
+                    }
+                }
+            }
+        }
+        let system = SparseSystem::new(neq, &entries)?;
+        let mean_length = model.length() / connectivity.len().max(1) as f64;
+        Ok(Self {
+            elements,
+            connectivity,
+            node_x: nodes.clone(),
+            eq,
+            moment_weight: 1.0 / mean_length,
+            system,
+        })
+    }
+
+    /// Number of free equations.
+    pub fn n_equations(&self) -> usize {
+        self.system.size()
+    }
+
+    /// Equation number of a global DOF, `None` if it is restrained.
+    pub fn equation(&self, dof: usize) -> Option<usize> {
+        (self.eq[dof] != FIXED).then_some(self.eq[dof])
+    }
+
+    /// Evaluates every element at the global displacements `u`: fills the internal force
+    /// `f_int` (all global DOFs) and, if `tangent`, the values of the free-DOF tangent.
+    pub fn assemble(&mut self, u: &[f64], f_int: &mut [f64], tangent: bool) -> Result<(), ElementFailure> {
+        f_int.iter_mut().for_each(|v| *v = 0.0);
+        if tangent {
+            self.system.values.iter_mut().for_each(|v| *v = 0.0);
+        }
+        let mut slot = 0;
+        let mut p: Vec12 = [0.0; 12];
+        let mut fe: Vec12 = [0.0; 12];
+        let mut ke: Mat12 = [[0.0; 12]; 12];
+        for (e, el) in self.elements.iter_mut().enumerate() {
+            let dofs = element_dofs(self.connectivity[e]);
+            for (pk, &d) in p.iter_mut().zip(&dofs) {
+                *pk = u[d];
+            }
+            el.evaluate(&p, &mut fe, &mut ke).map_err(|err| ElementFailure {
+                element: e,
+                reason: format!("{err:?}"),
+            })?;
+            for (r, &dr) in dofs.iter().enumerate() {
+                f_int[dr] += fe[r];
+            }
+            if tangent {
+                for (r, &dr) in dofs.iter().enumerate() {
+                    if self.eq[dr] == FIXED {
+                        continue;
+                    }
+                    for (c, &dc) in dofs.iter().enumerate() {
+                        if self.eq[dc] != FIXED {
+                            self.system.values[slot] += ke[r][c];
+                            slot += 1;
+                        }
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Weight of DOF `dof` in residual norms: 1 for forces [N], 1/ℓ for moments [N·mm]
+    /// (ℓ = mean element length [mm]).
+    pub fn norm_weight(&self, dof: usize) -> f64 {
+        match dof % PER_NODE {
+            TA | TB => self.moment_weight,
+            _ => 1.0,
+        }
+    }
+
+    /// Words for equation `q`: node position, layer and DOF.
+    pub fn describe_equation(&self, q: usize) -> String {
+        match self.eq.iter().position(|&e| e == q) {
+            Some(d) => {
+                let (node, layer, dof) = describe(d);
+                format!("{dof:?} of the {layer:?} layer at x = {} mm", self.node_x[node]).to_lowercase()
+            }
+            None => format!("equation {q}"),
+        }
+    }
+
+    /// Global DOFs of element `e`.
+    pub fn dofs_of(&self, e: usize) -> [usize; 12] {
+        element_dofs(self.connectivity[e])
+    }
+
+    /// Commits the trial state of every element.
+    pub fn commit(&mut self) {
+        self.elements.iter_mut().for_each(TwoLayerElement::commit);
+    }
+
+    /// Reverts every element to its committed state.
+    pub fn revert(&mut self) {
+        self.elements.iter_mut().for_each(TwoLayerElement::revert);
+    }
+}
+
+fn element_dofs([i, j]: [usize; 2]) -> [usize; 12] {
+    let mut d = [0; 12];
+    for k in 0..PER_NODE {
+        d[k] = PER_NODE * i + k;
+        d[PER_NODE + k] = PER_NODE * j + k;
+    }
+    d
+}

@@ -1,0 +1,66 @@
+//! Element formulation options.
+
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+/// Element options.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ElementSpec {
+    /// Interpolation of the axial displacements (default: quadratic, locking-free).
+    #[serde(default)]
+    pub axial: AxialInterpolation,
+    /// Integration along the element.
+    #[serde(default)]
+    pub integration: IntegrationSpec,
+}
+
+/// Axial interpolation of each layer.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum AxialInterpolation {
+    /// Linear u (the paper's displacement-based element, 12 DOFs). Subject to slip locking
+    /// with stiff connections.
+    Linear,
+    /// Quadratic u through one internal bubble DOF per layer, condensed inside the element
+    /// (locking-free; theory.md §1.5).
+    #[default]
+    Quadratic,
+}
+
+/// Integration rule along the element.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct IntegrationSpec {
+    /// Point family.
+    #[serde(default)]
+    pub rule: QuadratureRule,
+    /// Number of points: 1–10 (Gauss–Legendre) or 2–10 (Gauss–Lobatto). The elastic element is
+    /// integrated exactly by 4 Legendre or 5 Lobatto points.
+    #[serde(default = "default_points")]
+    pub points: usize,
+}
+
+impl Default for IntegrationSpec {
+    fn default() -> Self {
+        Self {
+            rule: QuadratureRule::default(),
+            points: default_points(),
+        }
+    }
+}
+
+fn default_points() -> usize {
+    5
+}
+
+/// Quadrature families.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum QuadratureRule {
+    /// Gauss–Legendre (interior points).
+    GaussLegendre,
+    /// Gauss–Lobatto (includes the element ends, where moments peak).
+    #[default]
+    GaussLobatto,
+}

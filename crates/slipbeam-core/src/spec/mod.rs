@@ -1,0 +1,126 @@
+//! The model file: serde data types (`ModelSpec`) shared by TOML files, JSON files and the
+//! Python builder's dict, plus parsing with field paths and the JSON Schema.
+//!
+//! Units: N, mm, MPa throughout (forces per unit length N/mm, connection stiffness N/mm²).
+//! Everything here is plain data; [`crate::model::Model::from_spec`] validates it.
+
+mod analysis;
+mod connection;
+mod element;
+mod layer;
+mod load;
+mod mesh;
+mod support;
+
+pub use analysis::AnalysisSpec;
+pub use connection::{ConnectionSpec, ShearLawSpec, UpliftLawSpec};
+pub use element::{AxialInterpolation, ElementSpec, IntegrationSpec, QuadratureRule};
+pub use layer::{LayerSpec, LayersSpec, SectionSpec};
+pub use load::LoadSpec;
+pub use mesh::MeshSpec;
+pub use support::{DofName, LayerName, LayerSelection, SupportPreset, SupportSpec};
+
+use crate::error::{Issue, ModelError};
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+/// A complete model description.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ModelSpec {
+    /// Free text shown in outputs.
+    #[serde(default)]
+    pub title: String,
+    /// The beam line: spans laid end to end from x = 0.
+    pub beam: BeamSpec,
+    /// The two layers: steel (layer a, bottom) and concrete (layer b, top).
+    pub layers: LayersSpec,
+    /// The shear connection between the layers (smeared along the whole beam).
+    pub connection: ConnectionSpec,
+    /// Supports (at least enough to prevent rigid-body motion).
+    pub supports: Vec<SupportSpec>,
+    /// Reference loads (multiplied by the load factor of the analysis).
+    #[serde(default)]
+    pub loads: Vec<LoadSpec>,
+    /// How the beam is divided into elements.
+    #[serde(default)]
+    pub mesh: MeshSpec,
+    /// Element formulation options.
+    #[serde(default)]
+    pub element: ElementSpec,
+    /// Solution procedure.
+    #[serde(default)]
+    pub analysis: AnalysisSpec,
+}
+
+/// Beam line geometry.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct BeamSpec {
+    /// Span lengths [mm], laid end to end from x = 0. One span: a single-span beam; several:
+    /// a continuous beam (the supports still have to be listed in `supports`).
+    pub spans: Vec<f64>,
+}
+
+impl ModelSpec {
+    /// Parses a TOML model file. Errors name the field path and the line.
+    pub fn from_toml(text: &str) -> Result<Self, ModelError> {
+        let de = toml::Deserializer::parse(text).map_err(|e| ModelError::Syntax {
+            format: "TOML",
+            message: e.to_string().trim().to_string(),
+        })?;
+        serde_path_to_error::deserialize(de).map_err(|e| ModelError::Invalid {
+            issues: vec![issue_from_path(e.path(), e.inner().to_string())],
+        })
+    }
+
+    /// Parses a JSON model (file contents or the Python builder's dict serialised to JSON).
+    pub fn from_json(text: &str) -> Result<Self, ModelError> {
+        let mut de = serde_json::Deserializer::from_str(text);
+        let spec: Self = serde_path_to_error::deserialize(&mut de).map_err(|e| {
+            let inner = e.inner();
+            if inner.is_syntax() || inner.is_eof() {
+                ModelError::Syntax {
+                    format: "JSON",
+                    message: inner.to_string(),
+                }
+            } else {
+                ModelError::Invalid {
+                    issues: vec![issue_from_path(e.path(), strip_json_position(inner))],
+                }
+            }
+        })?;
+        de.end().map_err(|e| ModelError::Syntax {
+            format: "JSON",
+            message: e.to_string(),
+        })?;
+        Ok(spec)
+    }
+
+    /// Serialises the spec as pretty JSON (what the Python side receives as a dict).
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).unwrap_or_default()
+    }
+
+    /// The JSON Schema of the model file, as pretty-printed JSON.
+    pub fn json_schema() -> String {
+        let schema = schemars::schema_for!(ModelSpec);
+        serde_json::to_string_pretty(&schema).unwrap_or_default()
+    }
+}
+
+fn issue_from_path(path: &serde_path_to_error::Path, message: String) -> Issue {
+    let p = path.to_string();
+    let path = if p == "." { String::new() } else { p };
+    Issue { path, message }
+}
+
+/// serde_json appends " at line L column C" to data errors; for a dict coming from Python the
+/// position is meaningless, and the field path already locates the problem.
+fn strip_json_position(e: &serde_json::Error) -> String {
+    let s = e.to_string();
+    match s.rfind(" at line ") {
+        Some(i) => s[..i].to_string(),
+        None => s,
+    }
+}
