@@ -7,6 +7,16 @@
 //! the slip is s = −F'/k and the deflection w (downward positive) follows from
 //! v'' = (M − F d)/EI₀.
 
+/// sinh(a)/cosh(b) for b ≥ 0 without overflow (αL reaches thousands for stiff connections).
+pub(crate) fn sinh_over_cosh(a: f64, b: f64) -> f64 {
+    ((a - b).exp() - (-a - b).exp()) / (1.0 + (-2.0 * b).exp())
+}
+
+/// cosh(a)/cosh(b) for b ≥ 0 without overflow.
+pub(crate) fn cosh_over_cosh(a: f64, b: f64) -> f64 {
+    ((a - b).exp() + (-a - b).exp()) / (1.0 + (-2.0 * b).exp())
+}
+
 /// Section and connection data of the composite beam.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CompositeBeam {
@@ -57,21 +67,21 @@ impl CompositeBeam {
         let (l, a, c) = (self.length, self.alpha(), self.c());
         let x = x.min(l - x);
         p * x * (3.0 * l * l - 4.0 * x * x) / (48.0 * self.ei_inf())
-            + c * c * p / (2.0 * self.k) * (x - (a * x).sinh() / (a * (a * l / 2.0).cosh()))
+            + c * c * p / (2.0 * self.k) * (x - sinh_over_cosh(a * x, a * l / 2.0) / a)
     }
 
     /// Point load at mid-span: slip s(x) [mm] (negative near x = 0).
     pub fn point_slip(&self, p: f64, x: f64) -> f64 {
         let (l, a, c) = (self.length, self.alpha(), self.c());
         let (xs, sign) = if x <= l / 2.0 { (x, 1.0) } else { (l - x, -1.0) };
-        -sign * c * p / (2.0 * self.k) * (1.0 - (a * xs).cosh() / (a * l / 2.0).cosh())
+        -sign * c * p / (2.0 * self.k) * (1.0 - cosh_over_cosh(a * xs, a * l / 2.0))
     }
 
     /// Point load at mid-span: steel axial force F(x) [N] (tension).
     pub fn point_steel_force(&self, p: f64, x: f64) -> f64 {
         let (l, a, c) = (self.length, self.alpha(), self.c());
         let x = x.min(l - x);
-        c * p / 2.0 * (x - (a * x).sinh() / (a * (a * l / 2.0).cosh()))
+        c * p / 2.0 * (x - sinh_over_cosh(a * x, a * l / 2.0) / a)
     }
 
     /// Uniform load q [N/mm] (downward): deflection w(x) [mm].
@@ -79,13 +89,13 @@ impl CompositeBeam {
         let (l, a, c) = (self.length, self.alpha(), self.c());
         q * x * (l.powi(3) - 2.0 * l * x * x + x.powi(3)) / (24.0 * self.ei_inf())
             + c * c * q / self.k
-                * (x * (l - x) / 2.0 - (1.0 - (a * (x - l / 2.0)).cosh() / (a * l / 2.0).cosh()) / (a * a))
+                * (x * (l - x) / 2.0 - (1.0 - cosh_over_cosh(a * (x - l / 2.0), a * l / 2.0)) / (a * a))
     }
 
     /// Uniform load: slip s(x) [mm].
     pub fn uniform_slip(&self, q: f64, x: f64) -> f64 {
         let (l, a, c) = (self.length, self.alpha(), self.c());
-        -c * q / self.k * ((l / 2.0 - x) + (a * (x - l / 2.0)).sinh() / (a * (a * l / 2.0).cosh()))
+        -c * q / self.k * ((l / 2.0 - x) + sinh_over_cosh(a * (x - l / 2.0), a * l / 2.0) / a)
     }
 
     /// Point load P at mid-span, full interaction: w(L/2) = P L³ / (48 EI∞).

@@ -7,15 +7,15 @@
 //! support by symmetry). The particular solution is c(M + M''/α²), so with M = M₀ + R·x:
 //!
 //! F₁(x) = c [x − sinh αx / (α cosh αL)]                              (part proportional to R)
-//! F₀(x) = c(−q x²/2 − q/α²) + A₀ sinh αx + (c q/α²) cosh αx,
-//! A₀ = (c q L − (c q/α) sinh αL) / (α cosh αL).
+//! F₀(x) = c(−q x²/2 − q/α²) + (c q L/α) sinh αx / cosh αL + (c q/α²) cosh α(L−x) / cosh αL
+//! (every hyperbolic function appears as a bounded ratio, so stiff connections do not overflow).
 //!
 //! v'' = (M − F d)/EI₀ with v(0) = v(L) = v'(L) = 0 ⇒ ∫₀ᴸ x v''(x) dx = 0, which fixes R;
 //! then v'(0) = −∫₀ᴸ v'' dx and v(x) = v'(0) x + ∫₀ˣ (x − t) v''(t) dt.
 //! The integrals of these smooth closed-form functions are evaluated by composite 10-point
 //! Gauss–Legendre quadrature (error ≪ 1e-12 relative). Limit k → ∞: R = 3qL/8.
 
-use super::newmark::CompositeBeam;
+use super::newmark::{cosh_over_cosh, sinh_over_cosh, CompositeBeam};
 use crate::element::quadrature::Quadrature;
 use crate::spec::QuadratureRule;
 
@@ -78,9 +78,9 @@ impl TwoSpanUniform {
             self.q,
             self.end_reaction,
         );
-        let a0 = (c * q * l - c * q / a * (a * l).sinh()) / (a * (a * l).cosh());
-        let df0 = -c * q * x + a0 * a * (a * x).cosh() + c * q / a * (a * x).sinh();
-        let df1 = c * (1.0 - (a * x).cosh() / (a * l).cosh());
+        let df0 =
+            -c * q * x + c * q * l * cosh_over_cosh(a * x, a * l) - c * q / a * sinh_over_cosh(a * (l - x), a * l);
+        let df1 = c * (1.0 - cosh_over_cosh(a * x, a * l));
         -(df0 + r * df1) / self.beam.k
     }
 
@@ -92,9 +92,10 @@ impl TwoSpanUniform {
 
     fn force_parts(&self, x: f64) -> (f64, f64) {
         let (l, a, c, q) = (self.beam.length, self.beam.alpha(), self.beam.c(), self.q);
-        let a0 = (c * q * l - c * q / a * (a * l).sinh()) / (a * (a * l).cosh());
-        let f0 = c * (-q * x * x / 2.0 - q / (a * a)) + a0 * (a * x).sinh() + c * q / (a * a) * (a * x).cosh();
-        let f1 = c * (x - (a * x).sinh() / (a * (a * l).cosh()));
+        let f0 = c * (-q * x * x / 2.0 - q / (a * a))
+            + c * q * l / a * sinh_over_cosh(a * x, a * l)
+            + c * q / (a * a) * cosh_over_cosh(a * (l - x), a * l);
+        let f1 = c * (x - sinh_over_cosh(a * x, a * l) / a);
         (f0, f1)
     }
 

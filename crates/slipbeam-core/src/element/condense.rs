@@ -14,7 +14,7 @@ pub fn condense_bubbles(f: &[f64; ALL], k: &[[f64; ALL]; ALL], fc: &mut Vec12, k
     let kii = [[k[12][12], k[12][13]], [k[13][12], k[13][13]]];
     let det = kii[0][0] * kii[1][1] - kii[0][1] * kii[1][0];
     let scale = kii[0][0].abs().max(kii[1][1].abs());
-    if !(det.abs() > 1e-14 * scale * scale) {
+    if det.is_nan() || det.abs() <= 1e-14 * scale * scale {
         return None;
     }
     let inv = [[kii[1][1] / det, -kii[0][1] / det], [-kii[1][0] / det, kii[0][0] / det]];
@@ -43,7 +43,7 @@ pub fn condense_bubbles(f: &[f64; ALL], k: &[[f64; ALL]; ALL], fc: &mut Vec12, k
 pub(super) fn bubble_correction(f: &[f64; ALL], k: &[[f64; ALL]; ALL]) -> Option<[f64; 2]> {
     let det = k[12][12] * k[13][13] - k[12][13] * k[13][12];
     let scale = k[12][12].abs().max(k[13][13].abs());
-    if !(det.abs() > 1e-14 * scale * scale) {
+    if det.is_nan() || det.abs() <= 1e-14 * scale * scale {
         return None;
     }
     Some([

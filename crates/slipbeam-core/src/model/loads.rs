@@ -3,7 +3,7 @@
 
 use super::dofs::{index, PER_NODE};
 use super::mesh::Mesh;
-use crate::spec::{DofName, LoadSpec};
+use crate::spec::{DofName, LoadSpec, PointLoadSpec, UniformLoadSpec};
 
 /// Global reference load vector (6 per node) [N, N·mm].
 pub fn load_vector(loads: &[LoadSpec], mesh: &Mesh) -> Vec<f64> {
@@ -11,14 +11,14 @@ pub fn load_vector(loads: &[LoadSpec], mesh: &Mesh) -> Vec<f64> {
     let length = *mesh.nodes.last().unwrap_or(&0.0);
     for l in loads {
         match *l {
-            LoadSpec::Point { x, layer, fx, fy, m } => {
+            LoadSpec::Point(PointLoadSpec { x, layer, fx, fy, m }) => {
                 if let Some(n) = mesh.node_at(x) {
                     f[index(n, layer, DofName::U)] += fx;
                     f[index(n, layer, DofName::V)] += fy;
                     f[index(n, layer, DofName::Theta)] += m;
                 }
             }
-            LoadSpec::Uniform { from, to, layer, qy } => {
+            LoadSpec::Uniform(UniformLoadSpec { from, to, layer, qy }) => {
                 let to = to.unwrap_or(length);
                 for &[i, j] in &mesh.elements {
                     let (xi, xj) = (mesh.nodes[i], mesh.nodes[j]);

@@ -119,7 +119,7 @@ fn describe_motion(z: &[f64; 6], coupling: Coupling, l: f64) -> String {
     };
     let (w, ty) = if steel { (z[0], z[2]) } else { (z[1], z[3]) };
     let mut text = if !small(w) {
-        let x0 = -ty / w * l;
+        let x0 = -ty / w * l + 0.0; // + 0.0 turns −0 into 0
         format!("{subject} can rotate rigidly about x = {x0:.1} mm: restrain v at a second point")
     } else if !small(ty) {
         format!("{subject} can move vertically: add a support restraining v")

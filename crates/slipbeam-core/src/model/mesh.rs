@@ -7,7 +7,7 @@
 //! * `element_length = h`: each piece gets ceil(length / h) equal elements.
 
 use super::validate::tol;
-use crate::spec::{LoadSpec, MeshSpec, ModelSpec};
+use crate::spec::{LoadSpec, MeshSpec, ModelSpec, PointLoadSpec, UniformLoadSpec};
 
 /// Default number of elements per span.
 pub const DEFAULT_ELEMENTS_PER_SPAN: usize = 16;
@@ -67,8 +67,8 @@ fn key_points(spec: &ModelSpec, ends: &[f64], length: f64) -> Vec<f64> {
     keys.extend(spec.supports.iter().map(|s| s.x));
     for l in &spec.loads {
         match *l {
-            LoadSpec::Point { x, .. } => keys.push(x),
-            LoadSpec::Uniform { from, to, .. } => {
+            LoadSpec::Point(PointLoadSpec { x, .. }) => keys.push(x),
+            LoadSpec::Uniform(UniformLoadSpec { from, to, .. }) => {
                 keys.push(from);
                 keys.push(to.unwrap_or(length));
             }

@@ -11,7 +11,10 @@ use crate::connector::{Connector, LinearLaw};
 use crate::element::quadrature::Quadrature;
 use crate::error::ModelError;
 use crate::section::{ElasticSection, Section};
-use crate::spec::{AnalysisSpec, AxialInterpolation, LayerSpec, ModelSpec, SectionSpec, ShearLawSpec, UpliftLawSpec};
+use crate::spec::{
+    AnalysisSpec, AxialInterpolation, ElasticSectionSpec, LayerSpec, LinearLawSpec, ModelSpec, SectionSpec,
+    ShearLawSpec, UpliftLawSpec,
+};
 pub use mesh::Mesh;
 
 /// Everything the solver needs.
@@ -98,16 +101,16 @@ impl Model {
 
 fn section(layer: &LayerSpec) -> Section {
     match layer.section {
-        SectionSpec::Elastic { e, a, i } => Section::Elastic(ElasticSection::new(e, a, i)),
+        SectionSpec::Elastic(ElasticSectionSpec { e, a, i }) => Section::Elastic(ElasticSection::new(e, a, i)),
     }
 }
 
 fn connection_stiffness(spec: &ModelSpec) -> (f64, f64) {
     let ks = match spec.connection.shear {
-        ShearLawSpec::Linear { k } => k,
+        ShearLawSpec::Linear(LinearLawSpec { k }) => k,
     };
     let kv = match spec.connection.uplift {
-        UpliftLawSpec::Linear { k } => k,
+        UpliftLawSpec::Linear(LinearLawSpec { k }) => k,
     };
     (ks, kv)
 }

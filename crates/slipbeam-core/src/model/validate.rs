@@ -4,8 +4,8 @@ use super::limits::{MAX_ELEMENTS, MAX_STEPS};
 use crate::element::quadrature::MAX_POINTS;
 use crate::error::Issue;
 use crate::spec::{
-    AnalysisSpec, LayerSpec, LoadSpec, MeshSpec, ModelSpec, QuadratureRule, SectionSpec, ShearLawSpec, SupportSpec,
-    UpliftLawSpec,
+    AnalysisSpec, ElasticSectionSpec, LayerSpec, LinearLawSpec, LoadControlSpec, LoadSpec, MeshSpec, ModelSpec,
+    PointLoadSpec, QuadratureRule, SectionSpec, ShearLawSpec, SupportSpec, UniformLoadSpec, UpliftLawSpec,
 };
 
 /// Collects issues with their paths.
@@ -38,6 +38,9 @@ impl Checker {
     }
 
     fn on_beam(&mut self, path: &str, x: f64, length: f64) {
+        if length.is_nan() {
+            return;
+        }
         if !x.is_finite() || x < -tol(length) || x > length + tol(length) {
             self.push(path, format!("must lie on the beam (0 ≤ x ≤ {length} mm), got {x}"));
         }
@@ -59,13 +62,15 @@ pub(super) fn check(spec: &ModelSpec) -> Vec<Issue> {
         c.positive(&format!("beam.spans[{i}]"), l, "[mm]");
     }
     let length: f64 = spec.beam.spans.iter().sum();
+    // Positions can only be checked on a valid beam line.
+    let length = if c.issues.is_empty() { length } else { f64::NAN };
     check_layer(&mut c, "layers.steel", &spec.layers.steel);
     check_layer(&mut c, "layers.concrete", &spec.layers.concrete);
     match spec.connection.shear {
-        ShearLawSpec::Linear { k } => c.non_negative("connection.shear.k", k, "[N/mm²]"),
+        ShearLawSpec::Linear(LinearLawSpec { k }) => c.non_negative("connection.shear.k", k, "[N/mm²]"),
     }
     match spec.connection.uplift {
-        UpliftLawSpec::Linear { k } => c.non_negative("connection.uplift.k", k, "[N/mm²]"),
+        UpliftLawSpec::Linear(LinearLawSpec { k }) => c.non_negative("connection.uplift.k", k, "[N/mm²]"),
     }
     if spec.supports.is_empty() {
         c.push(
@@ -88,7 +93,7 @@ pub(super) fn check(spec: &ModelSpec) -> Vec<Issue> {
 fn check_layer(c: &mut Checker, path: &str, layer: &LayerSpec) {
     c.non_negative(&format!("{path}.h"), layer.h, "[mm]");
     match layer.section {
-        SectionSpec::Elastic { e, a, i } => {
+        SectionSpec::Elastic(ElasticSectionSpec { e, a, i }) => {
             c.positive(&format!("{path}.section.E"), e, "[MPa]");
             c.positive(&format!("{path}.section.A"), a, "[mm²]");
             c.positive(&format!("{path}.section.I"), i, "[mm⁴]");
@@ -113,13 +118,13 @@ fn check_support(c: &mut Checker, path: &str, s: &SupportSpec, length: f64) {
 
 fn check_load(c: &mut Checker, path: &str, l: &LoadSpec, length: f64) {
     match *l {
-        LoadSpec::Point { x, fx, fy, m, .. } => {
+        LoadSpec::Point(PointLoadSpec { x, fx, fy, m, .. }) => {
             c.on_beam(&format!("{path}.x"), x, length);
             c.finite(&format!("{path}.fx"), fx);
             c.finite(&format!("{path}.fy"), fy);
             c.finite(&format!("{path}.m"), m);
         }
-        LoadSpec::Uniform { from, to, qy, .. } => {
+        LoadSpec::Uniform(UniformLoadSpec { from, to, qy, .. }) => {
             c.on_beam(&format!("{path}.from"), from, length);
             if let Some(to) = to {
                 c.on_beam(&format!("{path}.to"), to, length);
@@ -163,29 +168,26 @@ fn check_mesh(c: &mut Checker, mesh: &MeshSpec, spec: &ModelSpec) {
 
 fn check_integration(c: &mut Checker, spec: &ModelSpec) {
     let ig = spec.element.integration;
-    let min = match ig.rule {
-        QuadratureRule::GaussLegendre => 1,
-        QuadratureRule::GaussLobatto => 2,
+    let (min, name) = match ig.rule {
+        QuadratureRule::GaussLegendre => (1, "gauss_legendre"),
+        QuadratureRule::GaussLobatto => (2, "gauss_lobatto"),
     };
     if ig.points < min || ig.points > MAX_POINTS {
         c.push(
             "element.integration.points",
-            format!(
-                "must be between {min} and {MAX_POINTS} for {:?}, got {}",
-                ig.rule, ig.points
-            ),
+            format!("must be between {min} and {MAX_POINTS} for {name}, got {}", ig.points),
         );
     }
 }
 
 fn check_analysis(c: &mut Checker, a: &AnalysisSpec) {
     match *a {
-        AnalysisSpec::LoadControl {
+        AnalysisSpec::LoadControl(LoadControlSpec {
             steps,
             target,
             max_iterations,
             tolerance,
-        } => {
+        }) => {
             if steps == 0 || steps > MAX_STEPS {
                 c.push(
                     "analysis.steps",

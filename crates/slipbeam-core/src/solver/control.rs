@@ -8,7 +8,7 @@ use crate::element::Transform;
 use crate::error::SolveError;
 use crate::model::Model;
 use crate::results::{Results, StepResult};
-use crate::spec::AnalysisSpec;
+use crate::spec::{AnalysisSpec, LoadControlSpec};
 
 /// Runs the analysis of `model`. Always returns the converged part of the path; `stopped`
 /// says why it ended early, if it did.
@@ -24,12 +24,12 @@ pub fn analyse(model: &Model) -> Results {
             return results;
         }
     };
-    let AnalysisSpec::LoadControl {
+    let AnalysisSpec::LoadControl(LoadControlSpec {
         steps,
         target,
         max_iterations,
         tolerance,
-    } = model.analysis;
+    }) = model.analysis;
     let settings = NewtonSettings {
         max_iterations,
         tolerance,

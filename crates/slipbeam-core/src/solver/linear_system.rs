@@ -26,6 +26,7 @@ pub struct SparseSystem {
     symbolic: SymbolicSparseColMat<usize>,
     argsort: Argsort<usize>,
     lu_symbolic: SymbolicLu<usize>,
+    entries: Vec<(usize, usize)>,
     /// Values in the order of the entries given to [`SparseSystem::new`] (duplicates summed).
     pub values: Vec<f64>,
 }
@@ -42,6 +43,7 @@ impl SparseSystem {
             symbolic,
             argsort,
             lu_symbolic,
+            entries: entries.to_vec(),
             values: vec![0.0; entries.len()],
         })
     }
@@ -49,6 +51,11 @@ impl SparseSystem {
     /// Number of equations.
     pub fn size(&self) -> usize {
         self.n
+    }
+
+    /// The current matrix as (row, col, value) entries; repeated positions are to be summed.
+    pub fn triplets(&self) -> impl Iterator<Item = (usize, usize, f64)> + '_ {
+        self.entries.iter().zip(&self.values).map(|(&(r, c), &v)| (r, c, v))
     }
 
     /// Factorises the current values and solves for `rhs` in place.

@@ -1,5 +1,6 @@
 //! The shear connection between the layers.
 
+use super::tagged::tagged_enum;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -14,24 +15,30 @@ pub struct ConnectionSpec {
 }
 
 /// Connector shear law.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
-#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[serde(tag = "type", rename_all = "snake_case")]
 pub enum ShearLawSpec {
     /// D = k s.
-    Linear {
-        /// Slip stiffness per unit length [N/mm²], ≥ 0.
-        k: f64,
-    },
+    Linear(LinearLawSpec),
 }
 
+tagged_enum!(ShearLawSpec { "linear" => Linear(LinearLawSpec) });
+
 /// Connector uplift law.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
-#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[serde(tag = "type", rename_all = "snake_case")]
 pub enum UpliftLawSpec {
     /// V = k g, in tension and in compression (bilateral: the layers neither separate freely nor
     /// penetrate without resistance).
-    Linear {
-        /// Uplift stiffness per unit length [N/mm²], ≥ 0.
-        k: f64,
-    },
+    Linear(LinearLawSpec),
+}
+
+tagged_enum!(UpliftLawSpec { "linear" => Linear(LinearLawSpec) });
+
+/// A linear law per unit length of interface.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct LinearLawSpec {
+    /// Stiffness per unit length [N/mm²], ≥ 0.
+    pub k: f64,
 }

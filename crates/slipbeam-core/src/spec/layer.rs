@@ -1,5 +1,6 @@
 //! Layer and section descriptions.
 
+use super::tagged::tagged_enum;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -25,19 +26,26 @@ pub struct LayerSpec {
 }
 
 /// A layer cross-section. More kinds (fibre sections) come as further variants.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
-#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[serde(tag = "type", rename_all = "snake_case")]
 pub enum SectionSpec {
     /// Linear elastic section: N = E A ε, M = E I κ about the reference axis.
-    Elastic {
-        /// Young's modulus [MPa].
-        #[serde(rename = "E")]
-        e: f64,
-        /// Area [mm²].
-        #[serde(rename = "A")]
-        a: f64,
-        /// Second moment of area about the reference axis [mm⁴].
-        #[serde(rename = "I")]
-        i: f64,
-    },
+    Elastic(ElasticSectionSpec),
+}
+
+tagged_enum!(SectionSpec { "elastic" => Elastic(ElasticSectionSpec) });
+
+/// Elastic section properties.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ElasticSectionSpec {
+    /// Young's modulus [MPa].
+    #[serde(rename = "E")]
+    pub e: f64,
+    /// Area [mm²].
+    #[serde(rename = "A")]
+    pub a: f64,
+    /// Second moment of area about the reference axis [mm⁴].
+    #[serde(rename = "I")]
+    pub i: f64,
 }

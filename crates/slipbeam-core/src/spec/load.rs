@@ -3,45 +3,58 @@
 //! Signs: forces along the global axes (x to the right, y upward), moments counter-clockwise.
 //! A gravity load is therefore negative: `fy = -100e3` N, `qy = -20` N/mm.
 
+use super::tagged::tagged_enum;
 use super::LayerName;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 /// A load case entry.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
-#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[serde(tag = "type", rename_all = "snake_case")]
 pub enum LoadSpec {
     /// Concentrated force and/or moment at a point of one layer.
-    Point {
-        /// Position [mm].
-        x: f64,
-        /// Layer the load acts on (default: concrete, the top of the slab).
-        #[serde(default = "concrete")]
-        layer: LayerName,
-        /// Axial force [N].
-        #[serde(default)]
-        fx: f64,
-        /// Transverse force [N], positive upward.
-        #[serde(default)]
-        fy: f64,
-        /// Moment [N·mm], counter-clockwise positive.
-        #[serde(default)]
-        m: f64,
-    },
+    Point(PointLoadSpec),
     /// Uniformly distributed transverse load over [from, to].
-    Uniform {
-        /// Start [mm] (default: 0).
-        #[serde(default)]
-        from: f64,
-        /// End [mm] (default: the end of the beam).
-        #[serde(default, skip_serializing_if = "Option::is_none")]
-        to: Option<f64>,
-        /// Layer the load acts on (default: concrete).
-        #[serde(default = "concrete")]
-        layer: LayerName,
-        /// Load per unit length [N/mm], positive upward.
-        qy: f64,
-    },
+    Uniform(UniformLoadSpec),
+}
+
+tagged_enum!(LoadSpec { "point" => Point(PointLoadSpec), "uniform" => Uniform(UniformLoadSpec) });
+
+/// Concentrated force and/or moment at a point of one layer.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct PointLoadSpec {
+    /// Position [mm].
+    pub x: f64,
+    /// Layer the load acts on (default: concrete, the top of the slab).
+    #[serde(default = "concrete")]
+    pub layer: LayerName,
+    /// Axial force [N].
+    #[serde(default)]
+    pub fx: f64,
+    /// Transverse force [N], positive upward.
+    #[serde(default)]
+    pub fy: f64,
+    /// Moment [N·mm], counter-clockwise positive.
+    #[serde(default)]
+    pub m: f64,
+}
+
+/// Uniformly distributed transverse load over [from, to].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct UniformLoadSpec {
+    /// Start [mm] (default: 0).
+    #[serde(default)]
+    pub from: f64,
+    /// End [mm] (default: the end of the beam).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub to: Option<f64>,
+    /// Layer the load acts on (default: concrete).
+    #[serde(default = "concrete")]
+    pub layer: LayerName,
+    /// Load per unit length [N/mm], positive upward.
+    pub qy: f64,
 }
 
 fn concrete() -> LayerName {

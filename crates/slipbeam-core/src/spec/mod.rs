@@ -11,12 +11,13 @@ mod layer;
 mod load;
 mod mesh;
 mod support;
+pub(crate) mod tagged;
 
-pub use analysis::AnalysisSpec;
-pub use connection::{ConnectionSpec, ShearLawSpec, UpliftLawSpec};
+pub use analysis::{AnalysisSpec, LoadControlSpec};
+pub use connection::{ConnectionSpec, LinearLawSpec, ShearLawSpec, UpliftLawSpec};
 pub use element::{AxialInterpolation, ElementSpec, IntegrationSpec, QuadratureRule};
-pub use layer::{LayerSpec, LayersSpec, SectionSpec};
-pub use load::LoadSpec;
+pub use layer::{ElasticSectionSpec, LayerSpec, LayersSpec, SectionSpec};
+pub use load::{LoadSpec, PointLoadSpec, UniformLoadSpec};
 pub use mesh::MeshSpec;
 pub use support::{DofName, LayerName, LayerSelection, SupportPreset, SupportSpec};
 
@@ -67,10 +68,10 @@ impl ModelSpec {
     pub fn from_toml(text: &str) -> Result<Self, ModelError> {
         let de = toml::Deserializer::parse(text).map_err(|e| ModelError::Syntax {
             format: "TOML",
-            message: e.to_string().trim().to_string(),
+            message: toml_message(&e, text),
         })?;
         serde_path_to_error::deserialize(de).map_err(|e| ModelError::Invalid {
-            issues: vec![issue_from_path(e.path(), e.inner().to_string())],
+            issues: vec![issue_from_path(e.path(), toml_message(e.inner(), text))],
         })
     }
 
@@ -109,10 +110,37 @@ impl ModelSpec {
     }
 }
 
+/// One line: the parser's message and where it is ("line 9, column 9").
+fn toml_message(e: &toml::de::Error, text: &str) -> String {
+    let message = e.message().trim().replace('\n', " ");
+    match e.span() {
+        Some(span) => {
+            let before = &text[..span.start.min(text.len())];
+            let line = before.matches('\n').count() + 1;
+            let column = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
+            format!("{message} (line {line}, column {column})")
+        }
+        None => message,
+    }
+}
+
 fn issue_from_path(path: &serde_path_to_error::Path, message: String) -> Issue {
     let p = path.to_string();
-    let path = if p == "." { String::new() } else { p };
-    Issue { path, message }
+    let outer = if p == "." { String::new() } else { p };
+    // A message may carry a path inside a tagged variant, and a position after it.
+    let (inner, rest) = match message.find(tagged::PATH_MARK) {
+        Some(start) => match tagged::split_nested(&message[start..]) {
+            Some((inner, rest)) => (inner.to_string(), format!("{}{rest}", &message[..start])),
+            None => (String::new(), message.clone()),
+        },
+        None => (String::new(), message.clone()),
+    };
+    let path = match (outer.is_empty(), inner.is_empty()) {
+        (_, true) => outer,
+        (true, false) => inner,
+        (false, false) => format!("{outer}.{inner}"),
+    };
+    Issue { path, message: rest }
 }
 
 /// serde_json appends " at line L column C" to data errors; for a dict coming from Python the

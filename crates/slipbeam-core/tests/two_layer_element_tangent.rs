@@ -1,0 +1,120 @@
+//! Goal: the element tangent is the exact derivative of the element force.
+//! Model: one element, L = 625 mm, Newmark sections (theory.md §8.4), k_s = 100, k_v = 1e4 N/mm²,
+//! at random displacement states; linear and quadratic (condensed) axial interpolation,
+//! Legendre and Lobatto rules.
+//! Reference: central finite differences of the internal force, h = 1e-6 × the DOF scale.
+//! Tolerance: 1e-6 relative to the largest entry; symmetry to 1e-12.
+
+use slipbeam_core::connector::{Connector, LinearLaw};
+use slipbeam_core::element::quadrature::Quadrature;
+use slipbeam_core::element::{ElementGeometry, Mat12, Transform, TwoLayerElement, Vec12};
+use slipbeam_core::section::{ElasticSection, Section};
+use slipbeam_core::spec::{AxialInterpolation, QuadratureRule};
+use std::sync::Arc;
+
+fn element(axial: AxialInterpolation, rule: QuadratureRule, n: usize) -> TwoLayerElement {
+    let geom = ElementGeometry {
+        length: 625.0,
+        x_start: 0.0,
+        h_a: 200.0,
+        h_b: 50.0,
+    };
+    let sa = Section::Elastic(ElasticSection::new(210000.0, 8446.0, 2.313e8));
+    let sb = Section::Elastic(ElasticSection::new(30000.0, 80000.0, 6.6667e7));
+    let c = Connector::Uncoupled {
+        shear: LinearLaw::new(100.0),
+        uplift: LinearLaw::new(1e4),
+    };
+    TwoLayerElement::new(
+        geom,
+        axial,
+        Transform::Linear,
+        Arc::new(Quadrature::new(rule, n)),
+        &sa,
+        &sb,
+        &c,
+    )
+}
+
+/// Deterministic pseudo-random numbers in [−1, 1] (xorshift), so the test is reproducible.
+fn pseudo_random(seed: &mut u64) -> f64 {
+    *seed ^= *seed << 13;
+    *seed ^= *seed >> 7;
+    *seed ^= *seed << 17;
+    (*seed % 2_000_001) as f64 / 1_000_000.0 - 1.0
+}
+
+fn check(axial: AxialInterpolation, rule: QuadratureRule, n: usize) {
+    let mut el = element(axial, rule, n);
+    let mut seed = 0x9E37_79B9_7F4A_7C15;
+    for _ in 0..3 {
+        // displacements ~ 1 mm, rotations ~ 1e-3 rad
+        let p: Vec12 = std::array::from_fn(|k| pseudo_random(&mut seed) * if k % 3 == 2 { 1e-3 } else { 1.0 });
+        let (mut f, mut k): (Vec12, Mat12) = ([0.0; 12], [[0.0; 12]; 12]);
+        el.evaluate(&p, &mut f, &mut k).expect("evaluates");
+        let kmax = k.iter().flatten().fold(0.0_f64, |m, v| m.max(v.abs()));
+        for c in 0..12 {
+            let h = 1e-6 * if c % 3 == 2 { 1e-3 } else { 1.0 };
+            let (mut pp, mut pm) = (p, p);
+            pp[c] += h;
+            pm[c] -= h;
+            let (mut fp, mut fm, mut kk) = ([0.0; 12], [0.0; 12], [[0.0; 12]; 12]);
+            el.evaluate(&pp, &mut fp, &mut kk).expect("evaluates");
+            el.evaluate(&pm, &mut fm, &mut kk).expect("evaluates");
+            for r in 0..12 {
+                let fd = (fp[r] - fm[r]) / (2.0 * h);
+                let scale = if (r % 3 == 2) != (c % 3 == 2) {
+                    1e3
+                } else if r % 3 == 2 {
+                    1e6
+                } else {
+                    1.0
+                };
+                assert!(
+                    (fd - k[r][c]).abs() <= 1e-6 * kmax * scale,
+                    "{axial:?} {rule:?}: K[{r}][{c}] = {} vs FD {fd}",
+                    k[r][c]
+                );
+            }
+        }
+        for r in 0..12 {
+            for c in 0..12 {
+                assert!((k[r][c] - k[c][r]).abs() <= 1e-12 * kmax * 1e6, "asymmetric at {r},{c}");
+            }
+        }
+    }
+}
+
+#[test]
+fn linear_axial_tangent_matches_finite_differences() {
+    check(AxialInterpolation::Linear, QuadratureRule::GaussLegendre, 4);
+    check(AxialInterpolation::Linear, QuadratureRule::GaussLobatto, 5);
+}
+
+#[test]
+fn condensed_quadratic_axial_tangent_matches_finite_differences() {
+    check(AxialInterpolation::Quadratic, QuadratureRule::GaussLegendre, 4);
+    check(AxialInterpolation::Quadratic, QuadratureRule::GaussLobatto, 5);
+}
+
+/// Rigid-body motions (translations and a rotation about an interface point) produce no force.
+#[test]
+fn rigid_body_motion_is_force_free() {
+    for axial in [AxialInterpolation::Linear, AxialInterpolation::Quadratic] {
+        let mut el = element(axial, QuadratureRule::GaussLobatto, 5);
+        let (w, tx, ty) = (1e-3, 2.0, -3.0);
+        let mut p = [0.0; 12];
+        for (node, x) in [(0, 0.0), (6, 625.0)] {
+            p[node] = tx - w * 50.0; // u_b
+            p[node + 1] = ty + w * x; // v_b
+            p[node + 2] = w;
+            p[node + 3] = tx + w * 200.0; // u_a
+            p[node + 4] = ty + w * x;
+            p[node + 5] = w;
+        }
+        let (mut f, mut k) = ([0.0; 12], [[0.0; 12]; 12]);
+        el.evaluate(&p, &mut f, &mut k).expect("evaluates");
+        let fmax = f.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        assert!(fmax < 1e-6, "{axial:?}: rigid motion gives force {fmax}");
+    }
+}
