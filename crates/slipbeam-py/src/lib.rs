@@ -1,1 +1,169 @@
+//! Python binding `slipbeam._core`: conversions between the Rust core and Python (JSON text for
+//! specs, numpy arrays for results) and the mapping of errors to exceptions. No physics here.
 
+use numpy::{PyArray1, PyArrayMethods};
+use pyo3::create_exception;
+use pyo3::exceptions::PyException;
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+use slipbeam_core::spec::ModelSpec;
+use slipbeam_core::{Model, ModelError as CoreModelError, Results};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+create_exception!(_core, SlipbeamError, PyException, "Base class of slipbeam errors.");
+create_exception!(
+    _core,
+    ModelError,
+    SlipbeamError,
+    "The model description is invalid; `issues` lists (path, message) pairs."
+);
+create_exception!(_core, InternalError, SlipbeamError, "A bug in slipbeam (please report it).");
+
+fn model_error(py: Python<'_>, e: CoreModelError) -> PyErr {
+    let err = ModelError::new_err(e.to_string());
+    let issues: Vec<(String, String)> = match &e {
+        CoreModelError::Invalid { issues } => issues.iter().map(|i| (i.path.clone(), i.message.clone())).collect(),
+        other => vec![(String::new(), other.to_string())],
+    };
+    if let Ok(list) = PyList::new(py, issues) {
+        let _ = err.value(py).setattr("issues", list);
+    }
+    err
+}
+
+/// Runs `f` and turns a panic into `InternalError` so that no Rust panic reaches Python.
+fn guarded<T>(what: &str, f: impl FnOnce() -> T) -> PyResult<T> {
+    catch_unwind(AssertUnwindSafe(f)).map_err(|p| {
+        let detail = p
+            .downcast_ref::<String>()
+            .cloned()
+            .or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string()))
+            .unwrap_or_default();
+        InternalError::new_err(format!("internal error in {what}: {detail}"))
+    })
+}
+
+fn parse(py: Python<'_>, spec_json: &str) -> PyResult<ModelSpec> {
+    guarded("parse", || ModelSpec::from_json(spec_json))?.map_err(|e| model_error(py, e))
+}
+
+/// Parses TOML text into the normalised spec as JSON text (defaults filled in).
+#[pyfunction]
+fn toml_to_json(py: Python<'_>, text: &str) -> PyResult<String> {
+    let spec = guarded("parse", || ModelSpec::from_toml(text))?.map_err(|e| model_error(py, e))?;
+    Ok(spec.to_json())
+}
+
+/// Validates and normalises JSON spec text (defaults filled in).
+#[pyfunction]
+fn normalize_json(py: Python<'_>, spec_json: &str) -> PyResult<String> {
+    Ok(parse(py, spec_json)?.to_json())
+}
+
+/// Writes a spec (JSON text) as TOML text.
+#[pyfunction]
+fn json_to_toml(py: Python<'_>, spec_json: &str) -> PyResult<String> {
+    let spec = parse(py, spec_json)?;
+    spec.to_toml().map_err(|m| InternalError::new_err(format!("cannot write TOML: {m}")))
+}
+
+/// The JSON Schema of the model file.
+#[pyfunction]
+fn schema() -> String {
+    ModelSpec::json_schema()
+}
+
+/// Validates and meshes a model; returns a summary dict (nodes, elements, equations).
+#[pyfunction]
+fn check<'py>(py: Python<'py>, spec_json: &str) -> PyResult<Bound<'py, PyDict>> {
+    let spec = parse(py, spec_json)?;
+    let model = guarded("model building", || Model::from_spec(&spec))?.map_err(|e| model_error(py, e))?;
+    let d = PyDict::new(py);
+    d.set_item("nodes", model.mesh.nodes.len())?;
+    d.set_item("elements", model.mesh.elements.len())?;
+    d.set_item("dofs", model.n_dofs())?;
+    d.set_item("restrained", model.restrained.len())?;
+    d.set_item("length", model.length())?;
+    Ok(d)
+}
+
+/// Runs a model; returns the results as a dict of numpy arrays (see `slipbeam.results`).
+#[pyfunction]
+fn run<'py>(py: Python<'py>, spec_json: &str) -> PyResult<Bound<'py, PyDict>> {
+    let spec = parse(py, spec_json)?;
+    let results = py.detach(|| guarded("analysis", || slipbeam_core::run(&spec)))?.map_err(|e| model_error(py, e))?;
+    results_dict(py, &results)
+}
+
+fn array2<'py>(py: Python<'py>, flat: Vec<f64>, rows: usize, cols: usize) -> PyResult<Bound<'py, PyAny>> {
+    Ok(PyArray1::from_vec(py, flat).reshape([rows, cols])?.into_any())
+}
+
+fn array3<'py>(py: Python<'py>, flat: Vec<f64>, a: usize, b: usize, c: usize) -> PyResult<Bound<'py, PyAny>> {
+    Ok(PyArray1::from_vec(py, flat).reshape([a, b, c])?.into_any())
+}
+
+fn results_dict<'py>(py: Python<'py>, r: &Results) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    let (ns, nn) = (r.steps.len(), r.node_x.len());
+    let np = r.steps.first().map_or(0, |s| s.points.len());
+    d.set_item("title", &r.title)?;
+    d.set_item("node_x", PyArray1::from_vec(py, r.node_x.clone()))?;
+    let conn: Vec<f64> = r.elements.iter().flat_map(|e| [e[0] as f64, e[1] as f64]).collect();
+    d.set_item("elements", array2(py, conn, r.elements.len(), 2)?)?;
+    let restraints = PyList::empty(py);
+    for res in &r.restraints {
+        let item = PyDict::new(py);
+        item.set_item("node", res.node)?;
+        item.set_item("x", res.x)?;
+        item.set_item("layer", format!("{:?}", res.layer).to_lowercase())?;
+        item.set_item("dof", format!("{:?}", res.dof).to_lowercase())?;
+        restraints.append(item)?;
+    }
+    d.set_item("restraints", restraints)?;
+    d.set_item("load_factor", PyArray1::from_vec(py, r.steps.iter().map(|s| s.load_factor).collect()))?;
+    d.set_item("iterations", PyArray1::from_vec(py, r.steps.iter().map(|s| s.newton.iterations as f64).collect()))?;
+    let residuals = PyList::empty(py);
+    for s in &r.steps {
+        residuals.append(PyArray1::from_vec(py, s.newton.residuals.clone()))?;
+    }
+    d.set_item("residuals", residuals)?;
+    let nodes: Vec<f64> = r
+        .steps
+        .iter()
+        .flat_map(|s| s.nodes.iter().flat_map(|n| [n.u_a, n.v_a, n.theta_a, n.u_b, n.v_b, n.theta_b, n.slip, n.gap]))
+        .collect();
+    d.set_item("nodes", array3(py, nodes, ns, nn, 8)?)?;
+    let first = r.steps.first();
+    d.set_item("point_x", PyArray1::from_vec(py, first.map_or(vec![], |s| s.points.iter().map(|p| p.state.x).collect())))?;
+    d.set_item(
+        "point_element",
+        PyArray1::from_vec(py, first.map_or(vec![], |s| s.points.iter().map(|p| p.element as f64).collect())),
+    )?;
+    let points: Vec<f64> = r
+        .steps
+        .iter()
+        .flat_map(|s| s.points.iter().flat_map(|p| p.state.strain.into_iter().chain(p.state.force)))
+        .collect();
+    d.set_item("points", array3(py, points, ns, np, 12)?)?;
+    let reactions: Vec<f64> = r.steps.iter().flat_map(|s| s.reactions.iter().copied()).collect();
+    d.set_item("reactions", array2(py, reactions, ns, r.restraints.len())?)?;
+    d.set_item("stopped", r.stopped.as_ref().map(|e| e.to_string()))?;
+    Ok(d)
+}
+
+/// The extension module.
+#[pymodule]
+fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add("SlipbeamError", m.py().get_type::<SlipbeamError>())?;
+    m.add("ModelError", m.py().get_type::<ModelError>())?;
+    m.add("InternalError", m.py().get_type::<InternalError>())?;
+    m.add_function(wrap_pyfunction!(toml_to_json, m)?)?;
+    m.add_function(wrap_pyfunction!(normalize_json, m)?)?;
+    m.add_function(wrap_pyfunction!(json_to_toml, m)?)?;
+    m.add_function(wrap_pyfunction!(schema, m)?)?;
+    m.add_function(wrap_pyfunction!(check, m)?)?;
+    m.add_function(wrap_pyfunction!(run, m)?)?;
+    Ok(())
+}

@@ -103,6 +103,11 @@ impl ModelSpec {
         serde_json::to_string_pretty(self).unwrap_or_default()
     }
 
+    /// Serialises the spec as TOML text.
+    pub fn to_toml(&self) -> Result<String, String> {
+        toml::to_string_pretty(self).map_err(|e| e.to_string())
+    }
+
     /// The JSON Schema of the model file, as pretty-printed JSON.
     pub fn json_schema() -> String {
         let schema = schemars::schema_for!(ModelSpec);
@@ -140,7 +145,15 @@ fn issue_from_path(path: &serde_path_to_error::Path, message: String) -> Issue {
         (true, false) => inner,
         (false, false) => format!("{outer}.{inner}"),
     };
-    Issue { path, message: rest }
+    Issue { path, message: plain_types(&rest) }
+}
+
+/// Replaces Rust type names in serde messages with words an engineer reads.
+fn plain_types(message: &str) -> String {
+    message
+        .replace("expected f64", "expected a number")
+        .replace("expected usize", "expected a whole number ≥ 0")
+        .replace("expected a string", "expected text")
 }
 
 /// serde_json appends " at line L column C" to data errors; for a dict coming from Python the

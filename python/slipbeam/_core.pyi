@@ -1,0 +1,32 @@
+"""Type stubs of the compiled extension `slipbeam._core` (checked by mypy.stubtest in CI)."""
+
+from typing import Any
+
+__all__ = [
+    "InternalError",
+    "ModelError",
+    "SlipbeamError",
+    "__version__",
+    "check",
+    "json_to_toml",
+    "normalize_json",
+    "run",
+    "schema",
+    "toml_to_json",
+]
+
+__version__: str
+
+class SlipbeamError(Exception): ...
+
+class ModelError(SlipbeamError):
+    issues: list[tuple[str, str]]
+
+class InternalError(SlipbeamError): ...
+
+def toml_to_json(text: str) -> str: ...
+def normalize_json(spec_json: str) -> str: ...
+def json_to_toml(spec_json: str) -> str: ...
+def schema() -> str: ...
+def check(spec_json: str) -> dict[str, Any]: ...
+def run(spec_json: str) -> dict[str, Any]: ...

@@ -1,0 +1,146 @@
+"""The model: a description of a composite beam, read from TOML/JSON or given as a dict.
+
+The same spec (``schema/model.schema.json``) is behind every form: a TOML file, a JSON file and the
+dict accepted by :meth:`Model.from_dict` deserialize into one set of Rust types, so they are
+validated identically and give identical results.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+from slipbeam import _core
+from slipbeam.results import Results
+
+
+class Model:
+    """A validated model description.
+
+    Parameters
+    ----------
+    spec : dict
+        The model as a dict with the keys of the model file (``beam``, ``layers``,
+        ``connection``, ``supports``, ``loads``, ``mesh``, ``element``, ``analysis``).
+        Units: N, mm, MPa.
+
+    Raises
+    ------
+    slipbeam.ModelError
+        If a field has a wrong type or value; ``err.issues`` lists ``(path, message)`` pairs.
+
+    Examples
+    --------
+    >>> import slipbeam
+    >>> m = slipbeam.Model.from_file("examples/newmark.toml")
+    >>> m.spec["beam"]["spans"]
+    [5000.0]
+    """
+
+    def __init__(self, spec: dict[str, Any]) -> None:
+        try:
+            text = json.dumps(spec, allow_nan=True)
+        except (TypeError, ValueError) as exc:
+            raise _core.ModelError(f"the model is not serialisable: {exc}") from None
+        self._spec: dict[str, Any] = json.loads(_core.normalize_json(text))
+
+    @classmethod
+    def from_dict(cls, spec: dict[str, Any]) -> Model:
+        """Model from a dict (same keys as the model file)."""
+        return cls(spec)
+
+    @classmethod
+    def from_toml(cls, text: str) -> Model:
+        """Model from TOML text."""
+        return cls(json.loads(_core.toml_to_json(text)))
+
+    @classmethod
+    def from_json(cls, text: str) -> Model:
+        """Model from JSON text."""
+        return cls(json.loads(_core.normalize_json(text)))
+
+    @classmethod
+    def from_file(cls, path: str | Path) -> Model:
+        """Model from a ``.toml`` or ``.json`` file (by extension; anything else is read as TOML).
+
+        Raises
+        ------
+        slipbeam.ModelError
+            If the file cannot be read or is not a valid model.
+        """
+        p = Path(path)
+        try:
+            text = p.read_text(encoding="utf-8")
+        except OSError as exc:
+            raise _core.ModelError(f"cannot read {p}: {exc.strerror or exc}") from None
+        except UnicodeDecodeError:
+            raise _core.ModelError(f"cannot read {p}: not a UTF-8 text file") from None
+        if p.suffix.lower() == ".json":
+            return cls.from_json(text)
+        return cls.from_toml(text)
+
+    @property
+    def spec(self) -> dict[str, Any]:
+        """The normalised spec (defaults filled in), as a dict (a copy)."""
+        return json.loads(json.dumps(self._spec))
+
+    def to_dict(self) -> dict[str, Any]:
+        """The spec as a dict; ``Model.from_dict(m.to_dict())`` is the same model."""
+        return self.spec
+
+    def to_json(self) -> str:
+        """The spec as JSON text."""
+        return json.dumps(self._spec, indent=2)
+
+    def to_toml(self) -> str:
+        """The spec as TOML text; ``Model.from_toml(m.to_toml())`` is the same model."""
+        return _core.json_to_toml(json.dumps(self._spec))
+
+    def check(self) -> dict[str, Any]:
+        """Validates and meshes the model without solving.
+
+        Returns
+        -------
+        dict
+            ``nodes``, ``elements``, ``dofs``, ``restrained`` counts and the beam ``length`` [mm].
+
+        Raises
+        ------
+        slipbeam.ModelError
+            If the model is invalid or a mechanism (too few supports).
+        """
+        return _core.check(json.dumps(self._spec))
+
+    def run(self) -> Results:
+        """Runs the analysis.
+
+        Returns
+        -------
+        Results
+            The converged steps. If the analysis stopped early, ``results.stopped`` says why and
+            the converged part of the path is kept.
+
+        Raises
+        ------
+        slipbeam.ModelError
+            If the model is invalid or a mechanism.
+        """
+        return Results(_core.run(json.dumps(self._spec)))
+
+
+def run(model: Model | dict[str, Any] | str | Path) -> Results:
+    """Runs a model given as a :class:`Model`, a dict or a file path.
+
+    Examples
+    --------
+    >>> import slipbeam
+    >>> r = slipbeam.run("examples/newmark.toml")
+    >>> round(r.deflection(2500.0), 3)
+    4.13
+    """
+    if isinstance(model, Model):
+        return model.run()
+    if isinstance(model, dict):
+        return Model.from_dict(model).run()
+    return Model.from_file(model).run()

@@ -1,0 +1,90 @@
+"""Command line: run/check/schema, outputs on disk, and every bad input of the corpus gives its
+expected message, a non-zero exit and no traceback."""
+
+import csv
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+BAD = sorted((ROOT / "tests" / "bad_inputs").glob("*.toml"))
+
+
+def slipbeam(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "slipbeam.cli", *args], capture_output=True, text=True, cwd=cwd, check=False
+    )
+
+
+def test_run_writes_all_outputs(tmp_path):
+    out = tmp_path / "out"
+    p = slipbeam("run", "examples/newmark.toml", "-o", str(out))
+    assert p.returncode == 0, p.stderr
+    assert "max deflection (steel): 4.1297 mm" in p.stdout
+    for name in ["nodes.csv", "points.csv", "reactions.csv", "steps.csv", "results.json", "summary.json"]:
+        assert (out / name).is_file(), name
+    rows = list(csv.DictReader((out / "nodes.csv").open()))
+    mid = next(r for r in rows if float(r["x"]) == 2500.0)
+    assert -float(mid["v_a"]) == pytest.approx(4.129711, rel=1e-3)
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["completed"] is True
+    assert summary["end_slips_mm"][0] == pytest.approx(-0.4873976, rel=2e-3)
+    leftovers = [p.name for p in tmp_path.iterdir() if p.name.startswith(".")]
+    assert leftovers == []
+
+
+def test_rerun_replaces_previous_output(tmp_path):
+    out = tmp_path / "out"
+    (out).mkdir()
+    (out / "stale.csv").write_text("old")
+    assert slipbeam("run", "examples/newmark.toml", "-o", str(out), "--format", "json", "-q").returncode == 0
+    assert not (out / "stale.csv").exists()
+    assert (out / "results.json").exists() and not (out / "nodes.csv").exists()
+
+
+def test_check_and_schema():
+    p = slipbeam("check", "examples/newmark.toml")
+    assert p.returncode == 0 and "valid; 17 nodes, 16 elements" in p.stdout
+    p = slipbeam("schema")
+    assert p.returncode == 0 and json.loads(p.stdout)["title"] == "ModelSpec"
+
+
+def test_help_has_examples():
+    p = slipbeam("--help")
+    assert p.returncode == 0 and "slipbeam run examples/newmark.toml" in p.stdout
+
+
+def test_stopped_run_exits_1_and_keeps_output(tmp_path):
+    model = tmp_path / "m.toml"
+    text = (ROOT / "examples" / "newmark.toml").read_text()
+    model.write_text(
+        text + '\n[analysis]\ntype = "load_control"\nsteps = 2\nmax_iterations = 1\ntolerance = 1e-300\n'
+    )
+    p = slipbeam("run", str(model), "-o", str(tmp_path / "out"))
+    assert p.returncode == 1
+    assert "error: the analysis stopped early" in p.stderr and "Traceback" not in p.stderr
+    assert json.loads((tmp_path / "out" / "summary.json").read_text())["completed"] is False
+
+
+def test_unwritable_output_is_a_clean_error(tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    p = slipbeam("run", "examples/newmark.toml", "-o", str(blocker / "sub"))
+    assert p.returncode == 4 and "error: cannot write" in p.stderr and "Traceback" not in p.stderr
+
+
+@pytest.mark.parametrize("path", BAD, ids=[p.stem for p in BAD])
+def test_bad_input_is_reported(path):
+    expect = path.read_text().splitlines()[0].removeprefix("# expect: ")
+    p = slipbeam("check", str(path))
+    assert p.returncode == 3, p.stderr
+    assert expect in p.stderr
+    assert "Traceback" not in p.stderr and "panicked" not in p.stderr
+    assert p.stderr.splitlines()[-1].startswith("hint: ")
+
+
+def test_bad_input_corpus_is_large_enough():
+    assert len(BAD) >= 40

@@ -1,0 +1,43 @@
+"""Every example runs and shows what its header says (closed-form values stated there)."""
+
+from pathlib import Path
+
+import pytest
+
+import slipbeam
+
+EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
+
+
+def test_every_example_runs():
+    files = sorted(EXAMPLES.glob("*.toml"))
+    assert len(files) >= 2
+    for f in files:
+        assert slipbeam.run(f).completed, f
+
+
+def test_newmark_example():
+    """Newmark (1951): w(L/2) = 4.129711 mm, |s(0)| = 0.4873976 mm (theory.md §8.4)."""
+    r = slipbeam.run(EXAMPLES / "newmark.toml")
+    assert r.deflection(2500.0) == pytest.approx(4.129711, rel=1e-4)
+    assert r.node_values("slip")[0] == pytest.approx(-0.4873976, rel=2e-3)
+
+
+def test_two_span_example():
+    """Closed form (analytical::two_span): R_end = 38 023.77 N, R_mid = 123 952.47 N,
+    w(2500) = 1.1433091 mm, s(0) = −0.1777850 mm."""
+    r = slipbeam.run(EXAMPLES / "two_span.toml")
+    rv = {q["x"]: q["value"] for q in r.reactions() if q["dof"] == "v"}
+    assert rv[0.0] == pytest.approx(38023.767, rel=1e-3)
+    assert rv[5000.0] == pytest.approx(123952.465, rel=1e-3)
+    assert rv[10000.0] == pytest.approx(38023.767, rel=1e-3)
+    assert r.deflection(2500.0) == pytest.approx(1.1433091, rel=1e-3)
+    assert r.node_values("slip")[0] == pytest.approx(-0.1777850, rel=5e-3)
+
+
+def test_readme_python_example_runs(monkeypatch):
+    """The ten-line example of the README executes as written."""
+    readme = (EXAMPLES.parent / "README.md").read_text(encoding="utf-8")
+    code = readme.split("```python\n", 1)[1].split("```", 1)[0]
+    monkeypatch.chdir(EXAMPLES.parent)
+    exec(compile(code, "README.md", "exec"), {})
