@@ -17,7 +17,12 @@ create_exception!(
     SlipbeamError,
     "The model description is invalid; `issues` lists (path, message) pairs."
 );
-create_exception!(_core, InternalError, SlipbeamError, "A bug in slipbeam (please report it).");
+create_exception!(
+    _core,
+    InternalError,
+    SlipbeamError,
+    "A bug in slipbeam (please report it)."
+);
 
 fn model_error(py: Python<'_>, e: CoreModelError) -> PyErr {
     let err = ModelError::new_err(e.to_string());
@@ -64,7 +69,8 @@ fn normalize_json(py: Python<'_>, spec_json: &str) -> PyResult<String> {
 #[pyfunction]
 fn json_to_toml(py: Python<'_>, spec_json: &str) -> PyResult<String> {
     let spec = parse(py, spec_json)?;
-    spec.to_toml().map_err(|m| InternalError::new_err(format!("cannot write TOML: {m}")))
+    spec.to_toml()
+        .map_err(|m| InternalError::new_err(format!("cannot write TOML: {m}")))
 }
 
 /// The JSON Schema of the model file.
@@ -91,7 +97,9 @@ fn check<'py>(py: Python<'py>, spec_json: &str) -> PyResult<Bound<'py, PyDict>> 
 #[pyfunction]
 fn run<'py>(py: Python<'py>, spec_json: &str) -> PyResult<Bound<'py, PyDict>> {
     let spec = parse(py, spec_json)?;
-    let results = py.detach(|| guarded("analysis", || slipbeam_core::run(&spec)))?.map_err(|e| model_error(py, e))?;
+    let results = py
+        .detach(|| guarded("analysis", || slipbeam_core::run(&spec)))?
+        .map_err(|e| model_error(py, e))?;
     results_dict(py, &results)
 }
 
@@ -121,8 +129,14 @@ fn results_dict<'py>(py: Python<'py>, r: &Results) -> PyResult<Bound<'py, PyDict
         restraints.append(item)?;
     }
     d.set_item("restraints", restraints)?;
-    d.set_item("load_factor", PyArray1::from_vec(py, r.steps.iter().map(|s| s.load_factor).collect()))?;
-    d.set_item("iterations", PyArray1::from_vec(py, r.steps.iter().map(|s| s.newton.iterations as f64).collect()))?;
+    d.set_item(
+        "load_factor",
+        PyArray1::from_vec(py, r.steps.iter().map(|s| s.load_factor).collect()),
+    )?;
+    d.set_item(
+        "iterations",
+        PyArray1::from_vec(py, r.steps.iter().map(|s| s.newton.iterations as f64).collect()),
+    )?;
     let residuals = PyList::empty(py);
     for s in &r.steps {
         residuals.append(PyArray1::from_vec(py, s.newton.residuals.clone()))?;
@@ -131,19 +145,36 @@ fn results_dict<'py>(py: Python<'py>, r: &Results) -> PyResult<Bound<'py, PyDict
     let nodes: Vec<f64> = r
         .steps
         .iter()
-        .flat_map(|s| s.nodes.iter().flat_map(|n| [n.u_a, n.v_a, n.theta_a, n.u_b, n.v_b, n.theta_b, n.slip, n.gap]))
+        .flat_map(|s| {
+            s.nodes
+                .iter()
+                .flat_map(|n| [n.u_a, n.v_a, n.theta_a, n.u_b, n.v_b, n.theta_b, n.slip, n.gap])
+        })
         .collect();
     d.set_item("nodes", array3(py, nodes, ns, nn, 8)?)?;
     let first = r.steps.first();
-    d.set_item("point_x", PyArray1::from_vec(py, first.map_or(vec![], |s| s.points.iter().map(|p| p.state.x).collect())))?;
+    d.set_item(
+        "point_x",
+        PyArray1::from_vec(
+            py,
+            first.map_or(vec![], |s| s.points.iter().map(|p| p.state.x).collect()),
+        ),
+    )?;
     d.set_item(
         "point_element",
-        PyArray1::from_vec(py, first.map_or(vec![], |s| s.points.iter().map(|p| p.element as f64).collect())),
+        PyArray1::from_vec(
+            py,
+            first.map_or(vec![], |s| s.points.iter().map(|p| p.element as f64).collect()),
+        ),
     )?;
     let points: Vec<f64> = r
         .steps
         .iter()
-        .flat_map(|s| s.points.iter().flat_map(|p| p.state.strain.into_iter().chain(p.state.force)))
+        .flat_map(|s| {
+            s.points
+                .iter()
+                .flat_map(|p| p.state.strain.into_iter().chain(p.state.force))
+        })
         .collect();
     d.set_item("points", array3(py, points, ns, np, 12)?)?;
     let reactions: Vec<f64> = r.steps.iter().flat_map(|s| s.reactions.iter().copied()).collect();

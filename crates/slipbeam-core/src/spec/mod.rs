@@ -145,7 +145,10 @@ fn issue_from_path(path: &serde_path_to_error::Path, message: String) -> Issue {
         (true, false) => inner,
         (false, false) => format!("{outer}.{inner}"),
     };
-    Issue { path, message: plain_types(&rest) }
+    Issue {
+        path,
+        message: plain_types(&rest),
+    }
 }
 
 /// Replaces Rust type names in serde messages with words an engineer reads.
