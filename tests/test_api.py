@@ -98,9 +98,11 @@ def test_non_serialisable_and_nan_inputs(newmark_spec):
     newmark_spec["beam"]["spans"] = [object()]
     with pytest.raises(slipbeam.ModelError, match="not serialisable"):
         slipbeam.Model.from_dict(newmark_spec)
-    newmark_spec["beam"]["spans"] = [math.nan]
-    with pytest.raises(slipbeam.ModelError):
-        slipbeam.Model.from_dict(newmark_spec).check()
+    newmark_spec["beam"]["spans"] = [5000.0]
+    newmark_spec["layers"]["steel"]["section"]["E"] = math.nan
+    expected = r"layers\.steel\.section\.E: must be a finite number, got nan"
+    with pytest.raises(slipbeam.ModelError, match=expected):
+        slipbeam.Model.from_dict(newmark_spec)
 
 
 def test_mechanism_is_reported_in_words(newmark_spec):

@@ -8,6 +8,7 @@ validated identically and give identical results.
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 from typing import Any
 
@@ -39,8 +40,11 @@ class Model:
     """
 
     def __init__(self, spec: dict[str, Any]) -> None:
+        bad = _non_finite(spec, "")
+        if bad is not None:
+            raise _core.ModelError(f"{bad[0]}: must be a finite number, got {bad[1]}")
         try:
-            text = json.dumps(spec, allow_nan=True)
+            text = json.dumps(spec, allow_nan=False)
         except (TypeError, ValueError) as exc:
             raise _core.ModelError(f"the model is not serialisable: {exc}") from None
         self._spec: dict[str, Any] = json.loads(_core.normalize_json(text))
@@ -127,6 +131,23 @@ class Model:
             If the model is invalid or a mechanism.
         """
         return Results(_core.run(json.dumps(self._spec)))
+
+
+def _non_finite(obj: Any, path: str) -> tuple[str, float] | None:
+    """Path and value of the first NaN or infinity in a nested dict/list (JSON cannot carry them)."""
+    if isinstance(obj, float) and not math.isfinite(obj):
+        return path or "(root)", obj
+    if isinstance(obj, dict):
+        items = ((f"{path}.{k}" if path else str(k), v) for k, v in obj.items())
+    elif isinstance(obj, list | tuple):
+        items = ((f"{path}[{i}]", v) for i, v in enumerate(obj))
+    else:
+        return None
+    for p, v in items:
+        found = _non_finite(v, p)
+        if found is not None:
+            return found
+    return None
 
 
 def run(model: Model | dict[str, Any] | str | Path) -> Results:

@@ -13,19 +13,12 @@ use slipbeam_core::analytical::two_span::TwoSpanUniform;
 use slipbeam_core::spec::DofName;
 
 fn two_span_toml(k: f64, n: usize) -> String {
+    let layers = layers_toml(k, 1e9);
     format!(
         r#"title = "two equal spans, uniform load"
 [beam]
 spans = [{L}, {L}]
-[layers.steel]
-h = 200.0
-section = {{ type = "elastic", E = 210000.0, A = 8446.0, I = 2.313e8 }}
-[layers.concrete]
-h = 50.0
-section = {{ type = "elastic", E = 30000.0, A = 80000.0, I = {SLAB_I} }}
-[connection]
-shear = {{ type = "linear", k = {k} }}
-uplift = {{ type = "linear", k = 1e9 }}
+{layers}
 [[supports]]
 x = 0.0
 type = "roller"

@@ -30,19 +30,12 @@ pub fn newmark_toml(k: f64, kv: f64, n: usize, axial: &str, rule: &str, points: 
         ),
         Load::Uniform(q) => format!("[[loads]]\ntype = \"uniform\"\nqy = {}\n", -q),
     };
+    let layers = layers_toml(k, kv);
     format!(
         r#"title = "Newmark 1951 worked example"
 [beam]
 spans = [{L}]
-[layers.steel]
-h = 200.0
-section = {{ type = "elastic", E = 210000.0, A = 8446.0, I = 2.313e8 }}
-[layers.concrete]
-h = 50.0
-section = {{ type = "elastic", E = 30000.0, A = 80000.0, I = {SLAB_I} }}
-[connection]
-shear = {{ type = "linear", k = {k} }}
-uplift = {{ type = "linear", k = {kv} }}
+{layers}
 [[supports]]
 x = 0.0
 layer = "steel"
@@ -57,6 +50,22 @@ elements_per_span = {n}
 [element]
 axial = "{axial}"
 integration = {{ rule = "{rule}", points = {points} }}
+"#
+    )
+}
+
+/// The `[layers]` and `[connection]` tables of the Newmark example.
+pub fn layers_toml(k: f64, kv: f64) -> String {
+    format!(
+        r#"[layers.steel]
+h = 200.0
+section = {{ type = "elastic", E = 210000.0, A = 8446.0, I = 2.313e8 }}
+[layers.concrete]
+h = 50.0
+section = {{ type = "elastic", E = 30000.0, A = 80000.0, I = {SLAB_I} }}
+[connection]
+shear = {{ type = "linear", k = {k} }}
+uplift = {{ type = "linear", k = {kv} }}
 "#
     )
 }
