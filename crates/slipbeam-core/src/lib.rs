@@ -40,6 +40,7 @@ pub mod analytical;
 pub mod connector;
 pub mod element;
 pub mod error;
+pub mod material;
 pub mod model;
 pub mod results;
 pub mod section;

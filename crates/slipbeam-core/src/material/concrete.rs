@@ -1,0 +1,266 @@
+//! Concrete: EN 1992-1-1 §3.1.5 (Eq. 3.14) in compression with a regularised branch beyond
+//! ε_cu1, linear in tension to f_ct followed by linear softening (tension stiffening) or nothing.
+//! Compression negative.
+//!
+//! Envelope in compression (c = −ε > 0, η = c/ε_c1, k = 1.05 E_cm ε_c1/f_cm):
+//! p(c) = f_cm (kη − η²)/(1 + (k − 2)η) for c ≤ ε_cu1; beyond, the line continuing with the slope
+//! at ε_cu1 down to a residual r·f_cm, then constant.
+//! Envelope in tension (e = ε − ε_pl): σ = E_cm e up to ε_cr = f_ct/E_cm, then
+//! f_ct (ε_tu − e)/(ε_tu − ε_cr) to zero at ε_tu = n·ε_cr ("softening"), or 0 ("none").
+//!
+//! Unloading and reloading (stated rules):
+//! * from the compression envelope: linear with the initial slope E₀ = k f_cm/ε_c1 of the EC2
+//!   curve (= 1.05 E_cm) to zero stress at ε_pl = ε_min − σ(ε_min)/E₀ (≤ 0), and back along the
+//!   same line until the envelope is met again;
+//! * in tension, strains are measured from ε_pl; once cracked, unloading and reloading follow the
+//!   secant to ε_pl (the crack closes at ε_pl, no tensile stress is recovered);
+//! * below ε_pl the tension history does not matter (cracks are closed).
+//!
+//! Internal variables: v[0] = ε_min (most compressive strain reached, ≤ 0), v[1] = largest
+//! tensile strain e reached (≥ 0).
+
+use super::{Status, UniState};
+
+/// Behaviour after cracking.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum TensionBranch {
+    /// No tensile strength after cracking (and none before if `fct` is 0).
+    None,
+    /// Linear softening to zero at ε_tu = `factor` · ε_cr.
+    Softening {
+        /// ε_tu / ε_cr (> 1).
+        factor: f64,
+    },
+}
+
+/// EC2 concrete parameters.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ConcreteEc2 {
+    /// Mean compressive strength f_cm [MPa] (> 0).
+    pub fcm: f64,
+    /// Secant modulus E_cm [MPa].
+    pub e: f64,
+    /// Strain at peak stress ε_c1 (magnitude, > 0).
+    pub eps_c1: f64,
+    /// Nominal ultimate strain ε_cu1 (magnitude, ≥ ε_c1).
+    pub eps_cu1: f64,
+    /// Tensile strength f_ct [MPa] (≥ 0).
+    pub fct: f64,
+    /// Post-cracking behaviour.
+    pub tension: TensionBranch,
+    /// Residual compressive stress after crushing, as a fraction of f_cm (0 ≤ r < 1).
+    pub residual: f64,
+}
+
+impl ConcreteEc2 {
+    /// EN 1992-1-1 Table 3.1 from f_cm alone: f_ck = f_cm − 8, E_cm = 22 (f_cm/10)^0.3 GPa,
+    /// ε_c1 = 0.7 f_cm^0.31 ‰ ≤ 2.8 ‰, ε_cu1 = 3.5 ‰ (f_ck < 50) else
+    /// 2.8 + 27((98 − f_cm)/100)^4 ‰, f_ctm = 0.30 f_ck^{2/3} (f_ck ≤ 50) else 2.12 ln(1 + f_cm/10).
+    pub fn from_fcm(fcm: f64) -> Self {
+        let fck = fcm - 8.0;
+        let fct = if fck <= 50.0 {
+            0.30 * fck.max(0.0).powf(2.0 / 3.0)
+        } else {
+            2.12 * (1.0 + fcm / 10.0).ln()
+        };
+        let eps_cu1 = if fck < 50.0 {
+            3.5e-3
+        } else {
+            (2.8 + 27.0 * ((98.0 - fcm) / 100.0).powi(4)) * 1e-3
+        };
+        Self {
+            fcm,
+            e: 22000.0 * (fcm / 10.0).powf(0.3),
+            eps_c1: (0.7 * fcm.powf(0.31)).min(2.8) * 1e-3,
+            eps_cu1,
+            fct,
+            tension: TensionBranch::Softening { factor: 10.0 },
+            residual: 0.2,
+        }
+    }
+
+    fn k(&self) -> f64 {
+        1.05 * self.e * self.eps_c1 / self.fcm
+    }
+
+    /// Initial slope of the compression curve E₀ = k f_cm/ε_c1.
+    fn e0(&self) -> f64 {
+        self.k() * self.fcm / self.eps_c1
+    }
+
+    /// Compressive envelope: (p, dp/dc) for c = −ε ≥ 0.
+    fn compression(&self, c: f64) -> (f64, f64) {
+        let k = self.k();
+        let curve = |c: f64| {
+            let eta = c / self.eps_c1;
+            let den = 1.0 + (k - 2.0) * eta;
+            let p = self.fcm * (k * eta - eta * eta) / den;
+            let dp = self.fcm / self.eps_c1 * ((k - 2.0 * eta) * den - (k * eta - eta * eta) * (k - 2.0)) / (den * den);
+            (p, dp)
+        };
+        if c <= self.eps_cu1 {
+            return curve(c);
+        }
+        let (pu, dpu) = curve(self.eps_cu1);
+        let slope = dpu.min(0.0);
+        let floor = self.residual * self.fcm;
+        let p = pu + slope * (c - self.eps_cu1);
+        if p > floor && slope < 0.0 {
+            (p, slope)
+        } else {
+            (floor.min(pu), 0.0)
+        }
+    }
+
+    fn cracking_strain(&self) -> f64 {
+        self.fct / self.e
+    }
+
+    /// Tension envelope: (σ, dσ/de) for e ≥ 0 measured from ε_pl.
+    fn tension(&self, e: f64) -> (f64, f64) {
+        let ecr = self.cracking_strain();
+        if e <= ecr {
+            return (self.e * e, self.e);
+        }
+        match self.tension {
+            TensionBranch::None => (0.0, 0.0),
+            TensionBranch::Softening { factor } => {
+                let etu = factor * ecr;
+                if e >= etu {
+                    (0.0, 0.0)
+                } else {
+                    let slope = -self.fct / (etu - ecr);
+                    (self.fct + slope * (e - ecr), slope)
+                }
+            }
+        }
+    }
+
+    pub(super) fn trial(&self, c: &UniState, eps: f64) -> UniState {
+        let (eps_min, et_max) = (c.v[0], c.v[1]);
+        let sig_min = -self.compression(-eps_min).0;
+        let eps_pl = eps_min - sig_min / self.e0();
+        let state = |sig: f64, tan: f64, v0: f64, v1: f64| UniState {
+            eps,
+            sig,
+            tan,
+            v: [v0, v1, c.v[2]],
+        };
+        if eps <= eps_min {
+            let (p, dp) = self.compression(-eps);
+            return state(-p, dp, eps, et_max);
+        }
+        if eps <= eps_pl {
+            return state(self.e0() * (eps - eps_pl), self.e0(), eps_min, et_max);
+        }
+        let e = eps - eps_pl;
+        if e >= et_max || et_max <= self.cracking_strain() {
+            if e >= et_max {
+                let (s, ds) = self.tension(e);
+                return state(s, ds, eps_min, e);
+            }
+            return state(self.e * e, self.e, eps_min, et_max);
+        }
+        let secant = self.tension(et_max).0 / et_max;
+        state(secant * e, secant, eps_min, et_max)
+    }
+
+    pub(super) fn status(&self, s: &UniState) -> Status {
+        if -s.v[0] > self.eps_cu1 {
+            Status::Crushed
+        } else if s.v[1] > self.cracking_strain() {
+            Status::Cracked
+        } else {
+            Status::Elastic
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::testing::{check_path, check_revert};
+    use super::super::UniaxialLaw;
+    use super::*;
+
+    /// EN 1992-1-1 Table 3.1 for C30/37 (f_cm = 38): E_cm = 33 GPa (32.84), ε_c1 = 2.2 ‰
+    /// (0.7·38^0.31 = 2.1619), f_ctm = 2.9 MPa; the stress at ε_c1 is f_cm.
+    #[test]
+    fn ec2_parameters_and_peak() {
+        let c = ConcreteEc2::from_fcm(38.0);
+        assert!((c.e - 32836.6).abs() < 1.0, "{}", c.e);
+        assert!((c.eps_c1 - 2.1619e-3).abs() < 1e-6, "{}", c.eps_c1);
+        assert!((c.fct - 2.896).abs() < 1e-3, "{}", c.fct);
+        assert_eq!(c.eps_cu1, 3.5e-3);
+        let s = c.trial(&UniState::default(), -c.eps_c1);
+        assert!((s.sig + 38.0).abs() < 1e-9 && s.tan.abs() < 1e-6, "{} {}", s.sig, s.tan);
+        // cracking at f_ct, zero beyond 10 ε_cr
+        let t = c.trial(&UniState::default(), c.fct / c.e);
+        assert!((t.sig - c.fct).abs() < 1e-12);
+        assert_eq!(c.trial(&UniState::default(), 11.0 * c.fct / c.e).sig, 0.0);
+    }
+
+    #[test]
+    fn tangent_matches_finite_differences_with_unloading_and_softening() {
+        let c = ConcreteEc2::from_fcm(35.0);
+        let ecr = c.fct / c.e;
+        let path = [
+            -0.0005,
+            -0.0015,
+            -0.0025,
+            -0.0030,
+            -0.0015,
+            -0.0008,
+            -0.0025,
+            -0.0038,
+            -0.0045,
+            -0.006,
+            -0.004,
+            -0.0045 + 0.5 * ecr,
+            -0.0045 + 3.0 * ecr,
+            -0.0045 + 2.0 * ecr,
+            -0.0045 + 5.0 * ecr,
+            -0.0045 + 12.0 * ecr,
+            -0.0049,
+            -0.012,
+        ];
+        let law = UniaxialLaw::Concrete(c);
+        check_path(&law, &path, 1e-10, 1e-5);
+        check_revert(&law, &path);
+        let t = [
+            0.5 * ecr,
+            1.5 * ecr,
+            3.0 * ecr,
+            2.0 * ecr,
+            0.5 * ecr,
+            4.0 * ecr,
+            11.0 * ecr,
+            -0.001,
+            -0.0005,
+            0.0002,
+        ];
+        check_path(&law, &t, 1e-10, 1e-5);
+        let brittle = UniaxialLaw::Concrete(ConcreteEc2 {
+            tension: TensionBranch::None,
+            ..c
+        });
+        check_path(
+            &brittle,
+            &[0.5 * ecr, 2.0 * ecr, 0.5 * ecr, -0.001, -0.0005],
+            1e-10,
+            1e-5,
+        );
+    }
+
+    /// Unloading from ε_min = −3 ‰ reaches zero stress at ε_pl = ε_min − σ(ε_min)/E₀ and cracks
+    /// after that do not recover tensile stress.
+    #[test]
+    fn unloading_rule() {
+        let c = ConcreteEc2::from_fcm(35.0);
+        let s = c.trial(&UniState::default(), -0.003);
+        let eps_pl = -0.003 - s.sig / c.e0();
+        let z = c.trial(&s, eps_pl);
+        assert!(z.sig.abs() < 1e-12, "{}", z.sig);
+        assert!(eps_pl < 0.0);
+        assert!(c.status(&s) == Status::Elastic && c.status(&c.trial(&s, -0.004)) == Status::Crushed);
+    }
+}

@@ -1,0 +1,156 @@
+//! Uniaxial laws σ(ε) with history, used by the fibres of the sections and, with
+//! (slip, shear flow) or (gap, normal force) in place of (ε, σ), by the connectors.
+//!
+//! Contract (OpenSees-like, but functional): a law is immutable parameter data; the history lives
+//! in a [`UniState`]. [`UniaxialLaw::trial`] computes the trial state at a new strain from the
+//! *committed* state, so trial evaluations never accumulate; committing is copying the trial
+//! state, reverting is dropping it. The returned tangent is the consistent dσ/dε of the
+//! algorithm. Tension positive throughout.
+
+mod backbone;
+mod bilinear;
+mod concrete;
+mod tension_plastic;
+
+pub use backbone::{Backbone, BackbonePlasticity};
+pub use bilinear::Bilinear;
+pub use concrete::{ConcreteEc2, TensionBranch};
+pub use tension_plastic::TensionPlastic;
+
+/// History and response of one law at one point.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct UniState {
+    /// Strain (or slip, gap).
+    pub eps: f64,
+    /// Stress (or force per unit length, or force).
+    pub sig: f64,
+    /// Consistent tangent dσ/dε.
+    pub tan: f64,
+    /// Internal variables; their meaning is the law's (documented there).
+    pub v: [f64; 3],
+}
+
+/// What a law has gone through, for outputs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Status {
+    /// Never left the elastic range.
+    Elastic = 0,
+    /// Concrete cracked in tension at some time.
+    Cracked = 1,
+    /// Plastic strain has developed (steel yielded, connector beyond its elastic limit).
+    Yielded = 2,
+    /// Concrete beyond the crushing strain ε_cu1.
+    Crushed = 3,
+}
+
+/// A uniaxial law (parameters only).
+#[derive(Debug, Clone, PartialEq)]
+pub enum UniaxialLaw {
+    /// σ = E ε.
+    Elastic {
+        /// Modulus.
+        e: f64,
+    },
+    /// Elastic–plastic with linear kinematic hardening (perfectly plastic when the hardening
+    /// slope is 0).
+    Bilinear(Bilinear),
+    /// Plasticity with isotropic hardening along a backbone curve (trilinear steel,
+    /// multilinear, Ollgaard connector).
+    Backbone(BackbonePlasticity),
+    /// EN 1992-1-1 §3.1.5 concrete with tension softening.
+    Concrete(ConcreteEc2),
+    /// Linear in compression, elastic–perfectly plastic in tension (uplift of studs).
+    TensionPlastic(TensionPlastic),
+}
+
+impl UniaxialLaw {
+    /// The virgin state (zero strain) with its initial tangent.
+    pub fn initial_state(&self) -> UniState {
+        self.trial(&UniState::default(), 0.0)
+    }
+
+    /// Trial state at strain `eps` from the committed state `c`.
+    pub fn trial(&self, c: &UniState, eps: f64) -> UniState {
+        match self {
+            Self::Elastic { e } => UniState {
+                eps,
+                sig: e * eps,
+                tan: *e,
+                v: c.v,
+            },
+            Self::Bilinear(l) => l.trial(c, eps),
+            Self::Backbone(l) => l.trial(c, eps),
+            Self::Concrete(l) => l.trial(c, eps),
+            Self::TensionPlastic(l) => l.trial(c, eps),
+        }
+    }
+
+    /// Initial modulus (tangent at the virgin state).
+    pub fn initial_modulus(&self) -> f64 {
+        match self {
+            Self::Elastic { e } => *e,
+            Self::Bilinear(l) => l.e,
+            Self::Backbone(l) => l.initial_stiffness(),
+            Self::Concrete(l) => l.e,
+            Self::TensionPlastic(l) => l.k,
+        }
+    }
+
+    /// What the history `s` amounts to.
+    pub fn status(&self, s: &UniState) -> Status {
+        match self {
+            Self::Elastic { .. } => Status::Elastic,
+            Self::Bilinear(_) | Self::Backbone(_) | Self::TensionPlastic(_) => {
+                if s.v[0] != 0.0 || s.v[1] != 0.0 {
+                    Status::Yielded
+                } else {
+                    Status::Elastic
+                }
+            }
+            Self::Concrete(l) => l.status(s),
+        }
+    }
+}
+
+#[cfg(test)]
+pub(crate) mod testing {
+    //! Shared checks for the laws: tangent by central differences along a strain path, and
+    //! commit/revert semantics.
+
+    use super::{UniState, UniaxialLaw};
+
+    /// Follows `path` (committing at every point) and, at every point, checks the tangent against
+    /// central differences of the trial stress from the same committed state.
+    pub fn check_path(law: &UniaxialLaw, path: &[f64], h: f64, tol: f64) {
+        let mut c = law.initial_state();
+        for &eps in path {
+            let t = law.trial(&c, eps);
+            let sp = law.trial(&c, eps + h).sig;
+            let sm = law.trial(&c, eps - h).sig;
+            let fd = (sp - sm) / (2.0 * h);
+            let scale = law.initial_modulus().abs().max(1e-12);
+            assert!(
+                (fd - t.tan).abs() <= tol * scale,
+                "{law:?} at eps = {eps}: tangent {} vs FD {fd} (sig {})",
+                t.tan,
+                t.sig
+            );
+            // trial from the same committed state is repeatable bit for bit
+            assert_eq!(law.trial(&c, eps), t);
+            c = t;
+        }
+    }
+
+    /// A state is only changed by committing: evaluating trials and discarding them leaves the
+    /// committed state as it was, bit for bit.
+    pub fn check_revert(law: &UniaxialLaw, path: &[f64]) {
+        let mut c = law.initial_state();
+        for &eps in path {
+            let before: UniState = c;
+            let _ = law.trial(&c, eps * 3.0);
+            let _ = law.trial(&c, -eps);
+            assert_eq!(before, c);
+            c = law.trial(&c, eps);
+        }
+    }
+}
