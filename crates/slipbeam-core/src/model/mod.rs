@@ -5,16 +5,15 @@ pub mod limits;
 mod loads;
 pub mod mechanism;
 pub mod mesh;
+pub mod sections;
 mod validate;
+mod validate_section;
 
 use crate::connector::{Connector, LinearLaw};
 use crate::element::quadrature::Quadrature;
 use crate::error::ModelError;
-use crate::section::{ElasticSection, Section};
-use crate::spec::{
-    AnalysisSpec, AxialInterpolation, ElasticSectionSpec, LayerSpec, LinearLawSpec, ModelSpec, SectionSpec,
-    ShearLawSpec, UpliftLawSpec,
-};
+use crate::section::Section;
+use crate::spec::{AnalysisSpec, AxialInterpolation, LinearLawSpec, ModelSpec, ShearLawSpec, UpliftLawSpec};
 pub use mesh::Mesh;
 
 /// Everything the solver needs.
@@ -64,7 +63,8 @@ impl Model {
             shear: ks > 0.0,
             normal: kv > 0.0,
         };
-        let (h_a, h_b) = (spec.layers.steel.h, spec.layers.concrete.h);
+        let (section_a, h_a) = sections::section(&spec.layers.steel);
+        let (section_b, h_b) = sections::section(&spec.layers.concrete);
         if let Some(message) = mechanism::find(&restrained, &mesh.nodes, h_a, h_b, coupling, length) {
             return Err(ModelError::Mechanism { message });
         }
@@ -73,8 +73,8 @@ impl Model {
             spans: spec.beam.spans.clone(),
             h_a,
             h_b,
-            section_a: section(&spec.layers.steel),
-            section_b: section(&spec.layers.concrete),
+            section_a,
+            section_b,
             connector: Connector::Uncoupled {
                 shear: LinearLaw::new(ks),
                 uplift: LinearLaw::new(kv),
@@ -96,12 +96,6 @@ impl Model {
     /// Number of global DOFs.
     pub fn n_dofs(&self) -> usize {
         dofs::PER_NODE * self.mesh.nodes.len()
-    }
-}
-
-fn section(layer: &LayerSpec) -> Section {
-    match layer.section {
-        SectionSpec::Elastic(ElasticSectionSpec { e, a, i }) => Section::Elastic(ElasticSection::new(e, a, i)),
     }
 }
 

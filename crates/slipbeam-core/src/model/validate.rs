@@ -1,11 +1,12 @@
 //! Field-by-field validation of a [`ModelSpec`]: every problem is reported with its path.
 
 use super::limits::{MAX_ELEMENTS, MAX_STEPS};
+use super::validate_section::check_layer;
 use crate::element::quadrature::MAX_POINTS;
 use crate::error::Issue;
 use crate::spec::{
-    AnalysisSpec, ElasticSectionSpec, LayerSpec, LinearLawSpec, LoadControlSpec, LoadSpec, MeshSpec, ModelSpec,
-    PointLoadSpec, QuadratureRule, SectionSpec, ShearLawSpec, SupportSpec, UniformLoadSpec, UpliftLawSpec,
+    AnalysisSpec, LinearLawSpec, LoadControlSpec, LoadSpec, MeshSpec, ModelSpec, PointLoadSpec, QuadratureRule,
+    ShearLawSpec, SupportSpec, UniformLoadSpec, UpliftLawSpec,
 };
 
 /// Collects issues with their paths.
@@ -15,25 +16,77 @@ pub(super) struct Checker {
 }
 
 impl Checker {
-    fn push(&mut self, path: impl Into<String>, message: impl Into<String>) {
+    pub(super) fn push(&mut self, path: impl Into<String>, message: impl Into<String>) {
         self.issues.push(Issue::new(path, message));
     }
 
-    fn positive(&mut self, path: &str, v: f64, unit: &str) {
+    pub(super) fn positive(&mut self, path: &str, v: f64, unit: &str) {
         if !(v.is_finite() && v > 0.0) {
             self.push(path, format!("must be a finite number > 0 {unit}, got {v}"));
         }
     }
 
-    fn non_negative(&mut self, path: &str, v: f64, unit: &str) {
+    pub(super) fn non_negative(&mut self, path: &str, v: f64, unit: &str) {
         if !(v.is_finite() && v >= 0.0) {
             self.push(path, format!("must be a finite number ≥ 0 {unit}, got {v}"));
         }
     }
 
-    fn finite(&mut self, path: &str, v: f64) {
+    pub(super) fn finite(&mut self, path: &str, v: f64) {
         if !v.is_finite() {
             self.push(path, format!("must be a finite number, got {v}"));
+        }
+    }
+
+    pub(super) fn count(&mut self, path: &str, n: usize, min: usize, max: usize) {
+        if n < min || n > max {
+            self.push(path, format!("must be between {min} and {max}, got {n}"));
+        }
+    }
+
+    /// A post-yield slope: 0 ≤ v < e.
+    pub(super) fn slope_below(&mut self, path: &str, v: f64, e: f64) {
+        if !(v.is_finite() && v >= 0.0 && v < e) {
+            self.push(
+                path,
+                format!("must satisfy 0 ≤ slope < the elastic modulus {e}, got {v}"),
+            );
+        }
+    }
+
+    /// Backbone points [x, y]: increasing x > 0, first y > 0, y ≥ 0, later slopes below the first.
+    pub(super) fn backbone(&mut self, path: &str, pts: &[[f64; 2]]) {
+        if pts.is_empty() {
+            self.push(path, "must list at least one point [strain, stress]");
+            return;
+        }
+        if !(pts[0][0] > 0.0 && pts[0][1] > 0.0) {
+            self.push(
+                format!("{path}[0]"),
+                format!("the first point must have x > 0 and y > 0, got {:?}", pts[0]),
+            );
+            return;
+        }
+        let k0 = pts[0][1] / pts[0][0];
+        for i in 1..pts.len() {
+            let (a, b) = (pts[i - 1], pts[i]);
+            if b[0] <= a[0] || b[0].is_nan() {
+                self.push(
+                    format!("{path}[{i}]"),
+                    format!("x must increase: {} after {}", b[0], a[0]),
+                );
+                return;
+            }
+            if !(b[1] >= 0.0 && b[1].is_finite()) {
+                self.push(format!("{path}[{i}]"), format!("y must be ≥ 0, got {}", b[1]));
+            }
+            let slope = (b[1] - a[1]) / (b[0] - a[0]);
+            if slope >= k0 {
+                self.push(
+                    format!("{path}[{i}]"),
+                    format!("slope {slope:.4} must be below the initial slope {k0:.4}"),
+                );
+            }
         }
     }
 
@@ -88,17 +141,6 @@ pub(super) fn check(spec: &ModelSpec) -> Vec<Issue> {
     check_integration(&mut c, spec);
     check_analysis(&mut c, &spec.analysis);
     c.issues
-}
-
-fn check_layer(c: &mut Checker, path: &str, layer: &LayerSpec) {
-    c.non_negative(&format!("{path}.h"), layer.h, "[mm]");
-    match layer.section {
-        SectionSpec::Elastic(ElasticSectionSpec { e, a, i }) => {
-            c.positive(&format!("{path}.section.E"), e, "[MPa]");
-            c.positive(&format!("{path}.section.A"), a, "[mm²]");
-            c.positive(&format!("{path}.section.I"), i, "[mm⁴]");
-        }
-    }
 }
 
 fn check_support(c: &mut Checker, path: &str, s: &SupportSpec, length: f64) {

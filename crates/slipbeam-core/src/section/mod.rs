@@ -6,9 +6,12 @@
 //! N = EA ε, M = EI κ. One `Section` value lives at each integration point and carries its own
 //! committed/trial state; `commit` and `revert` follow the trial/commit contract of the solver.
 
+pub mod builders;
 mod elastic;
+mod fiber;
 
 pub use elastic::ElasticSection;
+pub use fiber::{Fiber, FiberSection};
 
 /// 2-vector of generalised section strains or forces.
 pub type Vec2 = [f64; 2];
@@ -20,6 +23,8 @@ pub type Mat2 = [[f64; 2]; 2];
 pub enum Section {
     /// Linear elastic section.
     Elastic(ElasticSection),
+    /// Fibre section with nonlinear laws.
+    Fiber(FiberSection),
 }
 
 impl Section {
@@ -28,6 +33,7 @@ impl Section {
     pub fn set_trial(&mut self, e: Vec2) {
         match self {
             Self::Elastic(s) => s.set_trial(e),
+            Self::Fiber(s) => s.set_trial(e),
         }
     }
 
@@ -35,6 +41,7 @@ impl Section {
     pub fn force(&self) -> Vec2 {
         match self {
             Self::Elastic(s) => s.force(),
+            Self::Fiber(s) => s.force(),
         }
     }
 
@@ -42,6 +49,7 @@ impl Section {
     pub fn tangent(&self) -> Mat2 {
         match self {
             Self::Elastic(s) => s.tangent(),
+            Self::Fiber(s) => s.tangent(),
         }
     }
 
@@ -49,6 +57,7 @@ impl Section {
     pub fn commit(&mut self) {
         match self {
             Self::Elastic(s) => s.commit(),
+            Self::Fiber(s) => s.commit(),
         }
     }
 
@@ -56,6 +65,7 @@ impl Section {
     pub fn revert(&mut self) {
         match self {
             Self::Elastic(s) => s.revert(),
+            Self::Fiber(s) => s.revert(),
         }
     }
 }

@@ -1,6 +1,7 @@
 //! Layer and section descriptions.
 
 use super::tagged::tagged_enum;
+use super::MaterialSpec;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -20,20 +21,138 @@ pub struct LayersSpec {
 pub struct LayerSpec {
     /// Distance [mm] from the layer's reference (centroidal) axis to the interface, ≥ 0:
     /// h_a for the steel (interface above its axis), h_b for the slab (interface below its axis).
-    pub h: f64,
+    /// Required for `elastic` and `fibres` sections; the other builders default it to half the
+    /// depth (interface at the top of the steel, at the underside of the slab).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub h: Option<f64>,
     /// The cross-section.
     pub section: SectionSpec,
 }
 
-/// A layer cross-section. More kinds (fibre sections) come as further variants.
+/// A layer cross-section.
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
 #[serde(tag = "type", rename_all = "snake_case")]
 pub enum SectionSpec {
     /// Linear elastic section: N = E A ε, M = E I κ about the reference axis.
     Elastic(ElasticSectionSpec),
+    /// Solid rectangle (a slab) in fibre layers, with reinforcement layers.
+    Rectangle(RectangleSpec),
+    /// Doubly symmetric I-section from its dimensions, with root fillets.
+    ISection(ISectionSpec),
+    /// A European rolled section by name (IPE 80–600, HEA/HEB/HEM 100–600).
+    Catalogue(CatalogueSpec),
+    /// Any section as an explicit list of fibres.
+    Fibres(FibresSpec),
 }
 
-tagged_enum!(SectionSpec { "elastic" => Elastic(ElasticSectionSpec) });
+tagged_enum!(SectionSpec {
+    "elastic" => Elastic(ElasticSectionSpec),
+    "rectangle" => Rectangle(RectangleSpec),
+    "i_section" => ISection(ISectionSpec),
+    "catalogue" => Catalogue(CatalogueSpec),
+    "fibres" => Fibres(FibresSpec),
+});
+
+/// Rectangle with reinforcement; reference axis at mid-depth.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct RectangleSpec {
+    /// Width [mm].
+    pub width: f64,
+    /// Depth [mm].
+    pub depth: f64,
+    /// Number of fibre layers through the depth (default 20).
+    #[serde(default = "twenty")]
+    pub layers: usize,
+    /// Material of the rectangle.
+    pub material: MaterialSpec,
+    /// Reinforcement layers.
+    #[serde(default)]
+    pub rebars: Vec<RebarSpec>,
+}
+
+/// One layer of bars.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct RebarSpec {
+    /// Total bar area of the layer [mm²].
+    pub area: f64,
+    /// Distance of the bar centres below the top face [mm].
+    pub from_top: f64,
+    /// Bar material.
+    pub material: MaterialSpec,
+}
+
+/// I-section dimensions; reference axis at mid-height.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ISectionSpec {
+    /// Depth [mm].
+    pub h: f64,
+    /// Flange width [mm].
+    pub b: f64,
+    /// Web thickness [mm].
+    pub tw: f64,
+    /// Flange thickness [mm].
+    pub tf: f64,
+    /// Root radius [mm] (default 0).
+    #[serde(default)]
+    pub r: f64,
+    /// Material.
+    pub material: MaterialSpec,
+    /// Fibre layers per flange (default 4).
+    #[serde(default = "four")]
+    pub flange_layers: usize,
+    /// Fibre layers in the web (default 16).
+    #[serde(default = "sixteen")]
+    pub web_layers: usize,
+}
+
+/// A catalogue section.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct CatalogueSpec {
+    /// Designation, e.g. "IPE400", "HEB 300".
+    pub name: String,
+    /// Material.
+    pub material: MaterialSpec,
+    /// Fibre layers per flange (default 4).
+    #[serde(default = "four")]
+    pub flange_layers: usize,
+    /// Fibre layers in the web (default 16).
+    #[serde(default = "sixteen")]
+    pub web_layers: usize,
+}
+
+/// Explicit fibres.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct FibresSpec {
+    /// The fibres.
+    pub fibres: Vec<FibreSpec>,
+}
+
+/// One fibre.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct FibreSpec {
+    /// Height above the layer's reference axis [mm].
+    pub y: f64,
+    /// Area [mm²].
+    pub area: f64,
+    /// Material.
+    pub material: MaterialSpec,
+}
+
+fn twenty() -> usize {
+    20
+}
+fn four() -> usize {
+    4
+}
+fn sixteen() -> usize {
+    16
+}
 
 /// Elastic section properties.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]

@@ -9,6 +9,7 @@ mod connection;
 mod element;
 mod layer;
 mod load;
+mod material;
 mod mesh;
 mod support;
 pub(crate) mod tagged;
@@ -16,8 +17,15 @@ pub(crate) mod tagged;
 pub use analysis::{AnalysisSpec, LoadControlSpec};
 pub use connection::{ConnectionSpec, LinearLawSpec, ShearLawSpec, UpliftLawSpec};
 pub use element::{AxialInterpolation, ElementSpec, IntegrationSpec, QuadratureRule};
-pub use layer::{ElasticSectionSpec, LayerSpec, LayersSpec, SectionSpec};
+pub use layer::{
+    CatalogueSpec, ElasticSectionSpec, FibreSpec, FibresSpec, ISectionSpec, LayerSpec, LayersSpec, RebarSpec,
+    RectangleSpec, SectionSpec,
+};
 pub use load::{LoadSpec, PointLoadSpec, UniformLoadSpec};
+pub use material::{
+    ConcreteEc2Spec, ElasticMaterialSpec, MaterialSpec, MultilinearSpec, SteelBilinearSpec, SteelTrilinearSpec,
+    TensionSpec,
+};
 pub use mesh::MeshSpec;
 pub use support::{DofName, LayerName, LayerSelection, SupportPreset, SupportSpec};
 

@@ -1,0 +1,173 @@
+//! Validation of layer sections and fibre materials.
+
+use super::validate::Checker;
+use crate::section::builders::catalogue;
+use crate::spec::{LayerSpec, MaterialSpec, SectionSpec};
+
+/// Checks a layer at `path` (e.g. `layers.steel`).
+pub(super) fn check_layer(c: &mut Checker, path: &str, layer: &LayerSpec) {
+    match layer.h {
+        Some(h) => c.non_negative(&format!("{path}.h"), h, "[mm]"),
+        None if matches!(layer.section, SectionSpec::Elastic(_) | SectionSpec::Fibres(_)) => c.push(
+            format!("{path}.h"),
+            "missing: the distance from the layer's reference axis to the interface [mm] is required for this section",
+        ),
+        None => {}
+    }
+    let p = format!("{path}.section");
+    match &layer.section {
+        SectionSpec::Elastic(s) => {
+            c.positive(&format!("{p}.E"), s.e, "[MPa]");
+            c.positive(&format!("{p}.A"), s.a, "[mm²]");
+            c.positive(&format!("{p}.I"), s.i, "[mm⁴]");
+        }
+        SectionSpec::Rectangle(s) => {
+            c.positive(&format!("{p}.width"), s.width, "[mm]");
+            c.positive(&format!("{p}.depth"), s.depth, "[mm]");
+            c.count(&format!("{p}.layers"), s.layers, 1, 1000);
+            check_material(c, &format!("{p}.material"), &s.material);
+            for (i, bar) in s.rebars.iter().enumerate() {
+                let bp = format!("{p}.rebars[{i}]");
+                c.positive(&format!("{bp}.area"), bar.area, "[mm²]");
+                if !(bar.from_top > 0.0 && bar.from_top < s.depth) {
+                    c.push(
+                        format!("{bp}.from_top"),
+                        format!(
+                            "must lie inside the section (0 < from_top < depth = {} mm), got {}",
+                            s.depth, bar.from_top
+                        ),
+                    );
+                }
+                check_material(c, &format!("{bp}.material"), &bar.material);
+            }
+        }
+        SectionSpec::ISection(s) => {
+            for (name, v) in [("h", s.h), ("b", s.b), ("tw", s.tw), ("tf", s.tf)] {
+                c.positive(&format!("{p}.{name}"), v, "[mm]");
+            }
+            c.non_negative(&format!("{p}.r"), s.r, "[mm]");
+            if 2.0 * s.tf >= s.h {
+                c.push(
+                    format!("{p}.tf"),
+                    format!("two flanges (2 × {}) must be thinner than h = {}", s.tf, s.h),
+                );
+            }
+            if s.tw >= s.b {
+                c.push(
+                    format!("{p}.tw"),
+                    format!("the web must be thinner than the flange width b = {}", s.b),
+                );
+            }
+            if s.r > 0.0 && (2.0 * s.r > s.b - s.tw || 2.0 * (s.tf + s.r) > s.h) {
+                c.push(
+                    format!("{p}.r"),
+                    format!("the root radius {} does not fit between web and flanges", s.r),
+                );
+            }
+            c.count(&format!("{p}.flange_layers"), s.flange_layers, 1, 100);
+            c.count(&format!("{p}.web_layers"), s.web_layers, 1, 500);
+            check_material(c, &format!("{p}.material"), &s.material);
+        }
+        SectionSpec::Catalogue(s) => {
+            if catalogue(&s.name).is_none() {
+                c.push(
+                    format!("{p}.name"),
+                    format!(
+                        "unknown section {:?}: expected IPE 80–600 or HEA/HEB/HEM 100–600, e.g. \"IPE400\"",
+                        s.name
+                    ),
+                );
+            }
+            c.count(&format!("{p}.flange_layers"), s.flange_layers, 1, 100);
+            c.count(&format!("{p}.web_layers"), s.web_layers, 1, 500);
+            check_material(c, &format!("{p}.material"), &s.material);
+        }
+        SectionSpec::Fibres(s) => {
+            if s.fibres.is_empty() {
+                c.push(format!("{p}.fibres"), "must list at least one fibre");
+            }
+            for (i, f) in s.fibres.iter().enumerate() {
+                c.finite(&format!("{p}.fibres[{i}].y"), f.y);
+                c.positive(&format!("{p}.fibres[{i}].area"), f.area, "[mm²]");
+                check_material(c, &format!("{p}.fibres[{i}].material"), &f.material);
+            }
+        }
+    }
+}
+
+/// Checks a fibre material at `path`.
+pub(super) fn check_material(c: &mut Checker, path: &str, m: &MaterialSpec) {
+    match m {
+        MaterialSpec::Elastic(s) => c.positive(&format!("{path}.E"), s.e, "[MPa]"),
+        MaterialSpec::SteelBilinear(s) => {
+            c.positive(&format!("{path}.E"), s.e, "[MPa]");
+            c.positive(&format!("{path}.fy"), s.fy, "[MPa]");
+            c.slope_below(&format!("{path}.Eh"), s.eh, s.e);
+        }
+        MaterialSpec::SteelTrilinear(s) => {
+            c.positive(&format!("{path}.E"), s.e, "[MPa]");
+            c.positive(&format!("{path}.fy"), s.fy, "[MPa]");
+            c.slope_below(&format!("{path}.Esh"), s.esh, s.e);
+            if s.e > 0.0 && s.eps_sh.is_finite() && s.eps_sh <= s.fy / s.e {
+                c.push(
+                    format!("{path}.eps_sh"),
+                    format!(
+                        "must exceed the yield strain fy/E = {:.6}, got {}",
+                        s.fy / s.e,
+                        s.eps_sh
+                    ),
+                );
+            }
+            if s.fu < s.fy || s.fu.is_nan() {
+                c.push(
+                    format!("{path}.fu"),
+                    format!("must be ≥ fy = {} MPa, got {}", s.fy, s.fu),
+                );
+            }
+        }
+        MaterialSpec::ConcreteEc2(s) => {
+            c.positive(&format!("{path}.fcm"), s.fcm, "[MPa]");
+            if let Some(v) = s.ecm {
+                c.positive(&format!("{path}.Ecm"), v, "[MPa]");
+            }
+            if let Some(v) = s.fct {
+                c.non_negative(&format!("{path}.fct"), v, "[MPa]");
+            }
+            if let Some(v) = s.eps_c1 {
+                c.positive(&format!("{path}.eps_c1"), v, "(a strain magnitude)");
+            }
+            if let Some(v) = s.eps_cu1 {
+                c.positive(&format!("{path}.eps_cu1"), v, "(a strain magnitude)");
+            }
+            if !(s.softening_factor > 1.0 && s.softening_factor.is_finite()) {
+                c.push(
+                    format!("{path}.softening_factor"),
+                    format!("must be a number > 1, got {}", s.softening_factor),
+                );
+            }
+            if !(0.0..1.0).contains(&s.residual) {
+                c.push(
+                    format!("{path}.residual"),
+                    format!("must lie in [0, 1), got {}", s.residual),
+                );
+            }
+            if s.fcm > 0.0 && s.fcm.is_finite() && c.issues.is_empty() {
+                let l = super::sections::concrete(s);
+                if l.eps_cu1 < l.eps_c1 {
+                    c.push(
+                        format!("{path}.eps_cu1"),
+                        format!("must be ≥ eps_c1 = {}, got {}", l.eps_c1, l.eps_cu1),
+                    );
+                }
+                let k = 1.05 * l.e * l.eps_c1 / l.fcm;
+                if k <= 1.0 {
+                    c.push(
+                        path,
+                        format!("1.05 Ecm eps_c1 / fcm must exceed 1 for the EC2 curve, got {k:.3}"),
+                    );
+                }
+            }
+        }
+        MaterialSpec::Multilinear(s) => c.backbone(&format!("{path}.points"), &s.points),
+    }
+}

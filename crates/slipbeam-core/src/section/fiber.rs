@@ -1,0 +1,122 @@
+//! Fibre section (theory.md §3.1): fibres (y_f, A_f, law) with y_f measured upward from the
+//! layer's reference axis;
+//!
+//! ε_f = ε − y_f κ,  N = Σ σ_f A_f,  M = −Σ σ_f y_f A_f,
+//! k = [[Σ E_t A, −Σ E_t y A], [−Σ E_t y A, Σ E_t y² A]].
+//!
+//! The fibre geometry and the laws are shared (reference-counted) by all integration points;
+//! each point owns the committed and trial history of its fibres.
+
+use super::{Mat2, Vec2};
+use crate::material::{Status, UniState, UniaxialLaw};
+use std::sync::Arc;
+
+/// One fibre.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Fiber {
+    /// Height above the reference axis [mm].
+    pub y: f64,
+    /// Area [mm²].
+    pub area: f64,
+    /// Index into the section's laws.
+    pub law: usize,
+}
+
+/// A fibre section with its history.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FiberSection {
+    fibers: Arc<[Fiber]>,
+    laws: Arc<[UniaxialLaw]>,
+    committed: Vec<UniState>,
+    trial: Vec<UniState>,
+    force: Vec2,
+    tangent: Mat2,
+}
+
+impl FiberSection {
+    /// Section from fibres and the laws they refer to (indices checked by the builders).
+    pub fn new(fibers: Vec<Fiber>, laws: Vec<UniaxialLaw>) -> Self {
+        let states: Vec<UniState> = fibers.iter().map(|f| laws[f.law].initial_state()).collect();
+        let mut s = Self {
+            fibers: fibers.into(),
+            laws: laws.into(),
+            committed: states.clone(),
+            trial: states,
+            force: [0.0; 2],
+            tangent: [[0.0; 2]; 2],
+        };
+        s.integrate();
+        s
+    }
+
+    /// The fibres.
+    pub fn fibers(&self) -> &[Fiber] {
+        &self.fibers
+    }
+
+    /// The law of fibre `i`.
+    pub fn law_of(&self, i: usize) -> &UniaxialLaw {
+        &self.laws[self.fibers[i].law]
+    }
+
+    /// Trial states of the fibres.
+    pub fn fiber_states(&self) -> &[UniState] {
+        &self.trial
+    }
+
+    /// The most severe status of any fibre of law `law`.
+    pub fn worst_status(&self) -> Status {
+        self.trial
+            .iter()
+            .zip(self.fibers.iter())
+            .map(|(s, f)| self.laws[f.law].status(s))
+            .max()
+            .unwrap_or(Status::Elastic)
+    }
+
+    /// Elastic properties Σ E A, Σ E y A, Σ E y² A at the virgin state.
+    pub fn initial_rigidities(&self) -> [f64; 3] {
+        self.fibers.iter().fold([0.0; 3], |acc, f| {
+            let ea = self.laws[f.law].initial_modulus() * f.area;
+            [acc[0] + ea, acc[1] + ea * f.y, acc[2] + ea * f.y * f.y]
+        })
+    }
+
+    pub(super) fn set_trial(&mut self, e: Vec2) {
+        for ((t, c), f) in self.trial.iter_mut().zip(&self.committed).zip(self.fibers.iter()) {
+            *t = self.laws[f.law].trial(c, e[0] - f.y * e[1]);
+        }
+        self.integrate();
+    }
+
+    fn integrate(&mut self) {
+        let (mut n, mut m, mut k00, mut k01, mut k11) = (0.0, 0.0, 0.0, 0.0, 0.0);
+        for (s, f) in self.trial.iter().zip(self.fibers.iter()) {
+            let (sa, ta) = (s.sig * f.area, s.tan * f.area);
+            n += sa;
+            m -= sa * f.y;
+            k00 += ta;
+            k01 -= ta * f.y;
+            k11 += ta * f.y * f.y;
+        }
+        self.force = [n, m];
+        self.tangent = [[k00, k01], [k01, k11]];
+    }
+
+    pub(super) fn force(&self) -> Vec2 {
+        self.force
+    }
+
+    pub(super) fn tangent(&self) -> Mat2 {
+        self.tangent
+    }
+
+    pub(super) fn commit(&mut self) {
+        self.committed.copy_from_slice(&self.trial);
+    }
+
+    pub(super) fn revert(&mut self) {
+        self.trial.copy_from_slice(&self.committed);
+        self.integrate();
+    }
+}

@@ -1,0 +1,127 @@
+//! Uniaxial material laws of fibres (stress [MPa] against strain), and their parameters.
+
+use super::tagged::tagged_enum;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+/// A fibre material.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[serde(tag = "type", rename_all = "snake_case")]
+pub enum MaterialSpec {
+    /// σ = E ε.
+    Elastic(ElasticMaterialSpec),
+    /// Structural steel or reinforcement: elastic–plastic with linear kinematic hardening.
+    SteelBilinear(SteelBilinearSpec),
+    /// Structural steel with a yield plateau, strain hardening from ε_sh to f_u and a cap at
+    /// f_u; isotropic hardening, symmetric in tension and compression.
+    SteelTrilinear(SteelTrilinearSpec),
+    /// EN 1992-1-1 §3.1.5 concrete; unspecified parameters follow from f_cm (EC2 Table 3.1).
+    ConcreteEc2(ConcreteEc2Spec),
+    /// Backbone through user points (ε, σ), symmetric; the first point sets the modulus;
+    /// isotropic hardening; constant beyond the last point.
+    Multilinear(MultilinearSpec),
+}
+
+tagged_enum!(MaterialSpec {
+    "elastic" => Elastic(ElasticMaterialSpec),
+    "steel_bilinear" => SteelBilinear(SteelBilinearSpec),
+    "steel_trilinear" => SteelTrilinear(SteelTrilinearSpec),
+    "concrete_ec2" => ConcreteEc2(ConcreteEc2Spec),
+    "multilinear" => Multilinear(MultilinearSpec),
+});
+
+/// Elastic material.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ElasticMaterialSpec {
+    /// Modulus [MPa].
+    #[serde(rename = "E")]
+    pub e: f64,
+}
+
+/// Bilinear steel.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct SteelBilinearSpec {
+    /// Modulus [MPa].
+    #[serde(rename = "E")]
+    pub e: f64,
+    /// Yield stress [MPa].
+    pub fy: f64,
+    /// Post-yield slope [MPa] (0: perfectly plastic).
+    #[serde(default, rename = "Eh")]
+    pub eh: f64,
+}
+
+/// Trilinear steel.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct SteelTrilinearSpec {
+    /// Modulus [MPa].
+    #[serde(rename = "E")]
+    pub e: f64,
+    /// Yield stress [MPa].
+    pub fy: f64,
+    /// Strain at the onset of strain hardening (> f_y/E).
+    pub eps_sh: f64,
+    /// Strain-hardening modulus [MPa].
+    #[serde(rename = "Esh")]
+    pub esh: f64,
+    /// Ultimate stress [MPa] (≥ f_y).
+    pub fu: f64,
+}
+
+/// EC2 concrete.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ConcreteEc2Spec {
+    /// Mean compressive strength f_cm [MPa].
+    pub fcm: f64,
+    /// Secant modulus E_cm [MPa] (default 22 000 (f_cm/10)^0.3).
+    #[serde(default, rename = "Ecm", skip_serializing_if = "Option::is_none")]
+    pub ecm: Option<f64>,
+    /// Tensile strength [MPa] (default f_ctm of EC2).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fct: Option<f64>,
+    /// Strain at peak stress, magnitude (default 0.7 f_cm^0.31 ‰ ≤ 2.8 ‰).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub eps_c1: Option<f64>,
+    /// Nominal ultimate strain, magnitude (default 3.5 ‰ for f_ck < 50 MPa).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub eps_cu1: Option<f64>,
+    /// Behaviour after cracking (default: linear softening).
+    #[serde(default)]
+    pub tension: TensionSpec,
+    /// ε_tu / ε_cr of the softening branch (default 10).
+    #[serde(default = "ten")]
+    pub softening_factor: f64,
+    /// Residual compressive stress after crushing, fraction of f_cm (default 0.2).
+    #[serde(default = "residual")]
+    pub residual: f64,
+}
+
+/// Concrete in tension after cracking.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum TensionSpec {
+    /// Linear softening to zero at `softening_factor` × the cracking strain.
+    #[default]
+    Softening,
+    /// No tensile stress at all.
+    None,
+}
+
+/// Multilinear backbone.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct MultilinearSpec {
+    /// Points [ε, σ] with increasing ε > 0; the first one is the elastic limit.
+    pub points: Vec<[f64; 2]>,
+}
+
+fn ten() -> f64 {
+    10.0
+}
+fn residual() -> f64 {
+    0.2
+}
