@@ -1,39 +1,117 @@
 //! Goal: the element tangent is the exact derivative of the element force.
 //! Model: one element, L = 625 mm, Newmark sections (theory.md §8.4), k_s = 100, k_v = 1e4 N/mm²,
 //! at random displacement states; linear and quadratic (condensed) axial interpolation,
-//! Legendre and Lobatto rules.
+//! Legendre and Lobatto rules. Then fibre sections (IPE400 bilinear steel, EC2 slab with bars)
+//! and nonlinear connectors (Ollgaard shear, tension-plastic uplift), smeared and discrete, at
+//! states beyond yield reached along a committed path.
 //! Reference: central finite differences of the internal force, h = 1e-6 × the DOF scale.
 //! Tolerance: 1e-6 relative to the largest entry; symmetry to 1e-12.
 
-use slipbeam_core::connector::{Connector, LinearLaw};
+use slipbeam_core::connector::Connector;
 use slipbeam_core::element::quadrature::Quadrature;
-use slipbeam_core::element::{ElementGeometry, Mat12, Transform, TwoLayerElement, Vec12};
+use slipbeam_core::element::{ConnectorPoint, ElementGeometry, Mat12, Transform, TwoLayerElement, Vec12};
+use slipbeam_core::material::{
+    Backbone, BackbonePlasticity, Bilinear, ConcreteEc2, Status, TensionPlastic, UniaxialLaw,
+};
+use slipbeam_core::section::builders::{catalogue, i_section, rectangle};
 use slipbeam_core::section::{ElasticSection, Section};
+use slipbeam_core::section::{Fiber, FiberSection};
 use slipbeam_core::spec::{AxialInterpolation, QuadratureRule};
 use std::sync::Arc;
 
 fn element(axial: AxialInterpolation, rule: QuadratureRule, n: usize) -> TwoLayerElement {
+    let sa = Section::Elastic(ElasticSection::new(210000.0, 8446.0, 2.313e8));
+    let sb = Section::Elastic(ElasticSection::new(30000.0, 80000.0, 6.6667e7));
+    let c = Connector::uncoupled(UniaxialLaw::Elastic { e: 100.0 }, UniaxialLaw::Elastic { e: 1e4 });
+    build(axial, rule, n, sa, sb, Some(c))
+}
+
+/// Element with the given sections; smeared connector `c` at the integration points, or (None)
+/// discrete nonlinear studs at x = 100, 350, 600 mm.
+fn build(
+    axial: AxialInterpolation,
+    rule: QuadratureRule,
+    n: usize,
+    sa: Section,
+    sb: Section,
+    c: Option<Connector>,
+) -> TwoLayerElement {
     let geom = ElementGeometry {
         length: 625.0,
         x_start: 0.0,
         h_a: 200.0,
         h_b: 50.0,
     };
-    let sa = Section::Elastic(ElasticSection::new(210000.0, 8446.0, 2.313e8));
-    let sb = Section::Elastic(ElasticSection::new(30000.0, 80000.0, 6.6667e7));
-    let c = Connector::Uncoupled {
-        shear: LinearLaw::new(100.0),
-        uplift: LinearLaw::new(1e4),
+    let quad = Quadrature::new(rule, n);
+    let points = match c {
+        Some(c) => quad
+            .xi
+            .iter()
+            .zip(&quad.weight)
+            .map(|(&xi, &w)| ConnectorPoint {
+                xi,
+                weight: w * 625.0,
+                connector: c.clone(),
+            })
+            .collect(),
+        None => [100.0, 350.0, 600.0]
+            .iter()
+            .map(|x| ConnectorPoint {
+                xi: x / 625.0,
+                weight: 2.0,
+                connector: stud(),
+            })
+            .collect(),
     };
-    TwoLayerElement::new(
-        geom,
-        axial,
-        Transform::Linear,
-        Arc::new(Quadrature::new(rule, n)),
-        &sa,
-        &sb,
-        &c,
+    TwoLayerElement::new(geom, axial, Transform::Linear, Arc::new(quad), &sa, &sb, points)
+}
+
+/// Per-stud connector: Ollgaard D_u = 100 kN, tension-plastic uplift k = 5e4 N/mm, V_u = 30 kN.
+fn stud() -> Connector {
+    Connector::uncoupled(
+        UniaxialLaw::Backbone(BackbonePlasticity::new(Backbone::Ollgaard {
+            du: 100e3,
+            beta: 0.709,
+            alpha: 0.4,
+            s0: 0.03,
+        })),
+        UniaxialLaw::TensionPlastic(TensionPlastic { k: 5e4, vu: 30e3 }),
     )
+}
+
+fn fibre_sections() -> (Section, Section) {
+    let d = catalogue("IPE400").expect("IPE400");
+    let steel = FiberSection::new(
+        i_section(d.dims(), 4, 16, 0),
+        vec![UniaxialLaw::Bilinear(Bilinear {
+            e: 210000.0,
+            fy: 240.0,
+            eh: 1050.0,
+        })],
+    );
+    let mut fibers = rectangle(800.0, 100.0, 10, 0);
+    fibers.push(Fiber {
+        y: 25.0,
+        area: 628.0,
+        law: 1,
+    });
+    fibers.push(Fiber {
+        y: -25.0,
+        area: 628.0,
+        law: 1,
+    });
+    let slab = FiberSection::new(
+        fibers,
+        vec![
+            UniaxialLaw::Concrete(ConcreteEc2::from_fcm(35.0)),
+            UniaxialLaw::Bilinear(Bilinear {
+                e: 200000.0,
+                fy: 500.0,
+                eh: 2000.0,
+            }),
+        ],
+    );
+    (Section::Fiber(steel), Section::Fiber(slab))
 }
 
 /// Deterministic pseudo-random numbers in [−1, 1] (xorshift), so the test is reproducible.
@@ -45,16 +123,28 @@ fn pseudo_random(seed: &mut u64) -> f64 {
 }
 
 fn check(axial: AxialInterpolation, rule: QuadratureRule, n: usize) {
-    let mut el = element(axial, rule, n);
+    check_element(element(axial, rule, n), 1.0, 1e-3, 0);
+}
+
+/// FD check at three random states of size `scale` (mm, and `rot` rad per mm), after `commits`
+/// committed states on the way (so that the history is non-trivial).
+fn check_element(mut el: TwoLayerElement, scale: f64, rot: f64, commits: usize) -> TwoLayerElement {
     let mut seed = 0x9E37_79B9_7F4A_7C15;
     for _ in 0..3 {
         // displacements ~ 1 mm, rotations ~ 1e-3 rad
-        let p: Vec12 = std::array::from_fn(|k| pseudo_random(&mut seed) * if k % 3 == 2 { 1e-3 } else { 1.0 });
+        let p: Vec12 = std::array::from_fn(|k| scale * pseudo_random(&mut seed) * if k % 3 == 2 { rot } else { 1.0 });
+        for c in 0..commits {
+            let frac = (c + 1) as f64 / commits as f64;
+            let pc: Vec12 = std::array::from_fn(|k| p[k] * frac * 1.1);
+            let (mut f, mut k): (Vec12, Mat12) = ([0.0; 12], [[0.0; 12]; 12]);
+            el.evaluate(&pc, &mut f, &mut k).expect("evaluates");
+            el.commit();
+        }
         let (mut f, mut k): (Vec12, Mat12) = ([0.0; 12], [[0.0; 12]; 12]);
         el.evaluate(&p, &mut f, &mut k).expect("evaluates");
         let kmax = k.iter().flatten().fold(0.0_f64, |m, v| m.max(v.abs()));
         for c in 0..12 {
-            let h = 1e-6 * if c % 3 == 2 { 1e-3 } else { 1.0 };
+            let h = 1e-6 * if c % 3 == 2 { 1e-3 } else { 1.0 } * scale;
             let (mut pp, mut pm) = (p, p);
             pp[c] += h;
             pm[c] -= h;
@@ -72,7 +162,7 @@ fn check(axial: AxialInterpolation, rule: QuadratureRule, n: usize) {
                 };
                 assert!(
                     (fd - k[r][c]).abs() <= 1e-6 * kmax * scale,
-                    "{axial:?} {rule:?}: K[{r}][{c}] = {} vs FD {fd}",
+                    "K[{r}][{c}] = {} vs FD {fd}",
                     k[r][c]
                 );
             }
@@ -83,6 +173,7 @@ fn check(axial: AxialInterpolation, rule: QuadratureRule, n: usize) {
             }
         }
     }
+    el
 }
 
 #[test]
@@ -116,5 +207,59 @@ fn rigid_body_motion_is_force_free() {
         el.evaluate(&p, &mut f, &mut k).expect("evaluates");
         let fmax = f.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
         assert!(fmax < 1e-6, "{axial:?}: rigid motion gives force {fmax}");
+    }
+}
+
+/// Beyond yield: steel fibres yielded, slab cracked and crushed in places, connectors in their
+/// nonlinear branch (slips of several mm). Curvatures reach a few 1e-5 /mm.
+#[test]
+fn nonlinear_sections_and_connectors_tangent_matches_finite_differences() {
+    for axial in [AxialInterpolation::Linear, AxialInterpolation::Quadratic] {
+        let (sa, sb) = fibre_sections();
+        let c = Connector::uncoupled(
+            UniaxialLaw::Backbone(BackbonePlasticity::new(Backbone::Ollgaard {
+                du: 255.0,
+                beta: 0.709,
+                alpha: 0.4,
+                s0: 0.03,
+            })),
+            UniaxialLaw::TensionPlastic(TensionPlastic { k: 125.0, vu: 20.0 }),
+        );
+        for el in [
+            check_element(
+                build(axial, QuadratureRule::GaussLobatto, 5, sa.clone(), sb.clone(), Some(c)),
+                1.0,
+                1e-2,
+                3,
+            ),
+            check_element(
+                build(axial, QuadratureRule::GaussLobatto, 5, sa, sb, None),
+                1.0,
+                1e-2,
+                3,
+            ),
+        ] {
+            // the states checked are really nonlinear
+            let (a, b) = el.sections();
+            let worst = |s: &[Section]| {
+                s.iter()
+                    .map(|s| {
+                        if let Section::Fiber(f) = s {
+                            f.worst_status()
+                        } else {
+                            Status::Elastic
+                        }
+                    })
+                    .max()
+            };
+            assert!(worst(a) >= Some(Status::Yielded), "steel never yielded");
+            assert!(worst(b) >= Some(Status::Cracked), "slab never cracked");
+            assert!(
+                el.connectors()
+                    .iter()
+                    .any(|c| c.connector.status().0 == Status::Yielded),
+                "connectors elastic"
+            );
+        }
     }
 }

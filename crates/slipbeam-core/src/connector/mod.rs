@@ -1,72 +1,75 @@
-//! Shear connection laws: slip s and gap g → shear flow D [N/mm] and normal force V [N/mm]
-//! with the consistent 2×2 tangent (theory.md §4–5). Smeared along the interface: forces per unit
-//! length, stiffnesses per unit length (N/mm²).
+//! Shear connection at one interface point: slip s and gap g → shear D and normal force V with
+//! the consistent 2×2 tangent (theory.md §4–5). Smeared connectors work per unit length
+//! (D, V in N/mm, stiffness N/mm²); discrete studs per stud (N, N/mm), the element weighting
+//! them by the number of studs in the row.
 //!
 //! Signs: s > 0 when the slab underside moves in +x relative to the steel top; g > 0 is
 //! separation. D is conjugate to s and V to g, so V > 0 resists separation.
+//!
+//! The uncoupled model: independent uniaxial laws D(s) and V(g) (crate::material), each with
+//! committed/trial history. (The coupled circular-interaction model comes as a second variant.)
 
-mod linear;
-
-pub use linear::LinearLaw;
+use crate::material::{Status, UniState, UniaxialLaw};
 
 /// 2×2 connector tangent ∂[D, V]/∂[s, g].
 pub type Mat2 = [[f64; 2]; 2];
 
-/// Connector model at one interface point. More laws (nonlinear shear, tension-only uplift,
-/// coupled circular interaction) come as further variants or law kinds.
+/// Connector model at one interface point.
 #[derive(Debug, Clone, PartialEq)]
-pub enum Connector {
-    /// Independent shear and uplift laws.
-    Uncoupled {
-        /// D(s).
-        shear: LinearLaw,
-        /// V(g).
-        uplift: LinearLaw,
-    },
+pub struct Connector {
+    shear: UniaxialLaw,
+    uplift: UniaxialLaw,
+    committed: [UniState; 2],
+    trial: [UniState; 2],
 }
 
 impl Connector {
+    /// Uncoupled connector with shear law D(s) and uplift law V(g).
+    pub fn uncoupled(shear: UniaxialLaw, uplift: UniaxialLaw) -> Self {
+        let s = [shear.initial_state(), uplift.initial_state()];
+        Self {
+            shear,
+            uplift,
+            committed: s,
+            trial: s,
+        }
+    }
+
+    /// Initial stiffnesses (k_s, k_v).
+    pub fn initial_stiffness(&self) -> (f64, f64) {
+        (self.shear.initial_modulus(), self.uplift.initial_modulus())
+    }
+
     /// Sets the trial slip [mm] and gap [mm].
     pub fn set_trial(&mut self, slip: f64, gap: f64) {
-        match self {
-            Self::Uncoupled { shear, uplift } => {
-                shear.set_trial(slip);
-                uplift.set_trial(gap);
-            }
-        }
+        self.trial = [
+            self.shear.trial(&self.committed[0], slip),
+            self.uplift.trial(&self.committed[1], gap),
+        ];
     }
 
-    /// [D, V] at the trial state [N/mm].
+    /// [D, V] at the trial state.
     pub fn force(&self) -> [f64; 2] {
-        match self {
-            Self::Uncoupled { shear, uplift } => [shear.force(), uplift.force()],
-        }
+        [self.trial[0].sig, self.trial[1].sig]
     }
 
-    /// Consistent tangent at the trial state [N/mm²].
+    /// Consistent tangent at the trial state.
     pub fn tangent(&self) -> Mat2 {
-        match self {
-            Self::Uncoupled { shear, uplift } => [[shear.tangent(), 0.0], [0.0, uplift.tangent()]],
-        }
+        [[self.trial[0].tan, 0.0], [0.0, self.trial[1].tan]]
+    }
+
+    /// Status of the shear and uplift laws.
+    pub fn status(&self) -> (Status, Status) {
+        (self.shear.status(&self.trial[0]), self.uplift.status(&self.trial[1]))
     }
 
     /// Accepts the trial state.
     pub fn commit(&mut self) {
-        match self {
-            Self::Uncoupled { shear, uplift } => {
-                shear.commit();
-                uplift.commit();
-            }
-        }
+        self.committed = self.trial;
     }
 
     /// Returns to the last committed state.
     pub fn revert(&mut self) {
-        match self {
-            Self::Uncoupled { shear, uplift } => {
-                shear.revert();
-                uplift.revert();
-            }
-        }
+        self.trial = self.committed;
     }
 }

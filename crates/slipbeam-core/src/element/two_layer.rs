@@ -2,8 +2,10 @@
 //!
 //! f_l = ∫₀ᴸ Bᵀ Σ dx,   K_l = ∫₀ᴸ Bᵀ k B dx,   k = blockdiag(k_a, k_b, C_c),
 //!
-//! with Σ = [N_a, M_a, N_b, M_b, D, V] from the section of each layer and the connector at each
-//! integration point. With quadratic axial interpolation the two bubble DOFs are solved inside
+//! with Σ = [N_a, M_a, N_b, M_b, D, V] from the section of each layer at each integration point
+//! and from the connectors at their own points: the integration points for a smeared connection
+//! (weight w·L), the stud rows inside the element for discrete studs (weight = studs per row,
+//! the integral becoming Σ_rows n Bᵀ[D, V]). With quadratic axial interpolation the two bubble DOFs are solved inside
 //! the element (inner Newton to ‖r_i‖ ≤ 1e-13·‖f‖) and condensed out, so the element always
 //! presents 12 nodal DOFs to the assembly.
 
@@ -54,6 +56,17 @@ pub enum ElementError {
     BubbleNotConverged,
 }
 
+/// A connector inside an element.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConnectorPoint {
+    /// Position ξ ∈ [0, 1].
+    pub xi: f64,
+    /// Integration weight: w·L [mm] (smeared) or the number of studs (discrete).
+    pub weight: f64,
+    /// The connector with its history.
+    pub connector: Connector,
+}
+
 /// Two-layer element with its integration-point states.
 #[derive(Debug, Clone)]
 pub struct TwoLayerElement {
@@ -63,14 +76,14 @@ pub struct TwoLayerElement {
     quad: Arc<Quadrature>,
     sections_a: Vec<Section>,
     sections_b: Vec<Section>,
-    connectors: Vec<Connector>,
+    connectors: Vec<ConnectorPoint>,
     bubble: [f64; 2],
     bubble_committed: [f64; 2],
     b: BMatrix,
 }
 
 impl TwoLayerElement {
-    /// New element; the section and connector prototypes are copied to every point.
+    /// New element; the section prototypes are copied to every integration point.
     pub fn new(
         geom: ElementGeometry,
         axial: AxialInterpolation,
@@ -78,7 +91,7 @@ impl TwoLayerElement {
         quad: Arc<Quadrature>,
         section_a: &Section,
         section_b: &Section,
-        connector: &Connector,
+        connectors: Vec<ConnectorPoint>,
     ) -> Self {
         let n = quad.len();
         Self {
@@ -88,7 +101,7 @@ impl TwoLayerElement {
             quad,
             sections_a: vec![section_a.clone(); n],
             sections_b: vec![section_b.clone(); n],
-            connectors: vec![connector.clone(); n],
+            connectors,
             bubble: [0.0; 2],
             bubble_committed: [0.0; 2],
             b: [[0.0; ALL]; STRAINS],
@@ -148,68 +161,75 @@ impl TwoLayerElement {
         Err(ElementError::BubbleNotConverged)
     }
 
-    /// Σ over the points of w L Bᵀ Σ and w L Bᵀ k B (14 DOFs; bubble columns zero if unused).
+    /// Σ over the points of w Bᵀ Σ and w Bᵀ k B (14 DOFs; bubble columns zero if unused):
+    /// sections (rows ε_a … κ_b) at the integration points, connectors (rows s, g) at theirs.
     fn integrate(&mut self, q: &[f64; ALL], f: &mut [f64; ALL], k: &mut [[f64; ALL]; ALL], bubbles: bool) {
         *f = [0.0; ALL];
         *k = [[0.0; ALL]; ALL];
         let g = self.geom;
         let ncol = if bubbles { ALL } else { NODAL };
         for ip in 0..self.quad.len() {
-            let (xi, wl) = (self.quad.xi[ip], self.quad.weight[ip] * g.length);
-            fill_b(&mut self.b, xi, g.length, g.h_a, g.h_b);
-            let mut e = [0.0; STRAINS];
-            for (er, row) in e.iter_mut().zip(&self.b) {
-                *er = row[..ncol].iter().zip(&q[..ncol]).map(|(a, b)| a * b).sum();
-            }
-            let (s, c) = self.point_response(ip, &e);
-            // kB = c · B (6×14), c block-diagonal in 2×2 blocks
-            let mut kb = [[0.0; ALL]; STRAINS];
-            for blk in 0..3 {
-                let r0 = 2 * blk;
-                for col in 0..ncol {
-                    let (b0, b1) = (self.b[r0][col], self.b[r0 + 1][col]);
-                    kb[r0][col] = c[blk][0][0] * b0 + c[blk][0][1] * b1;
-                    kb[r0 + 1][col] = c[blk][1][0] * b0 + c[blk][1][1] * b1;
-                }
-            }
-            for r in 0..ncol {
-                let mut fr = 0.0;
-                for m in 0..STRAINS {
-                    fr += self.b[m][r] * s[m];
-                }
-                f[r] += wl * fr;
-                for col in 0..ncol {
-                    let mut v = 0.0;
-                    for m in 0..STRAINS {
-                        v += self.b[m][r] * kb[m][col];
-                    }
-                    k[r][col] += wl * v;
-                }
-            }
+            fill_b(&mut self.b, self.quad.xi[ip], g.length, g.h_a, g.h_b);
+            let e = strains(&self.b, q, ncol);
+            self.sections_a[ip].set_trial([e[0], e[1]]);
+            self.sections_b[ip].set_trial([e[2], e[3]]);
+            let w = self.quad.weight[ip] * g.length;
+            let b = &self.b;
+            add_block(
+                b,
+                0,
+                self.sections_a[ip].force(),
+                self.sections_a[ip].tangent(),
+                w,
+                ncol,
+                f,
+                k,
+            );
+            add_block(
+                b,
+                2,
+                self.sections_b[ip].force(),
+                self.sections_b[ip].tangent(),
+                w,
+                ncol,
+                f,
+                k,
+            );
+        }
+        for cp in self.connectors.iter_mut() {
+            fill_b(&mut self.b, cp.xi, g.length, g.h_a, g.h_b);
+            let e = strains(&self.b, q, ncol);
+            cp.connector.set_trial(e[4], e[5]);
+            add_block(
+                &self.b,
+                4,
+                cp.connector.force(),
+                cp.connector.tangent(),
+                cp.weight,
+                ncol,
+                f,
+                k,
+            );
         }
     }
 
-    /// Sets the trial state of point `ip` and returns Σ and the three 2×2 tangent blocks.
-    fn point_response(&mut self, ip: usize, e: &[f64; STRAINS]) -> ([f64; STRAINS], [[[f64; 2]; 2]; 3]) {
-        let sa = &mut self.sections_a[ip];
-        sa.set_trial([e[0], e[1]]);
-        let sb = &mut self.sections_b[ip];
-        sb.set_trial([e[2], e[3]]);
-        let cn = &mut self.connectors[ip];
-        cn.set_trial(e[4], e[5]);
-        let (fa, fb, fc) = (
-            self.sections_a[ip].force(),
-            self.sections_b[ip].force(),
-            self.connectors[ip].force(),
-        );
-        (
-            [fa[0], fa[1], fb[0], fb[1], fc[0], fc[1]],
-            [
-                self.sections_a[ip].tangent(),
-                self.sections_b[ip].tangent(),
-                self.connectors[ip].tangent(),
-            ],
-        )
+    /// Connector points (position, weight, state).
+    pub fn connectors(&self) -> &[ConnectorPoint] {
+        &self.connectors
+    }
+
+    /// Sections of the steel and the concrete at the integration points.
+    pub fn sections(&self) -> (&[Section], &[Section]) {
+        (&self.sections_a, &self.sections_b)
+    }
+
+    /// Connector force at integration point `ip` per unit length: the smeared connector there, or
+    /// zero for discrete studs (their forces are reported per stud row).
+    fn connector_force_at(&self, ip: usize) -> [f64; 2] {
+        match self.connectors.get(ip) {
+            Some(cp) if self.connectors.len() == self.quad.len() && cp.xi == self.quad.xi[ip] => cp.connector.force(),
+            _ => [0.0; 2],
+        }
     }
 
     /// Strains and stresses at every integration point for the (converged) displacements `p`.
@@ -233,11 +253,8 @@ impl TwoLayerElement {
                 for (er, row) in strain.iter_mut().zip(&b) {
                     *er = row.iter().zip(&q).map(|(a, b)| a * b).sum();
                 }
-                let (fa, fb, fc) = (
-                    self.sections_a[ip].force(),
-                    self.sections_b[ip].force(),
-                    self.connectors[ip].force(),
-                );
+                let (fa, fb) = (self.sections_a[ip].force(), self.sections_b[ip].force());
+                let fc = self.connector_force_at(ip);
                 PointState {
                     x: g.x_start + xi * g.length,
                     strain,
@@ -251,7 +268,7 @@ impl TwoLayerElement {
     pub fn commit(&mut self) {
         self.sections_a.iter_mut().for_each(Section::commit);
         self.sections_b.iter_mut().for_each(Section::commit);
-        self.connectors.iter_mut().for_each(Connector::commit);
+        self.connectors.iter_mut().for_each(|c| c.connector.commit());
         self.bubble_committed = self.bubble;
     }
 
@@ -259,7 +276,46 @@ impl TwoLayerElement {
     pub fn revert(&mut self) {
         self.sections_a.iter_mut().for_each(Section::revert);
         self.sections_b.iter_mut().for_each(Section::revert);
-        self.connectors.iter_mut().for_each(Connector::revert);
+        self.connectors.iter_mut().for_each(|c| c.connector.revert());
         self.bubble = self.bubble_committed;
+    }
+}
+
+/// e = B q over the first `ncol` DOFs.
+fn strains(b: &BMatrix, q: &[f64; ALL], ncol: usize) -> [f64; STRAINS] {
+    let mut e = [0.0; STRAINS];
+    for (er, row) in e.iter_mut().zip(b) {
+        *er = row[..ncol].iter().zip(&q[..ncol]).map(|(a, b)| a * b).sum();
+    }
+    e
+}
+
+/// Adds w·B_rᵀ s and w·B_rᵀ c B_r for the two strain rows r0, r0 + 1 (one section or the
+/// connector): the block-diagonal structure of k means each block only touches its own rows.
+#[allow(clippy::too_many_arguments)]
+fn add_block(
+    b: &BMatrix,
+    r0: usize,
+    s: [f64; 2],
+    c: [[f64; 2]; 2],
+    w: f64,
+    ncol: usize,
+    f: &mut [f64; ALL],
+    k: &mut [[f64; ALL]; ALL],
+) {
+    let (b0, b1) = (&b[r0], &b[r0 + 1]);
+    let mut cb = [[0.0; ALL]; 2];
+    for col in 0..ncol {
+        cb[0][col] = c[0][0] * b0[col] + c[0][1] * b1[col];
+        cb[1][col] = c[1][0] * b0[col] + c[1][1] * b1[col];
+    }
+    for r in 0..ncol {
+        if b0[r] == 0.0 && b1[r] == 0.0 {
+            continue;
+        }
+        f[r] += w * (b0[r] * s[0] + b1[r] * s[1]);
+        for col in 0..ncol {
+            k[r][col] += w * (b0[r] * cb[0][col] + b1[r] * cb[1][col]);
+        }
     }
 }

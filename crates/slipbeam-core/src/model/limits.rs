@@ -4,3 +4,5 @@
 pub const MAX_ELEMENTS: usize = 200_000;
 /// Largest number of load steps.
 pub const MAX_STEPS: usize = 1_000_000;
+/// Largest number of stud rows.
+pub const MAX_STUDS: usize = 1_000_000;

@@ -1,5 +1,6 @@
 //! A validated, meshed model ready to solve, built from a [`ModelSpec`].
 
+pub mod connection;
 pub mod dofs;
 pub mod limits;
 mod loads;
@@ -7,13 +8,13 @@ pub mod mechanism;
 pub mod mesh;
 pub mod sections;
 mod validate;
+mod validate_connection;
 mod validate_section;
 
-use crate::connector::{Connector, LinearLaw};
 use crate::element::quadrature::Quadrature;
 use crate::error::ModelError;
 use crate::section::Section;
-use crate::spec::{AnalysisSpec, AxialInterpolation, LinearLawSpec, ModelSpec, ShearLawSpec, UpliftLawSpec};
+use crate::spec::{AnalysisSpec, AxialInterpolation, ModelSpec};
 pub use mesh::Mesh;
 
 /// Everything the solver needs.
@@ -31,8 +32,8 @@ pub struct Model {
     pub section_a: Section,
     /// Concrete section prototype.
     pub section_b: Section,
-    /// Connector prototype.
-    pub connector: Connector,
+    /// Connectors and where they act.
+    pub connection: connection::Layout,
     /// Nodes and elements.
     pub mesh: Mesh,
     /// Restrained global DOFs, increasing, without repeats.
@@ -57,12 +58,9 @@ impl Model {
         }
         let mesh = mesh::build(spec);
         let restrained = restrained_dofs(spec, &mesh);
-        let (ks, kv) = connection_stiffness(spec);
         let length: f64 = spec.beam.spans.iter().sum();
-        let coupling = mechanism::Coupling {
-            shear: ks > 0.0,
-            normal: kv > 0.0,
-        };
+        let layout = connection::Layout::new(&spec.connection, length);
+        let coupling = layout.coupling();
         let (section_a, h_a) = sections::section(&spec.layers.steel);
         let (section_b, h_b) = sections::section(&spec.layers.concrete);
         if let Some(message) = mechanism::find(&restrained, &mesh.nodes, h_a, h_b, coupling, length) {
@@ -75,10 +73,7 @@ impl Model {
             h_b,
             section_a,
             section_b,
-            connector: Connector::Uncoupled {
-                shear: LinearLaw::new(ks),
-                uplift: LinearLaw::new(kv),
-            },
+            connection: layout,
             load: loads::load_vector(&spec.loads, &mesh),
             mesh,
             restrained,
@@ -97,16 +92,6 @@ impl Model {
     pub fn n_dofs(&self) -> usize {
         dofs::PER_NODE * self.mesh.nodes.len()
     }
-}
-
-fn connection_stiffness(spec: &ModelSpec) -> (f64, f64) {
-    let ks = match spec.connection.shear {
-        ShearLawSpec::Linear(LinearLawSpec { k }) => k,
-    };
-    let kv = match spec.connection.uplift {
-        UpliftLawSpec::Linear(LinearLawSpec { k }) => k,
-    };
-    (ks, kv)
 }
 
 fn restrained_dofs(spec: &ModelSpec, mesh: &Mesh) -> Vec<usize> {

@@ -1,12 +1,13 @@
 //! Field-by-field validation of a [`ModelSpec`]: every problem is reported with its path.
 
 use super::limits::{MAX_ELEMENTS, MAX_STEPS};
+use super::validate_connection::check_connection;
 use super::validate_section::check_layer;
 use crate::element::quadrature::MAX_POINTS;
 use crate::error::Issue;
 use crate::spec::{
-    AnalysisSpec, LinearLawSpec, LoadControlSpec, LoadSpec, MeshSpec, ModelSpec, PointLoadSpec, QuadratureRule,
-    ShearLawSpec, SupportSpec, UniformLoadSpec, UpliftLawSpec,
+    AnalysisSpec, LoadControlSpec, LoadSpec, MeshSpec, ModelSpec, PointLoadSpec, QuadratureRule, SupportSpec,
+    UniformLoadSpec,
 };
 
 /// Collects issues with their paths.
@@ -90,7 +91,7 @@ impl Checker {
         }
     }
 
-    fn on_beam(&mut self, path: &str, x: f64, length: f64) {
+    pub(super) fn on_beam(&mut self, path: &str, x: f64, length: f64) {
         if length.is_nan() {
             return;
         }
@@ -119,12 +120,7 @@ pub(super) fn check(spec: &ModelSpec) -> Vec<Issue> {
     let length = if c.issues.is_empty() { length } else { f64::NAN };
     check_layer(&mut c, "layers.steel", &spec.layers.steel);
     check_layer(&mut c, "layers.concrete", &spec.layers.concrete);
-    match spec.connection.shear {
-        ShearLawSpec::Linear(LinearLawSpec { k }) => c.non_negative("connection.shear.k", k, "[N/mm²]"),
-    }
-    match spec.connection.uplift {
-        UpliftLawSpec::Linear(LinearLawSpec { k }) => c.non_negative("connection.uplift.k", k, "[N/mm²]"),
-    }
+    check_connection(&mut c, &spec.connection, length);
     if spec.supports.is_empty() {
         c.push(
             "supports",

@@ -2,8 +2,10 @@
 //! eliminated), and assembly of the internal force vector and the tangent stiffness.
 
 use super::linear_system::{LinearError, SparseSystem};
+use crate::element::quadrature::Quadrature;
 use crate::element::shape::{TA, TB};
-use crate::element::{ElementGeometry, Mat12, Transform, TwoLayerElement, Vec12};
+use crate::element::{ConnectorPoint, ElementGeometry, Mat12, Transform, TwoLayerElement, Vec12};
+use crate::model::connection::Layout;
 use crate::model::dofs::{describe, PER_NODE};
 use crate::model::Model;
 use std::sync::Arc;
@@ -41,13 +43,15 @@ impl Structure {
             .mesh
             .elements
             .iter()
-            .map(|&[i, j]| {
+            .enumerate()
+            .map(|(e, &[i, j])| {
                 let geom = ElementGeometry {
                     length: nodes[j] - nodes[i],
                     x_start: nodes[i],
                     h_a: model.h_a,
                     h_b: model.h_b,
                 };
+                let connectors = connector_points(model, e, &geom, &quad);
                 TwoLayerElement::new(
                     geom,
                     model.axial,
@@ -55,7 +59,7 @@ impl Structure {
                     quad.clone(),
                     &model.section_a,
                     &model.section_b,
-                    &model.connector,
+                    connectors,
                 )
             })
             .collect();
@@ -175,6 +179,35 @@ impl Structure {
     /// Reverts every element to its committed state.
     pub fn revert(&mut self) {
         self.elements.iter_mut().for_each(TwoLayerElement::revert);
+    }
+}
+
+/// The connectors of element `e`: at its integration points (smeared) or at the stud rows in
+/// [x_i, x_j) (the last element also takes a row at its end).
+fn connector_points(model: &Model, e: usize, g: &ElementGeometry, quad: &Quadrature) -> Vec<ConnectorPoint> {
+    match &model.connection {
+        Layout::Smeared(c) => quad
+            .xi
+            .iter()
+            .zip(&quad.weight)
+            .map(|(&xi, &w)| ConnectorPoint {
+                xi,
+                weight: w * g.length,
+                connector: c.clone(),
+            })
+            .collect(),
+        Layout::Discrete { rows, connector } => {
+            let last = e + 1 == model.mesh.elements.len();
+            let (x0, x1) = (g.x_start, g.x_start + g.length);
+            rows.iter()
+                .filter(|(x, _)| *x >= x0 && (*x < x1 || (last && *x <= x1)))
+                .map(|&(x, n)| ConnectorPoint {
+                    xi: ((x - x0) / g.length).clamp(0.0, 1.0),
+                    weight: n,
+                    connector: connector.clone(),
+                })
+                .collect()
+        }
     }
 }
 

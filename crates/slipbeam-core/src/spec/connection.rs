@@ -4,14 +4,51 @@ use super::tagged::tagged_enum;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
-/// Smeared connection along the whole interface: a slip law D(s) and an uplift law V(g).
+/// The connection: a slip law D(s) and an uplift law V(g), either per unit length of interface
+/// (smeared; D, V in N/mm, k in N/mm²) or, when `studs` is given, per stud (D, V in N, k in N/mm).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ConnectionSpec {
-    /// Law of the shear flow D [N/mm] against the slip s [mm].
+    /// Law of the shear flow (or stud shear force) against the slip s [mm].
     pub shear: ShearLawSpec,
-    /// Law of the normal (uplift) force V [N/mm] against the gap g [mm].
+    /// Law of the normal (uplift) force against the gap g [mm].
     pub uplift: UpliftLawSpec,
+    /// Stud layout; the laws above are then per stud.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub studs: Option<StudsSpec>,
+}
+
+/// Headed studs in rows.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct StudsSpec {
+    /// Studs per row (default 1).
+    #[serde(default = "one")]
+    pub per_row: usize,
+    /// Row spacing [mm] (uniform layout).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub spacing: Option<f64>,
+    /// Position of the first row [mm] (uniform layout; default spacing / 2).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub first: Option<f64>,
+    /// Explicit row positions [mm] (instead of a spacing; discrete placement only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub positions: Option<Vec<f64>>,
+    /// `smeared` (per_row / spacing along the whole beam, the default) or `discrete` (each row
+    /// integrated at its own position).
+    #[serde(default)]
+    pub placement: Placement,
+}
+
+/// How studs enter the element.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Placement {
+    /// Smeared along the interface: per unit length = per stud × per_row / spacing.
+    #[default]
+    Smeared,
+    /// At the actual stud positions.
+    Discrete,
 }
 
 /// Connector shear law.
@@ -20,9 +57,23 @@ pub struct ConnectionSpec {
 pub enum ShearLawSpec {
     /// D = k s.
     Linear(LinearLawSpec),
+    /// Elastic–perfectly plastic: D = k s up to ±D_u.
+    ElasticPlastic(ElasticPlasticSpec),
+    /// Elastic–plastic with linear (kinematic) hardening of slope k_h.
+    Hardening(HardeningSpec),
+    /// Ollgaard, Slutter & Fisher (1971): D = D_u (1 − e^{−β s})^α, linear start to s₀.
+    Ollgaard(OllgaardSpec),
+    /// Backbone through points [s, D] (push-out curve), symmetric, isotropic hardening.
+    Multilinear(PointsSpec),
 }
 
-tagged_enum!(ShearLawSpec { "linear" => Linear(LinearLawSpec) });
+tagged_enum!(ShearLawSpec {
+    "linear" => Linear(LinearLawSpec),
+    "elastic_plastic" => ElasticPlastic(ElasticPlasticSpec),
+    "hardening" => Hardening(HardeningSpec),
+    "ollgaard" => Ollgaard(OllgaardSpec),
+    "multilinear" => Multilinear(PointsSpec),
+});
 
 /// Connector uplift law.
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
@@ -31,14 +82,89 @@ pub enum UpliftLawSpec {
     /// V = k g, in tension and in compression (bilateral: the layers neither separate freely nor
     /// penetrate without resistance).
     Linear(LinearLawSpec),
+    /// Linear in compression; in tension linear up to V_u, then plastic.
+    TensionPlastic(TensionPlasticSpec),
 }
 
-tagged_enum!(UpliftLawSpec { "linear" => Linear(LinearLawSpec) });
+tagged_enum!(UpliftLawSpec {
+    "linear" => Linear(LinearLawSpec),
+    "tension_plastic" => TensionPlastic(TensionPlasticSpec),
+});
 
-/// A linear law per unit length of interface.
+/// A linear law.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct LinearLawSpec {
-    /// Stiffness per unit length [N/mm²], ≥ 0.
+    /// Stiffness, ≥ 0.
     pub k: f64,
+}
+
+/// Elastic–perfectly plastic shear.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ElasticPlasticSpec {
+    /// Stiffness (> 0).
+    pub k: f64,
+    /// Strength D_u (> 0).
+    pub du: f64,
+}
+
+/// Elastic–plastic shear with hardening.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct HardeningSpec {
+    /// Stiffness (> 0).
+    pub k: f64,
+    /// Elastic limit D_u (> 0).
+    pub du: f64,
+    /// Post-yield stiffness (0 ≤ k_h < k).
+    pub kh: f64,
+}
+
+/// Ollgaard law.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct OllgaardSpec {
+    /// Strength D_u (> 0).
+    pub du: f64,
+    /// β [1/mm] (default 0.709 = 18/25.4, Ollgaard's 18 in⁻¹).
+    #[serde(default = "beta")]
+    pub beta: f64,
+    /// Exponent α (default 0.4).
+    #[serde(default = "alpha")]
+    pub alpha: f64,
+    /// End of the linear start [mm] (default 0.03).
+    #[serde(default = "s0")]
+    pub s0: f64,
+}
+
+/// Points of a backbone.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct PointsSpec {
+    /// Points [x, y] with increasing x > 0; the first one is the elastic limit.
+    pub points: Vec<[f64; 2]>,
+}
+
+/// Tension-plastic uplift.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct TensionPlasticSpec {
+    /// Stiffness (> 0).
+    pub k: f64,
+    /// Tensile strength V_u (> 0).
+    pub vu: f64,
+}
+
+fn one() -> usize {
+    1
+}
+fn beta() -> f64 {
+    18.0 / 25.4
+}
+fn alpha() -> f64 {
+    0.4
+}
+fn s0() -> f64 {
+    0.03
 }

@@ -15,7 +15,10 @@ mod support;
 pub(crate) mod tagged;
 
 pub use analysis::{AnalysisSpec, LoadControlSpec};
-pub use connection::{ConnectionSpec, LinearLawSpec, ShearLawSpec, UpliftLawSpec};
+pub use connection::{
+    ConnectionSpec, ElasticPlasticSpec, HardeningSpec, LinearLawSpec, OllgaardSpec, Placement, PointsSpec,
+    ShearLawSpec, StudsSpec, TensionPlasticSpec, UpliftLawSpec,
+};
 pub use element::{AxialInterpolation, ElementSpec, IntegrationSpec, QuadratureRule};
 pub use layer::{
     CatalogueSpec, ElasticSectionSpec, FibreSpec, FibresSpec, ISectionSpec, LayerSpec, LayersSpec, RebarSpec,

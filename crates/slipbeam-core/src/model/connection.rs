@@ -1,0 +1,123 @@
+//! The connection of a model: connector laws from their specs and where they act.
+//!
+//! * Smeared (no studs, or studs with `placement = "smeared"`): one connector at every
+//!   integration point, weighted by w·L; from studs the per-stud law is scaled by
+//!   per_row / spacing (forces and stiffnesses, not slips).
+//! * Discrete: one connector per stud row at its position, weighted by the number of studs.
+
+use super::validate::tol;
+use crate::connector::Connector;
+use crate::material::{Backbone, BackbonePlasticity, Bilinear, TensionPlastic, UniaxialLaw};
+use crate::spec::{ConnectionSpec, Placement, ShearLawSpec, StudsSpec, UpliftLawSpec};
+
+/// Where the connectors act.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Layout {
+    /// At the integration points, per unit length.
+    Smeared(Connector),
+    /// At stud rows: (x [mm], number of studs), per stud.
+    Discrete {
+        /// Row positions and counts, increasing x.
+        rows: Vec<(f64, f64)>,
+        /// Per-stud connector.
+        connector: Connector,
+    },
+}
+
+impl Layout {
+    /// Builds the layout of a validated connection on a beam of length `length`.
+    pub fn new(spec: &ConnectionSpec, length: f64) -> Self {
+        let factor = match &spec.studs {
+            Some(StudsSpec {
+                per_row,
+                spacing: Some(e),
+                placement: Placement::Smeared,
+                ..
+            }) => *per_row as f64 / e,
+            _ => 1.0,
+        };
+        let connector = Connector::uncoupled(shear_law(&spec.shear, factor), uplift_law(&spec.uplift, factor));
+        match &spec.studs {
+            Some(studs) if studs.placement == Placement::Discrete => Self::Discrete {
+                rows: rows(studs, length),
+                connector,
+            },
+            _ => Self::Smeared(connector),
+        }
+    }
+
+    /// Whether the layers are tied in shear and vertically (for the mechanism check).
+    pub fn coupling(&self) -> super::mechanism::Coupling {
+        match self {
+            Self::Smeared(c) => {
+                let (ks, kv) = c.initial_stiffness();
+                super::mechanism::Coupling {
+                    shear: ks > 0.0,
+                    normal: kv > 0.0,
+                }
+            }
+            Self::Discrete { rows, connector } => {
+                let (ks, kv) = connector.initial_stiffness();
+                super::mechanism::Coupling {
+                    shear: ks > 0.0 && !rows.is_empty(),
+                    normal: kv > 0.0 && rows.len() >= 2,
+                }
+            }
+        }
+    }
+}
+
+/// Row positions of a stud layout (uniform from `first` every `spacing`, or explicit).
+pub fn rows(studs: &StudsSpec, length: f64) -> Vec<(f64, f64)> {
+    let n = studs.per_row as f64;
+    if let Some(p) = &studs.positions {
+        let mut v: Vec<(f64, f64)> = p.iter().map(|&x| (x, n)).collect();
+        v.sort_by(|a, b| a.0.total_cmp(&b.0));
+        return v;
+    }
+    let Some(e) = studs.spacing else { return Vec::new() };
+    let mut x = studs.first.unwrap_or(e / 2.0);
+    let mut out = Vec::new();
+    while x <= length + tol(length) {
+        out.push((x.min(length), n));
+        x += e;
+    }
+    out
+}
+
+/// The shear law, with forces and stiffnesses scaled by `f`.
+pub fn shear_law(spec: &ShearLawSpec, f: f64) -> UniaxialLaw {
+    match spec {
+        ShearLawSpec::Linear(s) => UniaxialLaw::Elastic { e: s.k * f },
+        ShearLawSpec::ElasticPlastic(s) => UniaxialLaw::Bilinear(Bilinear {
+            e: s.k * f,
+            fy: s.du * f,
+            eh: 0.0,
+        }),
+        ShearLawSpec::Hardening(s) => UniaxialLaw::Bilinear(Bilinear {
+            e: s.k * f,
+            fy: s.du * f,
+            eh: s.kh * f,
+        }),
+        ShearLawSpec::Ollgaard(s) => UniaxialLaw::Backbone(BackbonePlasticity::new(Backbone::Ollgaard {
+            du: s.du * f,
+            beta: s.beta,
+            alpha: s.alpha,
+            s0: s.s0,
+        })),
+        ShearLawSpec::Multilinear(s) => UniaxialLaw::Backbone(BackbonePlasticity::new(Backbone::Points(
+            s.points.iter().map(|p| (p[0], p[1] * f)).collect(),
+        ))),
+    }
+}
+
+/// The uplift law, with forces and stiffnesses scaled by `f`.
+pub fn uplift_law(spec: &UpliftLawSpec, f: f64) -> UniaxialLaw {
+    match spec {
+        UpliftLawSpec::Linear(s) => UniaxialLaw::Elastic { e: s.k * f },
+        UpliftLawSpec::TensionPlastic(s) => UniaxialLaw::TensionPlastic(TensionPlastic {
+            k: s.k * f,
+            vu: s.vu * f,
+        }),
+    }
+}
