@@ -119,7 +119,11 @@ def test_missing_file_is_a_model_error(tmp_path):
 def test_stopped_analysis_keeps_converged_steps(newmark_spec):
     """One Newton iteration is too few to meet an impossible tolerance: the run stops with
     the reason and keeps nothing it did not converge."""
-    newmark_spec["analysis"] = {"type": "load_control", "steps": 2, "max_iterations": 1, "tolerance": 1e-300}
+    newmark_spec["analysis"] = {
+        "type": "load_control",
+        "steps": 2,
+        "newton": {"max_iterations": 1, "tolerance": 1e-300, "max_cuts": 2},
+    }
     r = slipbeam.run(newmark_spec)
     assert not r.completed
     assert "did not converge" in r.stopped

@@ -61,7 +61,7 @@ def test_stopped_run_exits_1_and_keeps_output(tmp_path):
     model = tmp_path / "m.toml"
     text = (ROOT / "examples" / "newmark.toml").read_text()
     model.write_text(
-        text + '\n[analysis]\ntype = "load_control"\nsteps = 2\nmax_iterations = 1\ntolerance = 1e-300\n'
+        text + '\n[analysis]\ntype = "load_control"\nsteps = 2\nnewton = { max_iterations = 1, tolerance = 1e-300, max_cuts = 1 }\n'
     )
     p = slipbeam("run", str(model), "-o", str(tmp_path / "out"))
     assert p.returncode == 1

@@ -69,7 +69,8 @@ pub enum SolveError {
     /// Newton did not converge within the allowed iterations.
     #[error(
         "step {step} (load factor {load_factor:.6}) did not converge in {iterations} iterations: \
-         residual {residual:.3e} N (tolerance {tolerance:.3e} N)"
+         residual {residual:.3e} N (tolerance {tolerance:.3e} N), last correction {correction:.3e} \
+         of the increment (tolerance {correction_tolerance:.1e})"
     )]
     NotConverged {
         /// 1-based step number.
@@ -82,6 +83,10 @@ pub enum SolveError {
         residual: f64,
         /// Required residual norm [N].
         tolerance: f64,
+        /// Last correction relative to the increment, ‖δu‖/‖Δu‖.
+        correction: f64,
+        /// Its tolerance.
+        correction_tolerance: f64,
     },
     /// The tangent stiffness could not be factorised.
     #[error("step {step}: the tangent stiffness is singular ({detail})")]
@@ -90,6 +95,24 @@ pub enum SolveError {
         step: usize,
         /// Where / why.
         detail: String,
+    },
+    /// The arc-length constraint has no real root (the arc does not cut the equilibrium path).
+    #[error("step {step}: the arc-length equation has no real root at iteration {iteration}")]
+    NoArcRoot {
+        /// 1-based step number.
+        step: usize,
+        /// Iteration.
+        iteration: usize,
+    },
+    /// Every allowed cut of an increment failed.
+    #[error("{last} (after halving the increment down to {fraction:.3e} of its nominal size)")]
+    CutsExhausted {
+        /// The failure of the smallest increment.
+        last: Box<SolveError>,
+        /// Cuts tried.
+        cuts: u32,
+        /// Size of the last try relative to the nominal increment.
+        fraction: f64,
     },
     /// A state produced NaN or infinity.
     #[error("step {step}: {what} is not finite")]

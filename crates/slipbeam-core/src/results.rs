@@ -129,8 +129,10 @@ pub struct Results {
     pub restraints: Vec<Restraint>,
     /// Converged steps in order.
     pub steps: Vec<StepResult>,
-    /// Why the analysis stopped before its target, if it did.
+    /// Why the analysis stopped before its target, if it failed.
     pub stopped: Option<SolveError>,
+    /// Why the analysis ended (target reached, load drop, max steps, or the failure).
+    pub ended: String,
 }
 
 impl Results {
@@ -156,7 +158,14 @@ impl Results {
             restraints,
             steps: Vec::new(),
             stopped: None,
+            ended: String::new(),
         }
+    }
+
+    /// Records a failure that ends the analysis.
+    pub fn fail(&mut self, e: SolveError) {
+        self.ended = format!("stopped: {e}");
+        self.stopped = Some(e);
     }
 
     /// The last converged step.

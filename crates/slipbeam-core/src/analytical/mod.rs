@@ -1,4 +1,5 @@
 //! Closed-form solutions used by the tests and offered to users.
 
 pub mod newmark;
+pub mod plastic;
 pub mod two_span;

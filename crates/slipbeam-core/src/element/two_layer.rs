@@ -68,7 +68,7 @@ pub struct ConnectorPoint {
 }
 
 /// Two-layer element with its integration-point states.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct TwoLayerElement {
     geom: ElementGeometry,
     axial: AxialInterpolation,
@@ -139,24 +139,44 @@ impl TwoLayerElement {
         Ok(())
     }
 
-    /// Inner Newton on the bubble DOFs, starting from the current trial values.
+    /// Inner Newton on the bubble DOFs, starting from the current trial values, with
+    /// backtracking (the step is halved while it does not reduce the internal residual: the
+    /// internal problem is non-smooth with yielding, cracking and softening fibres).
     fn solve_bubbles(
         &mut self,
         q: &mut [f64; ALL],
         f14: &mut [f64; ALL],
         k14: &mut [[f64; ALL]; ALL],
     ) -> Result<(), ElementError> {
+        let eval = |el: &mut Self, q: &mut [f64; ALL], f: &mut [f64; ALL], k: &mut [[f64; ALL]; ALL]| {
+            q[12] = el.bubble[0];
+            q[13] = el.bubble[1];
+            el.integrate(q, f, k, true);
+            let scale = f.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+            (f[12].abs().max(f[13].abs()), scale)
+        };
+        let (mut res, mut scale) = eval(self, q, f14, k14);
         for _ in 0..MAX_INNER {
-            q[12] = self.bubble[0];
-            q[13] = self.bubble[1];
-            self.integrate(q, f14, k14, true);
-            let scale = f14.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-            if f14[12].abs().max(f14[13].abs()) <= INNER_TOL * scale {
+            if res <= INNER_TOL * scale {
                 return Ok(());
             }
             let d = bubble_correction(f14, k14).ok_or(ElementError::SingularBubble)?;
-            self.bubble[0] += d[0];
-            self.bubble[1] += d[1];
+            let start = self.bubble;
+            let mut step = 1.0;
+            loop {
+                self.bubble = [start[0] + step * d[0], start[1] + step * d[1]];
+                let (r, sc) = eval(self, q, f14, k14);
+                if r < res || step < 1e-3 {
+                    (res, scale) = (r, sc);
+                    break;
+                }
+                step *= 0.5;
+            }
+        }
+        if res <= 1e-9 * scale {
+            // converged to well below what the global Newton can see (f_c is corrected by
+            // −K_ei K_ii⁻¹ r_i to first order)
+            return Ok(());
         }
         Err(ElementError::BubbleNotConverged)
     }

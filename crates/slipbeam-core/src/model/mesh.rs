@@ -74,6 +74,7 @@ fn key_points(spec: &ModelSpec, ends: &[f64], length: f64) -> Vec<f64> {
             }
         }
     }
+    keys.extend(spec.analysis.dofs().iter().map(|d| d.x));
     let t = tol(length);
     keys.iter_mut().for_each(|x| *x = x.clamp(0.0, length));
     keys.sort_by(f64::total_cmp);

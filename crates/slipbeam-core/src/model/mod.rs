@@ -8,6 +8,7 @@ pub mod mechanism;
 pub mod mesh;
 pub mod sections;
 mod validate;
+mod validate_analysis;
 mod validate_connection;
 mod validate_section;
 

@@ -1,14 +1,12 @@
 //! Field-by-field validation of a [`ModelSpec`]: every problem is reported with its path.
 
-use super::limits::{MAX_ELEMENTS, MAX_STEPS};
+use super::limits::MAX_ELEMENTS;
+use super::validate_analysis::check_analysis;
 use super::validate_connection::check_connection;
 use super::validate_section::check_layer;
 use crate::element::quadrature::MAX_POINTS;
 use crate::error::Issue;
-use crate::spec::{
-    AnalysisSpec, LoadControlSpec, LoadSpec, MeshSpec, ModelSpec, PointLoadSpec, QuadratureRule, SupportSpec,
-    UniformLoadSpec,
-};
+use crate::spec::{LoadSpec, MeshSpec, ModelSpec, PointLoadSpec, QuadratureRule, SupportSpec, UniformLoadSpec};
 
 /// Collects issues with their paths.
 #[derive(Default)]
@@ -135,7 +133,7 @@ pub(super) fn check(spec: &ModelSpec) -> Vec<Issue> {
     }
     check_mesh(&mut c, &spec.mesh, spec);
     check_integration(&mut c, spec);
-    check_analysis(&mut c, &spec.analysis);
+    check_analysis(&mut c, &spec.analysis, length);
     c.issues
 }
 
@@ -215,36 +213,5 @@ fn check_integration(c: &mut Checker, spec: &ModelSpec) {
             "element.integration.points",
             format!("must be between {min} and {MAX_POINTS} for {name}, got {}", ig.points),
         );
-    }
-}
-
-fn check_analysis(c: &mut Checker, a: &AnalysisSpec) {
-    match *a {
-        AnalysisSpec::LoadControl(LoadControlSpec {
-            steps,
-            target,
-            max_iterations,
-            tolerance,
-        }) => {
-            if steps == 0 || steps > MAX_STEPS {
-                c.push(
-                    "analysis.steps",
-                    format!("must be between 1 and {MAX_STEPS}, got {steps}"),
-                );
-            }
-            c.finite("analysis.target", target);
-            if max_iterations == 0 || max_iterations > 1000 {
-                c.push(
-                    "analysis.max_iterations",
-                    format!("must be between 1 and 1000, got {max_iterations}"),
-                );
-            }
-            if !(tolerance.is_finite() && tolerance > 0.0 && tolerance < 1.0) {
-                c.push(
-                    "analysis.tolerance",
-                    format!("must be a number in (0, 1), got {tolerance}"),
-                );
-            }
-        }
     }
 }

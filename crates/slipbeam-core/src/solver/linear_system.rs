@@ -27,6 +27,7 @@ pub struct SparseSystem {
     argsort: Argsort<usize>,
     lu_symbolic: SymbolicLu<usize>,
     entries: Vec<(usize, usize)>,
+    lu: Option<Lu<usize, f64>>,
     /// Values in the order of the entries given to [`SparseSystem::new`] (duplicates summed).
     pub values: Vec<f64>,
 }
@@ -44,6 +45,7 @@ impl SparseSystem {
             argsort,
             lu_symbolic,
             entries: entries.to_vec(),
+            lu: None,
             values: vec![0.0; entries.len()],
         })
     }
@@ -58,14 +60,26 @@ impl SparseSystem {
         self.entries.iter().zip(&self.values).map(|(&(r, c), &v)| (r, c, v))
     }
 
-    /// Factorises the current values and solves for `rhs` in place.
-    pub fn solve(&self, rhs: &mut [f64]) -> Result<(), LinearError> {
+    /// Factorises the current values (kept for [`SparseSystem::solve_in_place`]).
+    pub fn factor(&mut self) -> Result<(), LinearError> {
+        self.lu = None;
         let mat = SparseColMat::new_from_argsort(self.symbolic.clone(), &self.argsort, &self.values)
             .map_err(|e| LinearError::Other(format!("{e:?}")))?;
         let lu = Lu::try_new_with_symbolic(self.lu_symbolic.clone(), mat.as_ref()).map_err(|e| match e {
             faer::sparse::linalg::LuError::SymbolicSingular { index } => LinearError::Singular(index),
             other => LinearError::Other(format!("{other:?}")),
         })?;
+        self.lu = Some(lu);
+        Ok(())
+    }
+
+    /// Solves with the last factorisation, in place; fails if there is none or the solution is
+    /// not finite (a numerically singular matrix).
+    pub fn solve_in_place(&self, rhs: &mut [f64]) -> Result<(), LinearError> {
+        let lu = self
+            .lu
+            .as_ref()
+            .ok_or_else(|| LinearError::Other("no factorisation".into()))?;
         let n = self.n;
         lu.solve_in_place(MatMut::from_column_major_slice_mut(rhs, n, 1));
         if rhs.iter().all(|v| v.is_finite()) {

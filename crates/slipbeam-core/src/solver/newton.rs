@@ -1,23 +1,37 @@
-//! Newton–Raphson for one increment with a fixed external load:
-//! r(u) = F_ext − F_int(u) on the free DOFs, K δu = r, u ← u + δu, until
-//! ‖r‖ ≤ tol · max(‖F_ext‖, ‖R‖, 1 N) (R = support reactions; theory.md §7).
+//! Newton–Raphson for one increment under a path constraint (theory.md §7):
+//! r(u, λ) = λ F_ref − F_int(u) on the free DOFs; each iteration solves K δu_R = r and, when λ is
+//! an unknown, K δu_F = F_ref, then δu = δu_R + δλ δu_F with δλ from the constraint:
 //!
-//! Moments enter every norm divided by the mean element length ℓ (a nodal moment M is worth a
-//! couple of forces M/ℓ over an element), so that forces [N] and moments [N·mm] are measured in
-//! one unit. Without it, the round-off floor of the moment residuals of stiff connections
-//! (∝ ε_machine · k_v ℓ³ θ) would dominate and stall the iteration.
+//! * load control: δλ = 0 (λ is set by the caller);
+//! * displacement control (Batoz & Dhatt 1979): u_c must reach its target,
+//!   δλ = (u_c* − u_c − δu_R,c)/δu_F,c;
+//! * arc length (Crisfield 1981, cylindrical): ‖Δu + δu‖ = Δl, the quadratic
+//!   a₁δλ² + a₂δλ + a₃ = 0 with a₁ = δu_F·δu_F, a₂ = 2δu_F·(Δu + δu_R),
+//!   a₃ = (Δu + δu_R)·(Δu + δu_R) − Δl²; the root whose Δu turns least is taken; the predictor
+//!   δλ = ±Δl/‖δu_F‖ keeps the direction of the previous increment.
+//!
+//! Units in norms: moments and rotations are weighted by the mean element length ℓ
+//! (M/ℓ in force norms, θ·ℓ in displacement norms), so one norm measures N and N·mm (mm and rad)
+//! alike. Without it, the round-off of the moment residuals of stiff connections (∝ ε k_v ℓ³ θ)
+//! would dominate and stall the iteration.
+//!
+//! Convergence: ‖r‖ ≤ tol · max(‖λF_ref‖, ‖R‖, 1 N) and ‖δu‖ ≤ tol_u ‖Δu‖ (the last
+//! correction against the whole increment); the second test is waived when the residual is 1000
+//! times below its tolerance (a linear step is exact after one solve).
 
 use super::assembly::Structure;
 use super::linear_system::LinearError;
 use crate::error::SolveError;
 
-/// Iteration limits and tolerance.
+/// Iteration limits and tolerances.
 #[derive(Debug, Clone, Copy)]
 pub struct NewtonSettings {
     /// Maximum corrections per increment.
     pub max_iterations: usize,
     /// Relative residual tolerance.
     pub tolerance: f64,
+    /// Relative correction tolerance.
+    pub displacement_tolerance: f64,
 }
 
 /// How an increment converged.
@@ -25,14 +39,41 @@ pub struct NewtonSettings {
 pub struct StepReport {
     /// Number of linear solves (corrections).
     pub iterations: usize,
-    /// Relative residual ‖r‖ / max(‖F_ext‖, ‖R‖, 1 N) before each correction and at convergence.
+    /// Relative residual ‖r‖ / max(‖λF‖, ‖R‖, 1 N) before each correction and at convergence.
     pub residuals: Vec<f64>,
+    /// How many times the increment was halved before it converged.
+    pub cuts: u32,
+}
+
+/// The path constraint of an increment.
+#[derive(Debug, Clone, Copy)]
+pub enum Constraint<'a> {
+    /// λ fixed.
+    Load,
+    /// Global DOF `dof` must reach `target`.
+    Displacement {
+        /// Global DOF index (free).
+        dof: usize,
+        /// Value to reach.
+        target: f64,
+    },
+    /// Cylindrical arc of length `dl` from the committed state; `previous` is the last converged
+    /// increment (empty at the first step), `sign` the predictor direction when there is none.
+    Arc {
+        /// Arc length (weighted norm of Δu).
+        dl: f64,
+        /// Previous converged increment Δu (global DOFs) or empty.
+        previous: &'a [f64],
+        /// Predictor sign when `previous` is empty.
+        sign: f64,
+    },
 }
 
 /// Work vectors reused across iterations and steps.
 pub struct Workspace {
     f_int: Vec<f64>,
-    rhs: Vec<f64>,
+    r: Vec<f64>,
+    du_f: Vec<f64>,
 }
 
 impl Workspace {
@@ -40,7 +81,8 @@ impl Workspace {
     pub fn new(n_dofs: usize, n_eq: usize) -> Self {
         Self {
             f_int: vec![0.0; n_dofs],
-            rhs: vec![0.0; n_eq],
+            r: vec![0.0; n_eq],
+            du_f: vec![0.0; n_eq],
         }
     }
 
@@ -50,38 +92,38 @@ impl Workspace {
     }
 }
 
-/// Solves one increment in place. On error the element trial states are left as they are; the
-/// caller reverts them.
-pub fn solve_step(
+/// The committed state an increment starts from.
+pub struct Start<'a> {
+    /// Displacements (global DOFs).
+    pub u: &'a [f64],
+    /// Load factor.
+    pub lambda: f64,
+}
+
+/// Solves one increment in place: `u`, `lambda` enter as the start of the iteration (for load
+/// control λ is already the new value) and leave converged. On error the element trial states
+/// are left as they are; the caller reverts them.
+#[allow(clippy::too_many_arguments)]
+pub fn solve_increment(
     st: &mut Structure,
-    u: &mut [f64],
-    f_ext: &[f64],
-    settings: NewtonSettings,
     ws: &mut Workspace,
+    start: &Start<'_>,
+    u: &mut [f64],
+    lambda: &mut f64,
+    f_ref: &[f64],
+    constraint: Constraint<'_>,
+    settings: NewtonSettings,
     step: usize,
-    load_factor: f64,
 ) -> Result<StepReport, SolveError> {
     let mut report = StepReport::default();
+    let mut last_du = f64::INFINITY;
     let mut it = 0;
     loop {
         st.assemble(u, &mut ws.f_int, true).map_err(|e| SolveError::Singular {
             step,
             detail: format!("element {} failed: {}", e.element + 1, e.reason),
         })?;
-        let (mut r2, mut fext2, mut reac2) = (0.0, 0.0, 0.0);
-        for (d, (&fi, &fe)) in ws.f_int.iter().zip(f_ext).enumerate() {
-            let w = st.norm_weight(d);
-            fext2 += (w * fe).powi(2);
-            match st.equation(d) {
-                Some(q) => {
-                    ws.rhs[q] = fe - fi;
-                    r2 += (w * (fe - fi)).powi(2);
-                }
-                None => reac2 += (w * (fi - fe)).powi(2),
-            }
-        }
-        let reference = fext2.sqrt().max(reac2.sqrt()).max(1.0);
-        let norm = r2.sqrt();
+        let (norm, reference) = residual(st, ws, f_ref, *lambda);
         if !norm.is_finite() {
             return Err(SolveError::NonFinite {
                 step,
@@ -89,34 +131,169 @@ pub fn solve_step(
             });
         }
         report.residuals.push(norm / reference);
-        if norm <= settings.tolerance * reference {
+        let total = weighted_distance(st, u, start.u);
+        let small_correction = last_du <= settings.displacement_tolerance * total;
+        if it > 0
+            && norm <= settings.tolerance * reference
+            && (small_correction || norm <= 1e-3 * settings.tolerance * reference)
+        {
             report.iterations = it;
             return Ok(report);
         }
         if it == settings.max_iterations {
             return Err(SolveError::NotConverged {
                 step,
-                load_factor,
+                load_factor: *lambda,
                 iterations: it,
                 residual: norm,
                 tolerance: settings.tolerance * reference,
+                correction: last_du / total.max(f64::MIN_POSITIVE),
+                correction_tolerance: settings.displacement_tolerance,
             });
         }
-        st.system.solve(&mut ws.rhs).map_err(|e| SolveError::Singular {
-            step,
-            detail: match e {
-                LinearError::Singular(q) => {
-                    format!("no stiffness against {}", st.describe_equation(q))
+        st.system.factor().map_err(|e| singular(st, step, e))?;
+        st.system.solve_in_place(&mut ws.r).map_err(|e| singular(st, step, e))?;
+        let dlambda = match constraint {
+            Constraint::Load => 0.0,
+            _ => {
+                for (d, &f) in f_ref.iter().enumerate() {
+                    if let Some(q) = st.equation(d) {
+                        ws.du_f[q] = f;
+                    }
                 }
-                LinearError::NonFinite => "the solution is not finite".into(),
-                LinearError::Other(m) => m,
-            },
-        })?;
+                st.system
+                    .solve_in_place(&mut ws.du_f)
+                    .map_err(|e| singular(st, step, e))?;
+                load_factor_correction(st, ws, start, u, constraint, it, step)?
+            }
+        };
+        let mut du2 = 0.0;
         for (d, ud) in u.iter_mut().enumerate() {
             if let Some(q) = st.equation(d) {
-                *ud += ws.rhs[q];
+                let du = ws.r[q]
+                    + dlambda
+                        * if matches!(constraint, Constraint::Load) {
+                            0.0
+                        } else {
+                            ws.du_f[q]
+                        };
+                *ud += du;
+                du2 += (du / st.norm_weight(d)).powi(2);
             }
         }
+        *lambda += dlambda;
+        last_du = du2.sqrt();
         it += 1;
+    }
+}
+
+/// Fills `ws.r` with the free part of λF_ref − F_int and returns (‖r‖, reference), weighted.
+fn residual(st: &Structure, ws: &mut Workspace, f_ref: &[f64], lambda: f64) -> (f64, f64) {
+    let (mut r2, mut fext2, mut reac2) = (0.0, 0.0, 0.0);
+    for (d, (&fi, &fr)) in ws.f_int.iter().zip(f_ref).enumerate() {
+        let (w, fe) = (st.norm_weight(d), lambda * fr);
+        fext2 += (w * fe).powi(2);
+        match st.equation(d) {
+            Some(q) => {
+                ws.r[q] = fe - fi;
+                r2 += (w * (fe - fi)).powi(2);
+            }
+            None => reac2 += (w * (fi - fe)).powi(2),
+        }
+    }
+    (r2.sqrt(), fext2.sqrt().max(reac2.sqrt()).max(1.0))
+}
+
+/// Weighted ‖u − u0‖ over the free DOFs (rotations × ℓ).
+fn weighted_distance(st: &Structure, u: &[f64], u0: &[f64]) -> f64 {
+    u.iter()
+        .zip(u0)
+        .enumerate()
+        .filter(|(d, _)| st.equation(*d).is_some())
+        .map(|(d, (a, b))| ((a - b) / st.norm_weight(d)).powi(2))
+        .sum::<f64>()
+        .sqrt()
+}
+
+/// δλ of the displacement or arc-length constraint (ws.r = δu_R, ws.du_f = δu_F).
+fn load_factor_correction(
+    st: &Structure,
+    ws: &Workspace,
+    start: &Start<'_>,
+    u: &[f64],
+    constraint: Constraint<'_>,
+    it: usize,
+    step: usize,
+) -> Result<f64, SolveError> {
+    match constraint {
+        Constraint::Load => Ok(0.0),
+        Constraint::Displacement { dof, target } => {
+            let q = st.equation(dof).ok_or(SolveError::Singular {
+                step,
+                detail: "the controlled DOF is restrained".into(),
+            })?;
+            let scale = ws.du_f.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+            if ws.du_f[q].is_nan() || ws.du_f[q].abs() <= 1e-12 * scale {
+                return Err(SolveError::Singular {
+                    step,
+                    detail: format!(
+                        "the controlled DOF ({}) does not move under the reference load",
+                        st.describe_equation(q)
+                    ),
+                });
+            }
+            Ok((target - u[dof] - ws.r[q]) / ws.du_f[q])
+        }
+        Constraint::Arc { dl, previous, sign } => {
+            let (mut ff, mut fa, mut aa, mut fp, mut ap) = (0.0, 0.0, 0.0, 0.0, 0.0);
+            for (d, (&ud, &u0)) in u.iter().zip(start.u).enumerate() {
+                let Some(q) = st.equation(d) else { continue };
+                let w2 = st.norm_weight(d).powi(-2);
+                let a = ud - u0 + ws.r[q];
+                let f = ws.du_f[q];
+                let p = if it == 0 {
+                    previous.get(d).copied().unwrap_or(0.0)
+                } else {
+                    ud - u0
+                };
+                ff += w2 * f * f;
+                fa += w2 * f * a;
+                aa += w2 * a * a;
+                fp += w2 * f * p;
+                ap += w2 * a * p;
+            }
+            if it == 0 {
+                let dir = if previous.is_empty() || fp == 0.0 {
+                    sign
+                } else {
+                    fp.signum()
+                };
+                return Ok(dir * dl / ff.sqrt());
+            }
+            let (a1, a2, a3) = (ff, 2.0 * fa, aa - dl * dl);
+            let disc = a2 * a2 - 4.0 * a1 * a3;
+            if disc < 0.0 || a1 <= 0.0 {
+                return Err(SolveError::NoArcRoot { step, iteration: it });
+            }
+            let roots = [(-a2 + disc.sqrt()) / (2.0 * a1), (-a2 - disc.sqrt()) / (2.0 * a1)];
+            // Δu_new·Δu_old = (a + δλ f)·p
+            let score = |l: f64| ap + l * fp;
+            Ok(if score(roots[0]) >= score(roots[1]) {
+                roots[0]
+            } else {
+                roots[1]
+            })
+        }
+    }
+}
+
+fn singular(st: &Structure, step: usize, e: LinearError) -> SolveError {
+    SolveError::Singular {
+        step,
+        detail: match e {
+            LinearError::Singular(q) => format!("no stiffness against {}", st.describe_equation(q)),
+            LinearError::NonFinite => "the solution is not finite (a numerically singular tangent)".into(),
+            LinearError::Other(m) => m,
+        },
     }
 }

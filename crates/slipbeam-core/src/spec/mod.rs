@@ -14,7 +14,7 @@ mod mesh;
 mod support;
 pub(crate) mod tagged;
 
-pub use analysis::{AnalysisSpec, LoadControlSpec};
+pub use analysis::{AnalysisSpec, ArcLengthSpec, DisplacementControlSpec, DofSpec, LoadControlSpec, NewtonSpec};
 pub use connection::{
     ConnectionSpec, ElasticPlasticSpec, HardeningSpec, LinearLawSpec, OllgaardSpec, Placement, PointsSpec,
     ShearLawSpec, StudsSpec, TensionPlasticSpec, UpliftLawSpec,

@@ -1,0 +1,298 @@
+//! The analysis driver: increments along the load path under load, displacement or arc-length
+//! control, with automatic step cutting and stop conditions (theory.md §7).
+//!
+//! * An increment that fails (no convergence, singular tangent, no arc root) reverts every trial
+//!   state and is retried at half its size, down to 2^−max_cuts of the nominal increment; after
+//!   three consecutive easy increments (≤ 4 iterations) the size grows ×1.5 back towards the
+//!   nominal one.
+//! * The analysis ends when the target is reached, at `max_steps` (arc length), when λ falls below
+//!   (1 − `stop_at_load_drop`) × its peak, or when an increment cannot be solved even at the
+//!   smallest size: the converged steps are kept in every case, and `Results::ended` says why.
+
+use super::assembly::Structure;
+use super::newton::{solve_increment, Constraint, NewtonSettings, Start, Workspace};
+use crate::element::Transform;
+use crate::error::SolveError;
+use crate::model::dofs::index;
+use crate::model::Model;
+use crate::results::{Results, StepResult};
+use crate::spec::{AnalysisSpec, DofSpec};
+
+/// Iterations at or below which an increment counts as easy.
+const EASY_ITERATIONS: usize = 4;
+
+/// Runs the analysis of `model`.
+pub fn analyse(model: &Model) -> Results {
+    let mut results = Results::new(model);
+    let mut st = match Structure::new(model, Transform::Linear) {
+        Ok(st) => st,
+        Err(e) => {
+            results.fail(SolveError::Singular {
+                step: 0,
+                detail: format!("{e:?}"),
+            });
+            return results;
+        }
+    };
+    let mut run = Run::new(model, &st);
+    let outcome = run.go(model, &mut st, &mut results);
+    match outcome {
+        Ok(reason) => results.ended = reason,
+        Err(e) => results.fail(e),
+    }
+    results
+}
+
+/// State of a running analysis.
+struct Run {
+    ws: Workspace,
+    u: Vec<f64>,
+    lambda: f64,
+    previous: Vec<f64>,
+    peak: f64,
+    settings: NewtonSettings,
+}
+
+impl Run {
+    fn new(model: &Model, st: &Structure) -> Self {
+        let n = model.n_dofs();
+        let ns = model.analysis.newton();
+        Self {
+            ws: Workspace::new(n, st.n_equations()),
+            u: vec![0.0; n],
+            lambda: 0.0,
+            previous: Vec::new(),
+            peak: 0.0,
+            settings: NewtonSettings {
+                max_iterations: ns.max_iterations,
+                tolerance: ns.tolerance,
+                displacement_tolerance: ns.displacement_tolerance,
+            },
+        }
+    }
+
+    /// Runs to the end; returns why it ended, or the failure.
+    fn go(&mut self, model: &Model, st: &mut Structure, results: &mut Results) -> Result<String, SolveError> {
+        let max_cuts = model.analysis.newton().max_cuts;
+        let drop = model.analysis.newton().stop_at_load_drop;
+        let (mut size, mut cuts, mut easy) = (1.0_f64, 0_u32, 0_usize);
+        let mut dl = 0.0;
+        let mut step = 0;
+        loop {
+            // Remaining distance to the target, or None for arc length (no fixed end).
+            if let Some(done) = self.finished(model, results.steps.len()) {
+                return Ok(done);
+            }
+            step += 1;
+            let u0 = self.u.clone();
+            let lambda0 = self.lambda;
+            let attempt = self.increment(model, st, &u0, lambda0, size, &mut dl, step);
+            match attempt {
+                Ok(mut report) => {
+                    st.commit();
+                    report.cuts = cuts;
+                    let f_ext: Vec<f64> = model.load.iter().map(|f| self.lambda * f).collect();
+                    results.steps.push(StepResult::capture(
+                        st,
+                        model,
+                        self.lambda,
+                        report.clone(),
+                        &self.u,
+                        self.ws.internal_force(),
+                        &f_ext,
+                    ));
+                    self.previous = self.u.iter().zip(&u0).map(|(a, b)| a - b).collect();
+                    easy = if report.iterations <= EASY_ITERATIONS {
+                        easy + 1
+                    } else {
+                        0
+                    };
+                    cuts = 0;
+                    if easy >= 3 && size < 1.0 {
+                        size = (size * 1.5).min(1.0);
+                        easy = 0;
+                    }
+                    if let AnalysisSpec::ArcLength(a) = &model.analysis {
+                        let ratio = (a.desired_iterations as f64 / report.iterations.max(1) as f64).sqrt();
+                        dl *= ratio.clamp(0.5, 2.0);
+                    }
+                    self.peak = self.peak.max(self.lambda.abs());
+                    if let Some(d) = drop {
+                        if self.lambda.abs() < (1.0 - d) * self.peak {
+                            return Ok(format!(
+                                "the load factor fell to {:.4} after the peak {:.4} (stop_at_load_drop = {d})",
+                                self.lambda, self.peak
+                            ));
+                        }
+                    }
+                }
+                Err(e) => {
+                    st.revert();
+                    self.u = u0;
+                    self.lambda = lambda0;
+                    step -= 1;
+                    if size * 0.5 < 0.5_f64.powi(max_cuts as i32) {
+                        return Err(SolveError::CutsExhausted {
+                            last: Box::new(e),
+                            cuts,
+                            fraction: size,
+                        });
+                    }
+                    cuts += 1;
+                    easy = 0;
+                    size *= 0.5;
+                    if matches!(model.analysis, AnalysisSpec::ArcLength(_)) {
+                        dl *= 0.5;
+                    }
+                }
+            }
+        }
+    }
+
+    /// Why the analysis is finished, if it is.
+    fn finished(&self, model: &Model, steps: usize) -> Option<String> {
+        match &model.analysis {
+            AnalysisSpec::LoadControl(s) => (self.lambda.abs() >= s.target.abs() * (1.0 - 1e-12))
+                .then(|| format!("target load factor {} reached", s.target)),
+            AnalysisSpec::DisplacementControl(s) => {
+                let u = self.u[global(model, &s.control)];
+                (u.abs() >= s.target.abs() * (1.0 - 1e-12)).then(|| format!("target displacement {} reached", s.target))
+            }
+            AnalysisSpec::ArcLength(s) => {
+                if let Some(t) = s.target_load_factor {
+                    if self.lambda.abs() >= t.abs() {
+                        return Some(format!("target load factor {t} reached"));
+                    }
+                }
+                if let (Some(c), Some(t)) = (&s.control, s.target_displacement) {
+                    if self.u[global(model, c)].abs() >= t.abs() {
+                        return Some(format!("target displacement {t} reached"));
+                    }
+                }
+                (steps >= s.max_steps).then(|| format!("max_steps = {} increments done", s.max_steps))
+            }
+        }
+    }
+
+    /// One increment of relative size `size`.
+    #[allow(clippy::too_many_arguments)]
+    fn increment(
+        &mut self,
+        model: &Model,
+        st: &mut Structure,
+        u0: &[f64],
+        lambda0: f64,
+        size: f64,
+        dl: &mut f64,
+        step: usize,
+    ) -> Result<crate::solver::StepReport, SolveError> {
+        let start = Start { u: u0, lambda: lambda0 };
+        let f = &model.load;
+        match &model.analysis {
+            AnalysisSpec::LoadControl(s) => {
+                let nominal = s.target / s.steps as f64;
+                let next = lambda0 + nominal * size;
+                self.lambda = if (next - s.target) * nominal.signum() > 0.0 {
+                    s.target
+                } else {
+                    next
+                };
+                solve_increment(
+                    st,
+                    &mut self.ws,
+                    &start,
+                    &mut self.u,
+                    &mut self.lambda,
+                    f,
+                    Constraint::Load,
+                    self.settings,
+                    step,
+                )
+            }
+            AnalysisSpec::DisplacementControl(s) => {
+                let dof = global(model, &s.control);
+                let nominal = s.target / s.steps as f64;
+                let next = u0[dof] + nominal * size;
+                let target = if (next - s.target) * nominal.signum() > 0.0 {
+                    s.target
+                } else {
+                    next
+                };
+                let c = Constraint::Displacement { dof, target };
+                solve_increment(
+                    st,
+                    &mut self.ws,
+                    &start,
+                    &mut self.u,
+                    &mut self.lambda,
+                    f,
+                    c,
+                    self.settings,
+                    step,
+                )
+            }
+            AnalysisSpec::ArcLength(s) => {
+                if *dl == 0.0 {
+                    *dl = initial_arc(st, &mut self.ws, f, s.initial_load_factor, step)?;
+                }
+                let c = Constraint::Arc {
+                    dl: *dl,
+                    previous: &self.previous,
+                    sign: s.initial_load_factor.signum(),
+                };
+                solve_increment(
+                    st,
+                    &mut self.ws,
+                    &start,
+                    &mut self.u,
+                    &mut self.lambda,
+                    f,
+                    c,
+                    self.settings,
+                    step,
+                )
+            }
+        }
+    }
+}
+
+/// Δl = |Δλ₁| ‖K₀⁻¹ F_ref‖ (weighted) at the virgin tangent.
+fn initial_arc(
+    st: &mut Structure,
+    ws: &mut Workspace,
+    f: &[f64],
+    dlambda: f64,
+    step: usize,
+) -> Result<f64, SolveError> {
+    let u = vec![0.0; f.len()];
+    let mut fi = vec![0.0; f.len()];
+    st.assemble(&u, &mut fi, true)
+        .map_err(|e| SolveError::Singular { step, detail: e.reason })?;
+    st.system.factor().map_err(|e| SolveError::Singular {
+        step,
+        detail: format!("{e:?}"),
+    })?;
+    let mut rhs = vec![0.0; st.n_equations()];
+    for (d, &fd) in f.iter().enumerate() {
+        if let Some(q) = st.equation(d) {
+            rhs[q] = fd;
+        }
+    }
+    st.system.solve_in_place(&mut rhs).map_err(|e| SolveError::Singular {
+        step,
+        detail: format!("{e:?}"),
+    })?;
+    st.revert();
+    let _ = ws;
+    let norm: f64 = (0..f.len())
+        .filter_map(|d| st.equation(d).map(|q| (rhs[q] / st.norm_weight(d)).powi(2)))
+        .sum::<f64>()
+        .sqrt();
+    Ok(dlambda.abs() * norm)
+}
+
+/// Global index of a DOF given by position (the mesh has a node there).
+fn global(model: &Model, d: &DofSpec) -> usize {
+    let node = model.mesh.node_at(d.x).unwrap_or(0);
+    index(node, d.layer, d.dof)
+}
