@@ -5,8 +5,10 @@
 
 use crate::element::PointState;
 use crate::error::SolveError;
+use crate::material::{Status, UniaxialLaw};
 use crate::model::dofs::{describe, PER_NODE};
 use crate::model::Model;
+use crate::section::Section;
 use crate::solver::{StepReport, Structure};
 use crate::spec::{DofName, LayerName};
 
@@ -53,6 +55,50 @@ pub struct PointResult {
     pub state: PointState,
 }
 
+/// A connector's state at a converged step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ConnectorResult {
+    /// Element index.
+    pub element: usize,
+    /// Position [mm].
+    pub x: f64,
+    /// Slip [mm].
+    pub slip: f64,
+    /// Gap [mm].
+    pub gap: f64,
+    /// Shear: per unit length [N/mm] (smeared) or per stud [N] (discrete).
+    pub shear: f64,
+    /// Normal force, same units (> 0 resists separation).
+    pub normal: f64,
+    /// Shear law status.
+    pub shear_status: Status,
+    /// Uplift law status.
+    pub uplift_status: Status,
+}
+
+/// Fibre strains, stresses and statuses of one layer at all integration points, point by point
+/// (element-major), fibre by fibre in the order of [`Results::fibers_a`] / `fibers_b`.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct FiberField {
+    /// Strains.
+    pub strain: Vec<f64>,
+    /// Stresses [MPa].
+    pub stress: Vec<f64>,
+    /// Status of each fibre.
+    pub status: Vec<Status>,
+}
+
+/// A fibre of the layout shared by all integration points.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FiberInfo {
+    /// Height above the layer's reference axis [mm].
+    pub y: f64,
+    /// Area [mm²].
+    pub area: f64,
+    /// True for concrete fibres.
+    pub concrete: bool,
+}
+
 /// One converged step.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StepResult {
@@ -66,6 +112,12 @@ pub struct StepResult {
     pub points: Vec<PointResult>,
     /// Reaction at each restrained DOF (same order as [`Results::restraints`]) [N, N·mm].
     pub reactions: Vec<f64>,
+    /// Connector states.
+    pub connectors: Vec<ConnectorResult>,
+    /// Fibres of the steel (empty for an elastic section).
+    pub fibers_a: FiberField,
+    /// Fibres of the concrete layer.
+    pub fibers_b: FiberField,
 }
 
 impl StepResult {
@@ -106,14 +158,79 @@ impl StepResult {
             );
         }
         let reactions = model.restrained.iter().map(|&d| f_int[d] - f_ext[d]).collect();
+        let (mut connectors, mut fibers_a, mut fibers_b) = (Vec::new(), FiberField::default(), FiberField::default());
+        for (e, el) in st.elements.iter().enumerate() {
+            let g = el.geometry();
+            for cp in el.connectors() {
+                let c = &cp.connector;
+                let [shear, normal] = c.force();
+                let (slip, gap) = c.strains();
+                let (shear_status, uplift_status) = c.status();
+                connectors.push(ConnectorResult {
+                    element: e,
+                    x: g.x_start + cp.xi * g.length,
+                    slip,
+                    gap,
+                    shear,
+                    normal,
+                    shear_status,
+                    uplift_status,
+                });
+            }
+            let (sa, sb) = el.sections();
+            sa.iter().for_each(|s| fibers_a.push(s));
+            sb.iter().for_each(|s| fibers_b.push(s));
+        }
         Self {
             load_factor,
             newton,
             nodes,
             points,
             reactions,
+            connectors,
+            fibers_a,
+            fibers_b,
         }
     }
+}
+
+fn layout(s: &Section) -> Vec<FiberInfo> {
+    match s {
+        Section::Elastic(_) => Vec::new(),
+        Section::Fiber(f) => f
+            .fibers()
+            .iter()
+            .enumerate()
+            .map(|(i, fb)| FiberInfo {
+                y: fb.y,
+                area: fb.area,
+                concrete: matches!(f.law_of(i), UniaxialLaw::Concrete(_)),
+            })
+            .collect(),
+    }
+}
+
+impl FiberField {
+    fn push(&mut self, s: &Section) {
+        if let Section::Fiber(f) = s {
+            for (i, st) in f.fiber_states().iter().enumerate() {
+                self.strain.push(st.eps);
+                self.stress.push(st.sig);
+                self.status.push(f.law_of(i).status(st));
+            }
+        }
+    }
+}
+
+/// Something that happened for the first time along the path.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Event {
+    /// 0-based index of the converged step.
+    pub step: usize,
+    /// Load factor of that step.
+    pub load_factor: f64,
+    /// What happened ("steel yields", "concrete cracks", …) and where (x [mm]).
+    pub what: String,
 }
 
 /// The outcome of an analysis.
@@ -133,6 +250,12 @@ pub struct Results {
     pub stopped: Option<SolveError>,
     /// Why the analysis ended (target reached, load drop, max steps, or the failure).
     pub ended: String,
+    /// Fibre layout of the steel (same at every integration point).
+    pub fibers_a: Vec<FiberInfo>,
+    /// Fibre layout of the concrete layer.
+    pub fibers_b: Vec<FiberInfo>,
+    /// Integration points per element.
+    pub points_per_element: usize,
 }
 
 impl Results {
@@ -159,7 +282,54 @@ impl Results {
             steps: Vec::new(),
             stopped: None,
             ended: String::new(),
+            fibers_a: layout(&model.section_a),
+            fibers_b: layout(&model.section_b),
+            points_per_element: model.quadrature.len(),
         }
+    }
+
+    /// First occurrences along the path: steel yielding, concrete cracking and crushing,
+    /// reinforcement yielding, connectors yielding in shear or in uplift; with the step, the load
+    /// factor and the position.
+    pub fn events(&self) -> Vec<Event> {
+        let mut seen: Vec<&'static str> = Vec::new();
+        let mut out = Vec::new();
+        for (k, s) in self.steps.iter().enumerate() {
+            let mut note = |what: &'static str, x: f64| {
+                if !seen.contains(&what) {
+                    seen.push(what);
+                    out.push(Event {
+                        step: k,
+                        load_factor: s.load_factor,
+                        what: format!("{what} at x = {x:.0} mm"),
+                    });
+                }
+            };
+            for (field, info, layer) in [(&s.fibers_a, &self.fibers_a, 0), (&s.fibers_b, &self.fibers_b, 1)] {
+                let nf = info.len().max(1);
+                for (i, st) in field.status.iter().enumerate() {
+                    let (point, fiber) = (i / nf, i % nf);
+                    let x = s.points.get(point).map_or(0.0, |p| p.state.x);
+                    let concrete = info[fiber].concrete;
+                    match (st, concrete, layer) {
+                        (Status::Yielded, false, 0) => note("steel yields", x),
+                        (Status::Yielded, false, _) => note("reinforcement yields", x),
+                        (Status::Cracked, true, _) => note("concrete cracks", x),
+                        (Status::Crushed, true, _) => note("concrete crushes", x),
+                        _ => {}
+                    }
+                }
+            }
+            for c in &s.connectors {
+                if c.shear_status == Status::Yielded {
+                    note("connectors yield in shear", c.x);
+                }
+                if c.uplift_status == Status::Yielded {
+                    note("connectors yield in uplift", c.x);
+                }
+            }
+        }
+        out
     }
 
     /// Records a failure that ends the analysis.

@@ -53,6 +53,11 @@ impl Connector {
         [self.trial[0].sig, self.trial[1].sig]
     }
 
+    /// Slip and gap of the trial state [mm].
+    pub fn strains(&self) -> (f64, f64) {
+        (self.trial[0].eps, self.trial[1].eps)
+    }
+
     /// Consistent tangent at the trial state.
     pub fn tangent(&self) -> Mat2 {
         [[self.trial[0].tan, 0.0], [0.0, self.trial[1].tan]]
