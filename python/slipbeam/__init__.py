@@ -12,6 +12,7 @@ Examples
 4.1297...
 """
 
+from slipbeam import output
 from slipbeam._core import InternalError, ModelError, SlipbeamError, __version__
 from slipbeam.model import Model, run
 from slipbeam.results import ConvergenceError, Results
@@ -24,5 +25,6 @@ __all__ = [
     "Results",
     "SlipbeamError",
     "__version__",
+    "output",
     "run",
 ]

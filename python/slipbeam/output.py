@@ -5,7 +5,10 @@ Files (``OUTDIR/``):
 * ``nodes.csv`` — per step and node: x, displacements of both layers, slip, gap;
 * ``points.csv`` — per step and integration point: generalised strains and stresses;
 * ``reactions.csv`` — per step and restrained DOF;
-* ``steps.csv`` — load factor, Newton iterations and final residual of every step;
+* ``steps.csv`` — load factor, Newton iterations, cuts and final residual of every step;
+* ``connectors.csv`` — per step and connector: x, slip, gap, forces, statuses;
+* ``fibers.csv`` — per step, integration point and fibre: strain, stress, status (fibre
+  sections only);
 * ``results.json`` — all of the above in one document;
 * ``summary.json`` and ``summary.txt`` — key numbers and whether the run completed.
 
@@ -25,7 +28,7 @@ from typing import Any
 
 import numpy as np
 
-from slipbeam.results import NODE_FIELDS, POINT_FIELDS, Results
+from slipbeam.results import CONNECTOR_FIELDS, NODE_FIELDS, POINT_FIELDS, STATUS_NAMES, Results
 
 
 def write_results(results: Results, outdir: str | Path, formats: tuple[str, ...] = ("csv", "json")) -> Path:
@@ -85,7 +88,7 @@ def _write_table(path: Path, header: list[str], rows: list[list[Any]]) -> None:
 
 
 def _write_csv(r: Results, folder: Path) -> None:
-    node_rows, point_rows, reaction_rows, step_rows = [], [], [], []
+    node_rows, point_rows, reaction_rows, step_rows, conn_rows, fiber_rows = [], [], [], [], [], []
     for s in range(r.n_steps):
         lam = float(r.load_factor[s])
         nodes = np.column_stack([r.node_values(f, s) for f in NODE_FIELDS])
@@ -96,13 +99,60 @@ def _write_csv(r: Results, folder: Path) -> None:
             for e, x, row in zip(r.point_element, r.point_x, pts, strict=True)
         ]
         reaction_rows += [[s + 1, lam, q["x"], q["layer"], q["dof"], q["value"]] for q in r.reactions(s)]
-        step_rows.append([s + 1, lam, int(r.iterations[s]), float(r.residuals[s][-1])])
+        step_rows.append([s + 1, lam, int(r.iterations[s]), int(r.cuts[s]), float(r.residuals[s][-1])])
+        conn = np.column_stack([r.connector_values(f, s) for f in CONNECTOR_FIELDS])
+        conn_rows += [
+            [s + 1, lam, *map(float, row[:5]), int(row[5]) + 1, a, b]
+            for row, (a, b) in zip(conn, r.connector_status(s), strict=True)
+        ]
+        for layer in ("steel", "concrete"):
+            y = r.fiber_layout(layer)["y"]
+            if not len(y):
+                continue
+            eps, sig = r.fiber_values(layer, "strain", s), r.fiber_values(layer, "stress", s)
+            st = r.fiber_values(layer, "status", s).astype(int)
+            for p, x in enumerate(r.point_x):
+                fiber_rows += [
+                    [
+                        s + 1,
+                        lam,
+                        float(x),
+                        layer,
+                        float(y[f]),
+                        float(eps[p, f]),
+                        float(sig[p, f]),
+                        STATUS_NAMES[st[p, f]],
+                    ]
+                    for f in range(len(y))
+                ]
     _write_table(folder / "nodes.csv", ["step", "load_factor", "x", *NODE_FIELDS], node_rows)
     _write_table(folder / "points.csv", ["step", "load_factor", "element", "x", *POINT_FIELDS], point_rows)
     _write_table(
         folder / "reactions.csv", ["step", "load_factor", "x", "layer", "dof", "value"], reaction_rows
     )
-    _write_table(folder / "steps.csv", ["step", "load_factor", "iterations", "residual"], step_rows)
+    _write_table(folder / "steps.csv", ["step", "load_factor", "iterations", "cuts", "residual"], step_rows)
+    _write_table(
+        folder / "connectors.csv",
+        [
+            "step",
+            "load_factor",
+            "x",
+            "slip",
+            "gap",
+            "shear",
+            "normal",
+            "element",
+            "shear_status",
+            "uplift_status",
+        ],
+        conn_rows,
+    )
+    if fiber_rows:
+        _write_table(
+            folder / "fibers.csv",
+            ["step", "load_factor", "x", "layer", "y", "strain", "stress", "status"],
+            fiber_rows,
+        )
 
 
 def _results_document(r: Results) -> dict[str, Any]:
@@ -126,6 +176,8 @@ def _results_document(r: Results) -> dict[str, Any]:
         ],
         "completed": r.completed,
         "stopped": r.stopped,
+        "ended": r.ended,
+        "events": r.events,
     }
 
 
@@ -135,7 +187,9 @@ def summary_document(r: Results) -> dict[str, Any]:
         "title": r.title,
         "completed": r.completed,
         "stopped": r.stopped,
+        "ended": r.ended,
         "steps": r.n_steps,
+        "events": r.events,
     }
     if r.n_steps:
         v_a = r.node_values("v_a")
@@ -150,5 +204,6 @@ def summary_document(r: Results) -> dict[str, Any]:
             max_abs_slip_mm=float(np.abs(slip).max()),
             end_slips_mm=[float(slip[0]), float(slip[-1])],
             gap_range_mm=[float(gap.min()), float(gap.max())],
+            peak_load_factor=float(r.load_factor.max()),
         )
     return doc

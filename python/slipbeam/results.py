@@ -27,6 +27,12 @@ UNITS = {
 }  # fmt: skip
 
 
+#: Columns of the connector array.
+CONNECTOR_FIELDS = ("x", "slip", "gap", "shear", "normal", "element")
+#: Status codes of fibres and connectors.
+STATUS_NAMES = ("elastic", "cracked", "yielded", "crushed")
+
+
 class ConvergenceError(SlipbeamError):
     """The analysis stopped before reaching its target (the converged steps are kept)."""
 
@@ -63,6 +69,11 @@ class Results:
         self.point_element: np.ndarray = raw["point_element"].astype(int)
         self.restraints: list[dict[str, Any]] = raw["restraints"]
         self.stopped: str | None = raw["stopped"]
+        self.ended: str = raw["ended"]
+        self.cuts: np.ndarray = raw["cuts"].astype(int)
+        self.events: list[dict[str, Any]] = [
+            {"step": s, "load_factor": lam, "what": what} for s, lam, what in raw["events"]
+        ]
 
     @property
     def n_steps(self) -> int:
@@ -113,6 +124,44 @@ class Results:
         if field not in POINT_FIELDS:
             raise KeyError(f"unknown point field {field!r}: expected one of {', '.join(POINT_FIELDS)}")
         return self._raw["points"][self._step(step), :, POINT_FIELDS.index(field)].copy()
+
+    def connector_values(self, field: str, step: int = -1) -> np.ndarray:
+        """Connector states, shape (n_connectors,): ``x`` [mm], ``slip``, ``gap`` [mm],
+        ``shear``, ``normal`` (N/mm when smeared, N per stud when discrete), ``element``."""
+        if field not in CONNECTOR_FIELDS:
+            raise KeyError(
+                f"unknown connector field {field!r}: expected one of {', '.join(CONNECTOR_FIELDS)}"
+            )
+        return self._raw["connectors"][self._step(step), :, CONNECTOR_FIELDS.index(field)].copy()
+
+    def connector_status(self, step: int = -1) -> list[tuple[str, str]]:
+        """(shear status, uplift status) of every connector: elastic or yielded."""
+        c = self._raw["connectors"][self._step(step)]
+        return [(STATUS_NAMES[int(a)], STATUS_NAMES[int(b)]) for a, b in zip(c[:, 6], c[:, 7], strict=True)]
+
+    def fiber_layout(self, layer: str) -> dict[str, np.ndarray]:
+        """Fibres of a layer (``"steel"`` or ``"concrete"``): ``y`` [mm] above its reference axis,
+        ``area`` [mm²], ``concrete`` (bool). Empty for an elastic section."""
+        k = self._layer_key(layer)
+        return {
+            "y": self._raw[f"fibers_{k}_y"].copy(),
+            "area": self._raw[f"fibers_{k}_area"].copy(),
+            "concrete": self._raw[f"fibers_{k}_concrete"].astype(bool),
+        }
+
+    def fiber_values(self, layer: str, field: str, step: int = -1) -> np.ndarray:
+        """Fibre ``strain``, ``stress`` [MPa] or ``status`` (codes of :data:`STATUS_NAMES`) of a layer
+        at every integration point, shape (n_points, n_fibres), rows at :attr:`point_x`."""
+        if field not in ("strain", "stress", "status"):
+            raise KeyError(f"unknown fibre field {field!r}: expected strain, stress or status")
+        k = self._layer_key(layer)
+        return self._raw[f"fibers_{k}_{field}"][self._step(step)].copy()
+
+    @staticmethod
+    def _layer_key(layer: str) -> str:
+        if layer not in ("steel", "concrete"):
+            raise ValueError(f"layer must be 'steel' or 'concrete', got {layer!r}")
+        return "a" if layer == "steel" else "b"
 
     def deflection(self, x: float, step: int = -1, layer: str = "steel") -> float:
         """Downward deflection −v [mm] at position ``x``, interpolated with the element's cubic
@@ -170,5 +219,6 @@ class Results:
             f"gap range: {gap.min():.6g} to {gap.max():.6g} mm",
             f"sum of vertical reactions: {ry:.6g} N",
         ]
-        lines.append("status: completed" if self.completed else f"status: stopped early: {self.stopped}")
+        lines += [f"{e['what']} first at load factor {e['load_factor']:.6g}" for e in self.events]
+        lines.append(f"ended: {self.ended}" if self.completed else f"status: stopped early: {self.stopped}")
         return "\n".join(lines)

@@ -39,13 +39,29 @@ fn smeared_and_discrete_studs_against_newmark() {
         let ew = rel(deflection_at(&r, L / 2.0), w_ref);
         let n = r.steps[0].connectors.len();
         // the rows carry the slab force: Σ stud shear over the left half = F(L/2) of Newmark
-        let left: f64 = r.steps[0].connectors.iter().filter(|c| c.x < L / 2.0).map(|c| 2.0 * c.shear).sum();
-        println!("e = {e}: {n} rows, w = {:.5} mm ({:+.3} %), Σ shear left half = {left:.0} N", deflection_at(&r, L / 2.0), 100.0 * ew);
+        let left: f64 = r.steps[0]
+            .connectors
+            .iter()
+            .filter(|c| c.x < L / 2.0)
+            .map(|c| 2.0 * c.shear)
+            .sum();
+        println!(
+            "e = {e}: {n} rows, w = {:.5} mm ({:+.3} %), Σ shear left half = {left:.0} N",
+            deflection_at(&r, L / 2.0),
+            100.0 * ew
+        );
         errors.push(ew);
         sums.push(left);
     }
     // monotonic down to the finite-kv floor (≈ 1e-6)
-    assert!(errors.windows(2).all(|w| w[1] < w[0] || w[1] < 1e-5), "discrete studs do not converge with spacing: {errors:?}");
+    assert!(
+        errors.windows(2).all(|w| w[1] < w[0] || w[1] < 1e-5),
+        "discrete studs do not converge with spacing: {errors:?}"
+    );
     assert!(errors[0] > 5e-4 && errors[2] < 1e-5, "{errors:?}");
-    assert!(rel(-sums[3], b.point_steel_force(100e3, L / 2.0)) < 2e-3, "Σ stud shear {} vs F(L/2)", sums[3]);
+    assert!(
+        rel(-sums[3], b.point_steel_force(100e3, L / 2.0)) < 2e-3,
+        "Σ stud shear {} vs F(L/2)",
+        sums[3]
+    );
 }

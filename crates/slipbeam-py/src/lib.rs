@@ -180,6 +180,72 @@ fn results_dict<'py>(py: Python<'py>, r: &Results) -> PyResult<Bound<'py, PyDict
     let reactions: Vec<f64> = r.steps.iter().flat_map(|s| s.reactions.iter().copied()).collect();
     d.set_item("reactions", array2(py, reactions, ns, r.restraints.len())?)?;
     d.set_item("stopped", r.stopped.as_ref().map(|e| e.to_string()))?;
+    d.set_item("ended", &r.ended)?;
+    d.set_item(
+        "cuts",
+        PyArray1::from_vec(py, r.steps.iter().map(|s| s.newton.cuts as f64).collect()),
+    )?;
+    let nc = r.steps.first().map_or(0, |s| s.connectors.len());
+    let conn: Vec<f64> = r
+        .steps
+        .iter()
+        .flat_map(|s| {
+            s.connectors.iter().flat_map(|c| {
+                [
+                    c.x,
+                    c.slip,
+                    c.gap,
+                    c.shear,
+                    c.normal,
+                    c.element as f64,
+                    c.shear_status as u8 as f64,
+                    c.uplift_status as u8 as f64,
+                ]
+            })
+        })
+        .collect();
+    d.set_item("connectors", array3(py, conn, ns, nc, 8)?)?;
+    for (name, layout, field) in [
+        (
+            "a",
+            &r.fibers_a,
+            r.steps.iter().map(|s| &s.fibers_a).collect::<Vec<_>>(),
+        ),
+        (
+            "b",
+            &r.fibers_b,
+            r.steps.iter().map(|s| &s.fibers_b).collect::<Vec<_>>(),
+        ),
+    ] {
+        let nf = layout.len();
+        d.set_item(
+            format!("fibers_{name}_y"),
+            PyArray1::from_vec(py, layout.iter().map(|f| f.y).collect()),
+        )?;
+        d.set_item(
+            format!("fibers_{name}_area"),
+            PyArray1::from_vec(py, layout.iter().map(|f| f.area).collect()),
+        )?;
+        d.set_item(
+            format!("fibers_{name}_concrete"),
+            PyArray1::from_vec(py, layout.iter().map(|f| f64::from(u8::from(f.concrete))).collect()),
+        )?;
+        let per_step = if nf == 0 { 0 } else { np };
+        let strain: Vec<f64> = field.iter().flat_map(|f| f.strain.iter().copied()).collect();
+        let stress: Vec<f64> = field.iter().flat_map(|f| f.stress.iter().copied()).collect();
+        let status: Vec<f64> = field
+            .iter()
+            .flat_map(|f| f.status.iter().map(|s| *s as u8 as f64))
+            .collect();
+        d.set_item(format!("fibers_{name}_strain"), array3(py, strain, ns, per_step, nf)?)?;
+        d.set_item(format!("fibers_{name}_stress"), array3(py, stress, ns, per_step, nf)?)?;
+        d.set_item(format!("fibers_{name}_status"), array3(py, status, ns, per_step, nf)?)?;
+    }
+    let events = PyList::empty(py);
+    for e in r.events() {
+        events.append((e.step, e.load_factor, e.what))?;
+    }
+    d.set_item("events", events)?;
     Ok(d)
 }
 

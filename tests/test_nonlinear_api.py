@@ -1,0 +1,65 @@
+"""Nonlinear results from Python: fibre and connector states, events, outputs of a nonlinear
+run (PI4 example with reconstructed inputs).
+
+Reference checks are physical identities, not stored numbers: statics (reactions = load),
+the fibre stresses integrate to the layer forces N = Σ σ A, and the first-yield event of the
+steel matches the first step with a yielded steel fibre.
+"""
+
+import json
+
+import numpy as np
+import pytest
+
+import slipbeam
+from slipbeam.results import STATUS_NAMES
+
+
+@pytest.fixture(scope="module")
+def pi4(request):
+    root = request.config.rootpath
+    return slipbeam.run(root / "examples" / "pi4.toml")
+
+
+def test_pi4_runs_to_its_target(pi4):
+    assert pi4.completed and "target displacement" in pi4.ended
+    assert pi4.n_steps == 100
+    ry = sum(q["value"] for q in pi4.reactions() if q["dof"] == "v")
+    assert ry == pytest.approx(pi4.load_factor[-1], rel=1e-6)
+
+
+def test_fibre_stresses_integrate_to_the_layer_forces(pi4):
+    for layer, field in (("steel", "N_a"), ("concrete", "N_b")):
+        lay = pi4.fiber_layout(layer)
+        sig = pi4.fiber_values(layer, "stress")
+        assert sig.shape == (len(pi4.point_x), len(lay["y"]))
+        n = sig @ lay["area"]
+        assert np.allclose(n, pi4.point_values(field), rtol=1e-9, atol=1e-6 * np.abs(n).max())
+
+
+def test_events_match_fibre_statuses(pi4):
+    first = {e["what"].split(" at ")[0]: e for e in pi4.events}
+    assert {"steel yields", "concrete cracks", "connectors yield in shear"} <= set(first)
+    k = first["steel yields"]["step"]
+    code = STATUS_NAMES.index("yielded")
+    assert (pi4.fiber_values("steel", "status", k) == code).any()
+    assert not (pi4.fiber_values("steel", "status", k - 1) == code).any()
+
+
+def test_connector_values(pi4):
+    x = pi4.connector_values("x")
+    assert x.shape == pi4.point_x.shape  # smeared: one connector per integration point
+    assert np.allclose(pi4.connector_values("slip"), pi4.point_values("slip"))
+    status = pi4.connector_status()
+    assert ("yielded", "elastic") in status or ("yielded", "yielded") in status
+
+
+def test_outputs_of_a_nonlinear_run(tmp_path, request):
+    root = request.config.rootpath
+    r = slipbeam.run(root / "examples" / "pi4.toml")
+    slipbeam.output.write_results(r, tmp_path / "out")
+    for name in ("connectors.csv", "fibers.csv", "steps.csv"):
+        assert (tmp_path / "out" / name).is_file()
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert summary["peak_load_factor"] == pytest.approx(float(r.load_factor.max()))
+    assert summary["events"] and summary["ended"].startswith("target displacement")
