@@ -59,6 +59,18 @@ impl Model {
         }
         let mesh = mesh::build(spec);
         let restrained = restrained_dofs(spec, &mesh);
+        for d in spec.analysis.dofs() {
+            let node = mesh.node_at(d.x).unwrap_or(0);
+            if restrained.binary_search(&dofs::index(node, d.layer, d.dof)).is_ok() {
+                let what = format!("{:?} of the {:?} layer at x = {} mm", d.dof, d.layer, d.x).to_lowercase();
+                return Err(ModelError::Invalid {
+                    issues: vec![crate::error::Issue::new(
+                        "analysis.control",
+                        format!("the controlled DOF is restrained by a support ({what}): control a free DOF, e.g. the deflection under the load"),
+                    )],
+                });
+            }
+        }
         let length: f64 = spec.beam.spans.iter().sum();
         let layout = connection::Layout::new(&spec.connection, length);
         let coupling = layout.coupling();

@@ -48,11 +48,18 @@ pub(crate) fn variant<T: DeserializeOwned, E: Error>(map: serde_json::Map<String
     serde_path_to_error::deserialize(serde_json::Value::Object(map)).map_err(|e| {
         let path = e.path().to_string();
         let message = e.inner().to_string();
-        if path == "." {
-            E::custom(message)
-        } else {
-            nested_error(&path, &message)
-        }
+        // a tagged enum nested inside this variant carries its own inner path: join them
+        let (inner, message) = match split_nested(&message) {
+            Some((p, m)) => (Some(p.to_string()), m.to_string()),
+            None => (None, message),
+        };
+        let full = match (path.as_str(), inner) {
+            (".", None) => return E::custom(message),
+            (".", Some(p)) => p,
+            (outer, None) => outer.to_string(),
+            (outer, Some(p)) => format!("{outer}.{p}"),
+        };
+        nested_error(&full, &message)
     })
 }
 
