@@ -21,7 +21,8 @@ fn run(text: &str) -> Results {
 
 fn beam(steel: &str, slab: &str, connection: &str, analysis: &str) -> String {
     format!(
-        r#"[beam]
+        r#"kinematics = "linear"  # the references are small-displacement theory
+[beam]
 spans = [{L}]
 [layers.steel]
 section = {steel}

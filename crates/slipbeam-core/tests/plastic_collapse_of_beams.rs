@@ -30,7 +30,8 @@ fn peak(r: &Results) -> f64 {
 
 fn beam_n(steel: &str, slab: &str, connection: &str, target: f64, steps: usize, n: usize) -> String {
     format!(
-        r#"[beam]
+        r#"kinematics = "linear"  # the references are small-displacement theory
+[beam]
 spans = [{L}]
 [layers.steel]
 section = {steel}

@@ -2,6 +2,7 @@
 //! node) with slip and gap at the interface, and the kinematic transforms.
 
 mod condense;
+pub mod corotational;
 pub mod quadrature;
 pub mod shape;
 mod transform;

@@ -118,7 +118,7 @@ impl TwoLayerElement {
     pub fn evaluate(&mut self, p: &Vec12, f: &mut Vec12, k: &mut Mat12) -> Result<(), ElementError> {
         let mut q = [0.0; ALL];
         let mut d_l = [0.0; NODAL];
-        self.transform.local_displacements(p, &mut d_l);
+        self.transform.local_displacements(self.geom.length, p, &mut d_l);
         q[..NODAL].copy_from_slice(&d_l);
         let mut f14 = [0.0; ALL];
         let mut k14 = [[0.0; ALL]; ALL];
@@ -135,7 +135,7 @@ impl TwoLayerElement {
                 condense_bubbles(&f14, &k14, f, k).ok_or(ElementError::SingularBubble)?;
             }
         }
-        self.transform.to_global(p, f, k);
+        self.transform.to_global(self.geom.length, p, f, k);
         Ok(())
     }
 
@@ -257,7 +257,7 @@ impl TwoLayerElement {
     pub fn point_states(&self, p: &Vec12) -> Vec<PointState> {
         let mut q = [0.0; ALL];
         let mut d_l = [0.0; NODAL];
-        self.transform.local_displacements(p, &mut d_l);
+        self.transform.local_displacements(self.geom.length, p, &mut d_l);
         q[..NODAL].copy_from_slice(&d_l);
         if self.axial == AxialInterpolation::Quadratic {
             q[12] = self.bubble[0];

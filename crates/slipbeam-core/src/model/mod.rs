@@ -13,9 +13,12 @@ mod validate_connection;
 mod validate_section;
 
 use crate::element::quadrature::Quadrature;
+use crate::element::Transform;
 use crate::error::ModelError;
 use crate::section::Section;
-use crate::spec::{AnalysisSpec, AxialInterpolation, ModelSpec};
+use crate::spec::{
+    AnalysisSpec, AxialInterpolation, Kinematics, MaterialSpec, ModelSpec, SectionSpec, ShearLawSpec, UpliftLawSpec,
+};
 pub use mesh::Mesh;
 
 /// Everything the solver needs.
@@ -47,6 +50,8 @@ pub struct Model {
     pub quadrature: Quadrature,
     /// Solution procedure.
     pub analysis: AnalysisSpec,
+    /// Element kinematics.
+    pub transform: Transform,
 }
 
 impl Model {
@@ -93,6 +98,7 @@ impl Model {
             axial: spec.element.axial,
             quadrature: Quadrature::new(spec.element.integration.rule, spec.element.integration.points),
             analysis: spec.analysis.clone(),
+            transform: transform(spec, h_a + h_b),
         })
     }
 
@@ -104,6 +110,30 @@ impl Model {
     /// Number of global DOFs.
     pub fn n_dofs(&self) -> usize {
         dofs::PER_NODE * self.mesh.nodes.len()
+    }
+}
+
+/// Linear for `linear`, and for `auto` when every section and connector law is linear elastic;
+/// co-rotational otherwise.
+fn transform(spec: &ModelSpec, d: f64) -> Transform {
+    let elastic = |s: &SectionSpec| match s {
+        SectionSpec::Elastic(_) => true,
+        SectionSpec::Rectangle(r) => {
+            matches!(r.material, MaterialSpec::Elastic(_))
+                && r.rebars.iter().all(|b| matches!(b.material, MaterialSpec::Elastic(_)))
+        }
+        SectionSpec::ISection(i) => matches!(i.material, MaterialSpec::Elastic(_)),
+        SectionSpec::Catalogue(c) => matches!(c.material, MaterialSpec::Elastic(_)),
+        SectionSpec::Fibres(f) => f.fibres.iter().all(|f| matches!(f.material, MaterialSpec::Elastic(_))),
+    };
+    let linear_laws = matches!(spec.connection.shear, ShearLawSpec::Linear(_))
+        && matches!(spec.connection.uplift, UpliftLawSpec::Linear(_));
+    let all_linear = elastic(&spec.layers.steel.section) && elastic(&spec.layers.concrete.section) && linear_laws;
+    match spec.kinematics {
+        Kinematics::Linear => Transform::Linear,
+        Kinematics::Corotational => Transform::Corotational { d },
+        Kinematics::Auto if all_linear => Transform::Linear,
+        Kinematics::Auto => Transform::Corotational { d },
     }
 }
 

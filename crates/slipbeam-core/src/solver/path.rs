@@ -11,7 +11,6 @@
 
 use super::assembly::Structure;
 use super::newton::{solve_increment, Constraint, NewtonSettings, Start, Workspace};
-use crate::element::Transform;
 use crate::error::SolveError;
 use crate::model::dofs::index;
 use crate::model::Model;
@@ -24,7 +23,7 @@ const EASY_ITERATIONS: usize = 4;
 /// Runs the analysis of `model`.
 pub fn analyse(model: &Model) -> Results {
     let mut results = Results::new(model);
-    let mut st = match Structure::new(model, Transform::Linear) {
+    let mut st = match Structure::new(model, model.transform) {
         Ok(st) => st,
         Err(e) => {
             results.fail(SolveError::Singular {

@@ -63,6 +63,23 @@ pub struct ModelSpec {
     /// Solution procedure.
     #[serde(default)]
     pub analysis: AnalysisSpec,
+    /// Small or large displacements (default `auto`: co-rotational unless every section and
+    /// connector law is linear elastic).
+    #[serde(default)]
+    pub kinematics: Kinematics,
+}
+
+/// Kinematic theory.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Kinematics {
+    /// Co-rotational for nonlinear models, linear for fully elastic ones (exact closed forms).
+    #[default]
+    Auto,
+    /// Small displacements and rotations.
+    Linear,
+    /// Large displacements and rotations (co-rotational, theory.md §2).
+    Corotational,
 }
 
 /// Beam line geometry.
