@@ -3,7 +3,7 @@
 //!
 //! Units: mm, rad, N, N·mm, N/mm.
 
-use crate::element::PointState;
+use crate::element::{corotational, PointState, Transform};
 use crate::error::SolveError;
 use crate::material::{Status, UniaxialLaw};
 use crate::model::dofs::{describe, PER_NODE};
@@ -40,7 +40,7 @@ pub struct NodeResult {
     pub v_b: f64,
     /// See `u_b`.
     pub theta_b: f64,
-    /// Slip s = u_b − u_a + h_a θ_a + h_b θ_b [mm].
+    /// Slip s = u_b − u_a + h_a θ_a + h_b θ_b [mm] (co-rotational: measured in the element frame).
     pub slip: f64,
     /// Gap g = v_b − v_a [mm] (> 0 separation).
     pub gap: f64,
@@ -131,7 +131,7 @@ impl StepResult {
         f_int: &[f64],
         f_ext: &[f64],
     ) -> Self {
-        let nodes = u
+        let nodes: Vec<NodeResult> = u
             .chunks_exact(PER_NODE)
             .map(|d| {
                 let (ub, vb, tb, ua, va, ta) = (d[0], d[1], d[2], d[3], d[4], d[5]);
@@ -147,6 +147,23 @@ impl StepResult {
                 }
             })
             .collect();
+        let mut nodes: Vec<NodeResult> = nodes;
+        if let Transform::Corotational { d } = model.transform {
+            // slip and gap in the element frames (the global-DOF formula is only first order
+            // in the rotations): node i of every element, and node j of the last one
+            for (e, &[i, j]) in model.mesh.elements.iter().enumerate() {
+                let dofs = st.dofs_of(e);
+                let p: [f64; 12] = std::array::from_fn(|k| u[dofs[k]]);
+                let l = &corotational::frame(st.elements[e].geometry().length, d, &p).d_l;
+                let (ha, hb) = (model.h_a, model.h_b);
+                nodes[i].slip = l[0] + ha * l[5] + hb * l[2];
+                nodes[i].gap = l[1];
+                if e + 1 == model.mesh.elements.len() {
+                    nodes[j].slip = l[6] - l[9] + ha * l[11] + hb * l[8];
+                    nodes[j].gap = l[7];
+                }
+            }
+        }
         let mut points = Vec::new();
         for (e, el) in st.elements.iter().enumerate() {
             let dofs = st.dofs_of(e);

@@ -1,0 +1,245 @@
+//! Goal: the co-rotational two-layer element (theory.md §2.5 tests 1–4).
+//! Model: one element, L₀ = 625 mm, d = h_a + h_b = 250 mm; elastic layers (Newmark sections),
+//! or fibre layers (IPE400 bilinear steel, EC2 slab with bars) with Ollgaard / tension-plastic
+//! connectors, quadratic axial interpolation.
+//! References: rigid-body invariance and objectivity (exact properties of the formulation);
+//! central finite differences of the internal force.
+//! Tolerances: 1e-10 relative (invariance, objectivity), 1e-6 relative (tangent).
+
+use slipbeam_core::connector::Connector;
+use slipbeam_core::element::quadrature::Quadrature;
+use slipbeam_core::element::{ConnectorPoint, ElementGeometry, Mat12, Transform, TwoLayerElement, Vec12};
+use slipbeam_core::material::{
+    Backbone, BackbonePlasticity, Bilinear, ConcreteEc2, Status, TensionPlastic, UniaxialLaw,
+};
+use slipbeam_core::section::builders::{catalogue, i_section, rectangle};
+use slipbeam_core::section::{ElasticSection, Fiber, FiberSection, Section};
+use slipbeam_core::spec::{AxialInterpolation, QuadratureRule};
+use std::sync::Arc;
+
+const L0: f64 = 625.0;
+const D: f64 = 250.0;
+
+fn element(nonlinear: bool) -> TwoLayerElement {
+    let geom = ElementGeometry {
+        length: L0,
+        x_start: 0.0,
+        h_a: 200.0,
+        h_b: 50.0,
+    };
+    let quad = Quadrature::new(QuadratureRule::GaussLobatto, 5);
+    let (sa, sb, c) = if nonlinear {
+        let d = catalogue("IPE400").expect("IPE400");
+        let steel = FiberSection::new(
+            i_section(d.dims(), 4, 16, 0),
+            vec![UniaxialLaw::Bilinear(Bilinear {
+                e: 210000.0,
+                fy: 240.0,
+                eh: 1050.0,
+            })],
+        );
+        let mut fibers = rectangle(800.0, 100.0, 10, 0);
+        fibers.push(Fiber {
+            y: 25.0,
+            area: 628.0,
+            law: 1,
+        });
+        let slab = FiberSection::new(
+            fibers,
+            vec![
+                UniaxialLaw::Concrete(ConcreteEc2::from_fcm(35.0)),
+                UniaxialLaw::Bilinear(Bilinear {
+                    e: 200000.0,
+                    fy: 500.0,
+                    eh: 2000.0,
+                }),
+            ],
+        );
+        let c = Connector::uncoupled(
+            UniaxialLaw::Backbone(BackbonePlasticity::new(Backbone::Ollgaard {
+                du: 255.0,
+                beta: 0.709,
+                alpha: 0.4,
+                s0: 0.03,
+            })),
+            UniaxialLaw::TensionPlastic(TensionPlastic { k: 125.0, vu: 20.0 }),
+        );
+        (Section::Fiber(steel), Section::Fiber(slab), c)
+    } else {
+        (
+            Section::Elastic(ElasticSection::new(210000.0, 8446.0, 2.313e8)),
+            Section::Elastic(ElasticSection::new(30000.0, 80000.0, 6.6667e7)),
+            Connector::uncoupled(UniaxialLaw::Elastic { e: 100.0 }, UniaxialLaw::Elastic { e: 1e4 }),
+        )
+    };
+    let points = quad
+        .xi
+        .iter()
+        .zip(&quad.weight)
+        .map(|(&xi, &w)| ConnectorPoint {
+            xi,
+            weight: w * L0,
+            connector: c.clone(),
+        })
+        .collect();
+    TwoLayerElement::new(
+        geom,
+        AxialInterpolation::Quadratic,
+        Transform::Corotational { d: D },
+        Arc::new(quad),
+        &sa,
+        &sb,
+        points,
+    )
+}
+
+/// Initial nodal positions in element order: bⁱ, aⁱ, bʲ, aʲ.
+const X0: [(f64, f64); 4] = [(0.0, D), (0.0, 0.0), (L0, D), (L0, 0.0)];
+
+/// Global displacements of a rigid motion (rotation ω about (cx, cy), then translation t) added
+/// to the local deformation `def` (given in the rotated frame as displacements of the nodes).
+fn rigid(omega: f64, t: (f64, f64), def: &Vec12) -> Vec12 {
+    let (c, s) = (omega.cos(), omega.sin());
+    let mut p = [0.0; 12];
+    for (n, &(x, y)) in X0.iter().enumerate() {
+        let base = 3 * n;
+        // deformed position in the initial frame, then rotated
+        let (xd, yd) = (x + def[base], y + def[base + 1]);
+        let (xr, yr) = (c * xd - s * yd + t.0, s * xd + c * yd + t.1);
+        p[base] = xr - x;
+        p[base + 1] = yr - y;
+        p[base + 2] = def[base + 2] + omega;
+    }
+    p
+}
+
+fn forces(el: &mut TwoLayerElement, p: &Vec12) -> (Vec12, Mat12) {
+    let (mut f, mut k) = ([0.0; 12], [[0.0; 12]; 12]);
+    el.evaluate(p, &mut f, &mut k).expect("evaluates");
+    (f, k)
+}
+
+fn norm(v: &Vec12) -> f64 {
+    v.iter().map(|x| x * x).sum::<f64>().sqrt()
+}
+
+/// A small deformation: bending, stretching, slip and separation.
+fn deformation() -> Vec12 {
+    [
+        0.20, 0.03, 1.0e-3, 0.0, 0.0, 0.8e-3, 0.35, 0.9, 2.6e-3, 0.4, 0.85, 2.2e-3,
+    ]
+}
+
+#[test]
+fn rigid_motions_of_any_size_are_strain_and_force_free() {
+    let mut el = element(false);
+    let (f_def, _) = forces(&mut el, &rigid(0.0, (0.0, 0.0), &deformation()));
+    for omega in [0.3, 1.1, 3.0, 4.0, -2.5, -5.5, 7.9] {
+        let p = rigid(omega, (120.0, -35.0), &[0.0; 12]);
+        let fr = slipbeam_core::element::corotational::frame(L0, D, &p);
+        let dmax = fr.d_l.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        assert!(dmax < 1e-10 * L0, "ω = {omega}: local deformation {dmax}");
+        let (f, _) = forces(&mut el, &p);
+        assert!(norm(&f) <= 1e-10 * norm(&f_def), "ω = {omega}: force {}", norm(&f));
+    }
+}
+
+#[test]
+fn internal_forces_rotate_with_a_superposed_rigid_rotation() {
+    for nonlinear in [false, true] {
+        let mut el = element(nonlinear);
+        let (f0, _) = forces(&mut el, &rigid(0.0, (0.0, 0.0), &deformation()));
+        for omega in [0.7, 2.9, -4.2] {
+            let (f, _) = forces(&mut el, &rigid(omega, (50.0, 80.0), &deformation()));
+            let (c, s) = (omega.cos(), omega.sin());
+            let mut rotated = [0.0; 12];
+            for n in 0..4 {
+                let b = 3 * n;
+                rotated[b] = c * f0[b] - s * f0[b + 1];
+                rotated[b + 1] = s * f0[b] + c * f0[b + 1];
+                rotated[b + 2] = f0[b + 2];
+            }
+            let err: Vec12 = std::array::from_fn(|i| f[i] - rotated[i]);
+            assert!(
+                norm(&err) <= 1e-10 * norm(&f0),
+                "nonlinear {nonlinear}, ω = {omega}: {}",
+                norm(&err) / norm(&f0)
+            );
+            // self-equilibrium: ΣFx = ΣFy = 0 and Σ(M + x × F) = 0 on the current positions
+            let p = rigid(omega, (50.0, 80.0), &deformation());
+            let (mut fx, mut fy, mut m) = (0.0, 0.0, 0.0);
+            for (n, &(x, y)) in X0.iter().enumerate() {
+                let b = 3 * n;
+                fx += f[b];
+                fy += f[b + 1];
+                m += f[b + 2] + (x + p[b]) * f[b + 1] - (y + p[b + 1]) * f[b];
+            }
+            let scale = norm(&f0);
+            assert!(
+                fx.abs() < 1e-9 * scale && fy.abs() < 1e-9 * scale && m.abs() < 1e-9 * scale * L0,
+                "{fx} {fy} {m}"
+            );
+        }
+    }
+}
+
+/// Tangent by central differences at a large rigid rotation (1.1 rad) plus deformation:
+/// elastic, then fibre layers with yielded steel, a cracked slab and yielded connectors reached
+/// along a committed path.
+#[test]
+fn tangent_matches_finite_differences_at_large_rotation() {
+    for nonlinear in [false, true] {
+        let mut el = element(nonlinear);
+        let scale_def = if nonlinear { 4.0 } else { 4.0 };
+        let def: Vec12 = std::array::from_fn(|i| deformation()[i] * scale_def);
+        // commit up to 3/4 of the deformation, then evaluate beyond it (evaluating exactly at a
+        // committed plastic state would sit on the loading/unloading kink)
+        for k in 1..=3 {
+            let part: Vec12 = std::array::from_fn(|i| def[i] * k as f64 / 4.0);
+            forces(&mut el, &rigid(1.1, (10.0, 20.0), &part));
+            el.commit();
+        }
+        let p = rigid(1.1, (10.0, 20.0), &def);
+        let (_, k) = forces(&mut el, &p);
+        let kmax = k.iter().flatten().fold(0.0_f64, |m, v| m.max(v.abs()));
+        for c in 0..12 {
+            let h = if c % 3 == 2 { 1e-8 } else { 1e-6 };
+            let (mut pp, mut pm) = (p, p);
+            pp[c] += h;
+            pm[c] -= h;
+            let (fp, _) = forces(&mut el, &pp);
+            let (fm, _) = forces(&mut el, &pm);
+            for r in 0..12 {
+                let fd = (fp[r] - fm[r]) / (2.0 * h);
+                let scale = kmax * if r % 3 == 2 { L0 } else { 1.0 } * if c % 3 == 2 { L0 } else { 1.0 };
+                assert!(
+                    (fd - k[r][c]).abs() <= 1e-6 * scale,
+                    "nonlinear {nonlinear}: K[{r}][{c}] = {} vs FD {fd}",
+                    k[r][c]
+                );
+            }
+        }
+        if nonlinear {
+            let (a, b) = el.sections();
+            let worst = |s: &[Section]| {
+                s.iter()
+                    .map(|s| {
+                        if let Section::Fiber(f) = s {
+                            f.worst_status()
+                        } else {
+                            Status::Elastic
+                        }
+                    })
+                    .max()
+            };
+            assert!(worst(a) >= Some(Status::Yielded), "steel never yielded");
+            assert!(worst(b) >= Some(Status::Cracked), "slab never cracked");
+            assert!(
+                el.connectors()
+                    .iter()
+                    .any(|c| c.connector.status().0 == Status::Yielded),
+                "connectors elastic"
+            );
+        }
+    }
+}
