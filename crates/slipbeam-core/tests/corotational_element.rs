@@ -190,7 +190,7 @@ fn internal_forces_rotate_with_a_superposed_rigid_rotation() {
 fn tangent_matches_finite_differences_at_large_rotation() {
     for nonlinear in [false, true] {
         let mut el = element(nonlinear);
-        let scale_def = if nonlinear { 4.0 } else { 4.0 };
+        let scale_def = 4.0; // deformation ×4: yielding in the nonlinear case, large local forces in both
         let def: Vec12 = std::array::from_fn(|i| deformation()[i] * scale_def);
         // commit up to 3/4 of the deformation, then evaluate beyond it (evaluating exactly at a
         // committed plastic state would sit on the loading/unloading kink)
