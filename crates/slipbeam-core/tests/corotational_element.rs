@@ -6,14 +6,13 @@
 //! central finite differences of the internal force.
 //! Tolerances: 1e-10 relative (invariance, objectivity), 1e-6 relative (tangent).
 
+mod common;
+use common::nonlinear::fibre_sections;
 use slipbeam_core::connector::Connector;
 use slipbeam_core::element::quadrature::Quadrature;
 use slipbeam_core::element::{ConnectorPoint, ElementGeometry, Mat12, Transform, TwoLayerElement, Vec12};
-use slipbeam_core::material::{
-    Backbone, BackbonePlasticity, Bilinear, ConcreteEc2, Status, TensionPlastic, UniaxialLaw,
-};
-use slipbeam_core::section::builders::{catalogue, i_section, rectangle};
-use slipbeam_core::section::{ElasticSection, Fiber, FiberSection, Section};
+use slipbeam_core::material::{Backbone, BackbonePlasticity, Status, TensionPlastic, UniaxialLaw};
+use slipbeam_core::section::{ElasticSection, Section};
 use slipbeam_core::spec::{AxialInterpolation, QuadratureRule};
 use std::sync::Arc;
 
@@ -29,32 +28,7 @@ fn element(nonlinear: bool) -> TwoLayerElement {
     };
     let quad = Quadrature::new(QuadratureRule::GaussLobatto, 5);
     let (sa, sb, c) = if nonlinear {
-        let d = catalogue("IPE400").expect("IPE400");
-        let steel = FiberSection::new(
-            i_section(d.dims(), 4, 16, 0),
-            vec![UniaxialLaw::Bilinear(Bilinear {
-                e: 210000.0,
-                fy: 240.0,
-                eh: 1050.0,
-            })],
-        );
-        let mut fibers = rectangle(800.0, 100.0, 10, 0);
-        fibers.push(Fiber {
-            y: 25.0,
-            area: 628.0,
-            law: 1,
-        });
-        let slab = FiberSection::new(
-            fibers,
-            vec![
-                UniaxialLaw::Concrete(ConcreteEc2::from_fcm(35.0)),
-                UniaxialLaw::Bilinear(Bilinear {
-                    e: 200000.0,
-                    fy: 500.0,
-                    eh: 2000.0,
-                }),
-            ],
-        );
+        let (steel, slab) = fibre_sections();
         let c = Connector::uncoupled(
             UniaxialLaw::Backbone(BackbonePlasticity::new(Backbone::Ollgaard {
                 du: 255.0,
@@ -64,7 +38,7 @@ fn element(nonlinear: bool) -> TwoLayerElement {
             })),
             UniaxialLaw::TensionPlastic(TensionPlastic { k: 125.0, vu: 20.0 }),
         );
-        (Section::Fiber(steel), Section::Fiber(slab), c)
+        (steel, slab, c)
     } else {
         (
             Section::Elastic(ElasticSection::new(210000.0, 8446.0, 2.313e8)),

@@ -9,54 +9,24 @@
 //!   computed on the same mesh, and it must be close to it (the softening starts at yield).
 //!
 
+mod common;
+use common::nonlinear::{disp_control, run_any, simply_supported};
 use slipbeam_core::spec::ModelSpec;
 use slipbeam_core::Results;
 
 const L: f64 = 5000.0;
 
 fn run(text: &str) -> Results {
-    let spec = ModelSpec::from_toml(text).expect("valid model");
-    slipbeam_core::run(&spec).expect("model builds")
+    run_any(text)
 }
 
 fn beam(steel: &str, slab: &str, connection: &str, analysis: &str) -> String {
-    format!(
-        r#"kinematics = "linear"  # the references are small-displacement theory
-[beam]
-spans = [{L}]
-[layers.steel]
-section = {steel}
-[layers.concrete]
-{slab}
-[connection]
-{connection}
-[[supports]]
-x = 0.0
-type = "pin"
-[[supports]]
-x = {L}
-type = "roller"
-[[loads]]
-type = "point"
-x = 2500.0
-fy = -1.0
-[mesh]
-elements_per_span = 16
-[analysis]
-{analysis}
-"#
-    )
+    simply_supported(steel, slab, connection, analysis, 16)
 }
 
 const NEGLIGIBLE_SLAB: &str = "h = 50.0\nsection = { type = \"elastic\", E = 1.0, A = 1000.0, I = 1.0e6 }";
 const WEAK_CONNECTION: &str = "shear = { type = \"linear\", k = 1.0e-3 }\nuplift = { type = \"linear\", k = 1.0e3 }";
 const SOFTENING_STEEL: &str = r#"{ type = "catalogue", name = "IPE300", material = { type = "multilinear", points = [[0.00111905, 235.0], [0.0447619, 117.5]] } }"#;
-
-fn disp_control(target: f64, steps: usize) -> String {
-    format!(
-        "type = \"displacement_control\"\ncontrol = {{ x = 2500.0, dof = \"v\" }}\ntarget = {target}\nsteps = {steps}"
-    )
-}
 
 #[test]
 fn newton_converges_quadratically_in_the_nonlinear_range() {

@@ -12,53 +12,19 @@
 //!
 //! Tolerances: 1 % (steel), 3 % (full connection); partial connection: the trend (stated below).
 
+mod common;
+use common::nonlinear::{disp_control, peak, run_any, simply_supported};
 use slipbeam_core::analytical::plastic::CompositeSection;
-use slipbeam_core::spec::ModelSpec;
 use slipbeam_core::Results;
 
 const L: f64 = 5000.0;
 
-fn run(text: &str) -> Results {
-    let spec = ModelSpec::from_toml(text).expect("valid model");
-    slipbeam_core::run(&spec).expect("model builds")
-}
-
-/// Peak load [N] of a run whose reference load is 1 N downward.
-fn peak(r: &Results) -> f64 {
-    r.steps.iter().map(|s| s.load_factor).fold(0.0, f64::max)
-}
-
 fn beam_n(steel: &str, slab: &str, connection: &str, target: f64, steps: usize, n: usize) -> String {
-    format!(
-        r#"kinematics = "linear"  # the references are small-displacement theory
-[beam]
-spans = [{L}]
-[layers.steel]
-section = {steel}
-[layers.concrete]
-{slab}
-[connection]
-{connection}
-[[supports]]
-x = 0.0
-type = "pin"
-[[supports]]
-x = {L}
-type = "roller"
-[[loads]]
-type = "point"
-x = {half}
-fy = -1.0
-[mesh]
-elements_per_span = {n}
-[analysis]
-type = "displacement_control"
-control = {{ x = {half}, layer = "concrete", dof = "v" }}
-target = {target}
-steps = {steps}
-"#,
-        half = L / 2.0
-    )
+    simply_supported(steel, slab, connection, &disp_control(target, steps), n)
+}
+
+fn run(text: &str) -> Results {
+    run_any(text)
 }
 
 const EPP_235: &str = r#"{ type = "steel_bilinear", E = 210000.0, fy = 235.0 }"#;

@@ -7,15 +7,13 @@
 //! Reference: central finite differences of the internal force, h = 1e-6 × the DOF scale.
 //! Tolerance: 1e-6 relative to the largest entry; symmetry to 1e-12.
 
+mod common;
+use common::nonlinear::fibre_sections;
 use slipbeam_core::connector::Connector;
 use slipbeam_core::element::quadrature::Quadrature;
 use slipbeam_core::element::{ConnectorPoint, ElementGeometry, Mat12, Transform, TwoLayerElement, Vec12};
-use slipbeam_core::material::{
-    Backbone, BackbonePlasticity, Bilinear, ConcreteEc2, Status, TensionPlastic, UniaxialLaw,
-};
-use slipbeam_core::section::builders::{catalogue, i_section, rectangle};
+use slipbeam_core::material::{Backbone, BackbonePlasticity, Status, TensionPlastic, UniaxialLaw};
 use slipbeam_core::section::{ElasticSection, Section};
-use slipbeam_core::section::{Fiber, FiberSection};
 use slipbeam_core::spec::{AxialInterpolation, QuadratureRule};
 use std::sync::Arc;
 
@@ -77,41 +75,6 @@ fn stud() -> Connector {
         })),
         UniaxialLaw::TensionPlastic(TensionPlastic { k: 5e4, vu: 30e3 }),
     )
-}
-
-fn fibre_sections() -> (Section, Section) {
-    let d = catalogue("IPE400").expect("IPE400");
-    let steel = FiberSection::new(
-        i_section(d.dims(), 4, 16, 0),
-        vec![UniaxialLaw::Bilinear(Bilinear {
-            e: 210000.0,
-            fy: 240.0,
-            eh: 1050.0,
-        })],
-    );
-    let mut fibers = rectangle(800.0, 100.0, 10, 0);
-    fibers.push(Fiber {
-        y: 25.0,
-        area: 628.0,
-        law: 1,
-    });
-    fibers.push(Fiber {
-        y: -25.0,
-        area: 628.0,
-        law: 1,
-    });
-    let slab = FiberSection::new(
-        fibers,
-        vec![
-            UniaxialLaw::Concrete(ConcreteEc2::from_fcm(35.0)),
-            UniaxialLaw::Bilinear(Bilinear {
-                e: 200000.0,
-                fy: 500.0,
-                eh: 2000.0,
-            }),
-        ],
-    );
-    (Section::Fiber(steel), Section::Fiber(slab))
 }
 
 /// Deterministic pseudo-random numbers in [−1, 1] (xorshift), so the test is reproducible.

@@ -187,82 +187,56 @@ impl Run {
     ) -> Result<crate::solver::StepReport, SolveError> {
         let start = Start { u: u0, lambda: lambda0 };
         let f = &model.load;
-        match &model.analysis {
+        let constraint = match &model.analysis {
             AnalysisSpec::LoadControl(s) => {
                 let nominal = s.target / s.steps as f64;
-                let next = lambda0 + nominal * size;
-                self.lambda = if (next - s.target) * nominal.signum() > 0.0 {
-                    s.target
-                } else {
-                    next
-                };
-                solve_increment(
-                    st,
-                    &mut self.ws,
-                    &start,
-                    &mut self.u,
-                    &mut self.lambda,
-                    f,
-                    Constraint::Load,
-                    self.settings,
-                    step,
-                )
+                self.lambda = clamp_to_target(lambda0 + nominal * size, s.target, nominal);
+                Constraint::Load
             }
             AnalysisSpec::DisplacementControl(s) => {
                 let dof = global(model, &s.control);
                 let nominal = s.target / s.steps as f64;
-                let next = u0[dof] + nominal * size;
-                let target = if (next - s.target) * nominal.signum() > 0.0 {
-                    s.target
-                } else {
-                    next
-                };
-                let c = Constraint::Displacement { dof, target };
-                solve_increment(
-                    st,
-                    &mut self.ws,
-                    &start,
-                    &mut self.u,
-                    &mut self.lambda,
-                    f,
-                    c,
-                    self.settings,
-                    step,
-                )
+                Constraint::Displacement {
+                    dof,
+                    target: clamp_to_target(u0[dof] + nominal * size, s.target, nominal),
+                }
             }
             AnalysisSpec::ArcLength(s) => {
                 if *dl == 0.0 {
-                    *dl = initial_arc(st, &mut self.ws, f, s.initial_load_factor, step)?;
+                    *dl = initial_arc(st, f, s.initial_load_factor, step)?;
                 }
-                let c = Constraint::Arc {
+                Constraint::Arc {
                     dl: *dl,
                     previous: &self.previous,
                     sign: s.initial_load_factor.signum(),
-                };
-                solve_increment(
-                    st,
-                    &mut self.ws,
-                    &start,
-                    &mut self.u,
-                    &mut self.lambda,
-                    f,
-                    c,
-                    self.settings,
-                    step,
-                )
+                }
             }
-        }
+        };
+        solve_increment(
+            st,
+            &mut self.ws,
+            &start,
+            &mut self.u,
+            &mut self.lambda,
+            f,
+            constraint,
+            self.settings,
+            step,
+        )
+    }
+}
+
+/// `next`, or `target` if `next` went past it (increments of sign `nominal`).
+fn clamp_to_target(next: f64, target: f64, nominal: f64) -> f64 {
+    if (next - target) * nominal.signum() > 0.0 {
+        target
+    } else {
+        next
     }
 }
 
 /// Δl = |Δλ₁| ‖K₀⁻¹ F_ref‖ (weighted) at the virgin tangent.
-fn initial_arc(
-    st: &mut Structure,
-    ws: &mut Workspace,
-    f: &[f64],
-    dlambda: f64,
-    step: usize,
-) -> Result<f64, SolveError> {
+fn initial_arc(st: &mut Structure, f: &[f64], dlambda: f64, step: usize) -> Result<f64, SolveError> {
     let u = vec![0.0; f.len()];
     let mut fi = vec![0.0; f.len()];
     st.assemble(&u, &mut fi, true)
@@ -282,7 +256,6 @@ fn initial_arc(
         detail: format!("{e:?}"),
     })?;
     st.revert();
-    let _ = ws;
     let norm: f64 = (0..f.len())
         .filter_map(|d| st.equation(d).map(|q| (rhs[q] / st.norm_weight(d)).powi(2)))
         .sum::<f64>()

@@ -4,6 +4,8 @@
 
 #![allow(dead_code)]
 
+pub mod nonlinear;
+
 use slipbeam_core::analytical::newmark::CompositeBeam;
 use slipbeam_core::spec::ModelSpec;
 use slipbeam_core::Results;
