@@ -9,6 +9,10 @@
 //! The uncoupled model: independent uniaxial laws D(s) and V(g) (crate::material), each with
 //! committed/trial history. (The coupled circular-interaction model comes as a second variant.)
 
+mod coupled;
+
+pub use coupled::{CircularInteraction, CoupledState};
+
 use crate::material::{Status, UniState, UniaxialLaw};
 
 /// 2×2 connector tangent ∂[D, V]/∂[s, g].
