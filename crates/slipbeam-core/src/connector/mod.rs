@@ -6,8 +6,8 @@
 //! Signs: s > 0 when the slab underside moves in +x relative to the steel top; g > 0 is
 //! separation. D is conjugate to s and V to g, so V > 0 resists separation.
 //!
-//! The uncoupled model: independent uniaxial laws D(s) and V(g) (crate::material), each with
-//! committed/trial history. (The coupled circular-interaction model comes as a second variant.)
+//! Two models: uncoupled (independent uniaxial laws D(s) and V(g) of crate::material, each with
+//! committed/trial history) and coupled (circular shear–tension interaction, [`coupled`]).
 
 mod coupled;
 
@@ -20,7 +20,23 @@ pub type Mat2 = [[f64; 2]; 2];
 
 /// Connector model at one interface point.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Connector {
+pub enum Connector {
+    /// Independent laws D(s) and V(g).
+    Uncoupled(Uncoupled),
+    /// Circular shear–tension interaction.
+    Coupled {
+        /// Parameters.
+        law: CircularInteraction,
+        /// Committed state.
+        committed: CoupledState,
+        /// Trial state.
+        trial: CoupledState,
+    },
+}
+
+/// Two uniaxial laws with their histories.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Uncoupled {
     shear: UniaxialLaw,
     uplift: UniaxialLaw,
     committed: [UniState; 2],
@@ -31,9 +47,19 @@ impl Connector {
     /// Uncoupled connector with shear law D(s) and uplift law V(g).
     pub fn uncoupled(shear: UniaxialLaw, uplift: UniaxialLaw) -> Self {
         let s = [shear.initial_state(), uplift.initial_state()];
-        Self {
+        Self::Uncoupled(Uncoupled {
             shear,
             uplift,
+            committed: s,
+            trial: s,
+        })
+    }
+
+    /// Coupled connector.
+    pub fn coupled(law: CircularInteraction) -> Self {
+        let s = law.initial_state();
+        Self::Coupled {
+            law,
             committed: s,
             trial: s,
         }
@@ -41,44 +67,77 @@ impl Connector {
 
     /// Initial stiffnesses (k_s, k_v).
     pub fn initial_stiffness(&self) -> (f64, f64) {
-        (self.shear.initial_modulus(), self.uplift.initial_modulus())
+        match self {
+            Self::Uncoupled(u) => (u.shear.initial_modulus(), u.uplift.initial_modulus()),
+            Self::Coupled { law, .. } => (law.ks, law.kv),
+        }
     }
 
     /// Sets the trial slip [mm] and gap [mm].
     pub fn set_trial(&mut self, slip: f64, gap: f64) {
-        self.trial = [
-            self.shear.trial(&self.committed[0], slip),
-            self.uplift.trial(&self.committed[1], gap),
-        ];
+        match self {
+            Self::Uncoupled(u) => {
+                u.trial = [
+                    u.shear.trial(&u.committed[0], slip),
+                    u.uplift.trial(&u.committed[1], gap),
+                ]
+            }
+            Self::Coupled { law, committed, trial } => *trial = law.trial(committed, slip, gap),
+        }
     }
 
     /// [D, V] at the trial state.
     pub fn force(&self) -> [f64; 2] {
-        [self.trial[0].sig, self.trial[1].sig]
+        match self {
+            Self::Uncoupled(u) => [u.trial[0].sig, u.trial[1].sig],
+            Self::Coupled { trial, .. } => trial.sig,
+        }
     }
 
     /// Slip and gap of the trial state [mm].
     pub fn strains(&self) -> (f64, f64) {
-        (self.trial[0].eps, self.trial[1].eps)
+        match self {
+            Self::Uncoupled(u) => (u.trial[0].eps, u.trial[1].eps),
+            Self::Coupled { trial, .. } => (trial.eps[0], trial.eps[1]),
+        }
     }
 
     /// Consistent tangent at the trial state.
     pub fn tangent(&self) -> Mat2 {
-        [[self.trial[0].tan, 0.0], [0.0, self.trial[1].tan]]
+        match self {
+            Self::Uncoupled(u) => [[u.trial[0].tan, 0.0], [0.0, u.trial[1].tan]],
+            Self::Coupled { trial, .. } => trial.tan,
+        }
     }
 
-    /// Status of the shear and uplift laws.
+    /// Status of the shear and uplift behaviour (coupled: both yielded once γ > 0).
     pub fn status(&self) -> (Status, Status) {
-        (self.shear.status(&self.trial[0]), self.uplift.status(&self.trial[1]))
+        match self {
+            Self::Uncoupled(u) => (u.shear.status(&u.trial[0]), u.uplift.status(&u.trial[1])),
+            Self::Coupled { trial, .. } => {
+                let st = if trial.plastic[2] > 0.0 {
+                    Status::Yielded
+                } else {
+                    Status::Elastic
+                };
+                (st, st)
+            }
+        }
     }
 
     /// Accepts the trial state.
     pub fn commit(&mut self) {
-        self.committed = self.trial;
+        match self {
+            Self::Uncoupled(u) => u.committed = u.trial,
+            Self::Coupled { committed, trial, .. } => *committed = *trial,
+        }
     }
 
     /// Returns to the last committed state.
     pub fn revert(&mut self) {
-        self.trial = self.committed;
+        match self {
+            Self::Uncoupled(u) => u.trial = u.committed,
+            Self::Coupled { committed, trial, .. } => *trial = *committed,
+        }
     }
 }

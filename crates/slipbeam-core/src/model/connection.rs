@@ -6,9 +6,9 @@
 //! * Discrete: one connector per stud row at its position, weighted by the number of studs.
 
 use super::validate::tol;
-use crate::connector::Connector;
+use crate::connector::{CircularInteraction, Connector};
 use crate::material::{Backbone, BackbonePlasticity, Bilinear, TensionPlastic, UniaxialLaw};
-use crate::spec::{ConnectionSpec, Placement, ShearLawSpec, StudsSpec, UpliftLawSpec};
+use crate::spec::{ConnectionSpec, ConnectorModel, Placement, ShearLawSpec, StudsSpec, UpliftLawSpec};
 
 /// Where the connectors act.
 #[derive(Debug, Clone, PartialEq)]
@@ -36,7 +36,21 @@ impl Layout {
             }) => *per_row as f64 / e,
             _ => 1.0,
         };
-        let connector = Connector::uncoupled(shear_law(&spec.shear, factor), uplift_law(&spec.uplift, factor));
+        let connector = match (spec.model, &spec.shear, &spec.uplift) {
+            (ConnectorModel::Coupled, ShearLawSpec::ElasticPlastic(sh), UpliftLawSpec::TensionPlastic(up)) => {
+                Connector::coupled(CircularInteraction {
+                    ks: sh.k * factor,
+                    kv: up.k * factor,
+                    du: sh.du * factor,
+                    vu: up.vu * factor,
+                    // γ scales with the forces: H_r per unit of γ scales inversely
+                    hardening: spec.hardening.map(|h| (h.r0, h.hr / factor)),
+                    // no contact yet: the bilateral spring carries the compression
+                    compression_stiffness: up.k * factor,
+                })
+            }
+            _ => Connector::uncoupled(shear_law(&spec.shear, factor), uplift_law(&spec.uplift, factor)),
+        };
         match &spec.studs {
             Some(studs) if studs.placement == Placement::Discrete => Self::Discrete {
                 rows: rows(studs, length),

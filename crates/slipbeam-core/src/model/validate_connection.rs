@@ -2,7 +2,7 @@
 
 use super::limits::MAX_STUDS;
 use super::validate::Checker;
-use crate::spec::{ConnectionSpec, Placement, ShearLawSpec, UpliftLawSpec};
+use crate::spec::{ConnectionSpec, ConnectorModel, Placement, ShearLawSpec, UpliftLawSpec};
 
 /// Checks `connection` on a beam of `length` (NaN when the beam itself is invalid).
 pub(super) fn check_connection(c: &mut Checker, spec: &ConnectionSpec, length: f64) {
@@ -38,6 +38,29 @@ pub(super) fn check_connection(c: &mut Checker, spec: &ConnectionSpec, length: f
             c.positive("connection.uplift.k", s.k, unit);
             c.positive("connection.uplift.vu", s.vu, unit);
         }
+    }
+    if spec.model == ConnectorModel::Coupled {
+        if !matches!(spec.shear, ShearLawSpec::ElasticPlastic(_)) {
+            c.push(
+                "connection.shear",
+                "the coupled model needs type = \"elastic_plastic\" (k, du)",
+            );
+        }
+        if !matches!(spec.uplift, UpliftLawSpec::TensionPlastic(_)) {
+            c.push(
+                "connection.uplift",
+                "the coupled model needs type = \"tension_plastic\" (k, vu)",
+            );
+        }
+    }
+    if let Some(h) = spec.hardening {
+        if spec.model != ConnectorModel::Coupled {
+            c.push("connection.hardening", "only used with model = \"coupled\"");
+        }
+        if !(h.r0 > 0.0 && h.r0 <= 1.0) {
+            c.push("connection.hardening.r0", format!("must lie in (0, 1], got {}", h.r0));
+        }
+        c.non_negative("connection.hardening.hr", h.hr, "(per unit of γ)");
     }
     let Some(studs) = &spec.studs else { return };
     c.count("connection.studs.per_row", studs.per_row, 1, 1000);

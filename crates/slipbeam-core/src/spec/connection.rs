@@ -16,6 +16,35 @@ pub struct ConnectionSpec {
     /// Stud layout; the laws above are then per stud.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub studs: Option<StudsSpec>,
+    /// `uncoupled` (independent laws, the default) or `coupled` (circular shear–tension
+    /// interaction; needs `shear = elastic_plastic` and `uplift = tension_plastic`).
+    #[serde(default)]
+    pub model: ConnectorModel,
+    /// Isotropic hardening of the coupled model: r = min(1, r0 + hr γ) (γ in force × slip units
+    /// of the laws: N for smeared laws, N·mm per stud); none = perfect plasticity.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hardening: Option<InteractionHardening>,
+}
+
+/// Connector model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum ConnectorModel {
+    /// Independent shear and uplift laws.
+    #[default]
+    Uncoupled,
+    /// (D/D_u)² + (V/V_u)² ≤ 1 (Takami et al. 1999), return mapping (theory.md §5).
+    Coupled,
+}
+
+/// Hardening of the coupled model.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct InteractionHardening {
+    /// Initial radius r₀ (0 < r₀ ≤ 1).
+    pub r0: f64,
+    /// Slope H_r ≥ 0.
+    pub hr: f64,
 }
 
 /// Headed studs in rows.

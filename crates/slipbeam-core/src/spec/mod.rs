@@ -16,8 +16,8 @@ pub(crate) mod tagged;
 
 pub use analysis::{AnalysisSpec, ArcLengthSpec, DisplacementControlSpec, DofSpec, LoadControlSpec, NewtonSpec};
 pub use connection::{
-    ConnectionSpec, ElasticPlasticSpec, HardeningSpec, LinearLawSpec, OllgaardSpec, Placement, PointsSpec,
-    ShearLawSpec, StudsSpec, TensionPlasticSpec, UpliftLawSpec,
+    ConnectionSpec, ConnectorModel, ElasticPlasticSpec, HardeningSpec, InteractionHardening, LinearLawSpec,
+    OllgaardSpec, Placement, PointsSpec, ShearLawSpec, StudsSpec, TensionPlasticSpec, UpliftLawSpec,
 };
 pub use element::{AxialInterpolation, ElementSpec, IntegrationSpec, QuadratureRule};
 pub use layer::{
