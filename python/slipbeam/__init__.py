@@ -12,7 +12,7 @@ Examples
 4.1297...
 """
 
-from slipbeam import output
+from slipbeam import output, studs
 from slipbeam._core import InternalError, ModelError, SlipbeamError, __version__
 from slipbeam.model import Model, run
 from slipbeam.results import ConvergenceError, Results
@@ -27,4 +27,5 @@ __all__ = [
     "__version__",
     "output",
     "run",
+    "studs",
 ]

@@ -249,6 +249,36 @@ fn results_dict<'py>(py: Python<'py>, r: &Results) -> PyResult<Bound<'py, PyDict
     Ok(d)
 }
 
+fn stud(r: Result<f64, slipbeam_core::analytical::studs::StudError>) -> PyResult<f64> {
+    r.map_err(|e| ModelError::new_err(e.to_string()))
+}
+
+/// Kim et al. stud shear strength 0.725 A_sc f_u [N].
+#[pyfunction]
+fn stud_kim(d: f64, fu: f64) -> PyResult<f64> {
+    stud(slipbeam_core::analytical::studs::kim(d, fu))
+}
+
+/// EN 1994-1-1 §6.6.3.1 stud resistance [N].
+#[pyfunction]
+#[pyo3(signature = (d, h_sc, fu, fck, ecm, gamma_v = 1.0))]
+fn stud_ec4(d: f64, h_sc: f64, fu: f64, fck: f64, ecm: f64, gamma_v: f64) -> PyResult<f64> {
+    stud(slipbeam_core::analytical::studs::ec4(d, h_sc, fu, fck, ecm, gamma_v))
+}
+
+/// AASHTO LRFD stud shear strength [N].
+#[pyfunction]
+fn stud_aashto(d: f64, fc: f64, ec: f64, fu: f64) -> PyResult<f64> {
+    stud(slipbeam_core::analytical::studs::aashto(d, fc, ec, fu))
+}
+
+/// ACI 318 pull-out strength [N].
+#[pyfunction]
+#[pyo3(signature = (d, dh, fc, psi = 1.4))]
+fn stud_aci_pullout(d: f64, dh: f64, fc: f64, psi: f64) -> PyResult<f64> {
+    stud(slipbeam_core::analytical::studs::aci_pullout(d, dh, fc, psi))
+}
+
 /// The extension module.
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -262,5 +292,9 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(schema, m)?)?;
     m.add_function(wrap_pyfunction!(check, m)?)?;
     m.add_function(wrap_pyfunction!(run, m)?)?;
+    m.add_function(wrap_pyfunction!(stud_kim, m)?)?;
+    m.add_function(wrap_pyfunction!(stud_ec4, m)?)?;
+    m.add_function(wrap_pyfunction!(stud_aashto, m)?)?;
+    m.add_function(wrap_pyfunction!(stud_aci_pullout, m)?)?;
     Ok(())
 }

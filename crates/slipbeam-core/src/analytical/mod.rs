@@ -2,4 +2,5 @@
 
 pub mod newmark;
 pub mod plastic;
+pub mod studs;
 pub mod two_span;

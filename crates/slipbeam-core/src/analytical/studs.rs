@@ -1,0 +1,155 @@
+//! Strength of headed stud connectors ([P-Eq.9–12], theory.md §4.6). All formulas are
+//! dimensionally consistent: with d [mm], f [MPa], E [MPa] they give N.
+//!
+//! * Kim et al.: D_u = 0.725 A_sc f_u.
+//! * EN 1994-1-1 §6.6.3.1: P_Rd = min(0.8 f_u π d²/4, 0.29 α d² √(f_ck E_cm)) / γ_V with
+//!   α = 0.2 (h_sc/d + 1) for 3 ≤ h_sc/d ≤ 4, α = 1 for h_sc/d > 4; f_u ≤ 500 MPa,
+//!   16 ≤ d ≤ 25 mm; γ_V = 1.25 for design, 1 (with mean strengths) to compare with tests.
+//! * AASHTO LRFD 6.10.10.4.3 / AISC 360 I8.2a: Q_n = 0.5 A_sc √(f'_c E_c) ≤ A_sc f_u.
+//! * ACI 318-05 D.5.3 pull-out: N_pn = ψ_c,P · 8 A_brg f'_c, A_brg = π(d_h² − d²)/4,
+//!   ψ_c,P = 1.4 uncracked (the coefficient 8 is unit-free).
+
+use std::f64::consts::PI;
+
+/// Why a formula does not apply.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{field}: {message}")]
+pub struct StudError {
+    /// The offending input.
+    pub field: &'static str,
+    /// What is wrong.
+    pub message: String,
+}
+
+fn positive(field: &'static str, v: f64) -> Result<(), StudError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(StudError {
+            field,
+            message: format!("must be a finite number > 0, got {v}"),
+        })
+    }
+}
+
+/// Shank area A_sc = π d²/4 [mm²].
+pub fn shank_area(d: f64) -> f64 {
+    PI * d * d / 4.0
+}
+
+/// Kim et al.: 0.725 A_sc f_u [N].
+pub fn kim(d: f64, fu: f64) -> Result<f64, StudError> {
+    positive("d", d)?;
+    positive("fu", fu)?;
+    Ok(0.725 * shank_area(d) * fu)
+}
+
+/// EN 1994-1-1 §6.6.3.1 stud resistance [N] (the smaller of shank failure and concrete
+/// failure), divided by `gamma_v`.
+pub fn ec4(d: f64, h_sc: f64, fu: f64, fck: f64, ecm: f64, gamma_v: f64) -> Result<f64, StudError> {
+    for (f, v) in [
+        ("d", d),
+        ("h_sc", h_sc),
+        ("fu", fu),
+        ("fck", fck),
+        ("Ecm", ecm),
+        ("gamma_v", gamma_v),
+    ] {
+        positive(f, v)?;
+    }
+    if fu > 500.0 {
+        return Err(StudError {
+            field: "fu",
+            message: format!("EN 1994-1-1 limits f_u to 500 MPa, got {fu}"),
+        });
+    }
+    if !(16.0..=25.0).contains(&d) {
+        return Err(StudError {
+            field: "d",
+            message: format!("EN 1994-1-1 covers 16 ≤ d ≤ 25 mm, got {d}"),
+        });
+    }
+    let ratio = h_sc / d;
+    let alpha = if ratio > 4.0 {
+        1.0
+    } else if ratio >= 3.0 {
+        0.2 * (ratio + 1.0)
+    } else {
+        return Err(StudError {
+            field: "h_sc",
+            message: format!("EN 1994-1-1 needs h_sc/d ≥ 3, got {ratio:.3}"),
+        });
+    };
+    let shank = 0.8 * fu * PI * d * d / 4.0;
+    let concrete = 0.29 * alpha * d * d * (fck * ecm).sqrt();
+    Ok(shank.min(concrete) / gamma_v)
+}
+
+/// AASHTO LRFD / AISC: 0.5 A_sc √(f'_c E_c) ≤ A_sc f_u [N].
+pub fn aashto(d: f64, fc: f64, ec: f64, fu: f64) -> Result<f64, StudError> {
+    for (f, v) in [("d", d), ("fc", fc), ("Ec", ec), ("fu", fu)] {
+        positive(f, v)?;
+    }
+    let a = shank_area(d);
+    Ok((0.5 * a * (fc * ec).sqrt()).min(a * fu))
+}
+
+/// ACI 318-05 D.5.3 pull-out strength ψ 8 A_brg f'_c [N] with head diameter `dh`.
+pub fn aci_pullout(d: f64, dh: f64, fc: f64, psi: f64) -> Result<f64, StudError> {
+    for (f, v) in [("d", d), ("dh", dh), ("fc", fc), ("psi", psi)] {
+        positive(f, v)?;
+    }
+    if dh <= d {
+        return Err(StudError {
+            field: "dh",
+            message: format!("the head ({dh} mm) must be wider than the shank ({d} mm)"),
+        });
+    }
+    Ok(psi * 8.0 * PI * (dh * dh - d * d) / 4.0 * fc)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// theory.md §4.6 worked numbers: d = 19, d_h = 32, f_c = 30, f_u = 450 MPa.
+    #[test]
+    fn worked_numbers_of_the_design_notes() {
+        assert!((shank_area(19.0) - 283.53).abs() < 0.01);
+        assert!((aci_pullout(19.0, 32.0, 30.0, 1.4).unwrap_or(0.0) / 1e3 - 174.96).abs() < 0.01);
+        assert!((kim(19.0, 450.0).unwrap_or(0.0) / 1e3 - 92.50).abs() < 0.01);
+        // EC4, γ_V = 1, α = 1 (h_sc/d = 100/19 > 4), E_cm = 32 837 MPa for f_cm = 38: shank governs
+        let ec4v = ec4(19.0, 100.0, 450.0, 30.0, 32837.0, 1.0).unwrap_or(0.0);
+        assert!((ec4v / 1e3 - 102.07).abs() < 0.01, "{ec4v}");
+        let concrete = 0.29 * 19.0_f64.powi(2) * (30.0_f64 * 32837.0).sqrt();
+        assert!((concrete / 1e3 - 103.91).abs() < 0.01);
+        // AASHTO with E_c = 4700 √f'_c = 25 743 MPa
+        let q = aashto(19.0, 30.0, 4700.0 * 30.0_f64.sqrt(), 450.0).unwrap_or(0.0);
+        assert!((q / 1e3 - 124.58).abs() < 0.01, "{q}");
+    }
+
+    /// The α branch: h_sc/d = 3.5 gives α = 0.9; h_sc/d < 3 and f_u > 500 are rejected.
+    #[test]
+    fn ec4_alpha_branch_and_limits() {
+        let full = ec4(20.0, 90.0, 450.0, 25.0, 31000.0, 1.0).unwrap_or(0.0);
+        let short = ec4(20.0, 70.0, 450.0, 25.0, 31000.0, 1.0).unwrap_or(0.0);
+        let concrete = |alpha: f64| 0.29 * alpha * 400.0 * (25.0_f64 * 31000.0).sqrt();
+        assert!((full - concrete(1.0).min(0.8 * 450.0 * PI * 100.0)).abs() < 1e-6);
+        assert!((short - concrete(0.9).min(0.8 * 450.0 * PI * 100.0)).abs() < 1e-6);
+        assert_eq!(
+            ec4(20.0, 50.0, 450.0, 25.0, 31000.0, 1.0).map_err(|e| e.field),
+            Err("h_sc")
+        );
+        assert_eq!(
+            ec4(20.0, 100.0, 550.0, 25.0, 31000.0, 1.0).map_err(|e| e.field),
+            Err("fu")
+        );
+        assert_eq!(
+            ec4(30.0, 150.0, 450.0, 25.0, 31000.0, 1.0).map_err(|e| e.field),
+            Err("d")
+        );
+        assert!((ec4(20.0, 100.0, 450.0, 25.0, 31000.0, 1.25).unwrap_or(0.0) * 1.25 - full).abs() < 1e-6);
+        assert_eq!(aci_pullout(19.0, 18.0, 30.0, 1.4).map_err(|e| e.field), Err("dh"));
+        assert_eq!(kim(-1.0, 450.0).map_err(|e| e.field), Err("d"));
+    }
+}
