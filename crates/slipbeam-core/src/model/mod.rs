@@ -79,8 +79,13 @@ impl Model {
         let length: f64 = spec.beam.spans.iter().sum();
         let layout = connection::Layout::new(&spec.connection, length);
         let coupling = layout.coupling();
-        let (section_a, h_a) = sections::section(&spec.layers.steel);
-        let (section_b, h_b) = sections::section(&spec.layers.concrete);
+        let unknown = |path: &str| ModelError::Invalid {
+            issues: vec![crate::error::Issue::new(path, "unknown catalogue section")],
+        };
+        let (section_a, h_a) =
+            sections::section(&spec.layers.steel).ok_or_else(|| unknown("layers.steel.section.name"))?;
+        let (section_b, h_b) =
+            sections::section(&spec.layers.concrete).ok_or_else(|| unknown("layers.concrete.section.name"))?;
         if let Some(message) = mechanism::find(&restrained, &mesh.nodes, h_a, h_b, coupling, length) {
             return Err(ModelError::Mechanism { message });
         }

@@ -43,9 +43,10 @@ pub fn concrete(s: &crate::spec::ConcreteEc2Spec) -> ConcreteEc2 {
     }
 }
 
-/// The section of a layer and its interface distance h (given, or half the depth for builders).
-pub fn section(layer: &LayerSpec) -> (Section, f64) {
-    match &layer.section {
+/// The section of a layer and its interface distance h (given, or half the depth for builders);
+/// `None` only for a catalogue name that does not exist (rejected by validation first).
+pub fn section(layer: &LayerSpec) -> Option<(Section, f64)> {
+    Some(match &layer.section {
         SectionSpec::Elastic(s) => (
             Section::Elastic(ElasticSection::new(s.e, s.a, s.i)),
             layer.h.unwrap_or(0.0),
@@ -81,10 +82,7 @@ pub fn section(layer: &LayerSpec) -> (Section, f64) {
             )
         }
         SectionSpec::Catalogue(s) => {
-            let Some(d) = catalogue(&s.name) else {
-                // validated before: cannot happen; an empty elastic section keeps this total
-                return (Section::Elastic(ElasticSection::new(1.0, 1.0, 1.0)), 0.0);
-            };
+            let d = catalogue(&s.name)?;
             let f = i_section(d.dims(), s.flange_layers, s.web_layers, 0);
             (
                 Section::Fiber(FiberSection::new(f, vec![law(&s.material)])),
@@ -105,5 +103,5 @@ pub fn section(layer: &LayerSpec) -> (Section, f64) {
             let laws = s.fibres.iter().map(|f| law(&f.material)).collect();
             (Section::Fiber(FiberSection::new(fibers, laws)), layer.h.unwrap_or(0.0))
         }
-    }
+    })
 }
