@@ -6,6 +6,8 @@ Files (``OUTDIR/``):
 * ``points.csv`` — per step and integration point: generalised strains and stresses;
 * ``reactions.csv`` — per step and restrained DOF;
 * ``steps.csv`` — load factor, Newton iterations, cuts and final residual of every step;
+* ``contact.csv`` — per step and contact point: x, gap, contact force per unit length (with
+  contact only);
 * ``connectors.csv`` — per step and connector: x, slip, gap, forces, statuses;
 * ``fibers.csv`` — per step, integration point and fibre: strain, stress, status (fibre
   sections only);
@@ -89,6 +91,7 @@ def _write_table(path: Path, header: list[str], rows: list[list[Any]]) -> None:
 
 def _write_csv(r: Results, folder: Path) -> None:
     node_rows, point_rows, reaction_rows, step_rows, conn_rows, fiber_rows = [], [], [], [], [], []
+    contact_rows: list[list[float]] = []
     for s in range(r.n_steps):
         lam = float(r.load_factor[s])
         nodes = np.column_stack([r.node_values(f, s) for f in NODE_FIELDS])
@@ -99,7 +102,12 @@ def _write_csv(r: Results, folder: Path) -> None:
             for e, x, row in zip(r.point_element, r.point_x, pts, strict=True)
         ]
         reaction_rows += [[s + 1, lam, q["x"], q["layer"], q["dof"], q["value"]] for q in r.reactions(s)]
-        step_rows.append([s + 1, lam, int(r.iterations[s]), int(r.cuts[s]), float(r.residuals[s][-1])])
+        newton = [int(r.iterations[s]), int(r.cuts[s]), int(r.uzawa[s])]
+        step_rows.append([s + 1, lam, *newton, float(r.max_penetration[s]), float(r.residuals[s][-1])])
+        cx, cg, cf = (r.contact_values(f, s) for f in ("x", "gap", "force"))
+        contact_rows += [
+            [s + 1, lam, float(x), float(g), float(fc)] for x, g, fc in zip(cx, cg, cf, strict=True)
+        ]
         conn = np.column_stack([r.connector_values(f, s) for f in CONNECTOR_FIELDS])
         conn_rows += [
             [s + 1, lam, *map(float, row[:5]), int(row[5]) + 1, a, b]
@@ -130,7 +138,13 @@ def _write_csv(r: Results, folder: Path) -> None:
     _write_table(
         folder / "reactions.csv", ["step", "load_factor", "x", "layer", "dof", "value"], reaction_rows
     )
-    _write_table(folder / "steps.csv", ["step", "load_factor", "iterations", "cuts", "residual"], step_rows)
+    _write_table(
+        folder / "steps.csv",
+        ["step", "load_factor", "iterations", "cuts", "uzawa", "max_penetration", "residual"],
+        step_rows,
+    )
+    if contact_rows:
+        _write_table(folder / "contact.csv", ["step", "load_factor", "x", "gap", "force"], contact_rows)
     _write_table(
         folder / "connectors.csv",
         [
@@ -205,5 +219,6 @@ def summary_document(r: Results) -> dict[str, Any]:
             end_slips_mm=[float(slip[0]), float(slip[-1])],
             gap_range_mm=[float(gap.min()), float(gap.max())],
             peak_load_factor=float(r.load_factor.max()),
+            max_penetration_mm=float(r.max_penetration.max()),
         )
     return doc

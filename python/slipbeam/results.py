@@ -29,6 +29,8 @@ UNITS = {
 
 #: Columns of the connector array.
 CONNECTOR_FIELDS = ("x", "slip", "gap", "shear", "normal", "element")
+#: Columns of the contact array.
+CONTACT_FIELDS = ("x", "gap", "force", "weight", "element")
 #: Status codes of fibres and connectors.
 STATUS_NAMES = ("elastic", "cracked", "yielded", "crushed")
 
@@ -70,6 +72,10 @@ class Results:
         self.restraints: list[dict[str, Any]] = raw["restraints"]
         self.stopped: str | None = raw["stopped"]
         self.ended: str = raw["ended"]
+        #: Largest penetration of every step [mm] (contact points and 21 samples per element).
+        self.max_penetration: np.ndarray = raw["max_penetration"]
+        #: Uzawa multiplier updates of every step.
+        self.uzawa: np.ndarray = raw["uzawa"].astype(int)
         self.cuts: np.ndarray = raw["cuts"].astype(int)
         self.events: list[dict[str, Any]] = [
             {"step": s, "load_factor": lam, "what": what} for s, lam, what in raw["events"]
@@ -138,6 +144,14 @@ class Results:
         """(shear status, uplift status) of every connector: elastic or yielded."""
         c = self._raw["connectors"][self._step(step)]
         return [(STATUS_NAMES[int(a)], STATUS_NAMES[int(b)]) for a, b in zip(c[:, 6], c[:, 7], strict=True)]
+
+    def contact_values(self, field: str, step: int = -1) -> np.ndarray:
+        """Contact points (empty without contact): ``x`` [mm], ``gap`` [mm], ``force`` per unit
+        length [N/mm] (compressive, > 0 where closed), ``weight`` (tributary length [mm]),
+        ``element``."""
+        if field not in CONTACT_FIELDS:
+            raise KeyError(f"unknown contact field {field!r}: expected one of {', '.join(CONTACT_FIELDS)}")
+        return self._raw["contact"][self._step(step), :, CONTACT_FIELDS.index(field)].copy()
 
     def fiber_layout(self, layer: str) -> dict[str, np.ndarray]:
         """Fibres of a layer (``"steel"`` or ``"concrete"``): ``y`` [mm] above its reference axis,
@@ -219,6 +233,10 @@ class Results:
             f"gap range: {gap.min():.6g} to {gap.max():.6g} mm",
             f"sum of vertical reactions: {ry:.6g} N",
         ]
+        if self._raw["contact"].shape[1]:
+            lines.append(
+                f"max penetration: {self.max_penetration.max():.3g} mm, Uzawa updates {int(self.uzawa.sum())}"
+            )
         lines += [f"{e['what']} first at load factor {e['load_factor']:.6g}" for e in self.events]
         lines.append(f"ended: {self.ended}" if self.completed else f"status: stopped early: {self.stopped}")
         return "\n".join(lines)

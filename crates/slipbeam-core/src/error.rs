@@ -114,6 +114,21 @@ pub enum SolveError {
         /// Size of the last try relative to the nominal increment.
         fraction: f64,
     },
+    /// The Uzawa updates did not bring the penetration within tolerance.
+    #[error(
+        "step {step}: the penetration {penetration:.3e} mm still exceeds the tolerance {tolerance:.1e} mm after \
+         {updates} Uzawa updates (raise contact.penalty or contact.max_updates)"
+    )]
+    UzawaNotConverged {
+        /// 1-based step number.
+        step: usize,
+        /// Largest penetration [mm].
+        penetration: f64,
+        /// Updates done.
+        updates: usize,
+        /// Tolerance [mm].
+        tolerance: f64,
+    },
     /// A state produced NaN or infinity.
     #[error("step {step}: {what} is not finite")]
     NonFinite {

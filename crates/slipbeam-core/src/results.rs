@@ -76,6 +76,21 @@ pub struct ConnectorResult {
     pub uplift_status: Status,
 }
 
+/// A contact point at a converged step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactResult {
+    /// Element index.
+    pub element: usize,
+    /// Position [mm].
+    pub x: f64,
+    /// Gap [mm] (negative: penetration).
+    pub gap: f64,
+    /// Contact force per unit length [N/mm] (compressive, ≥ 0).
+    pub force: f64,
+    /// Tributary length [mm].
+    pub weight: f64,
+}
+
 /// Fibre strains, stresses and statuses of one layer at all integration points, point by point
 /// (element-major), fibre by fibre in the order of [`Results::fibers_a`] / `fibers_b`.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -114,6 +129,11 @@ pub struct StepResult {
     pub reactions: Vec<f64>,
     /// Connector states.
     pub connectors: Vec<ConnectorResult>,
+    /// Contact points (empty without contact).
+    pub contact: Vec<ContactResult>,
+    /// Largest penetration [mm]: at the contact points and sampled along every element (21
+    /// points each).
+    pub max_penetration: f64,
     /// Fibres of the steel (empty for an elastic section).
     pub fibers_a: FiberField,
     /// Fibres of the concrete layer.
@@ -176,8 +196,24 @@ impl StepResult {
         }
         let reactions = model.restrained.iter().map(|&d| f_int[d] - f_ext[d]).collect();
         let (mut connectors, mut fibers_a, mut fibers_b) = (Vec::new(), FiberField::default(), FiberField::default());
+        let (mut contact, mut max_penetration) = (Vec::new(), 0.0_f64);
         for (e, el) in st.elements.iter().enumerate() {
             let g = el.geometry();
+            for c in el.contact() {
+                contact.push(ContactResult {
+                    element: e,
+                    x: g.x_start + c.xi * g.length,
+                    gap: c.gap,
+                    force: c.force(),
+                    weight: c.weight,
+                });
+                max_penetration = max_penetration.max(-c.gap);
+            }
+            if !el.contact().is_empty() {
+                let dofs = st.dofs_of(e);
+                let p: [f64; 12] = std::array::from_fn(|k| u[dofs[k]]);
+                max_penetration = max_penetration.max(-el.min_gap(&p, 20));
+            }
             for cp in el.connectors() {
                 let c = &cp.connector;
                 let [shear, normal] = c.force();
@@ -205,6 +241,8 @@ impl StepResult {
             points,
             reactions,
             connectors,
+            contact,
+            max_penetration,
             fibers_a,
             fibers_b,
         }

@@ -36,7 +36,11 @@ fn element(nonlinear: bool) -> TwoLayerElement {
                 alpha: 0.4,
                 s0: 0.03,
             })),
-            UniaxialLaw::TensionPlastic(TensionPlastic { k: 125.0, vu: 20.0 }),
+            UniaxialLaw::TensionPlastic(TensionPlastic {
+                k: 125.0,
+                vu: 20.0,
+                kc: 0.0,
+            }),
         );
         (steel, slab, c)
     } else {

@@ -73,7 +73,11 @@ fn stud() -> Connector {
             alpha: 0.4,
             s0: 0.03,
         })),
-        UniaxialLaw::TensionPlastic(TensionPlastic { k: 5e4, vu: 30e3 }),
+        UniaxialLaw::TensionPlastic(TensionPlastic {
+            k: 5e4,
+            vu: 30e3,
+            kc: 5e4,
+        }),
     )
 }
 
@@ -186,7 +190,11 @@ fn nonlinear_sections_and_connectors_tangent_matches_finite_differences() {
                 alpha: 0.4,
                 s0: 0.03,
             })),
-            UniaxialLaw::TensionPlastic(TensionPlastic { k: 125.0, vu: 20.0 }),
+            UniaxialLaw::TensionPlastic(TensionPlastic {
+                k: 125.0,
+                vu: 20.0,
+                kc: 0.0,
+            }),
         );
         for el in [
             check_element(

@@ -241,6 +241,25 @@ fn results_dict<'py>(py: Python<'py>, r: &Results) -> PyResult<Bound<'py, PyDict
         d.set_item(format!("fibers_{name}_stress"), array3(py, stress, ns, per_step, nf)?)?;
         d.set_item(format!("fibers_{name}_status"), array3(py, status, ns, per_step, nf)?)?;
     }
+    let nct = r.steps.first().map_or(0, |s| s.contact.len());
+    let contact: Vec<f64> = r
+        .steps
+        .iter()
+        .flat_map(|s| {
+            s.contact
+                .iter()
+                .flat_map(|c| [c.x, c.gap, c.force, c.weight, c.element as f64])
+        })
+        .collect();
+    d.set_item("contact", array3(py, contact, ns, nct, 5)?)?;
+    d.set_item(
+        "max_penetration",
+        PyArray1::from_vec(py, r.steps.iter().map(|s| s.max_penetration).collect()),
+    )?;
+    d.set_item(
+        "uzawa",
+        PyArray1::from_vec(py, r.steps.iter().map(|s| s.newton.uzawa as f64).collect()),
+    )?;
     let events = PyList::empty(py);
     for e in r.events() {
         events.append((e.step, e.load_factor, e.what))?;

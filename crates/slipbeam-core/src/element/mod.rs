@@ -10,7 +10,7 @@ mod two_layer;
 
 pub use condense::condense_bubbles;
 pub use transform::Transform;
-pub use two_layer::{ConnectorPoint, ElementGeometry, PointState, TwoLayerElement};
+pub use two_layer::{ConnectorPoint, ContactPoint, ElementGeometry, PointState, TwoLayerElement};
 
 /// Element nodal force vector (12) in the order of [`shape`].
 pub type Vec12 = [f64; shape::NODAL];

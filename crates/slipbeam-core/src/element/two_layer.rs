@@ -67,6 +67,34 @@ pub struct ConnectorPoint {
     pub connector: Connector,
 }
 
+/// A non-penetration contact point (augmented Lagrangian, theory.md §6.2):
+/// f_l += −w⟨λ − p g⟩ a_g, K_l += w p a_gᵀa_g while λ − p g ≥ 0 (closed).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactPoint {
+    /// Position ξ ∈ [0, 1].
+    pub xi: f64,
+    /// Tributary length w [mm].
+    pub weight: f64,
+    /// Penalty p [N/mm²].
+    pub penalty: f64,
+    /// Committed multiplier λ [N/mm] (compressive contact force per unit length, ≥ 0).
+    pub lambda: f64,
+    /// Multiplier of the current Uzawa iteration.
+    pub lambda_trial: f64,
+    /// Gap at the last evaluation [mm].
+    pub gap: f64,
+    /// Status frozen during the late iterations of a Newton solve (avoids open/closed chatter,
+    /// theory.md §6.5); `None` when free.
+    pub frozen: Option<bool>,
+}
+
+impl ContactPoint {
+    /// Contact force per unit length ⟨λ − p g⟩ [N/mm] at the last evaluation.
+    pub fn force(&self) -> f64 {
+        (self.lambda_trial - self.penalty * self.gap).max(0.0)
+    }
+}
+
 /// Two-layer element with its integration-point states.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TwoLayerElement {
@@ -77,6 +105,7 @@ pub struct TwoLayerElement {
     sections_a: Vec<Section>,
     sections_b: Vec<Section>,
     connectors: Vec<ConnectorPoint>,
+    contact: Vec<ContactPoint>,
     bubble: [f64; 2],
     bubble_committed: [f64; 2],
     b: BMatrix,
@@ -102,10 +131,63 @@ impl TwoLayerElement {
             sections_a: vec![section_a.clone(); n],
             sections_b: vec![section_b.clone(); n],
             connectors,
+            contact: Vec::new(),
             bubble: [0.0; 2],
             bubble_committed: [0.0; 2],
             b: [[0.0; ALL]; STRAINS],
         }
+    }
+
+    /// Adds non-penetration contact points.
+    pub fn with_contact(mut self, contact: Vec<ContactPoint>) -> Self {
+        self.contact = contact;
+        self
+    }
+
+    /// Contact points.
+    pub fn contact(&self) -> &[ContactPoint] {
+        &self.contact
+    }
+
+    /// Uzawa update λ ← ⟨λ − p g⟩ of every contact point (trial multipliers); unfreezes.
+    pub fn uzawa_update(&mut self) {
+        for c in self.contact.iter_mut() {
+            c.lambda_trial = c.force();
+            c.frozen = None;
+        }
+    }
+
+    /// Freezes (`true`) or frees the open/closed status of the contact points.
+    pub fn freeze_contact(&mut self, freeze: bool) {
+        for c in self.contact.iter_mut() {
+            c.frozen = freeze.then_some(c.lambda_trial - c.penalty * c.gap >= 0.0);
+        }
+    }
+
+    /// True if a point held closed by the freeze carries tension (λ − p g < 0).
+    pub fn contact_in_tension(&self) -> bool {
+        self.contact
+            .iter()
+            .any(|c| c.frozen == Some(true) && c.lambda_trial - c.penalty * c.gap < 0.0)
+    }
+
+    /// Largest penetration max(0, −g) at the contact points [mm].
+    pub fn max_penetration(&self) -> f64 {
+        self.contact.iter().fold(0.0_f64, |m, c| m.max(-c.gap))
+    }
+
+    /// Smallest gap along the element, sampled at `n` + 1 points, for displacements `p` [mm].
+    pub fn min_gap(&self, p: &Vec12, n: usize) -> f64 {
+        let mut q = [0.0; ALL];
+        let mut d_l = [0.0; NODAL];
+        self.transform.local_displacements(self.geom.length, p, &mut d_l);
+        q[..NODAL].copy_from_slice(&d_l);
+        let g = self.geom;
+        let mut b = [[0.0; ALL]; STRAINS];
+        (0..=n).fold(f64::INFINITY, |m, k| {
+            fill_b(&mut b, k as f64 / n as f64, g.length, g.h_a, g.h_b);
+            m.min(strains(&b, &q, NODAL)[5])
+        })
     }
 
     /// Geometry.
@@ -231,6 +313,24 @@ impl TwoLayerElement {
                 k,
             );
         }
+        for c in self.contact.iter_mut() {
+            fill_b(&mut self.b, c.xi, g.length, g.h_a, g.h_b);
+            c.gap = strains(&self.b, q, ncol)[5];
+            if c.frozen.unwrap_or(c.lambda_trial - c.penalty * c.gap >= 0.0) {
+                // closed: a compressive normal force ⟨λ − p g⟩ with tangent p on the g row of B
+                let t = c.lambda_trial - c.penalty * c.gap;
+                add_block(
+                    &self.b,
+                    4,
+                    [0.0, -t],
+                    [[0.0, 0.0], [0.0, c.penalty]],
+                    c.weight,
+                    ncol,
+                    f,
+                    k,
+                );
+            }
+        }
     }
 
     /// Connector points (position, weight, state).
@@ -284,16 +384,31 @@ impl TwoLayerElement {
             .collect()
     }
 
-    /// Accepts the trial state of every point and the bubble DOFs.
+    /// Accepts the trial state of every point, the bubble DOFs and the contact multipliers.
     pub fn commit(&mut self) {
+        self.contact.iter_mut().for_each(|c| {
+            c.lambda = c.lambda_trial;
+            c.frozen = None;
+        });
         self.sections_a.iter_mut().for_each(Section::commit);
         self.sections_b.iter_mut().for_each(Section::commit);
         self.connectors.iter_mut().for_each(|c| c.connector.commit());
         self.bubble_committed = self.bubble;
     }
 
-    /// Returns every point and the bubble DOFs to the last committed state.
+    /// Returns every point, the bubble DOFs and the contact multipliers to the last committed
+    /// state.
     pub fn revert(&mut self) {
+        self.contact.iter_mut().for_each(|c| {
+            c.lambda_trial = c.lambda;
+            c.frozen = None;
+        });
+        self.revert_history();
+    }
+
+    /// Returns the material histories and bubble DOFs to the committed state but keeps the trial
+    /// multipliers (between Uzawa updates of one increment).
+    pub fn revert_history(&mut self) {
         self.sections_a.iter_mut().for_each(Section::revert);
         self.sections_b.iter_mut().for_each(Section::revert);
         self.connectors.iter_mut().for_each(|c| c.connector.revert());

@@ -25,8 +25,9 @@ pub enum Layout {
 }
 
 impl Layout {
-    /// Builds the layout of a validated connection on a beam of length `length`.
-    pub fn new(spec: &ConnectionSpec, length: f64) -> Self {
+    /// Builds the layout of a validated connection on a beam of length `length`; with
+    /// `tension_only` (contact enforced) the uplift laws act only in separation.
+    pub fn new(spec: &ConnectionSpec, length: f64, tension_only: bool) -> Self {
         let factor = match &spec.studs {
             Some(StudsSpec {
                 per_row,
@@ -45,11 +46,14 @@ impl Layout {
                     vu: up.vu * factor,
                     // γ scales with the forces: H_r per unit of γ scales inversely
                     hardening: spec.hardening.map(|h| (h.r0, h.hr / factor)),
-                    // no contact yet: the bilateral spring carries the compression
-                    compression_stiffness: up.k * factor,
+                    // compression: contact, or else the bilateral spring
+                    compression_stiffness: if tension_only { 0.0 } else { up.k * factor },
                 })
             }
-            _ => Connector::uncoupled(shear_law(&spec.shear, factor), uplift_law(&spec.uplift, factor)),
+            _ => Connector::uncoupled(
+                shear_law(&spec.shear, factor),
+                uplift_law(&spec.uplift, factor, tension_only),
+            ),
         };
         match &spec.studs {
             Some(studs) if studs.placement == Placement::Discrete => Self::Discrete {
@@ -125,13 +129,19 @@ pub fn shear_law(spec: &ShearLawSpec, f: f64) -> UniaxialLaw {
     }
 }
 
-/// The uplift law, with forces and stiffnesses scaled by `f`.
-pub fn uplift_law(spec: &UpliftLawSpec, f: f64) -> UniaxialLaw {
+/// The uplift law, with forces and stiffnesses scaled by `f`; tension only when `tension_only`.
+pub fn uplift_law(spec: &UpliftLawSpec, f: f64, tension_only: bool) -> UniaxialLaw {
     match spec {
+        UpliftLawSpec::Linear(s) if tension_only => UniaxialLaw::TensionPlastic(TensionPlastic {
+            k: s.k * f,
+            vu: f64::INFINITY,
+            kc: 0.0,
+        }),
         UpliftLawSpec::Linear(s) => UniaxialLaw::Elastic { e: s.k * f },
         UpliftLawSpec::TensionPlastic(s) => UniaxialLaw::TensionPlastic(TensionPlastic {
             k: s.k * f,
             vu: s.vu * f,
+            kc: if tension_only { 0.0 } else { s.k * f },
         }),
     }
 }

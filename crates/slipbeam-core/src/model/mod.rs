@@ -17,7 +17,8 @@ use crate::element::Transform;
 use crate::error::ModelError;
 use crate::section::Section;
 use crate::spec::{
-    AnalysisSpec, AxialInterpolation, Kinematics, MaterialSpec, ModelSpec, SectionSpec, ShearLawSpec, UpliftLawSpec,
+    AnalysisSpec, AxialInterpolation, ContactMethod, ContactPoints, Kinematics, MaterialSpec, ModelSpec, SectionSpec,
+    ShearLawSpec, UpliftLawSpec,
 };
 pub use mesh::Mesh;
 
@@ -52,6 +53,23 @@ pub struct Model {
     pub analysis: AnalysisSpec,
     /// Element kinematics.
     pub transform: Transform,
+    /// Non-penetration contact, with the penalty resolved.
+    pub contact: Option<ContactSettings>,
+}
+
+/// Contact settings of a model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactSettings {
+    /// Enforcement.
+    pub method: ContactMethod,
+    /// Penalty [N/mm²].
+    pub penalty: f64,
+    /// Penetration tolerance [mm].
+    pub tolerance: f64,
+    /// Uzawa updates per increment.
+    pub max_updates: usize,
+    /// Where.
+    pub points: ContactPoints,
 }
 
 impl Model {
@@ -77,8 +95,9 @@ impl Model {
             }
         }
         let length: f64 = spec.beam.spans.iter().sum();
-        let layout = connection::Layout::new(&spec.connection, length);
+        let layout = connection::Layout::new(&spec.connection, length, spec.contact.is_some());
         let coupling = layout.coupling();
+        let layout_kv = layout.clone();
         let unknown = |path: &str| ModelError::Invalid {
             issues: vec![crate::error::Issue::new(path, "unknown catalogue section")],
         };
@@ -104,6 +123,13 @@ impl Model {
             quadrature: Quadrature::new(spec.element.integration.rule, spec.element.integration.points),
             analysis: spec.analysis.clone(),
             transform: transform(spec, h_a + h_b),
+            contact: spec.contact.map(|c| ContactSettings {
+                method: c.method,
+                penalty: c.penalty.unwrap_or_else(|| default_penalty(&layout_kv, length)),
+                tolerance: c.tolerance,
+                max_updates: c.max_updates,
+                points: c.points,
+            }),
         })
     }
 
@@ -140,6 +166,18 @@ fn transform(spec: &ModelSpec, d: f64) -> Transform {
         Kinematics::Auto if all_linear => Transform::Linear,
         Kinematics::Auto => Transform::Corotational { d },
     }
+}
+
+/// 100 × the uplift stiffness per unit length (studs: per stud × rows / length), at least 1e4 N/mm²
+/// (theory.md §6.4: 10–100 × k_v, or 1e4–1e5 N/mm² for such beams).
+fn default_penalty(layout: &connection::Layout, length: f64) -> f64 {
+    let kv = match layout {
+        connection::Layout::Smeared(c) => c.initial_stiffness().1,
+        connection::Layout::Discrete { rows, connector } => {
+            connector.initial_stiffness().1 * rows.iter().map(|r| r.1).sum::<f64>() / length
+        }
+    };
+    (100.0 * kv).max(1e4)
 }
 
 fn restrained_dofs(spec: &ModelSpec, mesh: &Mesh) -> Vec<usize> {

@@ -134,6 +134,13 @@ pub(super) fn check(spec: &ModelSpec) -> Vec<Issue> {
     check_mesh(&mut c, &spec.mesh, spec);
     check_integration(&mut c, spec);
     check_analysis(&mut c, &spec.analysis, length);
+    if let Some(ct) = &spec.contact {
+        if let Some(p) = ct.penalty {
+            c.positive("contact.penalty", p, "[N/mm²]");
+        }
+        c.positive("contact.tolerance", ct.tolerance, "[mm]");
+        c.count("contact.max_updates", ct.max_updates, 1, 1000);
+    }
     c.issues
 }
 

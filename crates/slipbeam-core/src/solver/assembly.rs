@@ -4,10 +4,11 @@
 use super::linear_system::{LinearError, SparseSystem};
 use crate::element::quadrature::Quadrature;
 use crate::element::shape::{TA, TB};
-use crate::element::{ConnectorPoint, ElementGeometry, Mat12, Transform, TwoLayerElement, Vec12};
+use crate::element::{ConnectorPoint, ContactPoint, ElementGeometry, Mat12, Transform, TwoLayerElement, Vec12};
 use crate::model::connection::Layout;
 use crate::model::dofs::{describe, PER_NODE};
 use crate::model::Model;
+use crate::spec::ContactPoints;
 use std::sync::Arc;
 
 /// Marks a restrained DOF in the equation map.
@@ -61,6 +62,7 @@ impl Structure {
                     &model.section_b,
                     connectors,
                 )
+                .with_contact(contact_points(model, &geom, &quad))
             })
             .collect();
         let mut eq = vec![0; model.n_dofs()];
@@ -176,6 +178,29 @@ impl Structure {
         self.elements.iter_mut().for_each(TwoLayerElement::commit);
     }
 
+    /// Largest penetration at the contact points [mm].
+    pub fn max_penetration(&self) -> f64 {
+        self.elements.iter().fold(0.0_f64, |m, e| m.max(e.max_penetration()))
+    }
+
+    /// Freezes or frees the contact status of every point.
+    pub fn freeze_contact(&mut self, freeze: bool) {
+        self.elements.iter_mut().for_each(|e| e.freeze_contact(freeze));
+    }
+
+    /// True if a frozen-closed contact point carries tension.
+    pub fn contact_in_tension(&self) -> bool {
+        self.elements.iter().any(TwoLayerElement::contact_in_tension)
+    }
+
+    /// Uzawa update of every multiplier, then back to the committed material states.
+    pub fn uzawa_update(&mut self) {
+        for e in self.elements.iter_mut() {
+            e.uzawa_update();
+            e.revert_history();
+        }
+    }
+
     /// Reverts every element to its committed state.
     pub fn revert(&mut self) {
         self.elements.iter_mut().for_each(TwoLayerElement::revert);
@@ -208,6 +233,30 @@ fn connector_points(model: &Model, e: usize, g: &ElementGeometry, quad: &Quadrat
                 })
                 .collect()
         }
+    }
+}
+
+/// Contact points of an element: its ends (weight L/2 each) or its integration points (w·L).
+fn contact_points(model: &Model, g: &ElementGeometry, quad: &Quadrature) -> Vec<ContactPoint> {
+    let Some(c) = model.contact else { return Vec::new() };
+    let penalty = c.penalty;
+    let point = |xi: f64, weight: f64| ContactPoint {
+        xi,
+        weight,
+        penalty,
+        lambda: 0.0,
+        lambda_trial: 0.0,
+        gap: 0.0,
+        frozen: None,
+    };
+    match c.points {
+        ContactPoints::Nodes => vec![point(0.0, g.length / 2.0), point(1.0, g.length / 2.0)],
+        ContactPoints::IntegrationPoints => quad
+            .xi
+            .iter()
+            .zip(&quad.weight)
+            .map(|(&xi, &w)| point(xi, w * g.length))
+            .collect(),
     }
 }
 

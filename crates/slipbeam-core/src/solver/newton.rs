@@ -23,6 +23,9 @@ use super::assembly::Structure;
 use super::linear_system::LinearError;
 use crate::error::SolveError;
 
+/// Iteration after which the open/closed status of contact points is frozen (theory.md §6.5).
+const FREEZE_CONTACT_AFTER: usize = 8;
+
 /// Iteration limits and tolerances.
 #[derive(Debug, Clone, Copy)]
 pub struct NewtonSettings {
@@ -43,6 +46,8 @@ pub struct StepReport {
     pub residuals: Vec<f64>,
     /// How many times the increment was halved before it converged.
     pub cuts: u32,
+    /// Uzawa multiplier updates of the converged increment.
+    pub uzawa: usize,
 }
 
 /// The path constraint of an increment.
@@ -150,6 +155,9 @@ pub fn solve_increment(
                 correction: last_du / total.max(f64::MIN_POSITIVE),
                 correction_tolerance: settings.displacement_tolerance,
             });
+        }
+        if it == FREEZE_CONTACT_AFTER {
+            st.freeze_contact(true);
         }
         st.system.factor().map_err(|e| singular(st, step, e))?;
         st.system.solve_in_place(&mut ws.r).map_err(|e| singular(st, step, e))?;

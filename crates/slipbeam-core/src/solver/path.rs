@@ -15,7 +15,7 @@ use crate::error::SolveError;
 use crate::model::dofs::index;
 use crate::model::Model;
 use crate::results::{Results, StepResult};
-use crate::spec::{AnalysisSpec, DofSpec};
+use crate::spec::{AnalysisSpec, ContactMethod, DofSpec};
 
 /// Iterations at or below which an increment counts as easy.
 const EASY_ITERATIONS: usize = 4;
@@ -212,17 +212,45 @@ impl Run {
                 }
             }
         };
-        solve_increment(
-            st,
-            &mut self.ws,
-            &start,
-            &mut self.u,
-            &mut self.lambda,
-            f,
-            constraint,
-            self.settings,
-            step,
-        )
+        // Uzawa loop (theory.md §6.4): λ fixed during Newton, updated λ ← ⟨λ − p g⟩ until the
+        // penetration is within tolerance; material histories restart from the committed state
+        // at every update, the multipliers are committed with the increment.
+        let uzawa = model.contact.filter(|c| c.method == ContactMethod::AugmentedLagrangian);
+        let mut updates = 0;
+        loop {
+            let mut report = solve_increment(
+                st,
+                &mut self.ws,
+                &start,
+                &mut self.u,
+                &mut self.lambda,
+                f,
+                constraint,
+                self.settings,
+                step,
+            )?;
+            let pen = st.max_penetration();
+            let tension = st.contact_in_tension();
+            st.freeze_contact(false);
+            match uzawa {
+                Some(c) if pen > c.tolerance || tension => {
+                    if updates >= c.max_updates {
+                        return Err(SolveError::UzawaNotConverged {
+                            step,
+                            penetration: pen,
+                            updates,
+                            tolerance: c.tolerance,
+                        });
+                    }
+                    st.uzawa_update();
+                    updates += 1;
+                }
+                _ => {
+                    report.uzawa = updates;
+                    return Ok(report);
+                }
+            }
+        }
     }
 }
 

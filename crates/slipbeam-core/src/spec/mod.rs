@@ -6,6 +6,7 @@
 
 mod analysis;
 mod connection;
+mod contact;
 mod element;
 mod layer;
 mod load;
@@ -19,6 +20,7 @@ pub use connection::{
     ConnectionSpec, ConnectorModel, ElasticPlasticSpec, HardeningSpec, InteractionHardening, LinearLawSpec,
     OllgaardSpec, Placement, PointsSpec, ShearLawSpec, StudsSpec, TensionPlasticSpec, UpliftLawSpec,
 };
+pub use contact::{ContactMethod, ContactPoints, ContactSpec};
 pub use element::{AxialInterpolation, ElementSpec, IntegrationSpec, QuadratureRule};
 pub use layer::{
     CatalogueSpec, ElasticSectionSpec, FibreSpec, FibresSpec, ISectionSpec, LayerSpec, LayersSpec, RebarSpec,
@@ -67,6 +69,9 @@ pub struct ModelSpec {
     /// connector law is linear elastic).
     #[serde(default)]
     pub kinematics: Kinematics,
+    /// Non-penetration of the layers (none by default: the uplift spring is then bilateral).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub contact: Option<ContactSpec>,
 }
 
 /// Kinematic theory.
