@@ -2,9 +2,9 @@
 //! inputs) the coupled (circular shear–tension interaction) and uncoupled connectors give the
 //! same response while the connection is elastic [P §3.1], and the coupled one is not stronger
 //! once the studs yield (the interaction can only lower the shear strength of studs in tension).
-//! Until non-penetration contact exists the compression across the interface is carried by the
-//! bilateral uplift spring, the studs see little tension and the difference after yield is small
-//! (measured −0.003 % in load at 30 mm); the paper's larger differences need contact.
+//! With the reconstructed PI4 inputs the slab hardly lifts off (uplift ≤ 0.03 mm with contact),
+//! the studs see little tension and the difference after yield is small (measured −0.0002 % in
+//! load at 30 mm); the paper's larger differences need its (unavailable) connection data.
 
 use slipbeam_core::spec::ModelSpec;
 use slipbeam_core::Results;
