@@ -7,7 +7,7 @@
 //! Tolerances: 1e-10 relative (invariance, objectivity), 1e-6 relative (tangent).
 
 mod common;
-use common::nonlinear::fibre_sections;
+use common::nonlinear::{assert_really_nonlinear, fibre_sections};
 use slipbeam_core::connector::Connector;
 use slipbeam_core::element::quadrature::Quadrature;
 use slipbeam_core::element::{ConnectorPoint, ElementGeometry, Mat12, Transform, TwoLayerElement, Vec12};
@@ -198,26 +198,7 @@ fn tangent_matches_finite_differences_at_large_rotation() {
             }
         }
         if nonlinear {
-            let (a, b) = el.sections();
-            let worst = |s: &[Section]| {
-                s.iter()
-                    .map(|s| {
-                        if let Section::Fiber(f) = s {
-                            f.worst_status()
-                        } else {
-                            Status::Elastic
-                        }
-                    })
-                    .max()
-            };
-            assert!(worst(a) >= Some(Status::Yielded), "steel never yielded");
-            assert!(worst(b) >= Some(Status::Cracked), "slab never cracked");
-            assert!(
-                el.connectors()
-                    .iter()
-                    .any(|c| c.connector.status().0 == Status::Yielded),
-                "connectors elastic"
-            );
+            assert_really_nonlinear(&el);
         }
     }
 }

@@ -8,11 +8,11 @@
 //! Tolerance: 1e-6 relative to the largest entry; symmetry to 1e-12.
 
 mod common;
-use common::nonlinear::fibre_sections;
+use common::nonlinear::{assert_really_nonlinear, fibre_sections};
 use slipbeam_core::connector::Connector;
 use slipbeam_core::element::quadrature::Quadrature;
 use slipbeam_core::element::{ConnectorPoint, ElementGeometry, Mat12, Transform, TwoLayerElement, Vec12};
-use slipbeam_core::material::{Backbone, BackbonePlasticity, Status, TensionPlastic, UniaxialLaw};
+use slipbeam_core::material::{Backbone, BackbonePlasticity, TensionPlastic, UniaxialLaw};
 use slipbeam_core::section::{ElasticSection, Section};
 use slipbeam_core::spec::{AxialInterpolation, QuadratureRule};
 use std::sync::Arc;
@@ -211,26 +211,7 @@ fn nonlinear_sections_and_connectors_tangent_matches_finite_differences() {
             ),
         ] {
             // the states checked are really nonlinear
-            let (a, b) = el.sections();
-            let worst = |s: &[Section]| {
-                s.iter()
-                    .map(|s| {
-                        if let Section::Fiber(f) = s {
-                            f.worst_status()
-                        } else {
-                            Status::Elastic
-                        }
-                    })
-                    .max()
-            };
-            assert!(worst(a) >= Some(Status::Yielded), "steel never yielded");
-            assert!(worst(b) >= Some(Status::Cracked), "slab never cracked");
-            assert!(
-                el.connectors()
-                    .iter()
-                    .any(|c| c.connector.status().0 == Status::Yielded),
-                "connectors elastic"
-            );
+            assert_really_nonlinear(&el);
         }
     }
 }

@@ -64,7 +64,7 @@ impl FiberSection {
         &self.trial
     }
 
-    /// The most severe status of any fibre of law `law`.
+    /// The most severe status of any fibre.
     pub fn worst_status(&self) -> Status {
         self.trial
             .iter()

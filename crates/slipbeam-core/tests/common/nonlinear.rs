@@ -2,7 +2,8 @@
 //! load of 1 N (so the load factor is the load in N), and the fibre sections used by the element
 //! tests (IPE400 bilinear steel; 800 × 100 EC2 slab with one bar layer pair).
 
-use slipbeam_core::material::{Bilinear, ConcreteEc2, UniaxialLaw};
+use slipbeam_core::element::TwoLayerElement;
+use slipbeam_core::material::{Bilinear, ConcreteEc2, Status, UniaxialLaw};
 use slipbeam_core::section::builders::{catalogue, i_section, rectangle};
 use slipbeam_core::section::{Fiber, FiberSection, Section};
 use slipbeam_core::spec::ModelSpec;
@@ -93,4 +94,29 @@ pub fn fibre_sections() -> (Section, Section) {
         ],
     );
     (Section::Fiber(steel), Section::Fiber(slab))
+}
+
+/// Asserts that an element's state is really beyond the elastic range: some steel fibre yielded,
+/// some concrete fibre cracked, some connector yielded in shear.
+pub fn assert_really_nonlinear(el: &TwoLayerElement) {
+    let worst = |s: &[Section]| {
+        s.iter()
+            .map(|s| {
+                if let Section::Fiber(f) = s {
+                    f.worst_status()
+                } else {
+                    Status::Elastic
+                }
+            })
+            .max()
+    };
+    let (a, b) = el.sections();
+    assert!(worst(a) >= Some(Status::Yielded), "steel never yielded");
+    assert!(worst(b) >= Some(Status::Cracked), "slab never cracked");
+    assert!(
+        el.connectors()
+            .iter()
+            .any(|c| c.connector.status().0 == Status::Yielded),
+        "connectors elastic"
+    );
 }
