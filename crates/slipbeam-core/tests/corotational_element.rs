@@ -11,7 +11,7 @@ use common::nonlinear::{assert_really_nonlinear, fibre_sections};
 use slipbeam_core::connector::Connector;
 use slipbeam_core::element::quadrature::Quadrature;
 use slipbeam_core::element::{ConnectorPoint, ElementGeometry, Mat12, Transform, TwoLayerElement, Vec12};
-use slipbeam_core::material::{Backbone, BackbonePlasticity, Status, TensionPlastic, UniaxialLaw};
+use slipbeam_core::material::{Backbone, BackbonePlasticity, TensionPlastic, UniaxialLaw};
 use slipbeam_core::section::{ElasticSection, Section};
 use slipbeam_core::spec::{AxialInterpolation, QuadratureRule};
 use std::sync::Arc;
