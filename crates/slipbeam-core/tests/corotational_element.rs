@@ -2,6 +2,8 @@
 //! Model: one element, L₀ = 625 mm, d = h_a + h_b = 250 mm; elastic layers (Newmark sections),
 //! or fibre layers (IPE400 bilinear steel, EC2 slab with bars) with Ollgaard / tension-plastic
 //! connectors, quadratic axial interpolation.
+//! Contact: the gap on the steel section normal (theory.md §2.6) vanishes when the slab node
+//! sits on that normal at any rotation, and the contact terms pass the finite-difference check.
 //! References: rigid-body invariance and objectivity (exact properties of the formulation);
 //! central finite differences of the internal force.
 //! Tolerances: 1e-10 relative (invariance, objectivity), 1e-6 relative (tangent).
@@ -10,7 +12,7 @@ mod common;
 use common::nonlinear::{assert_really_nonlinear, fibre_sections};
 use slipbeam_core::connector::Connector;
 use slipbeam_core::element::quadrature::Quadrature;
-use slipbeam_core::element::{ConnectorPoint, ElementGeometry, Mat12, Transform, TwoLayerElement, Vec12};
+use slipbeam_core::element::{ConnectorPoint, ContactPoint, ElementGeometry, Mat12, Transform, TwoLayerElement, Vec12};
 use slipbeam_core::material::{Backbone, BackbonePlasticity, TensionPlastic, UniaxialLaw};
 use slipbeam_core::section::{ElasticSection, Section};
 use slipbeam_core::spec::{AxialInterpolation, QuadratureRule};
@@ -20,6 +22,11 @@ const L0: f64 = 625.0;
 const D: f64 = 250.0;
 
 fn element(nonlinear: bool) -> TwoLayerElement {
+    element_scaled(nonlinear, 1.0)
+}
+
+/// The element with its elastic section and connector stiffnesses scaled by `scale`.
+fn element_scaled(nonlinear: bool, scale: f64) -> TwoLayerElement {
     let geom = ElementGeometry {
         length: L0,
         x_start: 0.0,
@@ -45,9 +52,12 @@ fn element(nonlinear: bool) -> TwoLayerElement {
         (steel, slab, c)
     } else {
         (
-            Section::Elastic(ElasticSection::new(210000.0, 8446.0, 2.313e8)),
-            Section::Elastic(ElasticSection::new(30000.0, 80000.0, 6.6667e7)),
-            Connector::uncoupled(UniaxialLaw::Elastic { e: 100.0 }, UniaxialLaw::Elastic { e: 1e4 }),
+            Section::Elastic(ElasticSection::new(210000.0 * scale, 8446.0, 2.313e8)),
+            Section::Elastic(ElasticSection::new(30000.0 * scale, 80000.0, 6.6667e7)),
+            Connector::uncoupled(
+                UniaxialLaw::Elastic { e: 100.0 * scale },
+                UniaxialLaw::Elastic { e: 1e4 * scale },
+            ),
         )
     };
     let points = quad
@@ -199,6 +209,72 @@ fn tangent_matches_finite_differences_at_large_rotation() {
         }
         if nonlinear {
             assert_really_nonlinear(&el);
+        }
+    }
+}
+
+/// Contact points at ξ = 0, ½, 1 with multiplier `lambda` [N/mm] and penalty 1e4 N/mm².
+fn with_contact(el: TwoLayerElement, lambda: f64) -> TwoLayerElement {
+    let points = [0.0, 0.5, 1.0]
+        .map(|xi| ContactPoint {
+            xi,
+            weight: L0 / 3.0,
+            penalty: 1e4,
+            lambda,
+            lambda_trial: lambda,
+            gap: 0.0,
+            frozen: None,
+        })
+        .to_vec();
+    el.with_contact(points)
+}
+
+/// Node i: steel section rotated by φ (local), slab node exactly on its normal at distance d:
+/// the true gap is 0; the chord-normal measure v_b − v_a would be d(cos φ − 1).
+#[test]
+fn contact_gap_is_measured_on_the_section_normal() {
+    for (phi, omega) in [(0.2, 0.0), (0.35, 1.3), (-0.5, -2.0)] {
+        let mut el = with_contact(element(false), 0.0);
+        let mut def = [0.0; 12];
+        (def[0], def[1], def[2], def[5]) = (-D * f64::sin(phi), D * (f64::cos(phi) - 1.0), phi, phi);
+        forces(&mut el, &rigid(omega, (30.0, -40.0), &def));
+        let g0 = el.contact()[0].gap;
+        println!("φ = {phi}: gap {g0:e} (chord measure {:e})", D * (f64::cos(phi) - 1.0));
+        assert!(g0.abs() < 1e-10 * D, "φ = {phi}, ω = {omega}: gap {g0}");
+        assert!(el.contact()[2].gap.abs() < 1e-10 * D);
+    }
+}
+
+/// Contact tangent by central differences at 1.1 rad with closed points carrying a force
+/// (λ = 50 N/mm; the curvature term −w t ∇²g is then active) and with a penetrating deformation.
+/// The layers and studs are made 1e-6 as stiff so that the contact terms dominate K.
+#[test]
+fn contact_tangent_matches_finite_differences_at_large_rotation() {
+    for (lambda, sign) in [(50.0, 1.0), (0.0, -1.0)] {
+        let mut el = with_contact(element_scaled(false, 1e-6), lambda);
+        let mut def = deformation();
+        (def[1], def[7]) = (sign * 0.004, sign * 0.002);
+        let p = rigid(1.1, (10.0, 20.0), &def);
+        let (_, k) = forces(&mut el, &p);
+        let forces_on = el.contact().iter().filter(|c| c.force() > 0.0).count();
+        assert!(forces_on >= 2, "closed points: {forces_on}");
+        let kmax = k.iter().flatten().fold(0.0_f64, |m, v| m.max(v.abs()));
+        for c in 0..12 {
+            let h = if c % 3 == 2 { 1e-9 } else { 1e-7 };
+            let (mut pp, mut pm) = (p, p);
+            pp[c] += h;
+            pm[c] -= h;
+            let (fp, _) = forces(&mut el, &pp);
+            let (fm, _) = forces(&mut el, &pm);
+            for r in 0..12 {
+                let fd = (fp[r] - fm[r]) / (2.0 * h);
+                let scale = kmax * if r % 3 == 2 { D } else { 1.0 } * if c % 3 == 2 { D } else { 1.0 };
+                assert!(
+                    (fd - k[r][c]).abs() <= 1e-6 * scale,
+                    "λ = {lambda}: K[{r}][{c}] = {} vs FD {fd}",
+                    k[r][c]
+                );
+            }
         }
     }
 }

@@ -11,7 +11,7 @@
 
 use super::condense::{bubble_correction, condense_bubbles};
 use super::quadrature::Quadrature;
-use super::shape::{fill_b, BMatrix, ALL, NODAL, STRAINS};
+use super::shape::{fill_b, hermite, BMatrix, ALL, BUBBLE_A, BUBBLE_B, NODAL, STRAINS, TA, TB, UA, UB, VA, VB};
 use super::{Mat12, Transform, Vec12};
 use crate::connector::Connector;
 use crate::section::Section;
@@ -176,18 +176,88 @@ impl TwoLayerElement {
         self.contact.iter().fold(0.0_f64, |m, c| m.max(-c.gap))
     }
 
-    /// Smallest gap along the element, sampled at `n` + 1 points, for displacements `p` [mm].
+    /// Smallest gap along the element, sampled at `n` + 1 points, for displacements `p` [mm]
+    /// (the gap measure of [`Self::gap_measure`]).
     pub fn min_gap(&self, p: &Vec12, n: usize) -> f64 {
+        let q = self.local_q(p);
+        (0..=n).fold(f64::INFINITY, |m, k| {
+            let rows = GapRows::new(k as f64 / n as f64, self.geom.length);
+            m.min(self.gap_measure(&rows, &q, ALL).0)
+        })
+    }
+
+    /// Local displacements (with the current bubble DOFs for quadratic axial interpolation).
+    fn local_q(&self, p: &Vec12) -> [f64; ALL] {
         let mut q = [0.0; ALL];
         let mut d_l = [0.0; NODAL];
         self.transform.local_displacements(self.geom.length, p, &mut d_l);
         q[..NODAL].copy_from_slice(&d_l);
-        let g = self.geom;
-        let mut b = [[0.0; ALL]; STRAINS];
-        (0..=n).fold(f64::INFINITY, |m, k| {
-            fill_b(&mut b, k as f64 / n as f64, g.length, g.h_a, g.h_b);
-            m.min(strains(&b, &q, NODAL)[5])
-        })
+        if self.axial == AxialInterpolation::Quadratic {
+            q[12] = self.bubble[0];
+            q[13] = self.bubble[1];
+        }
+        q
+    }
+
+    /// The gap used by the contact, with the inputs of its derivatives: (g, Δu, Δv, θ_a).
+    ///
+    /// Linear kinematics: g = Δv = v_b − v_a (the g row of B).
+    /// Co-rotational kinematics: the rotation-consistent gap of theory.md §2.6, measured on the
+    /// normal n = (−sin θ_a, cos θ_a) of the steel section,
+    /// g* = n·(x_b − x_a) − d = −Δu sin θ_a + (d + Δv) cos θ_a − d, Δu = u_b − u_a.
+    /// It is invariant under the frame rotation, so at a node both adjacent elements see the
+    /// same gap (the chord-normal gap Δv differs between them by ≈ d θ̄²/2) and a rigid rotation
+    /// of the section pair gives g* = 0 exactly.
+    fn gap_measure(&self, rows: &GapRows, q: &[f64; ALL], ncol: usize) -> (f64, f64, f64, f64) {
+        let dot = |r: &[f64; ALL]| r[..ncol].iter().zip(&q[..ncol]).map(|(a, b)| a * b).sum::<f64>();
+        let (du, dv, th) = (dot(&rows.du), dot(&rows.dv), dot(&rows.th));
+        let g = match self.transform {
+            Transform::Linear => dv,
+            Transform::Corotational { d } => -du * th.sin() + (d + dv) * th.cos() - d,
+        };
+        (g, du, dv, th)
+    }
+
+    /// Adds the closed-contact terms f += −w t ∇g, K += w p ∇g∇gᵀ − w t ∇²g (t = λ − p g).
+    #[allow(clippy::too_many_arguments)]
+    fn add_contact(
+        &self,
+        rows: &GapRows,
+        (du, dv, th): (f64, f64, f64),
+        t: f64,
+        c: &ContactPoint,
+        ncol: usize,
+        f: &mut [f64; ALL],
+        k: &mut [[f64; ALL]; ALL],
+    ) {
+        let mut grad = rows.dv;
+        // ∇²g = −cos θ (Δu⊗θ + θ⊗Δu) − sin θ (Δv⊗θ + θ⊗Δv) + (Δu sin θ − (d + Δv) cos θ) θ⊗θ
+        let mut curv = None;
+        if let Transform::Corotational { d } = self.transform {
+            let (s, co) = th.sin_cos();
+            let gt = -du * co - (d + dv) * s;
+            for r in 0..ncol {
+                grad[r] = -s * rows.du[r] + co * rows.dv[r] + gt * rows.th[r];
+            }
+            curv = Some((co, s, du * s - (d + dv) * co));
+        }
+        let w = c.weight;
+        for r in 0..ncol {
+            f[r] -= w * t * grad[r];
+            for col in 0..ncol {
+                k[r][col] += w * c.penalty * grad[r] * grad[col];
+            }
+        }
+        if let Some((co, s, tt)) = curv {
+            let (a, b, h) = (&rows.du, &rows.dv, &rows.th);
+            for r in 0..ncol {
+                for col in 0..ncol {
+                    let hess = -co * (a[r] * h[col] + h[r] * a[col]) - s * (b[r] * h[col] + h[r] * b[col])
+                        + tt * h[r] * h[col];
+                    k[r][col] -= w * t * hess;
+                }
+            }
+        }
     }
 
     /// Geometry.
@@ -313,22 +383,15 @@ impl TwoLayerElement {
                 k,
             );
         }
-        for c in self.contact.iter_mut() {
-            fill_b(&mut self.b, c.xi, g.length, g.h_a, g.h_b);
-            c.gap = strains(&self.b, q, ncol)[5];
-            if c.frozen.unwrap_or(c.lambda_trial - c.penalty * c.gap >= 0.0) {
-                // closed: a compressive normal force ⟨λ − p g⟩ with tangent p on the g row of B
-                let t = c.lambda_trial - c.penalty * c.gap;
-                add_block(
-                    &self.b,
-                    4,
-                    [0.0, -t],
-                    [[0.0, 0.0], [0.0, c.penalty]],
-                    c.weight,
-                    ncol,
-                    f,
-                    k,
-                );
+        for i in 0..self.contact.len() {
+            let rows = GapRows::new(self.contact[i].xi, g.length);
+            let (gap, du, dv, th) = self.gap_measure(&rows, q, ncol);
+            let c = &mut self.contact[i];
+            c.gap = gap;
+            if c.frozen.unwrap_or(c.lambda_trial - c.penalty * gap >= 0.0) {
+                // closed: a compressive normal force ⟨λ − p g⟩ with tangent p on ∇g
+                let (t, c) = (c.lambda_trial - c.penalty * gap, *c);
+                self.add_contact(&rows, (du, dv, th), t, &c, ncol, f, k);
             }
         }
     }
@@ -355,14 +418,7 @@ impl TwoLayerElement {
     /// Strains and stresses at every integration point for the (converged) displacements `p`.
     /// Uses the trial state set by the last [`Self::evaluate`] at `p`.
     pub fn point_states(&self, p: &Vec12) -> Vec<PointState> {
-        let mut q = [0.0; ALL];
-        let mut d_l = [0.0; NODAL];
-        self.transform.local_displacements(self.geom.length, p, &mut d_l);
-        q[..NODAL].copy_from_slice(&d_l);
-        if self.axial == AxialInterpolation::Quadratic {
-            q[12] = self.bubble[0];
-            q[13] = self.bubble[1];
-        }
+        let q = self.local_q(p);
         let g = self.geom;
         let mut b = [[0.0; ALL]; STRAINS];
         (0..self.quad.len())
@@ -413,6 +469,33 @@ impl TwoLayerElement {
         self.sections_b.iter_mut().for_each(Section::revert);
         self.connectors.iter_mut().for_each(|c| c.connector.revert());
         self.bubble = self.bubble_committed;
+    }
+}
+
+/// Rows over the 14 element DOFs of Δu = u_b − u_a, Δv = v_b − v_a and θ_a = v_a′ at ξ: the
+/// inputs of the gap measure.
+struct GapRows {
+    du: [f64; ALL],
+    dv: [f64; ALL],
+    th: [f64; ALL],
+}
+
+impl GapRows {
+    fn new(xi: f64, l: f64) -> Self {
+        let [n, dn, _] = hermite(xi, l);
+        let (mut du, mut dv, mut th) = ([0.0; ALL], [0.0; ALL], [0.0; ALL]);
+        let bubble = 4.0 * xi * (1.0 - xi);
+        (du[UB], du[6 + UB], du[UA], du[6 + UA]) = (1.0 - xi, xi, xi - 1.0, -xi);
+        (du[BUBBLE_B], du[BUBBLE_A]) = (bubble, -bubble);
+        for (k, (ia, ib)) in [(VA, VB), (TA, TB), (6 + VA, 6 + VB), (6 + TA, 6 + TB)]
+            .into_iter()
+            .enumerate()
+        {
+            dv[ib] = n[k];
+            dv[ia] = -n[k];
+            th[ia] = dn[k];
+        }
+        Self { du, dv, th }
     }
 }
 
