@@ -6,6 +6,7 @@ the fibre stresses integrate to the layer forces N = Σ σ A, and the first-yiel
 steel matches the first step with a yielded steel fibre.
 """
 
+import csv
 import json
 
 import numpy as np
@@ -76,5 +77,10 @@ def test_contact_results(newmark_spec, tmp_path):
     assert (force >= 0).all() and (force > 0).any()
     assert float(force @ weight) > 100e3  # the studs near the supports hold part of it in tension
     assert r.max_penetration[-1] < 0.05 and r.uzawa[-1] >= 1
+    status = r.contact_status()
+    assert status == ["closed" if f > 0 else "open" for f in force] and "open" in status
     slipbeam.output.write_results(r, tmp_path / "out")
-    assert (tmp_path / "out" / "contact.csv").is_file()
+    with (tmp_path / "out" / "contact.csv").open() as f:
+        rows = list(csv.DictReader(f))
+    last = [row for row in rows if int(row["step"]) == r.n_steps]
+    assert [row["status"] for row in last] == status

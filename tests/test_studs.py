@@ -2,6 +2,9 @@
 f_c = 30, f_u = 450 MPa) to 4 digits, the EC4 α branch, and invalid inputs rejected."""
 
 import math
+import subprocess
+import sys
+from pathlib import Path
 
 import pytest
 
@@ -35,3 +38,26 @@ def test_ec4_alpha_branch_and_gamma():
 def test_invalid_inputs(call, message):
     with pytest.raises(slipbeam.ModelError, match=message):
         call()
+
+
+def test_strengths_derived_from_the_stud_geometry_are_reported(tmp_path):
+    """PI4 example with `du`/`vu` replaced by the stud geometry (d = 19, d_h = 32, h = 100 mm,
+    f_u = 450, f_c = 30 MPa; slab E_cm = 32 000 MPa): EC4 α = 1, min(0.8·450·283.53,
+    0.29·19²·√(30·32 000)) = min(102.07, 102.57) kN; ACI 1.4·8·520.72·30 = 174.96 kN."""
+    m = slipbeam.Model.from_file(Path(__file__).resolve().parent.parent / "examples" / "pi4.toml")
+    spec = m.to_dict()
+    spec["connection"]["shear"].pop("du")
+    spec["connection"]["uplift"].pop("vu")
+    spec["connection"]["studs"]["stud"] = {"d": 19.0, "dh": 32.0, "h": 100.0, "fu": 450.0, "fc": 30.0}
+    info = slipbeam.Model.from_dict(spec).check()
+    assert len(info["notes"]) == 2
+    du = float(info["notes"][0].split("=")[1].split()[0])
+    vu = float(info["notes"][1].split("=")[1].split()[0])
+    assert du / 1e3 == pytest.approx(102.07, abs=0.005)
+    assert vu / 1e3 == pytest.approx(174.96, abs=0.005)
+    path = tmp_path / "pi4_studs.json"
+    path.write_text(slipbeam.Model.from_dict(spec).to_json())
+    cmd = [sys.executable, "-m", "slipbeam.cli", "check", str(path)]
+    out = subprocess.run(cmd, capture_output=True, text=True, check=False)
+    assert out.returncode == 0, out.stderr
+    assert "derived: connection.shear.du = 102070 N per stud from EN 1994-1-1" in out.stdout

@@ -120,6 +120,8 @@ def check(model: str) -> None:
         f"{model}: valid; {info['nodes']} nodes, {info['elements']} elements, {info['dofs']} DOFs "
         f"({info['restrained']} restrained), length {info['length']:g} mm"
     )
+    for note in info["notes"]:
+        click.echo(f"derived: {note}")
 
 
 @main.command(epilog=EPILOG)

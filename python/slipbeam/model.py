@@ -107,7 +107,8 @@ class Model:
         Returns
         -------
         dict
-            ``nodes``, ``elements``, ``dofs``, ``restrained`` counts and the beam ``length`` [mm].
+            ``nodes``, ``elements``, ``dofs``, ``restrained`` counts, the beam ``length`` [mm] and
+            ``notes``: values derived from the input (e.g. stud strengths), one sentence each.
 
         Raises
         ------

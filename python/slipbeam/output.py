@@ -6,8 +6,8 @@ Files (``OUTDIR/``):
 * ``points.csv`` — per step and integration point: generalised strains and stresses;
 * ``reactions.csv`` — per step and restrained DOF;
 * ``steps.csv`` — load factor, Newton iterations, cuts and final residual of every step;
-* ``contact.csv`` — per step and contact point: x, gap, contact force per unit length (with
-  contact only);
+* ``contact.csv`` — per step and contact point: x, gap, contact force per unit length, status
+  closed/open (with contact only);
 * ``connectors.csv`` — per step and connector: x, slip, gap, forces, statuses;
 * ``fibers.csv`` — per step, integration point and fibre: strain, stress, status (fibre
   sections only);
@@ -91,7 +91,7 @@ def _write_table(path: Path, header: list[str], rows: list[list[Any]]) -> None:
 
 def _write_csv(r: Results, folder: Path) -> None:
     node_rows, point_rows, reaction_rows, step_rows, conn_rows, fiber_rows = [], [], [], [], [], []
-    contact_rows: list[list[float]] = []
+    contact_rows: list[list[float | str]] = []
     for s in range(r.n_steps):
         lam = float(r.load_factor[s])
         nodes = np.column_stack([r.node_values(f, s) for f in NODE_FIELDS])
@@ -105,8 +105,10 @@ def _write_csv(r: Results, folder: Path) -> None:
         newton = [int(r.iterations[s]), int(r.cuts[s]), int(r.uzawa[s])]
         step_rows.append([s + 1, lam, *newton, float(r.max_penetration[s]), float(r.residuals[s][-1])])
         cx, cg, cf = (r.contact_values(f, s) for f in ("x", "gap", "force"))
+        cs = r.contact_status(s)
         contact_rows += [
-            [s + 1, lam, float(x), float(g), float(fc)] for x, g, fc in zip(cx, cg, cf, strict=True)
+            [s + 1, lam, float(x), float(g), float(fc), status]
+            for x, g, fc, status in zip(cx, cg, cf, cs, strict=True)
         ]
         conn = np.column_stack([r.connector_values(f, s) for f in CONNECTOR_FIELDS])
         conn_rows += [
@@ -144,7 +146,8 @@ def _write_csv(r: Results, folder: Path) -> None:
         step_rows,
     )
     if contact_rows:
-        _write_table(folder / "contact.csv", ["step", "load_factor", "x", "gap", "force"], contact_rows)
+        header = ["step", "load_factor", "x", "gap", "force", "status"]
+        _write_table(folder / "contact.csv", header, contact_rows)
     _write_table(
         folder / "connectors.csv",
         [
@@ -172,6 +175,7 @@ def _write_csv(r: Results, folder: Path) -> None:
 def _results_document(r: Results) -> dict[str, Any]:
     return {
         "title": r.title,
+        "notes": r.notes,
         "units": {"length": "mm", "force": "N", "moment": "N*mm", "stress": "MPa"},
         "x": r.x.tolist(),
         "point_x": r.point_x.tolist(),
@@ -199,6 +203,7 @@ def summary_document(r: Results) -> dict[str, Any]:
     """Key numbers of the last converged step as a JSON-ready dict."""
     doc: dict[str, Any] = {
         "title": r.title,
+        "notes": r.notes,
         "completed": r.completed,
         "stopped": r.stopped,
         "ended": r.ended,

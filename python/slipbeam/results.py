@@ -62,6 +62,8 @@ class Results:
     def __init__(self, raw: dict[str, Any]) -> None:
         self._raw = raw
         self.title: str = raw["title"]
+        #: Values derived from the input (e.g. stud strengths), one sentence each.
+        self.notes: list[str] = list(raw["notes"])
         self.x: np.ndarray = raw["node_x"]
         self.elements: np.ndarray = raw["elements"].astype(int)
         self.load_factor: np.ndarray = raw["load_factor"]
@@ -153,6 +155,10 @@ class Results:
             raise KeyError(f"unknown contact field {field!r}: expected one of {', '.join(CONTACT_FIELDS)}")
         return self._raw["contact"][self._step(step), :, CONTACT_FIELDS.index(field)].copy()
 
+    def contact_status(self, step: int = -1) -> list[str]:
+        """``"closed"`` (the contact carries a force) or ``"open"`` at every contact point."""
+        return ["closed" if f > 0.0 else "open" for f in self.contact_values("force", step)]
+
     def fiber_layout(self, layer: str) -> dict[str, np.ndarray]:
         """Fibres of a layer (``"steel"`` or ``"concrete"``): ``y`` [mm] above its reference axis,
         ``area`` [mm²], ``concrete`` (bool). Empty for an elastic section."""
@@ -217,6 +223,7 @@ class Results:
     def summary(self) -> str:
         """A short text summary of the last converged step."""
         lines = [self.title or "slipbeam results"]
+        lines += [f"derived: {n}" for n in self.notes]
         if self.n_steps == 0:
             lines.append(f"no converged step: {self.stopped}")
             return "\n".join(lines)

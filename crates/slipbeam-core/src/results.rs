@@ -311,6 +311,8 @@ pub struct Results {
     pub fibers_b: Vec<FiberInfo>,
     /// Integration points per element.
     pub points_per_element: usize,
+    /// Values derived from the input (e.g. stud strengths), one sentence each.
+    pub notes: Vec<String>,
 }
 
 impl Results {
@@ -340,6 +342,7 @@ impl Results {
             fibers_a: layout(&model.section_a),
             fibers_b: layout(&model.section_b),
             points_per_element: model.quadrature.len(),
+            notes: model.notes.clone(),
         }
     }
 

@@ -90,6 +90,7 @@ fn check<'py>(py: Python<'py>, spec_json: &str) -> PyResult<Bound<'py, PyDict>> 
     d.set_item("dofs", model.n_dofs())?;
     d.set_item("restrained", model.restrained.len())?;
     d.set_item("length", model.length())?;
+    d.set_item("notes", PyList::new(py, &model.notes)?)?;
     Ok(d)
 }
 
@@ -116,6 +117,7 @@ fn results_dict<'py>(py: Python<'py>, r: &Results) -> PyResult<Bound<'py, PyDict
     let (ns, nn) = (r.steps.len(), r.node_x.len());
     let np = r.steps.first().map_or(0, |s| s.points.len());
     d.set_item("title", &r.title)?;
+    d.set_item("notes", PyList::new(py, &r.notes)?)?;
     d.set_item("node_x", PyArray1::from_vec(py, r.node_x.clone()))?;
     let conn: Vec<f64> = r.elements.iter().flat_map(|e| [e[0] as f64, e[1] as f64]).collect();
     d.set_item("elements", array2(py, conn, r.elements.len(), 2)?)?;

@@ -4,6 +4,9 @@
 //!   integration point, weighted by w·L; from studs the per-stud law is scaled by
 //!   per_row / spacing (forces and stiffnesses, not slips).
 //! * Discrete: one connector per stud row at its position, weighted by the number of studs.
+//!
+//! The strengths are those of the resolved spec ([`super::studs::resolve`]); validation has
+//! rejected missing ones before a layout is built.
 
 use super::validate::tol;
 use crate::connector::{CircularInteraction, Connector};
@@ -42,8 +45,8 @@ impl Layout {
                 Connector::coupled(CircularInteraction {
                     ks: sh.k * factor,
                     kv: up.k * factor,
-                    du: sh.du * factor,
-                    vu: up.vu * factor,
+                    du: sh.du.unwrap_or(f64::NAN) * factor,
+                    vu: up.vu.unwrap_or(f64::NAN) * factor,
                     // γ scales with the forces: H_r per unit of γ scales inversely
                     hardening: spec.hardening.map(|h| (h.r0, h.hr / factor)),
                     // compression: contact, or else the bilateral spring
@@ -109,16 +112,16 @@ pub fn shear_law(spec: &ShearLawSpec, f: f64) -> UniaxialLaw {
         ShearLawSpec::Linear(s) => UniaxialLaw::Elastic { e: s.k * f },
         ShearLawSpec::ElasticPlastic(s) => UniaxialLaw::Bilinear(Bilinear {
             e: s.k * f,
-            fy: s.du * f,
+            fy: s.du.unwrap_or(f64::NAN) * f,
             eh: 0.0,
         }),
         ShearLawSpec::Hardening(s) => UniaxialLaw::Bilinear(Bilinear {
             e: s.k * f,
-            fy: s.du * f,
+            fy: s.du.unwrap_or(f64::NAN) * f,
             eh: s.kh * f,
         }),
         ShearLawSpec::Ollgaard(s) => UniaxialLaw::Backbone(BackbonePlasticity::new(Backbone::Ollgaard {
-            du: s.du * f,
+            du: s.du.unwrap_or(f64::NAN) * f,
             beta: s.beta,
             alpha: s.alpha,
             s0: s.s0,
@@ -140,7 +143,7 @@ pub fn uplift_law(spec: &UpliftLawSpec, f: f64, tension_only: bool) -> UniaxialL
         UpliftLawSpec::Linear(s) => UniaxialLaw::Elastic { e: s.k * f },
         UpliftLawSpec::TensionPlastic(s) => UniaxialLaw::TensionPlastic(TensionPlastic {
             k: s.k * f,
-            vu: s.vu * f,
+            vu: s.vu.unwrap_or(f64::NAN) * f,
             kc: if tension_only { 0.0 } else { s.k * f },
         }),
     }

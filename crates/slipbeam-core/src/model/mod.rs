@@ -7,6 +7,7 @@ mod loads;
 pub mod mechanism;
 pub mod mesh;
 pub mod sections;
+pub mod studs;
 mod validate;
 mod validate_analysis;
 mod validate_connection;
@@ -55,6 +56,8 @@ pub struct Model {
     pub transform: Transform,
     /// Non-penetration contact, with the penalty resolved.
     pub contact: Option<ContactSettings>,
+    /// Values derived from the input (e.g. stud strengths), one sentence each.
+    pub notes: Vec<String>,
 }
 
 /// Contact settings of a model.
@@ -76,7 +79,9 @@ impl Model {
     /// Validates `spec` and builds the model; all field problems are reported together, then a
     /// mechanism check runs on the supports.
     pub fn from_spec(spec: &ModelSpec) -> Result<Self, ModelError> {
-        let issues = validate::check(spec);
+        let (resolved, notes, mut issues) = studs::resolve(spec);
+        let spec = &resolved;
+        issues.extend(validate::check(spec));
         if !issues.is_empty() {
             return Err(ModelError::Invalid { issues });
         }
@@ -130,6 +135,7 @@ impl Model {
                 max_updates: c.max_updates,
                 points: c.points,
             }),
+            notes,
         })
     }
 

@@ -15,15 +15,15 @@ pub(super) fn check_connection(c: &mut Checker, spec: &ConnectionSpec, length: f
         ShearLawSpec::Linear(s) => c.non_negative("connection.shear.k", s.k, unit),
         ShearLawSpec::ElasticPlastic(s) => {
             c.positive("connection.shear.k", s.k, unit);
-            c.positive("connection.shear.du", s.du, unit);
+            c.positive("connection.shear.du", s.du.unwrap_or(f64::NAN), unit);
         }
         ShearLawSpec::Hardening(s) => {
             c.positive("connection.shear.k", s.k, unit);
-            c.positive("connection.shear.du", s.du, unit);
+            c.positive("connection.shear.du", s.du.unwrap_or(f64::NAN), unit);
             c.slope_below("connection.shear.kh", s.kh, s.k);
         }
         ShearLawSpec::Ollgaard(s) => {
-            c.positive("connection.shear.du", s.du, unit);
+            c.positive("connection.shear.du", s.du.unwrap_or(f64::NAN), unit);
             c.positive("connection.shear.beta", s.beta, "[1/mm]");
             if !(s.alpha > 0.0 && s.alpha <= 1.0) {
                 c.push("connection.shear.alpha", format!("must lie in (0, 1], got {}", s.alpha));
@@ -36,7 +36,7 @@ pub(super) fn check_connection(c: &mut Checker, spec: &ConnectionSpec, length: f
         UpliftLawSpec::Linear(s) => c.non_negative("connection.uplift.k", s.k, unit),
         UpliftLawSpec::TensionPlastic(s) => {
             c.positive("connection.uplift.k", s.k, unit);
-            c.positive("connection.uplift.vu", s.vu, unit);
+            c.positive("connection.uplift.vu", s.vu.unwrap_or(f64::NAN), unit);
         }
     }
     if spec.model == ConnectorModel::Coupled {

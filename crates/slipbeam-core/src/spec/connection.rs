@@ -67,6 +67,58 @@ pub struct StudsSpec {
     /// integrated at its own position).
     #[serde(default)]
     pub placement: Placement,
+    /// Stud geometry and strengths: when given, a law's missing `du` (shear) and `vu` (uplift)
+    /// are derived from the stud strength formulas (theory.md §4.6).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stud: Option<StudSpec>,
+}
+
+/// A headed stud: geometry, steel and concrete strengths, and the formulas that give its
+/// shear strength D_u and tensile strength V_u [N per stud].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct StudSpec {
+    /// Shank diameter d [mm].
+    pub d: f64,
+    /// Height after welding h_sc [mm] (needed by `ec4`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub h: Option<f64>,
+    /// Head diameter d_h [mm] (needed by the ACI pull-out strength, i.e. to derive `vu`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dh: Option<f64>,
+    /// Ultimate tensile strength of the stud steel f_u [MPa].
+    pub fu: f64,
+    /// Concrete compressive strength [MPa], used as f_ck (EC4) and f'_c (AASHTO, ACI); default
+    /// the slab's `concrete_ec2` f_cm (mean values, as when comparing with tests; give f_ck for
+    /// design).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fc: Option<f64>,
+    /// Concrete modulus [MPa]; default the slab's `concrete_ec2` E_cm, else 22 000 ((f_c + 8)/10)^0.3
+    /// (EC2) for `ec4` and 4700 √f_c (ACI 318) for `aashto`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ec: Option<f64>,
+    /// Shear strength formula: `ec4` (default), `kim` or `aashto`.
+    #[serde(default)]
+    pub shear_strength: StudShearFormula,
+    /// Partial factor γ_V of EC4 (default 1: mean resistance).
+    #[serde(default = "one_f")]
+    pub gamma_v: f64,
+    /// ψ_c,P of the ACI pull-out strength (default 1.4, uncracked concrete).
+    #[serde(default = "psi")]
+    pub psi: f64,
+}
+
+/// Shear strength formula of a stud.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum StudShearFormula {
+    /// EN 1994-1-1 §6.6.3.1: min(0.8 f_u π d²/4, 0.29 α d² √(f_ck E_cm)) / γ_V.
+    #[default]
+    Ec4,
+    /// Kim et al.: 0.725 A_sc f_u.
+    Kim,
+    /// AASHTO LRFD 6.10.10.4.3: 0.5 A_sc √(f'_c E_c) ≤ A_sc f_u.
+    Aashto,
 }
 
 /// How studs enter the element.
@@ -94,6 +146,28 @@ pub enum ShearLawSpec {
     Ollgaard(OllgaardSpec),
     /// Backbone through points [s, D] (push-out curve), symmetric, isotropic hardening.
     Multilinear(PointsSpec),
+}
+
+impl ShearLawSpec {
+    /// The strength D_u of the law, if it has one and it is given.
+    pub fn du(&self) -> Option<f64> {
+        match self {
+            Self::ElasticPlastic(s) => s.du,
+            Self::Hardening(s) => s.du,
+            Self::Ollgaard(s) => s.du,
+            Self::Linear(_) | Self::Multilinear(_) => None,
+        }
+    }
+
+    /// The slot of D_u of the law (`None` for laws without one).
+    pub fn du_mut(&mut self) -> Option<&mut Option<f64>> {
+        match self {
+            Self::ElasticPlastic(s) => Some(&mut s.du),
+            Self::Hardening(s) => Some(&mut s.du),
+            Self::Ollgaard(s) => Some(&mut s.du),
+            Self::Linear(_) | Self::Multilinear(_) => None,
+        }
+    }
 }
 
 tagged_enum!(ShearLawSpec {
@@ -134,8 +208,9 @@ pub struct LinearLawSpec {
 pub struct ElasticPlasticSpec {
     /// Stiffness (> 0).
     pub k: f64,
-    /// Strength D_u (> 0).
-    pub du: f64,
+    /// Strength D_u (> 0; derived from `studs.stud` when omitted).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub du: Option<f64>,
 }
 
 /// Elastic–plastic shear with hardening.
@@ -144,8 +219,9 @@ pub struct ElasticPlasticSpec {
 pub struct HardeningSpec {
     /// Stiffness (> 0).
     pub k: f64,
-    /// Elastic limit D_u (> 0).
-    pub du: f64,
+    /// Elastic limit D_u (> 0; derived from `studs.stud` when omitted).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub du: Option<f64>,
     /// Post-yield stiffness (0 ≤ k_h < k).
     pub kh: f64,
 }
@@ -154,8 +230,9 @@ pub struct HardeningSpec {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct OllgaardSpec {
-    /// Strength D_u (> 0).
-    pub du: f64,
+    /// Strength D_u (> 0; derived from `studs.stud` when omitted).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub du: Option<f64>,
     /// β [1/mm] (default 0.709 = 18/25.4, Ollgaard's 18 in⁻¹).
     #[serde(default = "beta")]
     pub beta: f64,
@@ -181,12 +258,20 @@ pub struct PointsSpec {
 pub struct TensionPlasticSpec {
     /// Stiffness (> 0).
     pub k: f64,
-    /// Tensile strength V_u (> 0).
-    pub vu: f64,
+    /// Tensile strength V_u (> 0; derived from `studs.stud` by the ACI pull-out formula when
+    /// omitted).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub vu: Option<f64>,
 }
 
 fn one() -> usize {
     1
+}
+fn one_f() -> f64 {
+    1.0
+}
+fn psi() -> f64 {
+    1.4
 }
 fn beta() -> f64 {
     18.0 / 25.4

@@ -18,7 +18,8 @@ pub(crate) mod tagged;
 pub use analysis::{AnalysisSpec, ArcLengthSpec, DisplacementControlSpec, DofSpec, LoadControlSpec, NewtonSpec};
 pub use connection::{
     ConnectionSpec, ConnectorModel, ElasticPlasticSpec, HardeningSpec, InteractionHardening, LinearLawSpec,
-    OllgaardSpec, Placement, PointsSpec, ShearLawSpec, StudsSpec, TensionPlasticSpec, UpliftLawSpec,
+    OllgaardSpec, Placement, PointsSpec, ShearLawSpec, StudShearFormula, StudSpec, StudsSpec, TensionPlasticSpec,
+    UpliftLawSpec,
 };
 pub use contact::{ContactMethod, ContactPoints, ContactSpec};
 pub use element::{AxialInterpolation, ElementSpec, IntegrationSpec, QuadratureRule};

@@ -1,0 +1,160 @@
+//! Connector strengths from stud geometry (theory.md §4.6, [P-Eq.9–12]).
+//!
+//! When `connection.studs.stud` is given, a shear law without `du` gets the stud shear strength
+//! of the chosen formula (EC4 by default, Kim et al. or AASHTO) and a `tension_plastic` uplift
+//! law without `vu` gets the ACI 318 pull-out strength ψ 8 A_brg f_c. Values given in the model
+//! are kept. Units: N per stud (the laws are per stud whenever studs are given).
+//!
+//! Concrete: f_c defaults to the slab's `concrete_ec2` f_cm (mean, as when comparing with tests)
+//! and E_c to its E_cm; without an EC2 slab, f_c must be given and E_c defaults to
+//! 22 000 ((f_c + 8)/10)^0.3 (EC2, for EC4) or 4700 √f_c (ACI 318, for AASHTO).
+
+use crate::analytical::studs;
+use crate::error::Issue;
+use crate::spec::{ConcreteEc2Spec, MaterialSpec, ModelSpec, SectionSpec, StudShearFormula, StudSpec, UpliftLawSpec};
+
+/// The model with the derived strengths filled in, a note per derived value, and the problems
+/// found (field path and message).
+pub fn resolve(spec: &ModelSpec) -> (ModelSpec, Vec<String>, Vec<Issue>) {
+    let mut out = spec.clone();
+    let (mut notes, mut issues) = (Vec::new(), Vec::new());
+    let stud = spec.connection.studs.as_ref().and_then(|s| s.stud);
+    let need_du = out.connection.shear.du_mut().is_some_and(|d| d.is_none());
+    let need_vu = matches!(&spec.connection.uplift, UpliftLawSpec::TensionPlastic(t) if t.vu.is_none());
+    let Some(stud) = stud else {
+        if need_du {
+            issues.push(Issue::new(
+                "connection.shear.du",
+                "missing: give the strength D_u, or the stud geometry in connection.studs.stud to derive it",
+            ));
+        }
+        if need_vu {
+            issues.push(Issue::new(
+                "connection.uplift.vu",
+                "missing: give the tensile strength V_u, or the stud geometry in connection.studs.stud to derive it",
+            ));
+        }
+        return (out, notes, issues);
+    };
+    let slab = slab_concrete(&spec.layers.concrete.section);
+    let fc = match (stud.fc, slab) {
+        (Some(fc), _) => Some(fc),
+        (None, Some(c)) => Some(c.fcm),
+        (None, None) => None,
+    };
+    let Some(fc) = fc else {
+        if need_du || need_vu {
+            issues.push(Issue::new(
+                "connection.studs.stud.fc",
+                "missing: the slab is not concrete_ec2, so give the concrete strength f_c [MPa]",
+            ));
+        }
+        return (out, notes, issues);
+    };
+    let slab_e = slab.map(|c| c.ecm.unwrap_or_else(|| 22000.0 * (c.fcm / 10.0).powf(0.3)));
+    if need_du {
+        match shear_strength(&stud, fc, slab_e) {
+            Ok((du, how)) => {
+                notes.push(format!("connection.shear.du = {du:.0} N per stud from {how}"));
+                if let Some(slot) = out.connection.shear.du_mut() {
+                    *slot = Some(du);
+                }
+            }
+            Err(issue) => issues.push(issue),
+        }
+    }
+    if need_vu {
+        match stud.dh {
+            None => issues.push(Issue::new(
+                "connection.studs.stud.dh",
+                "missing: the head diameter d_h [mm] is needed to derive connection.uplift.vu (ACI 318 pull-out)",
+            )),
+            Some(dh) => match studs::aci_pullout(stud.d, dh, fc, stud.psi) {
+                Ok(vu) => {
+                    notes.push(format!(
+                        "connection.uplift.vu = {vu:.0} N per stud from the ACI 318 pull-out strength ψ 8 A_brg f_c \
+                         (d = {} mm, d_h = {dh} mm, f_c = {fc} MPa, ψ = {})",
+                        stud.d, stud.psi
+                    ));
+                    if let UpliftLawSpec::TensionPlastic(t) = &mut out.connection.uplift {
+                        t.vu = Some(vu);
+                    }
+                }
+                Err(e) => issues.push(stud_issue(e)),
+            },
+        }
+    }
+    (out, notes, issues)
+}
+
+/// D_u [N] of the chosen formula, with a description of how it was obtained.
+fn shear_strength(stud: &StudSpec, fc: f64, slab_e: Option<f64>) -> Result<(f64, String), Issue> {
+    let (d, fu) = (stud.d, stud.fu);
+    match stud.shear_strength {
+        StudShearFormula::Kim => studs::kim(d, fu)
+            .map(|v| (v, format!("Kim et al. 0.725 A_sc f_u (d = {d} mm, f_u = {fu} MPa)")))
+            .map_err(stud_issue),
+        StudShearFormula::Ec4 => {
+            let Some(h) = stud.h else {
+                return Err(Issue::new(
+                    "connection.studs.stud.h",
+                    "missing: EN 1994-1-1 needs the stud height after welding h_sc [mm]",
+                ));
+            };
+            let ec = stud
+                .ec
+                .or(slab_e)
+                .unwrap_or_else(|| 22000.0 * ((fc + 8.0) / 10.0).powf(0.3));
+            studs::ec4(d, h, fu, fc, ec, stud.gamma_v)
+                .map(|v| {
+                    let g = stud.gamma_v;
+                    let how = format!(
+                        "EN 1994-1-1 §6.6.3.1 (d = {d} mm, h_sc = {h} mm, f_u = {fu} MPa, f_ck = {fc} MPa, \
+                         E_cm = {ec:.0} MPa, γ_V = {g})"
+                    );
+                    (v, how)
+                })
+                .map_err(stud_issue)
+        }
+        StudShearFormula::Aashto => {
+            let ec = stud.ec.or(slab_e).unwrap_or_else(|| 4700.0 * fc.sqrt());
+            studs::aashto(d, fc, ec, fu)
+                .map(|v| {
+                    let how = format!(
+                        "AASHTO LRFD 0.5 A_sc √(f_c E_c) ≤ A_sc f_u (d = {d} mm, f_c = {fc} MPa, E_c = {ec:.0} MPa, \
+                         f_u = {fu} MPa)"
+                    );
+                    (v, how)
+                })
+                .map_err(stud_issue)
+        }
+    }
+}
+
+/// The issue of a formula's input error, at its field under `connection.studs.stud`.
+fn stud_issue(e: studs::StudError) -> Issue {
+    let field = match e.field {
+        "h_sc" => "h",
+        "fck" => "fc",
+        "Ecm" | "Ec" => "ec",
+        other => other,
+    };
+    Issue::new(format!("connection.studs.stud.{field}"), e.message)
+}
+
+/// The EC2 concrete of the slab, if its section is made of one.
+fn slab_concrete(section: &SectionSpec) -> Option<&ConcreteEc2Spec> {
+    fn ec2(m: &MaterialSpec) -> Option<&ConcreteEc2Spec> {
+        match m {
+            MaterialSpec::ConcreteEc2(c) => Some(c),
+            _ => None,
+        }
+    }
+    match section {
+        SectionSpec::Rectangle(r) => ec2(&r.material),
+        SectionSpec::ISection(i) => ec2(&i.material),
+        SectionSpec::Catalogue(c) => ec2(&c.material),
+        SectionSpec::Fibres(f) => f.fibres.iter().find_map(|f| ec2(&f.material)),
+        SectionSpec::Elastic(_) => None,
+    }
+}
