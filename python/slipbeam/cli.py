@@ -1,4 +1,4 @@
-"""Command line: ``slipbeam run``, ``slipbeam check``, ``slipbeam schema``.
+"""Command line: ``slipbeam run``, ``slipbeam check``, ``slipbeam schema``, ``slipbeam validate``.
 
 Exit codes
 ----------
@@ -58,6 +58,7 @@ Examples:
   slipbeam run examples/newmark.toml -o out/newmark
   slipbeam check examples/newmark.toml
   slipbeam schema > model.schema.json
+  slipbeam validate -o docs
 Units: N, mm, MPa. Exit codes: 0 ok, 1 stopped early, 2 usage, 3 invalid model, 4 file error.
 """
 
@@ -136,6 +137,28 @@ def schema(output: str | None) -> None:
         Path(output).write_text(text, encoding="utf-8")
     except OSError as exc:
         _fail(f"cannot write {output}: {exc.strerror or exc}", "choose a writable path", EXIT_IO)
+
+
+@main.command(epilog=EPILOG)
+@click.option(
+    "-o",
+    "--output",
+    type=click.Path(file_okay=False),
+    default="docs",
+    show_default=True,
+    help="Folder for validation.md and validation/ (figures, CSV, JSON).",
+)
+def validate(output: str) -> None:
+    """Run PI4, CTB1 and Chapman & Balakrishnan A1–A6 and write the validation report."""
+    from slipbeam.validation import validate as run_all
+
+    try:
+        md = run_all(output, progress=lambda what: click.echo(what, err=True))
+    except OSError as exc:
+        _fail(f"cannot write the report to {output}: {exc.strerror or exc}", "choose a writable folder", EXIT_IO)
+    except RuntimeError as exc:
+        _fail(str(exc), "a validation run did not finish: this is a regression, please report it", EXIT_STOPPED)
+    click.echo(f"report written to {md}")
 
 
 if __name__ == "__main__":  # pragma: no cover

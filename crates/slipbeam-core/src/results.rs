@@ -42,7 +42,8 @@ pub struct NodeResult {
     pub theta_b: f64,
     /// Slip s = u_b − u_a + h_a θ_a + h_b θ_b [mm] (co-rotational: measured in the element frame).
     pub slip: f64,
-    /// Gap g = v_b − v_a [mm] (> 0 separation).
+    /// Gap [mm] (> 0 separation): v_b − v_a; co-rotational: on the steel section normal,
+    /// n(θ_a)·(x_b − x_a) − d, as the contact measures it.
     pub gap: f64,
 }
 
@@ -169,19 +170,24 @@ impl StepResult {
             .collect();
         let mut nodes: Vec<NodeResult> = nodes;
         if let Transform::Corotational { d } = model.transform {
-            // slip and gap in the element frames (the global-DOF formula is only first order
-            // in the rotations): node i of every element, and node j of the last one
+            // slip in the element frames (the global-DOF formula is only first order in the
+            // rotations): node i of every element, and node j of the last one
             for (e, &[i, j]) in model.mesh.elements.iter().enumerate() {
                 let dofs = st.dofs_of(e);
                 let p: [f64; 12] = std::array::from_fn(|k| u[dofs[k]]);
                 let l = &corotational::frame(st.elements[e].geometry().length, d, &p).d_l;
                 let (ha, hb) = (model.h_a, model.h_b);
                 nodes[i].slip = l[0] + ha * l[5] + hb * l[2];
-                nodes[i].gap = l[1];
                 if e + 1 == model.mesh.elements.len() {
                     nodes[j].slip = l[6] - l[9] + ha * l[11] + hb * l[8];
-                    nodes[j].gap = l[7];
                 }
+            }
+            // gap on the steel section normal, g = n(θ_a)·(x_b − x_a) − d: the frame-invariant
+            // gap the contact enforces (the chord-normal gap of an element frame is off by
+            // ≈ d θ̄²/2)
+            for n in nodes.iter_mut() {
+                let (du, dv, (s, c)) = (n.u_b - n.u_a, n.v_b - n.v_a, n.theta_a.sin_cos());
+                n.gap = -du * s + (d + dv) * c - d;
             }
         }
         let mut points = Vec::new();

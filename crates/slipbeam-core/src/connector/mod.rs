@@ -114,13 +114,22 @@ impl Connector {
     pub fn status(&self) -> (Status, Status) {
         match self {
             Self::Uncoupled(u) => (u.shear.status(&u.trial[0]), u.uplift.status(&u.trial[1])),
-            Self::Coupled { trial, .. } => {
-                let st = if trial.plastic[2] > 0.0 {
-                    Status::Yielded
-                } else {
-                    Status::Elastic
+            Self::Coupled { law, trial, .. } => {
+                // one interaction surface: once the stud has yielded (γ > 0), a direction counts
+                // as yielded if its utilisation |D|/D_u (V/V_u) is at least half the surface
+                // radius, so a stud yielding in shear with a little tension is not reported as
+                // yielded in uplift, and one yielding under both is reported in both
+                let yielded = trial.plastic[2] > 0.0;
+                let (d, v) = (trial.sig[0].abs() / law.du, trial.sig[1] / law.vu);
+                let radius = d.hypot(v.max(0.0));
+                let status = |u: f64| {
+                    if yielded && u >= 0.5 * radius {
+                        Status::Yielded
+                    } else {
+                        Status::Elastic
+                    }
                 };
-                (st, st)
+                (status(d), status(v))
             }
         }
     }
@@ -139,5 +148,39 @@ impl Connector {
             Self::Uncoupled(u) => u.trial = u.committed,
             Self::Coupled { committed, trial, .. } => *trial = *committed,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn stud() -> Connector {
+        Connector::coupled(CircularInteraction {
+            ks: 250.0,
+            kv: 125.0,
+            du: 255.0,
+            vu: 319.0,
+            hardening: None,
+            compression_stiffness: 0.0,
+        })
+    }
+
+    /// Shear beyond D_u with a little tension yields in shear only; tension beyond V_u with a
+    /// little slip yields in uplift only; both large: both (elastic limits s = 1.02, g = 2.552 mm).
+    #[test]
+    fn coupled_status_names_the_yielding_direction() {
+        let mut c = stud();
+        c.set_trial(3.0, 0.2);
+        assert_eq!(c.status(), (Status::Yielded, Status::Elastic));
+        let mut c = stud();
+        c.set_trial(0.1, 6.0);
+        assert_eq!(c.status(), (Status::Elastic, Status::Yielded));
+        let mut c = stud();
+        c.set_trial(0.5, 0.5);
+        assert_eq!(c.status(), (Status::Elastic, Status::Elastic));
+        let mut c = stud();
+        c.set_trial(2.0, 4.0);
+        assert_eq!(c.status(), (Status::Yielded, Status::Yielded));
     }
 }

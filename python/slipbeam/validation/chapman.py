@@ -1,0 +1,626 @@
+"""Chapman & Balakrishnan (1964): the six simply supported composite beams A1–A6.
+
+Each beam is modelled from the published data in ``data/chapman1964.json`` by **one uniform
+rule**: the same material laws, the same stud law and the same mesh and path control for all six
+beams; the only per-beam values are the measured ones of the json (f_c, f_y of the flange, E_c,
+E_s, the stud pair spacing, the slab reinforcement). Units: N, mm, MPa (the json keeps the original
+in, kip, ksi, long tons and tsi; they are converted here).
+
+The tests
+---------
+Span 216 in (5486.4 mm) between the supports, overall length 240 in; slab 48 × 6 in on a
+12 × 6 in British Standard Beam; 3/4 in × 4 in headed studs welded in pairs; one central load
+through a 9 × 7.5 in plate. Measured: mid-span deflection at W = 5 and 20 tons, the maximum load,
+the slab end slip at the maximum load and the load at which end slip was first recorded.
+
+The rule (data = taken from the json; **[assumed]** = a value the data leave open)
+----------------------------------------------------------------------------------
+Geometry and loading
+
+* One beam line of 240 in with a pin and a roller on the steel 12 in from each end (so the studs
+  beyond the supports act). **[assumed]**: the supports are symmetric about mid-span (the json gives
+  the span and the overall length only).
+* The load is a uniform load on the slab over 9 in centred at mid-span (the thesis spread the jack
+  load over the 9 in plate length), 1 N in total, so the load factor is the load in N. Self-weight
+  is **not** modelled (every load of the program is proportional to the load factor): the
+  self-weight moment at mid-span (≈ 19 kN·m) equals that of a central load of ≈ 14 kN (1.4 t),
+  which the test jack did not have to supply. **[assumed]**: the self-weight was carried before
+  the deflection readings were zeroed.
+
+Steel beam
+
+* Idealised I of the json: d = 12, b_f = 6, t_f = 0.66, t_w = 0.42 in, no root fillets (r = 0),
+  E = E_s of the json. **[assumed]**: the flange f_y of the json for the whole section (the web
+  yield stress was not reported); ``steel_trilinear`` with a yield plateau to ε_sh = 10 ε_y, strain
+  hardening E_sh = E/50 up to f_u = 28 tsi (432 MPa, the minimum tensile strength of BS 15 mild
+  steel). The idealised section has A = 12.40 in², 4 % less than the nominal 12.94 in² of the
+  44 lb/ft 12 × 6 in BSB.
+
+Slab
+
+* 48 × 6 in rectangle, 20 fibre layers, EN 1992-1-1 §3.1.5 concrete (``concrete_ec2``) with
+  f_cm = f_c and E_cm = E_c of the json; ε_c1, ε_cu1 = 3.5 ‰ and f_ctm from EN 1992-1-1 Table 3.1,
+  linear tension softening to 10 ε_cr, residual 0.2 f_cm after crushing (program defaults).
+  **[assumed]**: f_c of the json is a cylinder strength (the digitisation calls it f'_c); the cube
+  interpretation (f_cyl ≈ 0.8 f_cube) is a sensitivity of :func:`sensitivity`.
+* Reinforcement: the json's bar diameter and spacing, top and bottom, smeared over the 48 in width
+  (area = width / spacing × bar area). **[assumed]**: bar centres 1.25 in from each face; mild
+  steel bars, bilinear, f_y = 250 MPa, E = 200 GPa, E_h = 0.01 E.
+
+Shear connection
+
+* Pairs (2 per row) at the json's pair spacing, smeared along the whole 240 in (this reproduces
+  the json's stud numbers within 1.1 %).
+* Shear: Ollgaard et al. (1971), D = D_u (1 − e^{−β s})^α with the defaults β = 0.709 /mm,
+  α = 0.4, linear start to s_0 = 0.03 mm (calibrated on 3/4 in studs, as here);
+  D_u = the mean push-out ultimate of the json (PA1–PA3: 12.5 tons = 124.5 kN per stud).
+  **[assumed]**: the push-out strength applies unchanged to every beam (the push-out concrete
+  strength is not given, so no scaling by √(f_c E_c)); no chemical bond (the tests did not prevent
+  it; it stiffens the tests' elastic response).
+* Uplift: tension only (``[contact]``: augmented Lagrangian non-penetration at the nodes),
+  ``tension_plastic`` with **[assumed]** k_v = 50 kN/mm per stud and V_u = the ACI 318 pull-out
+  strength 1.4 · 8 A_brg f_c with an **[assumed]** head diameter of 1.25 in.
+
+Element, mesh, path
+
+* Two-layer element with the locking-free quadratic axial field, 5 Gauss–Lobatto points,
+  co-rotational kinematics (the program's ``auto``); target element length 100 mm (the 9 in load
+  length in two elements). The mesh study of :func:`mesh_study` shows the peak load converged
+  within 1.5 % (100 against 25 mm elements).
+* Displacement control of the mid-span slab deflection in 0.5 mm increments to 200 mm, stopping
+  when the load has fallen 10 % below its peak. The predicted ultimate is the peak load of the
+  path.
+
+Reported quantities
+-------------------
+**[assumed]** for the comparison of the first end slip: the test's dial gauges resolved 1e-4 in
+(0.0025 mm), so the predicted "first end slip" load is where the end slip exceeds that.
+
+Deflections are of the steel at mid-span (under the load), interpolated on the rising branch at
+the loads of 5 and 20 tons. The end slip is the slip at the slab end (x = 0, 12 in outside the
+support, where the test measured it), also given at the support. The element is Euler–Bernoulli
+in both layers: the steel's shear deformation, about 10 % of the 5 t deflection in the thesis's
+full-interaction calculation (75 of 711 × 10⁻⁴ in for A1), is not in the model.
+
+What the rule gives (``python -m slipbeam.validation.chapman`` prints the numbers)
+---------------------------------------------------------------------------------
+The deflections at 5 and 20 tons agree within about 10 %. The ultimate loads are
+**under-predicted** by 11–32 %: the model's peak comes when the slab crushes at mid-span (top
+fibre ≈ 3 ‰, deflection 21–30 mm), before the steel strain-hardens, so f_u, E_sh and ε_sh do not
+matter; the tests' maximum loads are 1.13–1.37 times the rigid-plastic load of the data (flange
+f_y over the idealised section, 0.85 f_c block), which the model reaches only if the slab concrete
+keeps its strength to top-fibre strains of 0.8–2.3 %, far beyond unconfined concrete. A softening law
+more ductile than EN 1992-1-1's localises in one element (the slab kinks and lifts off the steel
+next to the load) and gives mesh-dependent peaks, so no such law is part of the rule.
+
+Run ``python -m slipbeam.validation.chapman`` for the table; ``--mesh`` adds the mesh study and
+``--sensitivity`` the sensitivity of the ultimate load to the open assumptions.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import re
+import time
+from dataclasses import asdict, dataclass, replace
+from functools import cache
+from importlib import resources
+from typing import Any
+
+import numpy as np
+
+from slipbeam import studs
+from slipbeam.model import Model
+from slipbeam.results import Results
+
+#: The six beams.
+BEAMS = ("A1", "A2", "A3", "A4", "A5", "A6")
+
+# ----------------------------------------------------------------------------- units (exact)
+#: One inch [mm].
+INCH = 25.4
+#: One pound-force [N].
+LBF = 4.4482216152605
+#: One kip per square inch [MPa].
+KSI = 1000.0 * LBF / INCH**2
+#: One long ton-force, 2240 lbf [N] (9.964 kN).
+TON = 2240.0 * LBF
+#: One long ton per square inch [MPa] (15.444 MPa).
+TSI = TON / INCH**2
+
+#: The load levels of the measured deflections [N].
+LOAD_5T = 5.0 * TON
+LOAD_20T = 20.0 * TON
+
+
+@dataclass(frozen=True)
+class Rule:
+    """The uniform modelling rule: every value the data leave open (see the module docstring).
+
+    The defaults are the rule of the validation; :func:`sensitivity` varies them one at a time.
+    """
+
+    # geometry and loading
+    support_offset_in: float = 12.0
+    load_length_in: float = 9.0
+    point_load: bool = False
+    # steel beam
+    fillet_r_mm: float = 0.0
+    eps_sh_over_eps_y: float = 10.0
+    esh_over_e: float = 1.0 / 50.0
+    fu_mpa: float = 28.0 * TSI
+    # slab
+    fc_factor: float = 1.0
+    concrete_layers: int = 20
+    eps_c1: float | None = None
+    eps_cu1: float | None = None
+    concrete_residual: float = 0.2
+    bar_cover_in: float = 1.25
+    bar_fy_mpa: float = 250.0
+    bar_e_mpa: float = 200_000.0
+    bar_hardening: float = 0.01
+    include_rebar: bool = True
+    # shear connection
+    du_n: float | None = None
+    beta: float = 18.0 / 25.4
+    alpha: float = 0.4
+    s0_mm: float = 0.03
+    kv_n_per_mm: float = 50_000.0
+    head_diameter_in: float = 1.25
+    placement: str = "smeared"
+    contact: bool = True
+    # element, mesh and path
+    element_length_mm: float = 100.0
+    lobatto_points: int = 5
+    step_mm: float = 0.5
+    target_mm: float = 200.0
+    stop_at_load_drop: float = 0.1
+
+
+#: The rule of the validation.
+RULE = Rule()
+
+
+@cache
+def _data() -> dict[str, Any]:
+    text = resources.files("slipbeam.validation").joinpath("data", "chapman1964.json").read_text("utf-8")
+    data: dict[str, Any] = json.loads(text)
+    return data
+
+
+def _beam(beam: str) -> dict[str, Any]:
+    if beam not in BEAMS:
+        raise KeyError(f"unknown beam {beam!r}: expected one of {', '.join(BEAMS)}")
+    b: dict[str, Any] = _data()["beams"][beam]
+    return b
+
+
+def _fraction(text: str) -> float:
+    num, _, den = text.partition("/")
+    return float(num) / float(den) if den else float(num)
+
+
+def rebar_layer_area(beam: str) -> float:
+    """Area of one layer of longitudinal bars [mm²]: the json's bar diameter and spacing smeared
+    over the slab width (width / spacing bars)."""
+    text = _beam(beam)["rebar"]
+    m = re.match(r"\s*([\d/.]+)\s*in bars at\s*([\d.]+)\s*in", text)
+    if m is None:
+        raise ValueError(f"cannot read the reinforcement of {beam}: {text!r}")
+    bar = _fraction(m.group(1)) * INCH
+    spacing = float(m.group(2)) * INCH
+    width = _data()["common"]["slab"]["width_mm"]
+    return width / spacing * math.pi / 4.0 * bar**2
+
+
+def materials(beam: str, rule: Rule = RULE) -> dict[str, float]:
+    """The measured material values of a beam in SI (f_c as modelled, i.e. × ``rule.fc_factor``)."""
+    b = _beam(beam)
+    return {
+        "fc": b["fc_ksi"] * KSI * rule.fc_factor,
+        "Ec": b["Ec_1e6psi"] * 1e3 * KSI,
+        "Es": b["Es_tsi"] * TSI,
+        "fy": b["fy_flange_ksi"] * KSI,
+        "pair_spacing": b["pair_spacing_in"] * INCH,
+    }
+
+
+def stud_strength(rule: Rule = RULE) -> float:
+    """D_u per stud [N]: the rule's value, or the mean push-out ultimate of the json."""
+    if rule.du_n is not None:
+        return rule.du_n
+    tons = _data()["common"]["studs"]["pushout_ultimate_per_stud_tons"].values()
+    return float(np.mean(list(tons))) * TON
+
+
+def geometry() -> dict[str, float]:
+    """Overall length, support positions, mid-span and the cross-section dimensions [mm]."""
+    c = _data()["common"]
+    length = c["overall_length_in"] * INCH
+    span = c["span_mm"]
+    return {
+        "length": length,
+        "span": span,
+        "mid": length / 2.0,
+        "slab_width": c["slab"]["width_mm"],
+        "slab_depth": c["slab"]["thickness_mm"],
+        "d": c["steel"]["d_in"] * INCH,
+        "bf": c["steel"]["bf_in"] * INCH,
+        "tf": c["steel"]["tf_in"] * INCH,
+        "tw": c["steel"]["tw_in"] * INCH,
+    }
+
+
+def spec(beam: str, rule: Rule = RULE) -> dict[str, Any]:
+    """The model of one beam as a dict for :meth:`slipbeam.Model.from_dict`.
+
+    Parameters
+    ----------
+    beam : str
+        ``"A1"`` … ``"A6"``.
+    rule : Rule
+        The modelling rule (default: the rule of the validation, :data:`RULE`).
+
+    Returns
+    -------
+    dict
+        The model; its ``title`` names the measured and the assumed values.
+    """
+    g = geometry()
+    m = materials(beam, rule)
+    length, mid = g["length"], g["mid"]
+    offset = rule.support_offset_in * INCH
+    eps_y = m["fy"] / m["Es"]
+    steel = {
+        "type": "steel_trilinear",
+        "E": m["Es"],
+        "fy": m["fy"],
+        "eps_sh": rule.eps_sh_over_eps_y * eps_y,
+        "Esh": rule.esh_over_e * m["Es"],
+        "fu": rule.fu_mpa,
+    }
+    concrete: dict[str, Any] = {
+        "type": "concrete_ec2",
+        "fcm": m["fc"],
+        "Ecm": m["Ec"],
+        "tension": "softening",
+        "residual": rule.concrete_residual,
+    }
+    if rule.eps_c1 is not None:
+        concrete["eps_c1"] = rule.eps_c1
+    if rule.eps_cu1 is not None:
+        concrete["eps_cu1"] = rule.eps_cu1
+    bar = {
+        "type": "steel_bilinear",
+        "E": rule.bar_e_mpa,
+        "fy": rule.bar_fy_mpa,
+        "Eh": rule.bar_hardening * rule.bar_e_mpa,
+    }
+    cover = rule.bar_cover_in * INCH
+    area = rebar_layer_area(beam)
+    rebars = (
+        [
+            {"area": area, "from_top": cover, "material": bar},
+            {"area": area, "from_top": g["slab_depth"] - cover, "material": bar},
+        ]
+        if rule.include_rebar
+        else []
+    )
+    d_stud = 0.75 * INCH
+    vu = studs.aci_pullout(d_stud, rule.head_diameter_in * INCH, m["fc"])
+    studs_spec: dict[str, Any] = {"per_row": 2, "placement": rule.placement}
+    if rule.placement == "smeared":
+        studs_spec["spacing"] = m["pair_spacing"]
+    else:
+        pairs = _beam(beam)["studs"] // 2
+        e = m["pair_spacing"]
+        studs_spec["positions"] = [mid + (i - (pairs - 1) / 2.0) * e for i in range(pairs)]
+    half = rule.load_length_in * INCH / 2.0
+    load: dict[str, Any] = (
+        {"type": "point", "x": mid, "layer": "concrete", "fy": -1.0}
+        if rule.point_load
+        else {
+            "type": "uniform",
+            "from": mid - half,
+            "to": mid + half,
+            "layer": "concrete",
+            "qy": -1.0 / (2 * half),
+        }
+    )
+    title = (
+        f"Chapman & Balakrishnan (1964) beam {beam}: measured f_c = {m['fc'] / rule.fc_factor:.1f} MPa "
+        f"(modelled {m['fc']:.1f}), E_c = {m['Ec']:.0f} MPa, f_y = {m['fy']:.1f} MPa (flange), "
+        f"E_s = {m['Es']:.0f} MPa, stud pairs at {m['pair_spacing']:.1f} mm, rebar {_beam(beam)['rebar']}; "
+        f"ASSUMED: f_c = cylinder strength, f_y of the flange for the whole section, "
+        f"ε_sh = {rule.eps_sh_over_eps_y:g} ε_y, E_sh = E/{1 / rule.esh_over_e:.0f}, "
+        f"f_u = {rule.fu_mpa:.0f} MPa, "
+        f"bars f_y = {rule.bar_fy_mpa:.0f} MPa at {rule.bar_cover_in} in cover, "
+        f"Ollgaard studs D_u = {stud_strength(rule) / 1e3:.1f} kN (push-out mean), "
+        f"k_v = {rule.kv_n_per_mm / 1e3:.0f} kN/mm, V_u = {vu / 1e3:.0f} kN (ACI pull-out, d_h = "
+        f"{rule.head_diameter_in} in), symmetric supports {rule.support_offset_in} in from the ends"
+    )
+    model: dict[str, Any] = {
+        "title": title,
+        "beam": {"spans": [length]},
+        "layers": {
+            "steel": {
+                "section": {
+                    "type": "i_section",
+                    "h": g["d"],
+                    "b": g["bf"],
+                    "tw": g["tw"],
+                    "tf": g["tf"],
+                    "r": rule.fillet_r_mm,
+                    "material": steel,
+                }
+            },
+            "concrete": {
+                "section": {
+                    "type": "rectangle",
+                    "width": g["slab_width"],
+                    "depth": g["slab_depth"],
+                    "layers": rule.concrete_layers,
+                    "material": concrete,
+                    "rebars": rebars,
+                }
+            },
+        },
+        "connection": {
+            "shear": {
+                "type": "ollgaard",
+                "du": stud_strength(rule),
+                "beta": rule.beta,
+                "alpha": rule.alpha,
+                "s0": rule.s0_mm,
+            },
+            "uplift": {"type": "tension_plastic", "k": rule.kv_n_per_mm, "vu": vu},
+            "studs": studs_spec,
+        },
+        "supports": [
+            {"x": offset, "layer": "steel", "type": "pin"},
+            {"x": length - offset, "layer": "steel", "type": "roller"},
+        ],
+        "loads": [load],
+        "mesh": {"element_length": rule.element_length_mm},
+        "element": {
+            "axial": "quadratic",
+            "integration": {"rule": "gauss_lobatto", "points": rule.lobatto_points},
+        },
+        "analysis": {
+            "type": "displacement_control",
+            "control": {"x": mid, "layer": "concrete", "dof": "v"},
+            "target": -rule.target_mm,
+            "steps": round(rule.target_mm / rule.step_mm),
+            "newton": {"stop_at_load_drop": rule.stop_at_load_drop},
+        },
+    }
+    if rule.contact:
+        model["contact"] = {"method": "augmented_lagrangian", "tolerance": 1e-3}
+    return model
+
+
+def measured(beam: str) -> dict[str, float | None]:
+    """The test results of one beam in SI.
+
+    Returns
+    -------
+    dict
+        ``ultimate`` [N], ``deflection_5t`` and ``deflection_20t`` [mm] (mid-span, at W = 5 and
+        20 tons), ``end_slip_ultimate`` [mm] (slab end slip at the maximum load),
+        ``first_end_slip_load`` [N] or None (no end slip recorded).
+    """
+    b = _beam(beam)
+    first = b["first_end_slip_tons"]
+    return {
+        "ultimate": b["ultimate_tons"] * TON,
+        "deflection_5t": b["defl_5t_1e-4in"] * 1e-4 * INCH,
+        "deflection_20t": b["defl_20t_1e-3in"] * 1e-3 * INCH,
+        "end_slip_ultimate": b["end_slip_ult_in"] * INCH,
+        "first_end_slip_load": None if first is None else first * TON,
+    }
+
+
+def _rising_interp(load: np.ndarray, value: np.ndarray, target: float) -> float:
+    """``value`` where the rising branch of ``load`` (up to its first maximum) reaches ``target``."""
+    k = int(np.argmax(load))
+    lam = np.maximum.accumulate(load[: k + 1])
+    if target > lam[-1]:
+        return math.nan
+    return float(np.interp(target, lam, value[: k + 1]))
+
+
+def predict(beam: str, rule: Rule = RULE) -> dict[str, Any]:
+    """Runs the model of one beam and returns its predictions in SI.
+
+    Parameters
+    ----------
+    beam : str
+        ``"A1"`` … ``"A6"``.
+    rule : Rule
+        The modelling rule (default :data:`RULE`).
+
+    Returns
+    -------
+    dict
+        ``ultimate`` [N] (peak load of the path), ``deflection_at_peak`` [mm],
+        ``deflection_5t``, ``deflection_20t`` [mm] (steel, mid-span, on the rising branch),
+        ``end_slip_ultimate`` [mm] (|slip| at the slab end x = 0 at the peak),
+        ``support_slip_ultimate`` [mm] (|slip| at the support), ``first_end_slip_load`` [N]
+        (load at which the end slip first exceeds 0.0025 mm = 1e-4 in, the resolution assumed
+        for the test's dial gauges), ``max_penetration`` [mm] (largest over the path up to the
+        peak, sampled between the nodes too), ``load`` [N] and ``deflection`` [mm] (the
+        load–deflection path from 0), ``peak_is_last_step`` (True if the path never passed its
+        peak), ``drop_after_peak`` (how far the load fell after the peak before the path ended, as
+        a fraction of the peak), ``stopped`` (why the analysis ended early, or None), ``ended``, ``steps``,
+        ``seconds`` (run time) and ``notes`` (values the program derived).
+    """
+    g = geometry()
+    mid = g["mid"]
+    t0 = time.perf_counter()
+    r: Results = Model.from_dict(spec(beam, rule)).run()
+    seconds = time.perf_counter() - t0
+    if r.n_steps == 0:
+        raise RuntimeError(f"{beam}: no converged step: {r.stopped}")
+    load = np.concatenate([[0.0], r.load_factor])
+    defl = np.concatenate([[0.0], [r.deflection(mid, s, layer="steel") for s in range(r.n_steps)]])
+    k = int(np.argmax(r.load_factor))
+    i_sup = int(np.argmin(np.abs(r.x - rule.support_offset_in * INCH)))
+    end_slip = np.array([abs(r.node_values("slip", s)[0]) for s in range(r.n_steps)])
+    slipped = np.nonzero(end_slip > 1e-4 * INCH)[0]
+    return {
+        "ultimate": float(r.load_factor[k]),
+        "deflection_at_peak": float(defl[k + 1]),
+        "deflection_5t": _rising_interp(load, defl, LOAD_5T),
+        "deflection_20t": _rising_interp(load, defl, LOAD_20T),
+        "end_slip_ultimate": float(end_slip[k]),
+        "support_slip_ultimate": float(abs(r.node_values("slip", k)[i_sup])),
+        "first_end_slip_load": float(r.load_factor[slipped[0]]) if slipped.size else None,
+        "max_penetration": float(np.max(r.max_penetration[: k + 1])),
+        "max_penetration_path": float(np.max(r.max_penetration)),
+        "load": load,
+        "deflection": defl,
+        "peak_is_last_step": k == r.n_steps - 1,
+        "drop_after_peak": float(1.0 - r.load_factor[-1] / r.load_factor[k]),
+        "stopped": r.stopped,
+        "ended": r.ended,
+        "steps": r.n_steps,
+        "seconds": seconds,
+        "notes": list(r.notes),
+    }
+
+
+def _pct(pred: float | None, meas: float | None) -> float:
+    if pred is None or meas is None or not math.isfinite(pred) or meas == 0.0:
+        return math.nan
+    return 100.0 * (pred - meas) / meas
+
+
+def compare(rule: Rule = RULE, beams: tuple[str, ...] = BEAMS) -> list[dict[str, Any]]:
+    """Predicted against measured for every beam: one dict per beam with ``beam``,
+    ``predicted`` (:func:`predict`), ``measured`` (:func:`measured`) and ``error_ultimate`` [%]."""
+    rows = []
+    for b in beams:
+        p, m = predict(b, rule), measured(b)
+        rows.append(
+            {"beam": b, "predicted": p, "measured": m, "error_ultimate": _pct(p["ultimate"], m["ultimate"])}
+        )
+    return rows
+
+
+def mean_absolute_error(rows: list[dict[str, Any]]) -> float:
+    """Mean absolute error of the ultimate load over ``rows`` of :func:`compare` [%]."""
+    return float(np.mean([abs(r["error_ultimate"]) for r in rows]))
+
+
+def mesh_study(
+    lengths: tuple[float, ...] = (200.0, 100.0, 50.0, 25.0), beams: tuple[str, ...] = BEAMS
+) -> dict[str, list[float]]:
+    """Peak load [N] of every beam for the target element lengths ``lengths`` [mm]."""
+    return {b: [predict(b, replace(RULE, element_length_mm=h))["ultimate"] for h in lengths] for b in beams}
+
+
+#: One-at-a-time variations of the open assumptions: (label, changes to :data:`RULE`).
+VARIATIONS: tuple[tuple[str, dict[str, Any]], ...] = (
+    ("f_u = 30 tsi (463 MPa)", {"fu_mpa": 30.0 * TSI}),
+    ("E_sh = E/30", {"esh_over_e": 1.0 / 30.0}),
+    ("E_sh = E/100", {"esh_over_e": 1.0 / 100.0}),
+    ("eps_sh = 12 eps_y", {"eps_sh_over_eps_y": 12.0}),
+    ("eps_sh = 8 eps_y", {"eps_sh_over_eps_y": 8.0}),
+    ("f_c = cube strength (f_cyl = 0.8 f_c)", {"fc_factor": 0.8}),
+    ("k_v = 5 kN/mm per stud", {"kv_n_per_mm": 5_000.0}),
+    ("k_v = 500 kN/mm per stud", {"kv_n_per_mm": 500_000.0}),
+    ("Ollgaard beta = 0.3 /mm (softer studs)", {"beta": 0.3}),
+    ("Ollgaard beta = 1.5 /mm (stiffer studs)", {"beta": 1.5}),
+    ("D_u = 0.8 x push-out", {"du_n": 0.8 * 12.5 * TON}),
+    ("discrete stud pairs (json count)", {"placement": "discrete"}),
+    ("point load instead of 9 in", {"point_load": True}),
+    ("no slab reinforcement", {"include_rebar": False}),
+    ("bars f_y = 300 MPa", {"bar_fy_mpa": 300.0}),
+    ("fillets r = 0.79 in (A = 12.94 in2)", {"fillet_r_mm": 0.79 * INCH}),
+    ("concrete eps_c1 = 2.5 permille", {"eps_c1": 2.5e-3}),
+)
+
+
+def sensitivity(beams: tuple[str, ...] = BEAMS) -> list[tuple[str, list[float]]]:
+    """Change of the predicted ultimate load [%] against :data:`RULE` for each of
+    :data:`VARIATIONS`, one list per variation (one value per beam)."""
+    base = {b: predict(b)["ultimate"] for b in beams}
+    out = []
+    for label, changes in VARIATIONS:
+        rule = replace(RULE, **changes)
+        out.append((label, [_pct(predict(b, rule)["ultimate"], base[b]) for b in beams]))
+    return out
+
+
+def _fmt(v: float | None, spec_: str) -> str:
+    return "—" if v is None or not math.isfinite(v) else format(v, spec_)
+
+
+def table(rows: list[dict[str, Any]]) -> str:
+    """The comparison of :func:`compare` as a text table (loads in kN, lengths in mm)."""
+    head = (
+        f"{'beam':4} | {'P_u pred':>8} {'test':>6} {'err%':>6} | {'w5t pred':>8} {'test':>5} {'err%':>5} | "
+        f"{'w20t pred':>9} {'test':>5} {'err%':>5} | {'slip_end':>8} {'slip_sup':>8} {'test':>6} | "
+        f"{'1st slip':>8} {'test':>5} | {'w_peak':>6} {'pen':>7} {'time s':>6}"
+    )
+    lines = [head, "-" * len(head)]
+    for row in rows:
+        p, m = row["predicted"], row["measured"]
+        first_test = m["first_end_slip_load"]
+        lines.append(
+            f"{row['beam']:4} | {p['ultimate'] / 1e3:8.1f} {m['ultimate'] / 1e3:6.1f} "
+            f"{row['error_ultimate']:+6.1f} | "
+            f"{_fmt(p['deflection_5t'], '8.2f')} {m['deflection_5t']:5.2f} "
+            f"{_fmt(_pct(p['deflection_5t'], m['deflection_5t']), '+5.1f')} | "
+            f"{_fmt(p['deflection_20t'], '9.2f')} {m['deflection_20t']:5.2f} "
+            f"{_fmt(_pct(p['deflection_20t'], m['deflection_20t']), '+5.1f')} | "
+            f"{p['end_slip_ultimate']:8.3f} {p['support_slip_ultimate']:8.3f} "
+            f"{m['end_slip_ultimate']:6.3f} | "
+            f"{_fmt(None if p['first_end_slip_load'] is None else p['first_end_slip_load'] / 1e3, '8.1f')} "
+            f"{_fmt(None if first_test is None else first_test / 1e3, '5.1f')} | "
+            f"{p['deflection_at_peak']:6.1f} {p['max_penetration']:7.4f} {p['seconds']:6.2f}"
+        )
+    lines.append(f"mean absolute error of the ultimate load: {mean_absolute_error(rows):.1f} %")
+    for row in rows:
+        p = row["predicted"]
+        if p["peak_is_last_step"]:
+            lines.append(f"{row['beam']}: the path never passed its peak: {p['stopped'] or p['ended']}")
+        elif p["stopped"]:
+            lines.append(
+                f"{row['beam']}: ended {100 * p['drop_after_peak']:.1f} % below the peak, "
+                f"{p['steps']} steps: {p['stopped']}"
+            )
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> None:
+    """Prints the comparison table; ``--mesh`` and ``--sensitivity`` add the studies."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0] if __doc__ else None)
+    parser.add_argument("--mesh", action="store_true", help="mesh study of the peak load")
+    parser.add_argument("--sensitivity", action="store_true", help="sensitivity to the open assumptions")
+    parser.add_argument("--rule", action="store_true", help="print the rule's values")
+    args = parser.parse_args(argv)
+    if args.rule:
+        for key, value in asdict(RULE).items():
+            print(f"{key} = {value}")
+    print("Chapman & Balakrishnan (1964) A1–A6: predicted against measured (kN, mm)")
+    print(table(compare()))
+    if args.mesh:
+        lengths = (200.0, 100.0, 50.0, 25.0)
+        print(
+            "\nmesh study: peak load [kN] for target element lengths " + ", ".join(f"{h:g}" for h in lengths)
+        )
+        for b, loads in mesh_study(lengths).items():
+            ref = loads[-1]
+            print(f"{b}: " + "  ".join(f"{p / 1e3:7.1f} ({_pct(p, ref):+.1f}%)" for p in loads))
+    if args.sensitivity:
+        print("\nsensitivity of the ultimate load [% change against the rule]")
+        print(f"{'variation':42} " + " ".join(f"{b:>6}" for b in BEAMS))
+        for label, changes in sensitivity():
+            print(f"{label:42} " + " ".join(_fmt(c, "+6.1f") for c in changes))
+
+
+if __name__ == "__main__":
+    main()

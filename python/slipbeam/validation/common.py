@@ -1,0 +1,113 @@
+"""Shared pieces of the validation studies: the packaged models, load–deflection curves and the
+containers a study hands to the report."""
+
+from __future__ import annotations
+
+import copy
+import time
+from dataclasses import dataclass, field
+from importlib import resources
+from typing import Any
+
+import numpy as np
+
+from slipbeam.model import Model
+from slipbeam.results import Results
+
+
+def packaged_model(name: str) -> dict[str, Any]:
+    """The spec of a packaged validation model (``pi4``, ``ctb1``): the file that
+    ``examples/<name>.toml`` links to."""
+    text = resources.files("slipbeam.validation").joinpath("models", f"{name}.toml").read_text("utf-8")
+    return Model.from_toml(text).to_dict()
+
+
+def variant(spec: dict[str, Any], **changes: Any) -> dict[str, Any]:
+    """A deep copy of ``spec`` with dotted-path changes, e.g.
+    ``variant(s, **{"mesh.elements_per_span": 4})``."""
+    out = copy.deepcopy(spec)
+    for path, value in changes.items():
+        node = out
+        *parents, last = path.split(".")
+        for key in parents:
+            node = node.setdefault(key, {})
+        node[last] = value
+    return out
+
+
+@dataclass
+class Run:
+    """A finished analysis with its wall time."""
+
+    label: str
+    results: Results
+    seconds: float
+
+    @property
+    def iterations(self) -> int:
+        """Newton iterations of the whole path."""
+        return int(self.results.iterations.sum())
+
+
+def run(label: str, spec: dict[str, Any]) -> Run:
+    """Runs ``spec``; raises if it stops before its target (a validation run must finish)."""
+    t0 = time.perf_counter()
+    r = Model.from_dict(spec).run()
+    seconds = time.perf_counter() - t0
+    if not r.completed:
+        raise RuntimeError(f"{label}: the analysis stopped early: {r.stopped}")
+    return Run(label, r, seconds)
+
+
+def load_deflection(r: Results, x: float) -> tuple[np.ndarray, np.ndarray]:
+    """(downward deflection of the steel at ``x`` [mm], load factor) along the path, starting at 0."""
+    i = int(np.argmin(np.abs(r.x - x)))
+    w = np.array([-r.node_values("v_a", s)[i] for s in range(r.n_steps)])
+    return np.concatenate([[0.0], w]), np.concatenate([[0.0], r.load_factor])
+
+
+def load_at(r: Results, x: float, w: np.ndarray) -> np.ndarray:
+    """Load at the deflections ``w`` [mm] under ``x``, linearly interpolated on the path."""
+    dw, p = load_deflection(r, x)
+    return np.interp(w, dw, p)
+
+
+def step_at_load(r: Results, load: float) -> int:
+    """The first converged step whose load factor reaches ``load``."""
+    hits = np.nonzero(r.load_factor >= load)[0]
+    if hits.size == 0:
+        raise ValueError(f"the path never reaches {load:g}")
+    return int(hits[0])
+
+
+def nodal_penetration(r: Results) -> float:
+    """Largest penetration at the contact points over all steps [mm] (what the augmented
+    Lagrangian enforces); 0 without contact."""
+    worst = 0.0
+    for s in range(r.n_steps):
+        g = r.contact_values("gap", s)
+        if g.size:
+            worst = max(worst, float(-g.min()))
+    return worst
+
+
+@dataclass
+class Figure:
+    """A figure of the report: file stem, caption (what it shows, one line) and the drawing
+    function, called with a matplotlib Axes."""
+
+    name: str
+    caption: str
+    draw: Any
+
+
+@dataclass
+class Section:
+    """One study of the report: heading, Markdown body (may reference figures by name as
+    ``{fig:name}``), figures, tables for CSV (name → (header, rows)) and key numbers for JSON."""
+
+    title: str
+    body: str
+    figures: list[Figure] = field(default_factory=list)
+    tables: dict[str, tuple[list[str], list[list[Any]]]] = field(default_factory=dict)
+    numbers: dict[str, Any] = field(default_factory=dict)
