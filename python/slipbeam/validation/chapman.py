@@ -114,6 +114,7 @@ import numpy as np
 from slipbeam import studs
 from slipbeam.model import Model
 from slipbeam.results import Results
+from slipbeam.validation.common import Figure, Section
 
 #: The six beams.
 BEAMS = ("A1", "A2", "A3", "A4", "A5", "A6")
@@ -593,6 +594,169 @@ def table(rows: list[dict[str, Any]]) -> str:
                 f"{p['steps']} steps: {p['stopped']}"
             )
     return "\n".join(lines)
+
+
+def compute() -> list[dict[str, Any]]:
+    """Runs the six beams (:func:`compare`, a few seconds)."""
+    return compare()
+
+
+def section(rows: list[dict[str, Any]]) -> Section:
+    """The report section: predicted against measured for A1–A6, with the rule's assumptions."""
+    mae = mean_absolute_error(rows)
+
+    def draw_curves(ax: Any) -> None:
+        for k, row in enumerate(rows):
+            p, m = row["predicted"], row["measured"]
+            colour = f"C{k}"
+            ax.plot(p["deflection"], p["load"] / 1e3, color=colour, label=f"{row['beam']} model")
+            ax.axhline(m["ultimate"] / 1e3, color=colour, ls=":", lw=0.8)
+            ax.plot(
+                [m["deflection_5t"], m["deflection_20t"]],
+                [LOAD_5T / 1e3, LOAD_20T / 1e3],
+                "o",
+                color=colour,
+                ms=4,
+            )
+        ax.set_xlabel("mid-span deflection of the steel [mm]")
+        ax.set_ylabel("central load W [kN]")
+        ax.legend(ncol=2, fontsize=8)
+
+    def draw_ultimate(ax: Any) -> None:
+        x = np.arange(len(rows))
+        ax.bar(x - 0.2, [r["measured"]["ultimate"] / 1e3 for r in rows], 0.4, label="test")
+        ax.bar(x + 0.2, [r["predicted"]["ultimate"] / 1e3 for r in rows], 0.4, label="model (peak)")
+        ax.set_xticks(x, [r["beam"] for r in rows])
+        ax.set_xlabel("beam")
+        ax.set_ylabel("ultimate load [kN]")
+        ax.legend()
+
+    lines = []
+    for row in rows:
+        p, m = row["predicted"], row["measured"]
+        lines.append(
+            "| "
+            + " | ".join(
+                [
+                    row["beam"],
+                    f"{p['ultimate'] / 1e3:.1f}",
+                    f"{m['ultimate'] / 1e3:.1f}",
+                    f"{row['error_ultimate']:+.1f}",
+                    f"{p['deflection_5t']:.2f} / {m['deflection_5t']:.2f}",
+                    f"{_pct(p['deflection_5t'], m['deflection_5t']):+.1f}",
+                    f"{p['deflection_20t']:.2f} / {m['deflection_20t']:.2f}",
+                    f"{_pct(p['deflection_20t'], m['deflection_20t']):+.1f}",
+                    f"{p['end_slip_ultimate']:.3f} / {m['end_slip_ultimate']:.3f}",
+                    f"{p['deflection_at_peak']:.1f}",
+                    f"{p['max_penetration']:.4f}",
+                ]
+            )
+            + " |"
+        )
+    within = [r["beam"] for r in rows if abs(r["error_ultimate"]) <= 15.0]
+    doc = __doc__ or ""
+    rule = doc[doc.index("The rule (data") : doc.index("Reported quantities")].strip()
+    rule = "\n".join(line for line in rule.splitlines()[2:])
+    header_md = (
+        "| beam | ultimate model [kN] | test [kN] | error [%] | w at 5 t model / test [mm] | error [%] "
+        "| w at 20 t model / test [mm] | error [%] | end slip at ultimate model / test [mm] "
+        "| model deflection at its peak [mm] | max penetration [mm] |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|\n"
+    )
+    body = (
+        "Six simply supported beams (span 5486 mm, slab 1219 × 152 mm on a 12 × 6 in British Standard Beam,\n"
+        "3/4 in studs in pairs, central load), from the published data (`validation/data/chapman1964.json`:\n"
+        "Chapman & Balakrishnan 1964, Balakrishnan 1963) by one uniform rule with no per-beam tuning.\n\n"
+        + header_md
+    )
+    body += (
+        "\n".join(lines)
+        + f"""
+
+Mean absolute error of the ultimate load: **{mae:.1f} %**; within 15 % of the test:
+{", ".join(within) if within else "none"} of A1–A6.
+
+{{fig:chapman_curves}}
+
+{{fig:chapman_ultimate}}
+
+**What limits the agreement.** The service deflections agree within 10 % (the model has no shear
+deformation of the steel, about a tenth of the 5 t deflection by the thesis). The ultimate loads
+are under-predicted by 11–32 %: in the model the slab crushes at mid-span (EN 1992-1-1 law,
+ε_cu1 = 3.5 ‰) before the steel strain-hardens, so the peak is close to the rigid-plastic load of
+the section (38–39.5 t with the data), while the tests reached 1.13–1.37 times it at large
+deflections. That needs concrete strains well beyond 3.5 ‰ (confinement under the loading plate
+and in the wide slab) and steel strain hardening; the rule's hardening parameters hardly matter
+because the model never reaches them. A more ductile concrete law is not a fix here: with
+softening the peak becomes mesh-dependent (the crushing localises in one element). Not modelled:
+chemical bond (the tests slipped later than the model), self-weight (about 14 kN of central load),
+root fillets (+4 % steel area). Every run ends with a Newton failure 0.3–2.6 % below its peak (a
+snap-back, confirmed by arc length); the peak is the last maximum of the converged path.
+
+The rule and its assumptions, the same for all six beams (marked **[assumed]** where the data
+leave a value open):
+
+{rule}
+"""
+    )
+    figures = [
+        Figure(
+            "chapman_curves",
+            "Chapman & Balakrishnan A1–A6: model load–deflection paths (lines), measured deflections at "
+            "5 and 20 t (dots) and measured ultimate loads (dotted lines).",
+            draw_curves,
+        ),
+        Figure(
+            "chapman_ultimate",
+            "Chapman & Balakrishnan A1–A6: measured ultimate load and the model's peak load.",
+            draw_ultimate,
+        ),
+    ]
+    table_rows = [
+        [
+            r["beam"],
+            r["predicted"]["ultimate"],
+            r["measured"]["ultimate"],
+            r["error_ultimate"],
+            r["predicted"]["deflection_5t"],
+            r["measured"]["deflection_5t"],
+            r["predicted"]["deflection_20t"],
+            r["measured"]["deflection_20t"],
+            r["predicted"]["end_slip_ultimate"],
+            r["measured"]["end_slip_ultimate"],
+        ]
+        for r in rows
+    ]
+    header = [
+        "beam",
+        "ultimate_model_N",
+        "ultimate_test_N",
+        "error_pct",
+        "w5t_model_mm",
+        "w5t_test_mm",
+        "w20t_model_mm",
+        "w20t_test_mm",
+        "end_slip_model_mm",
+        "end_slip_test_mm",
+    ]
+    numbers = {
+        "mean_absolute_error_pct": mae,
+        "beams": {
+            r["beam"]: {k: v for k, v in r["predicted"].items() if k not in ("load", "deflection")}
+            | {
+                "measured": r["measured"],
+                "error_ultimate_pct": r["error_ultimate"],
+            }
+            for r in rows
+        },
+    }
+    return Section(
+        "Chapman & Balakrishnan (1964) beams A1–A6",
+        body,
+        figures,
+        {"chapman": (header, table_rows)},
+        numbers,
+    )
 
 
 def main(argv: list[str] | None = None) -> None:

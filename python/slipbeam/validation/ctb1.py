@@ -50,7 +50,7 @@ def compute() -> Ctb1:
     """Runs every analysis of the study (a few seconds)."""
     base = packaged_model("ctb1")
     peak = {m: run(f"{m}, to the peak", variant(base, **{"connection.model": m})) for m in MODELS}
-    steps = int(round(base["analysis"]["steps"] * EXTENDED / -base["analysis"]["target"]))
+    steps = round(base["analysis"]["steps"] * EXTENDED / -base["analysis"]["target"])
     extended = {
         m: run(
             f"{m}, to {EXTENDED:.0f} mm",
@@ -89,7 +89,9 @@ def findings(c: Ctb1) -> dict[str, Any]:
     wide = np.linspace(0.5, EXTENDED, 140)
     out: dict[str, Any] = {
         "connectors_elastic_until_mm": w_el,
-        "elastic_difference": float(np.abs(load_at(cpl, LOAD_X, grid) / load_at(unc, LOAD_X, grid) - 1.0).max()),
+        "elastic_difference": float(
+            np.abs(load_at(cpl, LOAD_X, grid) / load_at(unc, LOAD_X, grid) - 1.0).max()
+        ),
         "max_difference": float(np.abs(load_at(cpl, LOAD_X, wide) / load_at(unc, LOAD_X, wide) - 1.0).max()),
         "ultimate_N": {},
         "deflection_at_ultimate_mm": {},
@@ -162,7 +164,8 @@ def section(c: Ctb1) -> Section:
         [label, f"{f['nodal_penetration_mm'][label]:.2e}", f"{f['sampled_penetration_mm'][label]:.2e}"]
         for label in f["nodal_penetration_mm"]
     ]
-    body = f"""\
+    body = (
+        f"""\
 Two-span continuous beam, spans 4 m + 5 m, slab 800 × 100 mm on an IPE200, one load at the middle of
 the short span (paper §3.2). f_c = 29 MPa and f_y = 277 MPa come from a published digitisation of
 Ansourian's tables; **the rest is reconstructed** (`shared/data/ctb1.md`). 16 DB elements per span,
@@ -173,7 +176,9 @@ contact at the nodes, displacement control of the slab under the load.
 | connector model | ultimate [kN] | vs paper 143 kN [%] | deflection at ultimate [mm] \\
 | max slip at ultimate [mm] | max uplift at ultimate [mm] | max slip at {EXTENDED:.0f} mm [mm] |
 |---|---|---|---|---|---|---|
-""" + "\n".join("| " + " | ".join(row) + " |" for row in rows) + f"""
+"""
+        + "\n".join("| " + " | ".join(row) + " |" for row in rows)
+        + f"""
 
 * While every connector is elastic (deflection ≤ {f["connectors_elastic_until_mm"]:.1f} mm) the two
   models agree within {100 * f["elastic_difference"]:.3f} %; over the whole path to {EXTENDED:.0f} mm
@@ -195,7 +200,10 @@ Penetration (largest over all steps) at the contact points and sampled between t
 
 | run | at the contact points [mm] | sampled along the beam [mm] |
 |---|---|---|
-""" + "\n".join("| " + " | ".join(row) + " |" for row in pen_rows) + "\n"
+"""
+        + "\n".join("| " + " | ".join(row) + " |" for row in pen_rows)
+        + "\n"
+    )
     figures = [
         Figure(
             "ctb1_curves",
