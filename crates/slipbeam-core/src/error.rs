@@ -63,14 +63,25 @@ fn join_issues(issues: &[Issue]) -> String {
     lines.join("; ")
 }
 
+/// Which convergence criterion a failed Newton solve did not meet, in words.
+fn unmet(residual: f64, tolerance: f64, correction: f64, correction_tolerance: f64) -> &'static str {
+    match (residual <= tolerance, correction <= correction_tolerance) {
+        (false, false) => "neither the residual nor the correction met its tolerance",
+        (false, true) => "the residual did not meet its tolerance",
+        (true, false) => "the residual met its tolerance but the correction did not",
+        (true, true) => "the iteration limit was reached",
+    }
+}
+
 /// Why an analysis stopped before reaching its target.
 #[derive(Debug, Clone, Error, PartialEq)]
 pub enum SolveError {
     /// Newton did not converge within the allowed iterations.
     #[error(
         "step {step} (load factor {load_factor:.6}) did not converge in {iterations} iterations: \
-         residual {residual:.3e} N (tolerance {tolerance:.3e} N), last correction {correction:.3e} \
-         of the increment (tolerance {correction_tolerance:.1e})"
+         {} (residual {residual:.3e} N, tolerance {tolerance:.3e} N; last correction \
+         {correction:.3e} of the increment, tolerance {correction_tolerance:.1e})",
+        unmet(*.residual, *.tolerance, *.correction, *.correction_tolerance)
     )]
     NotConverged {
         /// 1-based step number.

@@ -4,7 +4,8 @@
 //!
 //! Envelope in compression (c = −ε > 0, η = c/ε_c1, k = 1.05 E_cm ε_c1/f_cm):
 //! p(c) = f_cm (kη − η²)/(1 + (k − 2)η) for c ≤ ε_cu1; beyond, the line continuing with the slope
-//! at ε_cu1 down to a residual r·f_cm, then constant.
+//! at ε_cu1 down to a residual r·f_cm, then constant (if ε_cu1 = ε_c1, where the slope is zero,
+//! the peak stress is held).
 //! Envelope in tension (e = ε − ε_pl): σ = E_cm e up to ε_cr = f_ct/E_cm, then
 //! f_ct (ε_tu − e)/(ε_tu − ε_cr) to zero at ε_tu = n·ε_cr ("softening"), or 0 ("none").
 //!
@@ -107,8 +108,11 @@ impl ConcreteEc2 {
         let p = pu + slope * (c - self.eps_cu1);
         if p > floor && slope < 0.0 {
             (p, slope)
-        } else {
+        } else if slope < 0.0 {
             (floor.min(pu), 0.0)
+        } else {
+            // ε_cu1 at the peak (ε_cu1 = ε_c1): hold the peak stress instead of dropping it
+            (pu, 0.0)
         }
     }
 
@@ -262,5 +266,16 @@ mod tests {
         assert!(z.sig.abs() < 1e-12, "{}", z.sig);
         assert!(eps_pl < 0.0);
         assert!(c.status(&s) == Status::Elastic && c.status(&c.trial(&s, -0.004)) == Status::Crushed);
+    }
+
+    /// With ε_cu1 = ε_c1 the stress holds f_cm beyond the peak (no sudden drop to the residual).
+    #[test]
+    fn crushing_at_the_peak_holds_the_stress() {
+        let c = ConcreteEc2 {
+            eps_cu1: ConcreteEc2::from_fcm(30.0).eps_c1,
+            ..ConcreteEc2::from_fcm(30.0)
+        };
+        let s = c.trial(&UniState::default(), -2.0 * c.eps_c1);
+        assert!((s.sig + c.fcm).abs() < 1e-9 * c.fcm, "{}", s.sig);
     }
 }

@@ -165,6 +165,20 @@ pub(super) fn check_material(c: &mut Checker, path: &str, m: &MaterialSpec) {
                         path,
                         format!("1.05 Ecm eps_c1 / fcm must exceed 1 for the EC2 curve, got {k:.3}"),
                     );
+                } else {
+                    // σ/f_cm = (kη − η²)/(1 + (k − 2)η) is positive for 0 < η < k (and, if k < 2,
+                    // η < 1/(2 − k), where the denominator vanishes): ε_cu1 must lie before that
+                    let zero = if k < 2.0 { k.min(1.0 / (2.0 - k)) } else { k } * l.eps_c1;
+                    if l.eps_cu1 >= zero {
+                        c.push(
+                            format!("{path}.eps_cu1"),
+                            format!(
+                                "the EC2 curve with these values falls to zero stress at a strain of {zero:.5}, \
+                                 before eps_cu1 = {}: lower eps_cu1 or raise Ecm",
+                                l.eps_cu1
+                            ),
+                        );
+                    }
                 }
             }
         }
