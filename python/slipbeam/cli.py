@@ -155,9 +155,11 @@ def validate(output: str) -> None:
     try:
         md = run_all(output, progress=lambda what: click.echo(what, err=True))
     except OSError as exc:
-        _fail(f"cannot write the report to {output}: {exc.strerror or exc}", "choose a writable folder", EXIT_IO)
+        message = f"cannot write the report to {output}: {exc.strerror or exc}"
+        _fail(message, "choose a writable folder", EXIT_IO)
     except RuntimeError as exc:
-        _fail(str(exc), "a validation run did not finish: this is a regression, please report it", EXIT_STOPPED)
+        hint = "a validation run did not finish: this is a regression, please report it"
+        _fail(str(exc), hint, EXIT_STOPPED)
     click.echo(f"report written to {md}")
 
 

@@ -111,39 +111,8 @@ fn open_and_closed_zones() {
 /// L = 20 m, k_s = 1e5 N/mm², tension-only studs k_v = 1e3 N/mm², contact where closed,
 /// both layers clamped, fixed-direction tip load `p_slab` on the slab and `p_steel` on the steel.
 fn contact_cantilever(p_slab: f64, p_steel: f64, kv: f64, contact: Option<&str>, n: usize) -> slipbeam_core::Results {
-    let len = 20000.0;
     let contact = contact.map_or(String::new(), |pts| format!("[contact]\npoints = \"{pts}\"\n"));
-    run_toml(&format!(
-        r#"kinematics = "corotational"
-[beam]
-spans = [{len}]
-{}
-[[supports]]
-x = 0.0
-layer = "both"
-type = "fixed"
-[[loads]]
-type = "point"
-x = {len}
-layer = "concrete"
-fy = {}
-[[loads]]
-type = "point"
-x = {len}
-layer = "steel"
-fy = {}
-[mesh]
-elements_per_span = {n}
-[element]
-axial = "linear"
-[analysis]
-type = "load_control"
-steps = 20
-{contact}"#,
-        layers_toml(1e5, kv),
-        -p_slab,
-        -p_steel
-    ))
+    run_toml(&cantilever_toml(1e5, kv, p_slab, p_steel, n, 20, &contact))
 }
 
 /// Contact at large rotation (tip rotation 0.78 rad, PL²/EI∞ = 2):

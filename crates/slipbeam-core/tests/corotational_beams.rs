@@ -47,37 +47,7 @@ fn composite_cantilever_follows_the_elastica() {
     let p = 10.0 * b.ei_inf() / (len * len);
     let yc = b.ea_b * d / (b.ea_a + b.ea_b);
     let (pb, pa) = (p * yc / d, p * (1.0 - yc / d));
-    let text = format!(
-        r#"kinematics = "corotational"
-[beam]
-spans = [{len}]
-{}
-[[supports]]
-x = 0.0
-layer = "both"
-type = "fixed"
-[[loads]]
-type = "point"
-x = {len}
-layer = "concrete"
-fy = {}
-[[loads]]
-type = "point"
-x = {len}
-layer = "steel"
-fy = {}
-[mesh]
-elements_per_span = 40
-[element]
-axial = "linear"
-[analysis]
-type = "load_control"
-steps = 40
-"#,
-        layers(1e5, 1e6),
-        -pb,
-        -pa
-    );
+    let text = cantilever_toml(1e5, 1e6, pb, pa, 40, 40, "");
     let r = run_toml(&text);
     let tip = r.steps.last().expect("step").nodes.last().copied().expect("tip");
     let (u, v, th) = (

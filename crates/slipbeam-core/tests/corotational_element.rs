@@ -107,6 +107,30 @@ fn forces(el: &mut TwoLayerElement, p: &Vec12) -> (Vec12, Mat12) {
     (f, k)
 }
 
+/// Central differences of the internal force at `p` (steps `h` = (translations, rotations))
+/// against the tangent, to 1e-6 of the largest entry (rotation rows/columns scaled by `len`).
+fn assert_tangent(el: &mut TwoLayerElement, p: &Vec12, h: (f64, f64), len: f64, what: &str) {
+    let (_, k) = forces(el, p);
+    let kmax = k.iter().flatten().fold(0.0_f64, |m, v| m.max(v.abs()));
+    let rot = |i: usize| if i % 3 == 2 { len } else { 1.0 };
+    for c in 0..12 {
+        let h = if c % 3 == 2 { h.1 } else { h.0 };
+        let (mut pp, mut pm) = (*p, *p);
+        pp[c] += h;
+        pm[c] -= h;
+        let (fp, _) = forces(el, &pp);
+        let (fm, _) = forces(el, &pm);
+        for r in 0..12 {
+            let fd = (fp[r] - fm[r]) / (2.0 * h);
+            assert!(
+                (fd - k[r][c]).abs() <= 1e-6 * kmax * rot(r) * rot(c),
+                "{what}: K[{r}][{c}] = {} vs FD {fd}",
+                k[r][c]
+            );
+        }
+    }
+}
+
 fn norm(v: &Vec12) -> f64 {
     v.iter().map(|x| x * x).sum::<f64>().sqrt()
 }
@@ -188,25 +212,7 @@ fn tangent_matches_finite_differences_at_large_rotation() {
             el.commit();
         }
         let p = rigid(1.1, (10.0, 20.0), &def);
-        let (_, k) = forces(&mut el, &p);
-        let kmax = k.iter().flatten().fold(0.0_f64, |m, v| m.max(v.abs()));
-        for c in 0..12 {
-            let h = if c % 3 == 2 { 1e-8 } else { 1e-6 };
-            let (mut pp, mut pm) = (p, p);
-            pp[c] += h;
-            pm[c] -= h;
-            let (fp, _) = forces(&mut el, &pp);
-            let (fm, _) = forces(&mut el, &pm);
-            for r in 0..12 {
-                let fd = (fp[r] - fm[r]) / (2.0 * h);
-                let scale = kmax * if r % 3 == 2 { L0 } else { 1.0 } * if c % 3 == 2 { L0 } else { 1.0 };
-                assert!(
-                    (fd - k[r][c]).abs() <= 1e-6 * scale,
-                    "nonlinear {nonlinear}: K[{r}][{c}] = {} vs FD {fd}",
-                    k[r][c]
-                );
-            }
-        }
+        assert_tangent(&mut el, &p, (1e-6, 1e-8), L0, &format!("nonlinear {nonlinear}"));
         if nonlinear {
             assert_really_nonlinear(&el);
         }
@@ -255,26 +261,9 @@ fn contact_tangent_matches_finite_differences_at_large_rotation() {
         let mut def = deformation();
         (def[1], def[7]) = (sign * 0.004, sign * 0.002);
         let p = rigid(1.1, (10.0, 20.0), &def);
-        let (_, k) = forces(&mut el, &p);
+        forces(&mut el, &p);
         let forces_on = el.contact().iter().filter(|c| c.force() > 0.0).count();
         assert!(forces_on >= 2, "closed points: {forces_on}");
-        let kmax = k.iter().flatten().fold(0.0_f64, |m, v| m.max(v.abs()));
-        for c in 0..12 {
-            let h = if c % 3 == 2 { 1e-9 } else { 1e-7 };
-            let (mut pp, mut pm) = (p, p);
-            pp[c] += h;
-            pm[c] -= h;
-            let (fp, _) = forces(&mut el, &pp);
-            let (fm, _) = forces(&mut el, &pm);
-            for r in 0..12 {
-                let fd = (fp[r] - fm[r]) / (2.0 * h);
-                let scale = kmax * if r % 3 == 2 { D } else { 1.0 } * if c % 3 == 2 { D } else { 1.0 };
-                assert!(
-                    (fd - k[r][c]).abs() <= 1e-6 * scale,
-                    "λ = {lambda}: K[{r}][{c}] = {} vs FD {fd}",
-                    k[r][c]
-                );
-            }
-        }
+        assert_tangent(&mut el, &p, (1e-7, 1e-9), D, &format!("λ = {lambda}"));
     }
 }

@@ -91,6 +91,26 @@ def nodal_penetration(r: Results) -> float:
     return worst
 
 
+def penetration_table(found: dict[str, Any]) -> str:
+    """Markdown table of the largest penetration per run, at the contact points and sampled along
+    the beam, from a findings dict with ``nodal_penetration_mm`` and ``sampled_penetration_mm``."""
+    rows = [
+        f"| {label} | {pen:.2e} | {found['sampled_penetration_mm'][label]:.2e} |"
+        for label, pen in found["nodal_penetration_mm"].items()
+    ]
+    head = "| run | at the contact points [mm] | sampled along the beam [mm] |\n|---|---|---|\n"
+    return head + "\n".join(rows) + "\n"
+
+
+def curves_table(runs: list[Run], x: float) -> tuple[list[str], list[list[Any]]]:
+    """CSV header and rows of the load–deflection paths of ``runs`` under ``x``."""
+    rows: list[list[Any]] = []
+    for rn in runs:
+        w, lam = load_deflection(rn.results, x)
+        rows += [[rn.label, float(a), float(b)] for a, b in zip(w, lam, strict=True)]
+    return ["run", "deflection_mm", "load_N"], rows
+
+
 @dataclass
 class Figure:
     """A figure of the report: file stem, caption (what it shows, one line) and the drawing

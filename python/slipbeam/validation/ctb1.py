@@ -18,10 +18,12 @@ from slipbeam.validation.common import (
     Figure,
     Run,
     Section,
+    curves_table,
     load_at,
     load_deflection,
     nodal_penetration,
     packaged_model,
+    penetration_table,
     run,
     variant,
 )
@@ -160,10 +162,6 @@ def section(c: Ctb1) -> Section:
         ]
         for m in MODELS
     ]
-    pen_rows = [
-        [label, f"{f['nodal_penetration_mm'][label]:.2e}", f"{f['sampled_penetration_mm'][label]:.2e}"]
-        for label in f["nodal_penetration_mm"]
-    ]
     body = (
         f"""\
 Two-span continuous beam, spans 4 m + 5 m, slab 800 × 100 mm on an IPE200, one load at the middle of
@@ -198,11 +196,8 @@ contact at the nodes, displacement control of the slab under the load.
 Penetration (largest over all steps) at the contact points and sampled between the nodes (paper:
 0.0015 mm):
 
-| run | at the contact points [mm] | sampled along the beam [mm] |
-|---|---|---|
 """
-        + "\n".join("| " + " | ".join(row) + " |" for row in pen_rows)
-        + "\n"
+        + penetration_table(f)
     )
     figures = [
         Figure(
@@ -223,14 +218,10 @@ Penetration (largest over all steps) at the contact points and sampled between t
             draw_gap,
         ),
     ]
-    table: list[list[Any]] = []
-    for rn in c.extended.values():
-        w, lam = load_deflection(rn.results, LOAD_X)
-        table += [[rn.label, float(a), float(b)] for a, b in zip(w, lam, strict=True)]
     return Section(
         "CTB1: two-span continuous beam (paper §3.2)",
         body,
         figures,
-        {"ctb1_load_deflection": (["run", "deflection_mm", "load_N"], table)},
+        {"ctb1_load_deflection": curves_table(list(c.extended.values()), LOAD_X)},
         f,
     )

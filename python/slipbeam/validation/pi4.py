@@ -18,10 +18,12 @@ from slipbeam.validation.common import (
     Figure,
     Run,
     Section,
+    curves_table,
     load_at,
     load_deflection,
     nodal_penetration,
     packaged_model,
+    penetration_table,
     run,
     variant,
 )
@@ -216,10 +218,6 @@ def section(p: Pi4) -> Section:
         ]
         for n in MESHES
     ]
-    pen_rows = [
-        [label, f"{f['nodal_penetration_mm'][label]:.2e}", f"{f['sampled_penetration_mm'][label]:.2e}"]
-        for label in f["nodal_penetration_mm"]
-    ]
     body = (
         f"""\
 Simply supported, L = 5 m, slab 800 × 100 mm on an IPE400, point load at mid-span on the slab
@@ -272,11 +270,8 @@ Penetration (largest over all steps) at the contact points, which the augmented 
 enforces, and sampled between the nodes (21 points per element; the cubic Hermite fields of the two
 layers may cross between contact points, more so on coarse meshes):
 
-| run | at the contact points [mm] | sampled along the beam [mm] |
-|---|---|---|
 """
-        + "\n".join("| " + " | ".join(row) + " |" for row in pen_rows)
-        + "\n"
+        + penetration_table(f)
     )
     figures = [
         Figure(
@@ -302,9 +297,5 @@ layers may cross between contact points, more so on coarse meshes):
             draw_gap,
         ),
     ]
-    rows = []
-    for rn in [*curves, p.db_fine, p.coupled]:
-        w, lam = load_deflection(rn.results, MID)
-        rows += [[rn.label, float(a), float(b)] for a, b in zip(w, lam, strict=True)]
-    tables = {"pi4_load_deflection": (["run", "deflection_mm", "load_N"], rows)}
+    tables = {"pi4_load_deflection": curves_table([*curves, p.db_fine, p.coupled], MID)}
     return Section("PI4: simply supported beam (paper §3.1)", body, figures, tables, f)

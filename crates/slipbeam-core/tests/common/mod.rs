@@ -109,3 +109,42 @@ pub fn slip_at(r: &Results, x: f64) -> f64 {
 pub fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs()
 }
+
+/// The 20 m composite cantilever of theory.md §2.5 test 6 (co-rotational, Newmark sections,
+/// k_s, k_v): both layers clamped at x = 0, fixed-direction tip loads `p_slab` and `p_steel` [N]
+/// (downward), `n` linear-u elements, load control in `steps`; `extra` is appended (e.g. a
+/// `[contact]` table).
+pub fn cantilever_toml(ks: f64, kv: f64, p_slab: f64, p_steel: f64, n: usize, steps: usize, extra: &str) -> String {
+    let len = 20000.0;
+    format!(
+        r#"kinematics = "corotational"
+[beam]
+spans = [{len}]
+{}
+[[supports]]
+x = 0.0
+layer = "both"
+type = "fixed"
+[[loads]]
+type = "point"
+x = {len}
+layer = "concrete"
+fy = {}
+[[loads]]
+type = "point"
+x = {len}
+layer = "steel"
+fy = {}
+[mesh]
+elements_per_span = {n}
+[element]
+axial = "linear"
+[analysis]
+type = "load_control"
+steps = {steps}
+{extra}"#,
+        layers_toml(ks, kv),
+        -p_slab,
+        -p_steel
+    )
+}
