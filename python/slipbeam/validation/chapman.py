@@ -654,6 +654,18 @@ def section(rows: list[dict[str, Any]]) -> Section:
             + " |"
         )
     within = [r["beam"] for r in rows if abs(r["error_ultimate"]) <= 15.0]
+    errors = [abs(r["error_ultimate"]) for r in rows]
+    err_lo, err_hi = min(errors), max(errors)
+    low = "under-predicted" if all(r["error_ultimate"] < 0 for r in rows) else "off"
+    stopped = [r["predicted"] for r in rows if r["predicted"]["stopped"]]
+    ended = (
+        f"{len(stopped)} of the runs end with a Newton failure "
+        f"{100 * min(p['drop_after_peak'] for p in stopped):.1f}–"
+        f"{100 * max(p['drop_after_peak'] for p in stopped):.1f} % below their peak (a snap-back: arc "
+        "length shows the load falling back)"
+        if stopped
+        else "Every run passes its peak"
+    )
     doc = __doc__ or ""
     rule = doc[doc.index("The rule (data") : doc.index("Reported quantities")].strip()
     rule = "\n".join(line for line in rule.splitlines()[2:])
@@ -682,7 +694,7 @@ Mean absolute error of the ultimate load: **{mae:.1f} %**; within 15 % of the te
 
 **What limits the agreement.** The service deflections agree within 10 % (the model has no shear
 deformation of the steel, about a tenth of the 5 t deflection by the thesis). The ultimate loads
-are under-predicted by 11–32 %: in the model the slab crushes at mid-span (EN 1992-1-1 law,
+are {low} by {err_lo:.0f}–{err_hi:.0f} %: in the model the slab crushes at mid-span (EN 1992-1-1 law,
 ε_cu1 = 3.5 ‰) before the steel strain-hardens, so the peak is close to the rigid-plastic load of
 the section (38–39.5 t with the data), while the tests reached 1.13–1.37 times it at large
 deflections. That needs concrete strains well beyond 3.5 ‰ (confinement under the loading plate
@@ -690,8 +702,7 @@ and in the wide slab) and steel strain hardening; the rule's hardening parameter
 because the model never reaches them. A more ductile concrete law is not a fix here: with
 softening the peak becomes mesh-dependent (the crushing localises in one element). Not modelled:
 chemical bond (the tests slipped later than the model), self-weight (about 14 kN of central load),
-root fillets (+4 % steel area). Every run ends with a Newton failure 0.3–2.6 % below its peak (a
-snap-back, confirmed by arc length); the peak is the last maximum of the converged path.
+root fillets (+4 % steel area). {ended}; the ultimate is the largest load of the converged path.
 
 The rule and its assumptions, the same for all six beams (marked **[assumed]** where the data
 leave a value open):
