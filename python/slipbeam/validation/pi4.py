@@ -255,7 +255,7 @@ Elastic range: w ≤ {f["elastic_limit_mm"]:.2f} mm (first cracking of the refer
 {{fig:pi4_coupled}}
 
 Coupled (circular shear–tension interaction) and uncoupled connectors agree within
-{100 * f["coupled_vs_uncoupled_elastic"]:.3f} % while every connector is elastic (w ≤
+{f["coupled_vs_uncoupled_elastic"]:.1e} (relative) while every connector is elastic (w ≤
 {f["connectors_elastic_until_mm"]:.1f} mm). At 50 mm: P = {ult["uncoupled"] / 1e3:.1f} kN
 (uncoupled) and {ult["coupled"] / 1e3:.1f} kN (coupled); largest slip
 {f["max_slip_at_ultimate_mm"]["uncoupled"]:.4f} mm and {f["max_slip_at_ultimate_mm"]["coupled"]:.4f} mm.
@@ -287,13 +287,14 @@ layers may cross between contact points, more so on coarse meshes):
         ),
         Figure(
             "pi4_slip",
-            "PI4 (reconstructed inputs): slip along the beam at P = 297 kN, 12 DB elements (paper Fig. 8).",
+            "PI4 (reconstructed inputs): slip along the beam at P = 297 kN, 12 DB elements "
+            "(uncoupled, coupled) and the reference (paper Fig. 8).",
             draw_slip,
         ),
         Figure(
             "pi4_uplift",
-            "PI4 (reconstructed inputs): uplift along the beam at P = 297 kN, 12 DB elements "
-            "(paper Fig. 9); positive = separation, the layers do not penetrate.",
+            "PI4 (reconstructed inputs): uplift along the beam at P = 297 kN, 12 DB elements and the "
+            "reference (paper Fig. 9); positive = separation, the layers do not penetrate.",
             draw_gap,
         ),
     ]
