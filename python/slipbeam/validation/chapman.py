@@ -677,9 +677,9 @@ def section(rows: list[dict[str, Any]]) -> Section:
     )
     body = (
         "Six simply supported beams (span 5486 mm, slab 1219 × 152 mm on a 12 × 6 in British Standard Beam,\n"
-        "3/4 in studs in pairs, central load), from the published data (`validation/data/chapman1964.json`:\n"
-        "Chapman & Balakrishnan 1964, Balakrishnan 1963) by one uniform rule with no per-beam tuning.\n\n"
-        + header_md
+        "3/4 in studs in pairs, central load), from the published data\n"
+        "(`python/slipbeam/validation/data/chapman1964.json`: Chapman & Balakrishnan 1964, Balakrishnan\n"
+        "1963) by one uniform rule with no per-beam tuning.\n\n" + header_md
     )
     body += (
         "\n".join(lines)
