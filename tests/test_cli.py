@@ -10,7 +10,17 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
-BAD = sorted((ROOT / "tests" / "bad_inputs").glob("*.toml"))
+BAD = sorted(p for p in (ROOT / "tests" / "bad_inputs").iterdir() if p.suffix in {".toml", ".json"})
+
+
+def expected_message(path: Path) -> str:
+    """The `# expect:` fragment: the first line of the file or, for a file that cannot carry a
+    comment (JSON, an empty file), of its sidecar NAME.expect. Read as bytes: some files are not
+    UTF-8 on purpose."""
+    sidecar = path.with_name(path.name + ".expect")
+    first = (sidecar if sidecar.exists() else path).read_bytes().split(b"\n", 1)[0].decode("utf-8")
+    assert first.startswith("# expect: "), f"{path.name}: no `# expect:` line"
+    return first.removeprefix("# expect: ")
 
 
 def slipbeam(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess:
@@ -77,7 +87,7 @@ def test_unwritable_output_is_a_clean_error(tmp_path):
 
 @pytest.mark.parametrize("path", BAD, ids=[p.stem for p in BAD])
 def test_bad_input_is_reported(path):
-    expect = path.read_text().splitlines()[0].removeprefix("# expect: ")
+    expect = expected_message(path)
     p = slipbeam("check", str(path))
     assert p.returncode == 3, p.stderr
     assert expect in p.stderr
@@ -86,4 +96,14 @@ def test_bad_input_is_reported(path):
 
 
 def test_bad_input_corpus_is_large_enough():
-    assert len(BAD) >= 40
+    assert len(BAD) >= 110
+
+
+def test_a_missing_file_is_a_file_error_named_once(tmp_path):
+    missing = tmp_path / "missing.toml"
+    p = slipbeam("check", str(missing))
+    assert p.returncode == 4, p.stderr
+    first = p.stderr.splitlines()[0]
+    assert first.startswith(f"error: cannot read {missing}")
+    assert first.count(str(missing)) == 1
+    assert "Traceback" not in p.stderr

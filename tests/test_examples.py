@@ -10,7 +10,7 @@ EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 
 
 def test_every_example_runs():
-    files = sorted(EXAMPLES.glob("*.toml"))
+    files = sorted(f for f in EXAMPLES.glob("*.toml") if not f.name.startswith("sweep_"))
     assert len(files) >= 2
     for f in files:
         assert slipbeam.run(f).completed, f

@@ -12,20 +12,46 @@ Examples
 4.1297...
 """
 
-from slipbeam import output, studs
+from typing import TYPE_CHECKING, Any
+
+from slipbeam import builder, output, studs, sweep
 from slipbeam._core import InternalError, ModelError, SlipbeamError, __version__
+from slipbeam.builder import Beam, BuilderTypeError
 from slipbeam.model import Model, run
 from slipbeam.results import ConvergenceError, Results
+from slipbeam.sweep import Sweep, SweepError, SweepResult, run_sweep
+
+if TYPE_CHECKING:
+    from slipbeam import plots
+
+
+def __getattr__(name: str) -> Any:
+    """``slipbeam.plots`` is imported on first use (matplotlib takes about half a second)."""
+    if name == "plots":
+        import importlib
+
+        return importlib.import_module("slipbeam.plots")
+    raise AttributeError(f"module 'slipbeam' has no attribute {name!r}")
+
 
 __all__ = [
+    "Beam",
+    "BuilderTypeError",
     "ConvergenceError",
     "InternalError",
     "Model",
     "ModelError",
     "Results",
     "SlipbeamError",
+    "Sweep",
+    "SweepError",
+    "SweepResult",
     "__version__",
+    "builder",
     "output",
+    "plots",
     "run",
+    "run_sweep",
     "studs",
+    "sweep",
 ]

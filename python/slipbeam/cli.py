@@ -1,4 +1,4 @@
-"""Command line: ``slipbeam run``, ``slipbeam check``, ``slipbeam schema``, ``slipbeam validate``.
+"""Command line: ``slipbeam run``, ``check``, ``schema``, ``validate`` and ``sweep``.
 
 Exit codes
 ----------
@@ -8,20 +8,26 @@ Exit codes
 3  the model is invalid (message names the field) or a mechanism
 4  an output or input file cannot be written or read
 70 internal error (a bug: please report it)
+130 interrupted by Ctrl-C or SIGTERM (the converged part is written, marked incomplete)
 """
 
 from __future__ import annotations
 
+import signal
 import sys
+import threading
 from pathlib import Path
+from typing import Any
 
 import click
 
 from slipbeam import _core
 from slipbeam.model import Model
 from slipbeam.output import write_results
+from slipbeam.results import Results
+from slipbeam.sweep import sweep_command
 
-EXIT_STOPPED, EXIT_MODEL, EXIT_IO, EXIT_INTERNAL = 1, 3, 4, 70
+EXIT_STOPPED, EXIT_USAGE, EXIT_MODEL, EXIT_IO, EXIT_INTERNAL, EXIT_INTERRUPTED = 1, 2, 3, 4, 70, 130
 
 
 def _fail(message: str, hint: str, code: int) -> None:
@@ -36,30 +42,45 @@ def _load(path: str) -> Model:
     except _core.ModelError as exc:
         _report_model_error(exc, path)
         raise  # unreachable: _report_model_error exits
+    except _core.InternalError as exc:
+        _internal(exc)
+        raise  # unreachable: _internal exits
+
+
+def _internal(exc: Exception) -> None:
+    _fail(str(exc), "this is a bug in slipbeam: please report it with the model file", EXIT_INTERNAL)
 
 
 def _report_model_error(exc: _core.ModelError, path: str) -> None:
     issues = getattr(exc, "issues", None) or [("", str(exc))]
     for where, message in issues:
-        click.echo(f"error: {path}: {where + ': ' if where else ''}{message}", err=True)
+        if message.startswith(f"cannot read {path}"):
+            click.echo(f"error: {message}", err=True)
+        else:
+            click.echo(f"error: {path}: {where + ': ' if where else ''}{message}", err=True)
     text = str(exc)
+    code = EXIT_MODEL
     if "mechanism" in text:
         hint = "every rigid-body motion must be restrained by the supports"
-    elif "cannot read" in text:
+    elif text.startswith("cannot read"):
         hint = "check the file name and that it is a UTF-8 text file"
+        code = EXIT_MODEL if "UTF-8" in text else EXIT_IO
     else:
         hint = "`slipbeam schema` prints the model format; examples/ has complete models"
     click.echo(f"hint: {hint}", err=True)
-    sys.exit(EXIT_MODEL)
+    sys.exit(code)
 
 
 EPILOG = """\b
 Examples:
   slipbeam run examples/newmark.toml -o out/newmark
+  slipbeam run examples/pi4.toml -o out/pi4 --plot
+  slipbeam sweep examples/sweep_pi4.toml -o out/sweep
   slipbeam check examples/newmark.toml
   slipbeam schema > model.schema.json
   slipbeam validate -o docs
-Units: N, mm, MPa. Exit codes: 0 ok, 1 stopped early, 2 usage, 3 invalid model, 4 file error.
+Units: N, mm, MPa. Exit codes: 0 ok, 1 stopped early, 2 usage, 3 invalid model, 4 file error,
+130 interrupted (converged steps written).
 """
 
 
@@ -80,32 +101,86 @@ def main() -> None:
     show_default=True,
     help="Table format of the results.",
 )
-@click.option("-q", "--quiet", is_flag=True, help="Print nothing but errors.")
-def run(model: str, outdir: str | None, fmt: str, quiet: bool) -> None:
-    """Run MODEL (.toml or .json) and write the results to OUTPUT."""
+@click.option("--plot", is_flag=True, help="Also write the standard figures (PNG) into OUTPUT/figures.")
+@click.option("-q", "--quiet", is_flag=True, help="Print nothing but errors (no progress bar, no summary).")
+def run(model: str, outdir: str | None, fmt: str, plot: bool, quiet: bool) -> None:
+    """Run MODEL (.toml or .json) and write the results to OUTPUT.
+
+    A progress bar on stderr shows the steps, the load factor and the Newton iterations.
+    Ctrl-C (or SIGTERM) stops the run at the next step boundary: the converged steps are
+    written, marked incomplete in summary.json ("completed": false), and the exit code is 130.
+    """
+    if plot and outdir is None:
+        _fail("--plot needs an output folder", "add -o OUTPUT", EXIT_USAGE)
     m = _load(model)
+    previous = signal.signal(signal.SIGTERM, _terminate) if _main_thread() else None
     try:
-        results = m.run()
+        results = _run_with_progress(m, quiet)
     except _core.ModelError as exc:
         _report_model_error(exc, model)
     except _core.InternalError as exc:
-        _fail(str(exc), "this is a bug in slipbeam: please report it with the model file", EXIT_INTERNAL)
+        _internal(exc)
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
     if outdir is not None:
         formats = ("csv", "json") if fmt == "both" else (fmt,)
         try:
-            written = write_results(results, outdir, formats)
+            written = write_results(results, outdir, formats, plots=plot)
         except OSError as exc:
             _fail(f"cannot write {outdir}: {exc.strerror or exc}", "choose a writable output folder", EXIT_IO)
+        except KeyboardInterrupt:
+            _fail(
+                f"interrupted while writing {outdir}",
+                "nothing was changed there: a previous output is still complete",
+                EXIT_INTERRUPTED,
+            )
         if not quiet:
             click.echo(f"results written to {written}")
     if not quiet:
         click.echo(results.summary())
+    if results.interrupted:
+        _fail(
+            f"{results.stopped}",
+            f"{results.n_steps} converged steps are kept{' in ' + outdir if outdir else ''}",
+            EXIT_INTERRUPTED,
+        )
     if not results.completed:
         _fail(
             f"the analysis stopped early: {results.stopped}",
             f"{results.n_steps} converged steps are kept; try more steps or check the model",
             EXIT_STOPPED,
         )
+
+
+def _main_thread() -> bool:
+    return threading.current_thread() is threading.main_thread()
+
+
+def _terminate(signum: int, frame: object) -> None:
+    """SIGTERM handler: stop like Ctrl-C, at the next step boundary."""
+    raise KeyboardInterrupt
+
+
+def _run_with_progress(m: Model, quiet: bool) -> Results:
+    """Runs ``m`` with a progress bar on stderr (hidden when stderr is not a terminal)."""
+    if quiet or not sys.stderr.isatty():
+        return m.run()
+    status = {"text": ""}
+    bar_context: Any = click.progressbar(
+        length=1000,
+        label="analysis",
+        file=sys.stderr,
+        show_eta=False,
+        item_show_func=lambda _: status["text"],
+    )
+    with bar_context as bar:
+
+        def progress(step: int, load_factor: float, iterations: int, fraction: float) -> None:
+            status["text"] = f"step {step}  λ = {load_factor:.6g}  {iterations} iterations"
+            bar.update(int(1000 * fraction) - bar.pos)
+
+        return m.run(progress=progress)
 
 
 @main.command(epilog=EPILOG)
@@ -117,6 +192,8 @@ def check(model: str) -> None:
         info = m.check()
     except _core.ModelError as exc:
         _report_model_error(exc, model)
+    except _core.InternalError as exc:
+        _internal(exc)
     click.echo(
         f"{model}: valid; {info['nodes']} nodes, {info['elements']} elements, {info['dofs']} DOFs "
         f"({info['restrained']} restrained), length {info['length']:g} mm"
@@ -165,3 +242,6 @@ def validate(output: str) -> None:
 
 if __name__ == "__main__":  # pragma: no cover
     main()
+
+
+main.add_command(sweep_command)

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -40,13 +41,15 @@ class Model:
     """
 
     def __init__(self, spec: dict[str, Any]) -> None:
-        bad = _non_finite(spec, "")
-        if bad is not None:
-            raise _core.ModelError(f"{bad[0]}: must be a finite number, got {bad[1]}")
         try:
+            bad = _non_finite(spec, "")
+            if bad is not None:
+                raise _core.ModelError(f"{bad[0]}: must be a finite number, got {bad[1]}")
             text = json.dumps(spec, allow_nan=False)
+        except RecursionError:
+            raise _core.ModelError("the model is nested too deeply to be a model") from None
         except (TypeError, ValueError) as exc:
-            raise _core.ModelError(f"the model is not serialisable: {exc}") from None
+            raise _core.ModelError(f"the model is not serialisable: {_printable(str(exc))}") from None
         self._spec: dict[str, Any] = json.loads(_core.normalize_json(text))
 
     @classmethod
@@ -57,12 +60,12 @@ class Model:
     @classmethod
     def from_toml(cls, text: str) -> Model:
         """Model from TOML text."""
-        return cls(json.loads(_core.toml_to_json(text)))
+        return cls(json.loads(_core.toml_to_json(_unicode(text))))
 
     @classmethod
     def from_json(cls, text: str) -> Model:
         """Model from JSON text."""
-        return cls(json.loads(_core.normalize_json(text)))
+        return cls(json.loads(_core.normalize_json(_unicode(text))))
 
     @classmethod
     def from_file(cls, path: str | Path) -> Model:
@@ -117,21 +120,59 @@ class Model:
         """
         return _core.check(json.dumps(self._spec))
 
-    def run(self) -> Results:
+    def run(self, progress: Callable[[int, float, int, float], object] | None = None) -> Results:
         """Runs the analysis.
+
+        Parameters
+        ----------
+        progress : callable, optional
+            Called after every converged increment as ``progress(step, load_factor,
+            iterations, fraction)``: the number of converged increments, the load factor,
+            the Newton iterations of that increment and how far along the path the run is
+            (0–1; the control over its target, for arc length the increments over
+            ``max_steps``). Raising :class:`KeyboardInterrupt` in it stops the run.
 
         Returns
         -------
         Results
             The converged steps. If the analysis stopped early, ``results.stopped`` says why and
-            the converged part of the path is kept.
+            the converged part of the path is kept. A Ctrl-C during the run stops it at the next
+            step boundary and returns the converged steps with ``results.interrupted`` set
+            (it does not raise :class:`KeyboardInterrupt`).
 
         Raises
         ------
         slipbeam.ModelError
             If the model is invalid or a mechanism.
+
+        Examples
+        --------
+        >>> import slipbeam
+        >>> steps = []
+        >>> r = slipbeam.Model.from_file("examples/newmark.toml").run(
+        ...     progress=lambda step, lam, its, frac: steps.append(step))
+        >>> steps == list(range(1, r.n_steps + 1))
+        True
         """
-        return Results(_core.run(json.dumps(self._spec)))
+        return Results(_core.run(json.dumps(self._spec), progress), spec=self.spec)
+
+
+def _unicode(text: str) -> str:
+    """``text`` if it can be encoded as UTF-8 (a lone surrogate cannot), else a ModelError."""
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError as exc:
+        raise _core.ModelError(
+            f"the text is not valid Unicode: a lone surrogate at character {exc.start + 1}"
+        ) from None
+    except AttributeError:
+        raise _core.ModelError(f"the model text must be a str, got {type(text).__name__}") from None
+    return text
+
+
+def _printable(text: str) -> str:
+    """``text`` with control characters escaped, so that a message stays on one line."""
+    return "".join(repr(c)[1:-1] if not c.isprintable() and c != " " else c for c in text)
 
 
 def _non_finite(obj: Any, path: str) -> tuple[str, float] | None:
@@ -139,7 +180,7 @@ def _non_finite(obj: Any, path: str) -> tuple[str, float] | None:
     if isinstance(obj, float) and not math.isfinite(obj):
         return path or "(root)", obj
     if isinstance(obj, dict):
-        items = ((f"{path}.{k}" if path else str(k), v) for k, v in obj.items())
+        items = ((f"{path}.{_printable(str(k))}" if path else _printable(str(k)), v) for k, v in obj.items())
     elif isinstance(obj, list | tuple):
         items = ((f"{path}[{i}]", v) for i, v in enumerate(obj))
     else:

@@ -25,6 +25,7 @@ import json
 import os
 import shutil
 import tempfile
+from contextlib import ExitStack
 from pathlib import Path
 from typing import Any
 
@@ -33,7 +34,9 @@ import numpy as np
 from slipbeam.results import CONNECTOR_FIELDS, NODE_FIELDS, POINT_FIELDS, STATUS_NAMES, Results
 
 
-def write_results(results: Results, outdir: str | Path, formats: tuple[str, ...] = ("csv", "json")) -> Path:
+def write_results(
+    results: Results, outdir: str | Path, formats: tuple[str, ...] = ("csv", "json"), plots: bool = False
+) -> Path:
     """Writes ``results`` into ``outdir`` (replacing a previous output folder).
 
     Parameters
@@ -44,6 +47,9 @@ def write_results(results: Results, outdir: str | Path, formats: tuple[str, ...]
         Target folder; created if missing.
     formats : tuple of {"csv", "json"}
         Which table formats to write (the summary files are always written).
+    plots : bool
+        Also write the standard figures (:func:`slipbeam.plots.standard_figures`) into
+        ``outdir/figures``.
 
     Returns
     -------
@@ -57,9 +63,13 @@ def write_results(results: Results, outdir: str | Path, formats: tuple[str, ...]
         if "csv" in formats:
             _write_csv(results, tmp)
         if "json" in formats:
-            _dump(tmp / "results.json", _results_document(results))
+            _write_results_json(results, tmp / "results.json")
         _dump(tmp / "summary.json", summary_document(results))
         (tmp / "summary.txt").write_text(results.summary() + "\n", encoding="utf-8")
+        if plots:
+            from slipbeam.plots import standard_figures
+
+            standard_figures(results, tmp / "figures")
         _replace_dir(tmp, target)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
@@ -82,75 +92,14 @@ def _dump(path: Path, doc: Any) -> None:
     path.write_text(json.dumps(doc, indent=1, allow_nan=False) + "\n", encoding="utf-8")
 
 
-def _write_table(path: Path, header: list[str], rows: list[list[Any]]) -> None:
-    with path.open("w", newline="", encoding="utf-8") as f:
-        w = csv.writer(f)
-        w.writerow(header)
-        w.writerows(rows)
-
-
 def _write_csv(r: Results, folder: Path) -> None:
-    node_rows, point_rows, reaction_rows, step_rows, conn_rows, fiber_rows = [], [], [], [], [], []
-    contact_rows: list[list[float | str]] = []
-    for s in range(r.n_steps):
-        lam = float(r.load_factor[s])
-        nodes = np.column_stack([r.node_values(f, s) for f in NODE_FIELDS])
-        node_rows += [[s + 1, lam, float(x), *map(float, row)] for x, row in zip(r.x, nodes, strict=True)]
-        pts = np.column_stack([r.point_values(f, s) for f in POINT_FIELDS])
-        point_rows += [
-            [s + 1, lam, int(e) + 1, float(x), *map(float, row)]
-            for e, x, row in zip(r.point_element, r.point_x, pts, strict=True)
-        ]
-        reaction_rows += [[s + 1, lam, q["x"], q["layer"], q["dof"], q["value"]] for q in r.reactions(s)]
-        newton = [int(r.iterations[s]), int(r.cuts[s]), int(r.uzawa[s])]
-        step_rows.append([s + 1, lam, *newton, float(r.max_penetration[s]), float(r.residuals[s][-1])])
-        cx, cg, cf = (r.contact_values(f, s) for f in ("x", "gap", "force"))
-        cs = r.contact_status(s)
-        contact_rows += [
-            [s + 1, lam, float(x), float(g), float(fc), status]
-            for x, g, fc, status in zip(cx, cg, cf, cs, strict=True)
-        ]
-        conn = np.column_stack([r.connector_values(f, s) for f in CONNECTOR_FIELDS])
-        conn_rows += [
-            [s + 1, lam, *map(float, row[:5]), int(row[5]) + 1, a, b]
-            for row, (a, b) in zip(conn, r.connector_status(s), strict=True)
-        ]
-        for layer in ("steel", "concrete"):
-            y = r.fiber_layout(layer)["y"]
-            if not len(y):
-                continue
-            eps, sig = r.fiber_values(layer, "strain", s), r.fiber_values(layer, "stress", s)
-            st = r.fiber_values(layer, "status", s).astype(int)
-            for p, x in enumerate(r.point_x):
-                fiber_rows += [
-                    [
-                        s + 1,
-                        lam,
-                        float(x),
-                        layer,
-                        float(y[f]),
-                        float(eps[p, f]),
-                        float(sig[p, f]),
-                        STATUS_NAMES[st[p, f]],
-                    ]
-                    for f in range(len(y))
-                ]
-    _write_table(folder / "nodes.csv", ["step", "load_factor", "x", *NODE_FIELDS], node_rows)
-    _write_table(folder / "points.csv", ["step", "load_factor", "element", "x", *POINT_FIELDS], point_rows)
-    _write_table(
-        folder / "reactions.csv", ["step", "load_factor", "x", "layer", "dof", "value"], reaction_rows
-    )
-    _write_table(
-        folder / "steps.csv",
-        ["step", "load_factor", "iterations", "cuts", "uzawa", "max_penetration", "residual"],
-        step_rows,
-    )
-    if contact_rows:
-        header = ["step", "load_factor", "x", "gap", "force", "status"]
-        _write_table(folder / "contact.csv", header, contact_rows)
-    _write_table(
-        folder / "connectors.csv",
-        [
+    """Writes the tables step by step (memory stays at one step's rows whatever the run length)."""
+    tables = {
+        "nodes": ["step", "load_factor", "x", *NODE_FIELDS],
+        "points": ["step", "load_factor", "element", "x", *POINT_FIELDS],
+        "reactions": ["step", "load_factor", "x", "layer", "dof", "value"],
+        "steps": ["step", "load_factor", "iterations", "cuts", "uzawa", "max_penetration", "residual"],
+        "connectors": [
             "step",
             "load_factor",
             "x",
@@ -162,26 +111,73 @@ def _write_csv(r: Results, folder: Path) -> None:
             "shear_status",
             "uplift_status",
         ],
-        conn_rows,
-    )
-    if fiber_rows:
-        _write_table(
-            folder / "fibers.csv",
-            ["step", "load_factor", "x", "layer", "y", "strain", "stress", "status"],
-            fiber_rows,
-        )
+    }
+    has_contact = r.n_steps > 0 and len(r.contact_values("x", 0)) > 0
+    if has_contact:
+        tables["contact"] = ["step", "load_factor", "x", "gap", "force", "status"]
+    fiber_layers = [(layer, r.fiber_layout(layer)["y"].tolist()) for layer in ("steel", "concrete")]
+    fiber_layers = [(layer, y) for layer, y in fiber_layers if y]
+    if fiber_layers:
+        tables["fibers"] = ["step", "load_factor", "x", "layer", "y", "strain", "stress", "status"]
+    with ExitStack() as stack:
+        writers = {}
+        for name, header in tables.items():
+            f = stack.enter_context((folder / f"{name}.csv").open("w", newline="", encoding="utf-8"))
+            writers[name] = csv.writer(f)
+            writers[name].writerow(header)
+        x, px = r.x.tolist(), r.point_x.tolist()
+        pe = (r.point_element + 1).tolist()
+        for s in range(r.n_steps):
+            step, lam = s + 1, float(r.load_factor[s])
+            nodes = np.column_stack([r.node_values(f, s) for f in NODE_FIELDS]).tolist()
+            writers["nodes"].writerows([step, lam, xi, *row] for xi, row in zip(x, nodes, strict=True))
+            pts = np.column_stack([r.point_values(f, s) for f in POINT_FIELDS]).tolist()
+            writers["points"].writerows(
+                [step, lam, e, xi, *row] for e, xi, row in zip(pe, px, pts, strict=True)
+            )
+            writers["reactions"].writerows(
+                [step, lam, q["x"], q["layer"], q["dof"], q["value"]] for q in r.reactions(s)
+            )
+            newton = [int(r.iterations[s]), int(r.cuts[s]), int(r.uzawa[s])]
+            writers["steps"].writerow(
+                [step, lam, *newton, float(r.max_penetration[s]), float(r.residuals[s][-1])]
+            )
+            if has_contact:
+                cx, cg, cf = (r.contact_values(f, s).tolist() for f in ("x", "gap", "force"))
+                writers["contact"].writerows(
+                    [step, lam, *row] for row in zip(cx, cg, cf, r.contact_status(s), strict=True)
+                )
+            conn = np.column_stack([r.connector_values(f, s) for f in CONNECTOR_FIELDS]).tolist()
+            writers["connectors"].writerows(
+                [step, lam, *row[:5], int(row[5]) + 1, a, b]
+                for row, (a, b) in zip(conn, r.connector_status(s), strict=True)
+            )
+            for layer, y in fiber_layers:
+                eps = r.fiber_values(layer, "strain", s).tolist()
+                sig = r.fiber_values(layer, "stress", s).tolist()
+                st = r.fiber_values(layer, "status", s).astype(int).tolist()
+                for p, xp in enumerate(px):
+                    writers["fibers"].writerows(
+                        [step, lam, xp, layer, yf, e, sg, STATUS_NAMES[k]]
+                        for yf, e, sg, k in zip(y, eps[p], sig[p], st[p], strict=True)
+                    )
 
 
-def _results_document(r: Results) -> dict[str, Any]:
-    return {
+def _write_results_json(r: Results, path: Path) -> None:
+    """Writes results.json one step at a time (the same document as one ``json.dump``)."""
+    head = {
         "title": r.title,
         "notes": r.notes,
         "units": {"length": "mm", "force": "N", "moment": "N*mm", "stress": "MPa"},
         "x": r.x.tolist(),
         "point_x": r.point_x.tolist(),
         "point_element": (r.point_element + 1).tolist(),
-        "steps": [
-            {
+    }
+    tail = {"completed": r.completed, "stopped": r.stopped, "ended": r.ended, "events": r.events}
+    with path.open("w", encoding="utf-8") as f:
+        f.write(json.dumps(head, indent=1, allow_nan=False)[:-2] + ',\n "steps": [')
+        for s in range(r.n_steps):
+            step = {
                 "step": s + 1,
                 "load_factor": float(r.load_factor[s]),
                 "iterations": int(r.iterations[s]),
@@ -190,40 +186,10 @@ def _results_document(r: Results) -> dict[str, Any]:
                 "points": {f: r.point_values(f, s).tolist() for f in POINT_FIELDS},
                 "reactions": r.reactions(s),
             }
-            for s in range(r.n_steps)
-        ],
-        "completed": r.completed,
-        "stopped": r.stopped,
-        "ended": r.ended,
-        "events": r.events,
-    }
+            f.write(("," if s else "") + "\n  " + json.dumps(step, allow_nan=False))
+        f.write("\n ],\n" + json.dumps(tail, indent=1, allow_nan=False)[2:] + "\n")
 
 
 def summary_document(r: Results) -> dict[str, Any]:
-    """Key numbers of the last converged step as a JSON-ready dict."""
-    doc: dict[str, Any] = {
-        "title": r.title,
-        "notes": r.notes,
-        "completed": r.completed,
-        "stopped": r.stopped,
-        "ended": r.ended,
-        "steps": r.n_steps,
-        "events": r.events,
-    }
-    if r.n_steps:
-        v_a = r.node_values("v_a")
-        k = int(np.argmin(v_a))
-        slip = r.node_values("slip")
-        gap = r.node_values("gap")
-        doc.update(
-            load_factor=float(r.load_factor[-1]),
-            newton_iterations=int(r.iterations.sum()),
-            max_deflection_mm=float(-v_a[k]),
-            max_deflection_x_mm=float(r.x[k]),
-            max_abs_slip_mm=float(np.abs(slip).max()),
-            end_slips_mm=[float(slip[0]), float(slip[-1])],
-            gap_range_mm=[float(gap.min()), float(gap.max())],
-            peak_load_factor=float(r.load_factor.max()),
-            max_penetration_mm=float(r.max_penetration.max()),
-        )
-    return doc
+    """Key numbers of the analysis as a JSON-ready dict: :meth:`Results.summary_dict`."""
+    return r.summary_dict()

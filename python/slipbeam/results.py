@@ -6,6 +6,8 @@ the last converged step.
 
 from __future__ import annotations
 
+import importlib
+import re
 from typing import Any
 
 import numpy as np
@@ -33,6 +35,15 @@ CONNECTOR_FIELDS = ("x", "slip", "gap", "shear", "normal", "element")
 CONTACT_FIELDS = ("x", "gap", "force", "weight", "element")
 #: Status codes of fibres and connectors.
 STATUS_NAMES = ("elastic", "cracked", "yielded", "crushed")
+#: Columns of the per-step table (``history(field, "steps")``, ``to_dataframe("steps")``).
+STEP_FIELDS = ("load_factor", "total_load", "iterations", "cuts", "uzawa", "max_penetration", "residual")
+#: Where each nodal and integration-point field lives: ``steel`` (a), ``concrete`` (b) or
+#: ``interface`` (slip, gap, connector forces).
+FIELD_LAYER = {
+    **{f: "steel" for f in ("u_a", "v_a", "theta_a", "eps_a", "kappa_a", "N_a", "M_a")},
+    **{f: "concrete" for f in ("u_b", "v_b", "theta_b", "eps_b", "kappa_b", "N_b", "M_b")},
+    **{f: "interface" for f in ("slip", "gap", "D", "V")},
+}
 
 
 class ConvergenceError(SlipbeamError):
@@ -50,6 +61,10 @@ class Results:
         Load factor of every converged step, shape (n_steps,).
     stopped : str or None
         Why the analysis stopped early, or None if it reached its target.
+    spec : dict or None
+        The normalised model spec the results come from (set by :meth:`Model.run`; None for
+        results built from the core's output alone). :meth:`control_point`,
+        :meth:`layer_offsets` and :meth:`connector_strength` use it.
 
     Examples
     --------
@@ -59,8 +74,9 @@ class Results:
     True
     """
 
-    def __init__(self, raw: dict[str, Any]) -> None:
+    def __init__(self, raw: dict[str, Any], spec: dict[str, Any] | None = None) -> None:
         self._raw = raw
+        self.spec: dict[str, Any] | None = spec
         self.title: str = raw["title"]
         #: Values derived from the input (e.g. stud strengths), one sentence each.
         self.notes: list[str] = list(raw["notes"])
@@ -92,6 +108,12 @@ class Results:
     def completed(self) -> bool:
         """True if the analysis reached its target."""
         return self.stopped is None
+
+    @property
+    def interrupted(self) -> bool:
+        """True if a Ctrl-C (or an interrupt raised by the progress callback) stopped the run at
+        a step boundary; ``stopped`` then says after which step."""
+        return bool(self._raw.get("interrupted", False))
 
     def raise_if_stopped(self) -> None:
         """Raises :class:`ConvergenceError` if the analysis stopped early."""
@@ -198,27 +220,578 @@ class Results:
         """
         if layer not in ("steel", "concrete"):
             raise ValueError(f"layer must be 'steel' or 'concrete', got {layer!r}")
-        s = self._step(step)
-        if not self.x[0] - 1e-9 <= x <= self.x[-1] + 1e-9:
-            raise ValueError(f"x = {x} mm is outside the beam [{self.x[0]}, {self.x[-1]}] mm")
-        v_col, t_col = (1, 2) if layer == "steel" else (4, 5)
-        nodes = self._raw["nodes"][s]
-        e = int(np.clip(np.searchsorted(self.x, x, side="right") - 1, 0, len(self.x) - 2))
-        i, j = e, e + 1
-        length = self.x[j] - self.x[i]
-        xi = (x - self.x[i]) / length
-        n1 = 1 - 3 * xi**2 + 2 * xi**3
-        n2 = length * (xi - 2 * xi**2 + xi**3)
-        n3 = 3 * xi**2 - 2 * xi**3
-        n4 = length * (xi**3 - xi**2)
-        v = n1 * nodes[i, v_col] + n2 * nodes[i, t_col] + n3 * nodes[j, v_col] + n4 * nodes[j, t_col]
-        return float(-v)
+        return float(-self.value_at("v_a" if layer == "steel" else "v_b", x, step))
 
     def reactions(self, step: int = -1) -> list[dict[str, Any]]:
         """Support reactions: one dict per restrained DOF with ``x`` [mm], ``layer``, ``dof`` and
         ``value`` [N, or N·mm for θ]; positive along the global axes."""
         values = self._raw["reactions"][self._step(step)]
         return [dict(r, value=float(v)) for r, v in zip(self.restraints, values, strict=True)]
+
+    # ------------------------------------------------------------------ coordinates and histories
+
+    @property
+    def length(self) -> float:
+        """Length of the beam [mm]."""
+        return float(self.x[-1] - self.x[0])
+
+    @property
+    def point_index(self) -> np.ndarray:
+        """Index of every integration point inside its element (0, 1, …), shape (n_points,)."""
+        first = np.searchsorted(self.point_element, self.point_element, side="left")
+        return np.arange(len(self.point_element)) - first
+
+    @property
+    def point_xi(self) -> np.ndarray:
+        """Natural coordinate ξ ∈ [0, 1] of every integration point in its element, shape (n_points,)."""
+        i, j = self.elements[self.point_element, 0], self.elements[self.point_element, 1]
+        return (self.point_x - self.x[i]) / (self.x[j] - self.x[i])
+
+    def coordinates(self, kind: str = "nodes", layer: str | None = None) -> dict[str, np.ndarray]:
+        """Where the values of :meth:`history` (and of ``*_values``) live.
+
+        Parameters
+        ----------
+        kind : {"nodes", "points", "connectors", "contact", "fibers"}
+            ``nodes``: ``x`` [mm] (the layer of a nodal field is in its name, see
+            :data:`FIELD_LAYER`); ``points``: ``x`` [mm], ``element``, ``point`` (index in the
+            element), ``xi`` (ξ in the element); ``connectors``: ``x`` [mm], ``element``;
+            ``contact``: ``x`` [mm], ``element``, ``weight`` (tributary length [mm]); ``fibers``
+            (needs ``layer``): ``y`` [mm] above the layer's reference axis, ``area`` [mm²] and
+            ``concrete`` of every fibre, with the points' ``x``, ``element`` and ``point``.
+        layer : {"steel", "concrete"}, optional
+            The layer, for ``kind="fibers"``.
+
+        Returns
+        -------
+        dict of str to numpy.ndarray
+            Element indices count from 0, as everywhere in the Python API.
+        """
+        if kind == "nodes":
+            return {"x": self.x.copy()}
+        points = {"x": self.point_x.copy(), "element": self.point_element.copy()}
+        if kind == "points":
+            return {**points, "point": self.point_index, "xi": self.point_xi}
+        if kind in ("connectors", "contact"):
+            table = self._raw[kind]
+            cols = CONNECTOR_FIELDS if kind == "connectors" else CONTACT_FIELDS
+            first = table[0] if len(table) else np.zeros((0, len(cols)))
+            out = {
+                "x": first[:, cols.index("x")].copy(),
+                "element": first[:, cols.index("element")].astype(int),
+            }
+            if kind == "contact":
+                out["weight"] = first[:, CONTACT_FIELDS.index("weight")].copy()
+            return out
+        if kind == "fibers":
+            if layer is None:
+                raise ValueError("coordinates('fibers') needs layer='steel' or layer='concrete'")
+            return {**self.fiber_layout(layer), **points, "point": self.point_index}
+        raise ValueError(f"unknown kind {kind!r}: expected nodes, points, connectors, contact or fibers")
+
+    def history(self, field: str, kind: str = "nodes", layer: str | None = None) -> np.ndarray:
+        """A field at every converged step: shape (n_steps, n_locations), or
+        (n_steps, n_points, n_fibres) for fibres; the locations are :meth:`coordinates`.
+
+        Parameters
+        ----------
+        field : str
+            A column of ``kind``: :data:`NODE_FIELDS`, :data:`POINT_FIELDS`,
+            :data:`CONNECTOR_FIELDS`, :data:`CONTACT_FIELDS`, :data:`STEP_FIELDS` or the fibre
+            fields ``strain``, ``stress``, ``status``.
+        kind : {"nodes", "points", "connectors", "contact", "steps", "fibers"}
+            Which table (``slip`` and ``gap`` exist at nodes, points and connectors).
+        layer : {"steel", "concrete"}, optional
+            The layer, for ``kind="fibers"``.
+
+        Examples
+        --------
+        >>> import slipbeam
+        >>> r = slipbeam.run("examples/newmark.toml")
+        >>> r.history("v_a").shape == (r.n_steps, len(r.x))
+        True
+        """
+        tables = {
+            "nodes": ("nodes", NODE_FIELDS),
+            "points": ("points", POINT_FIELDS),
+            "connectors": ("connectors", CONNECTOR_FIELDS),
+            "contact": ("contact", CONTACT_FIELDS),
+        }
+        if kind in tables:
+            key, cols = tables[kind]
+            if field not in cols:
+                raise KeyError(f"unknown {kind} field {field!r}: expected one of {', '.join(cols)}")
+            return self._raw[key][:, :, cols.index(field)].copy()
+        if kind == "steps":
+            return self._step_columns(field)
+        if kind == "fibers":
+            if field not in ("strain", "stress", "status"):
+                raise KeyError(f"unknown fibre field {field!r}: expected strain, stress or status")
+            if layer is None:
+                raise ValueError("history(..., kind='fibers') needs layer='steel' or layer='concrete'")
+            return self._raw[f"fibers_{self._layer_key(layer)}_{field}"].copy()
+        raise ValueError(
+            f"unknown kind {kind!r}: expected nodes, points, connectors, contact, steps or fibers"
+        )
+
+    def _step_columns(self, field: str) -> np.ndarray:
+        columns: dict[str, Any] = {
+            "load_factor": lambda: self.load_factor.copy(),
+            "total_load": self.total_load,
+            "iterations": lambda: self.iterations.copy(),
+            "cuts": lambda: self.cuts.copy(),
+            "uzawa": lambda: self.uzawa.copy(),
+            "max_penetration": lambda: self.max_penetration.copy(),
+            "residual": lambda: np.array([float(r[-1]) if len(r) else np.nan for r in self.residuals]),
+        }
+        if field not in columns:
+            raise KeyError(f"unknown step field {field!r}: expected one of {', '.join(STEP_FIELDS)}")
+        return np.asarray(columns[field](), dtype=float)
+
+    def total_load(self) -> np.ndarray:
+        """Total vertical load of every step [N]: the sum of the vertical reactions, which equals
+        the applied vertical load (upward positive reactions, so positive under gravity loads),
+        shape (n_steps,)."""
+        rows = [k for k, r in enumerate(self.restraints) if r["dof"] == "v"]
+        return self._raw["reactions"][:, rows].sum(axis=1) + 0.0 if rows else np.zeros(self.n_steps)
+
+    def history_at(self, field: str, x: float) -> np.ndarray:
+        """:meth:`value_at` of ``field`` at ``x`` [mm] for every converged step, shape (n_steps,).
+
+        Examples
+        --------
+        >>> import slipbeam
+        >>> r = slipbeam.run("examples/newmark.toml")
+        >>> round(-float(r.history_at("v_a", 2500.0)[-1]), 3)
+        4.13
+        """
+        return np.array([self.value_at(field, x, s) for s in range(self.n_steps)], dtype=float)
+
+    # ------------------------------------------------------------------ fields between nodes
+
+    def value_at(self, field: str, x: float | np.ndarray | list[float], step: int = -1) -> Any:
+        """A field at any position, interpolated consistently with the element.
+
+        Nodal fields (:data:`NODE_FIELDS`) use the element's shape functions:
+
+        * ``v_a``, ``v_b``: cubic Hermite in the nodal v and θ; ``theta_a``, ``theta_b``: its
+          derivative dv/dx (so ``-value_at("v_a", x)`` is :meth:`deflection`);
+        * ``u_a``, ``u_b``: linear between the nodes plus the bubble 4ξ(1−ξ)ũ of the locking-free
+          element; ũ is not an output of the core and is recovered from the integration-point
+          strains (ε = du/dx: ũ = L/4 × the slope of ε in 1−2ξ), so it is zero for the
+          paper's element (constant ε) and exact for the quadratic one;
+        * ``slip``: s = u_b − u_a + h_a θ_a + h_b θ_b is quadratic in each element: linear
+          between the nodal slips plus a term 4ξ(1−ξ)c fitted to the integration-point slips;
+        * ``gap``: g = v_b − v_a: linear between the nodal gaps plus the cubic part of the
+          Hermite interpolant of v_b − v_a.
+
+        Under small-displacement kinematics these are exactly the finite-element fields (the
+        nodal and integration-point values are reproduced); under co-rotational kinematics they
+        interpolate the global nodal values (and the frame-local slip and gap of the outputs).
+
+        Integration-point fields (``eps_a, kappa_a, eps_b, kappa_b, N_a, M_a, N_b, M_b, D,
+        V``) are interpolated **linearly between the integration points of the element**
+        containing x, extrapolated linearly from its two outermost points to its ends (Gauss–
+        Legendre points do not reach them); they may jump between elements.
+
+        At an interior node the element to its right is used (the fields are continuous there,
+        except the integration-point fields).
+
+        Parameters
+        ----------
+        field : str
+            A nodal or integration-point field (``slip`` and ``gap`` are the nodal ones).
+        x : float or array_like
+            Position(s) along the beam [mm], within the beam.
+        step : int
+            Converged step index (default: the last).
+
+        Returns
+        -------
+        float or numpy.ndarray
+            In the field's unit (:data:`UNITS`); an array of the shape of ``x`` for an array.
+
+        Examples
+        --------
+        >>> import slipbeam
+        >>> r = slipbeam.run("examples/newmark.toml")
+        >>> round(-r.value_at("v_a", 2500.0), 3)
+        4.13
+        """
+        s = self._step(step)
+        xq = np.asarray(x, dtype=float)
+        xs = xq.reshape(-1)
+        outside = (xs < self.x[0] - 1e-9) | (xs > self.x[-1] + 1e-9) | ~np.isfinite(xs)
+        if outside.any():
+            bad = xs[outside][0]
+            raise ValueError(f"x = {bad} mm is outside the beam [{self.x[0]}, {self.x[-1]}] mm")
+        e, xi = self._locate(xs)
+        if field in NODE_FIELDS:
+            out = self._nodal_field(field, s, e, xi)
+        elif field in POINT_FIELDS:
+            out = self._point_field(field, s, e, xi)
+        else:
+            raise KeyError(
+                f"unknown field {field!r}: expected one of {', '.join(NODE_FIELDS + POINT_FIELDS[:4])}, "
+                f"{', '.join(POINT_FIELDS[6:])}"
+            )
+        return float(out[0]) if xq.ndim == 0 else out.reshape(xq.shape)
+
+    def _locate(self, xs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Element (the one to the right at interior nodes) and ξ ∈ [0, 1] of positions."""
+        left = np.clip(np.searchsorted(self.x, xs, side="right") - 1, 0, len(self.x) - 2)
+        by_left = np.full(len(self.x), -1)
+        by_left[self.elements[:, 0]] = np.arange(len(self.elements))
+        e = by_left[left]
+        i, j = self.elements[e, 0], self.elements[e, 1]
+        return e, np.clip((xs - self.x[i]) / (self.x[j] - self.x[i]), 0.0, 1.0)
+
+    def _nodal_field(self, field: str, s: int, e: np.ndarray, xi: np.ndarray) -> np.ndarray:
+        nodes = self._raw["nodes"][s]
+        i, j = self.elements[e, 0], self.elements[e, 1]
+        length = self.x[j] - self.x[i]
+        col = {f: k for k, f in enumerate(NODE_FIELDS)}
+
+        def linear(c: int) -> np.ndarray:
+            return (1.0 - xi) * nodes[i, c] + xi * nodes[j, c]
+
+        def hermite(vi: np.ndarray, ti: np.ndarray, vj: np.ndarray, tj: np.ndarray, d: int) -> np.ndarray:
+            x2, x3 = xi * xi, xi * xi * xi
+            if d == 0:
+                n = (1 - 3 * x2 + 2 * x3, length * (xi - 2 * x2 + x3), 3 * x2 - 2 * x3, length * (x3 - x2))
+            else:
+                n = (
+                    (6 * x2 - 6 * xi) / length,
+                    1 - 4 * xi + 3 * x2,
+                    (6 * xi - 6 * x2) / length,
+                    3 * x2 - 2 * xi,
+                )
+            return n[0] * vi + n[1] * ti + n[2] * vj + n[3] * tj
+
+        bubble = 4.0 * xi * (1.0 - xi)
+        layer = field[-1]
+        if field in ("v_a", "v_b", "theta_a", "theta_b"):
+            v, t = col[f"v_{layer}"], col[f"theta_{layer}"]
+            return hermite(nodes[i, v], nodes[i, t], nodes[j, v], nodes[j, t], 0 if field[0] == "v" else 1)
+        if field in ("u_a", "u_b"):
+            return linear(col[field]) + bubble * self._axial_bubble(s, layer)[e]
+        if field == "slip":
+            return linear(col["slip"]) + bubble * self._slip_bubble(s)[e]
+        dv = nodes[:, col["v_b"]] - nodes[:, col["v_a"]]
+        dt = nodes[:, col["theta_b"]] - nodes[:, col["theta_a"]]
+        cubic = hermite(dv[i], dt[i], dv[j], dt[j], 0) - ((1.0 - xi) * dv[i] + xi * dv[j])
+        return linear(col["gap"]) + cubic
+
+    def _axial_bubble(self, s: int, layer: str) -> np.ndarray:
+        """ũ of every element [mm] from ε = (u_j − u_i)/L + 4(1 − 2ξ)ũ/L at its points."""
+        pe, n_el = self.point_element, len(self.elements)
+        eps = self._raw["points"][s, :, POINT_FIELDS.index(f"eps_{layer}")]
+        t = 1.0 - 2.0 * self.point_xi
+        count = np.maximum(np.bincount(pe, minlength=n_el), 1)
+        mt = np.bincount(pe, t, minlength=n_el) / count
+        me = np.bincount(pe, eps, minlength=n_el) / count
+        dt = t - mt[pe]
+        stt = np.bincount(pe, dt * dt, minlength=n_el)
+        ste = np.bincount(pe, dt * (eps - me[pe]), minlength=n_el)
+        slope = np.divide(ste, stt, out=np.zeros(n_el), where=stt > 1e-12)
+        length = self.x[self.elements[:, 1]] - self.x[self.elements[:, 0]]
+        return slope * length / 4.0
+
+    def _slip_bubble(self, s: int) -> np.ndarray:
+        """Coefficient c of 4ξ(1−ξ) in the slip of every element [mm], fitted to its points."""
+        pe, n_el, xi = self.point_element, len(self.elements), self.point_xi
+        slip = self._raw["nodes"][s, :, NODE_FIELDS.index("slip")]
+        i, j = self.elements[pe, 0], self.elements[pe, 1]
+        rest = self._raw["points"][s, :, POINT_FIELDS.index("slip")] - ((1 - xi) * slip[i] + xi * slip[j])
+        w = 4.0 * xi * (1.0 - xi)
+        sww = np.bincount(pe, w * w, minlength=n_el)
+        return np.divide(
+            np.bincount(pe, w * rest, minlength=n_el), sww, out=np.zeros(n_el), where=sww > 1e-12
+        )
+
+    def _point_field(self, field: str, s: int, e: np.ndarray, xi: np.ndarray) -> np.ndarray:
+        values = self._raw["points"][s, :, POINT_FIELDS.index(field)]
+        pxi = self.point_xi
+        out = np.empty_like(xi)
+        for el in np.unique(e):
+            mask = e == el
+            idx = np.nonzero(self.point_element == el)[0]
+            idx = idx[np.argsort(pxi[idx], kind="stable")]
+            out[mask] = _interp_extrapolate(xi[mask], pxi[idx], values[idx])
+        return out
+
+    def nearest_point(self, x: float) -> int:
+        """Index of the integration point nearest ``x`` [mm]; where two elements share a point
+        position (Lobatto points at the nodes), the one of the element :meth:`value_at` uses."""
+        d = np.abs(self.point_x - x)
+        candidates = np.nonzero(d <= d.min() + 1e-9 * max(self.length, 1.0))[0]
+        if len(candidates) > 1 and self.x[0] <= x <= self.x[-1]:
+            e = self._locate(np.array([float(x)]))[0][0]
+            same = candidates[self.point_element[candidates] == e]
+            if len(same):
+                return int(same[0])
+        return int(candidates[0])
+
+    # ------------------------------------------------------------------ model-dependent facts
+
+    def first_event(self, what: str) -> dict[str, Any] | None:
+        """The first event whose description contains ``what`` (``"yield"``, ``"steel yields"``,
+        ``"concrete cracks"``, ``"connectors yield in shear"``, …), as a dict with ``step``,
+        ``load_factor``, ``what`` and its position ``x`` [mm]; None if it never happened."""
+        for ev in self.events:
+            if what in ev["what"]:
+                return {**ev, "x": _event_x(ev["what"])}
+        return None
+
+    def control_point(self) -> tuple[float, str]:
+        """(x [mm], layer) where the load–deflection curve and the summary measure the deflection:
+        the controlled DOF of a displacement-controlled (or controlled arc-length) analysis, else
+        the point load with the largest transverse force, else the node of the largest steel
+        deflection at the peak. The first two need :attr:`spec` (given by :meth:`Model.run`)."""
+        spec = self.spec or {}
+        control = (spec.get("analysis") or {}).get("control")
+        if control:
+            return float(control["x"]), _layer_name(control.get("layer", "concrete"))
+        points = [ld for ld in spec.get("loads", []) if ld.get("type") == "point" and ld.get("fy")]
+        if points:
+            big = max(points, key=lambda ld: abs(float(ld["fy"])))
+            return float(big["x"]), _layer_name(big.get("layer", "concrete"))
+        if self.n_steps == 0:
+            return float(self.x[len(self.x) // 2]), "steel"
+        peak = int(np.argmax(self.load_factor))
+        return float(self.x[int(np.argmax(np.abs(self.node_values("v_a", peak))))]), "steel"
+
+    def layer_offsets(self) -> tuple[float, float] | None:
+        """(h_a, h_b) [mm]: distances of the steel and slab reference axes from the interface.
+
+        From :attr:`spec` where it gives ``h``; otherwise from the fibre layout, as the
+        section builders place the axis (half the depth: the outermost fibre layer at the
+        interface plus half its thickness; exact for the builders' uniform layers). None if
+        neither is known (elastic sections without :attr:`spec`)."""
+        out = []
+        for layer in ("steel", "concrete"):
+            h = (((self.spec or {}).get("layers") or {}).get(layer) or {}).get("h")
+            if h is None:
+                h = _half_depth(self.fiber_layout(layer), top=layer == "steel")
+            if h is None:
+                return None
+            out.append(float(h))
+        return out[0], out[1]
+
+    def connector_strength(self) -> tuple[float, float] | None:
+        """(D_u, V_u): shear and tensile strengths of the connection in the units of the
+        connector outputs (per unit length [N/mm] for a smeared connection, per stud [N] for
+        discrete studs); from :attr:`spec` (``connection.shear.du``, ``connection.uplift.vu``,
+        smeared by per_row/spacing) or the derived values in :attr:`notes`. None if unknown."""
+        conn = (self.spec or {}).get("connection")
+        if not conn:
+            return None
+        du, vu = conn.get("shear", {}).get("du"), conn.get("uplift", {}).get("vu")
+        for note in self.notes:
+            m = re.match(r"connection\.(shear\.du|uplift\.vu) = ([0-9.eE+-]+) N per stud", note)
+            if m and m.group(1) == "shear.du" and du is None:
+                du = float(m.group(2))
+            elif m and m.group(1) == "uplift.vu" and vu is None:
+                vu = float(m.group(2))
+        if du is None or vu is None:
+            return None
+        studs = conn.get("studs")
+        factor = 1.0
+        if studs and studs.get("placement", "smeared") == "smeared":
+            if not studs.get("spacing"):
+                return None
+            factor = float(studs.get("per_row", 1)) / float(studs["spacing"])
+        return float(du) * factor, float(vu) * factor
+
+    # ------------------------------------------------------------------ summaries and tables
+
+    def summary_dict(self) -> dict[str, Any]:
+        """Key numbers of the analysis as a JSON-ready dict (also ``summary.json``).
+
+        Keys: ``title, notes, completed, stopped, ended, steps, events``; with converged steps
+        also, at the last step: ``load_factor``, ``newton_iterations`` (whole path),
+        ``max_deflection_mm`` (steel, downward) and its ``max_deflection_x_mm``,
+        ``max_abs_slip_mm``, ``end_slips_mm``, ``gap_range_mm`` (nodal), ``total_load_N`` (sum
+        of the vertical reactions); over the whole path: ``peak_load_factor``, ``peak_step``,
+        ``peak_total_load_N``, ``deflection_at_peak_mm`` (downward, at ``control_x_mm`` on
+        ``control_layer``: :meth:`control_point`), ``max_abs_slip_all_steps_mm``,
+        ``max_uplift_mm`` (largest positive nodal gap; 0 if none) with ``max_uplift_x_mm`` and
+        ``max_uplift_step`` (None if none), ``max_nodal_penetration_mm`` (largest negative nodal gap, as a
+        positive depth; 0 if none), ``max_penetration_mm`` (the core's largest penetration,
+        contact points and 21 samples per element; 0 without contact), ``first_yield`` and
+        ``first_nonlinearity`` (the first event mentioning yielding, and the first event of any
+        kind, as :meth:`first_event` dicts, or None).
+        """
+        doc: dict[str, Any] = {
+            "title": self.title,
+            "notes": self.notes,
+            "completed": self.completed,
+            "stopped": self.stopped,
+            "ended": self.ended,
+            "steps": self.n_steps,
+            "events": self.events,
+        }
+        if not self.n_steps:
+            return doc
+        v_a = self.node_values("v_a")
+        k = int(np.argmin(v_a))
+        slip = self.node_values("slip")
+        gap = self.node_values("gap")
+        doc.update(
+            load_factor=float(self.load_factor[-1]),
+            newton_iterations=int(self.iterations.sum()),
+            max_deflection_mm=float(-v_a[k]),
+            max_deflection_x_mm=float(self.x[k]),
+            max_abs_slip_mm=float(np.abs(slip).max()),
+            end_slips_mm=[float(slip[0]), float(slip[-1])],
+            gap_range_mm=[float(gap.min()), float(gap.max())],
+            peak_load_factor=float(self.load_factor.max()),
+            max_penetration_mm=float(self.max_penetration.max()),
+        )
+        total = self.total_load()
+        peak = int(np.argmax(self.load_factor))
+        xc, layer = self.control_point()
+        gaps = self.history("gap")
+        up = np.unravel_index(int(np.argmax(gaps)), gaps.shape)
+        lifted = bool(gaps[up] > 0.0)
+        first_any = {**self.events[0], "x": _event_x(self.events[0]["what"])} if self.events else None
+        doc.update(
+            total_load_N=float(total[-1]),
+            peak_step=peak,
+            peak_total_load_N=float(total[peak]),
+            control_x_mm=xc,
+            control_layer=layer,
+            deflection_at_peak_mm=float(-self.value_at("v_a" if layer == "steel" else "v_b", xc, peak)),
+            max_abs_slip_all_steps_mm=float(np.abs(self.history("slip")).max()),
+            max_uplift_mm=float(gaps[up]) if lifted else 0.0,
+            max_uplift_x_mm=float(self.x[up[1]]) if lifted else None,
+            max_uplift_step=int(up[0]) if lifted else None,
+            max_nodal_penetration_mm=max(0.0, float(-gaps.min())),
+            first_yield=self.first_event("yield"),
+            first_nonlinearity=first_any,
+        )
+        return doc
+
+    def to_dataframe(self, kind: str = "nodes") -> Any:
+        """A long (tidy) table of all converged steps: one row per step and location.
+
+        Parameters
+        ----------
+        kind : {"nodes", "points", "connectors", "contact", "steps", "fibers", "reactions"}
+            * ``nodes``: step, load_factor, x, node, then :data:`NODE_FIELDS`;
+            * ``points``: step, load_factor, x, element, point (index in the element), then
+              :data:`POINT_FIELDS`;
+            * ``connectors``: step, load_factor, x, connector, element, slip, gap, shear, normal,
+              shear_status, uplift_status;
+            * ``contact``: step, load_factor, x, element, weight, gap, force, status (no rows
+              without contact);
+            * ``steps``: step, load_factor, then total_load [N], iterations, cuts, uzawa,
+              max_penetration [mm], residual (final residual norm);
+            * ``fibers``: step, load_factor, x, element, point, layer, fiber, y [mm], area
+              [mm²], concrete, strain, stress [MPa], status (fibre sections only);
+            * ``reactions``: step, load_factor, x, layer, dof, value [N or N·mm].
+
+            Steps, elements, points and nodes count from 0, as in the rest of the Python API
+            (the CSV files count steps and elements from 1). Units: :data:`UNITS`.
+
+        Returns
+        -------
+        pandas.DataFrame
+
+        Raises
+        ------
+        ImportError
+            If pandas is not installed (it is an optional dependency).
+
+        Examples
+        --------
+        >>> import slipbeam
+        >>> r = slipbeam.run("examples/newmark.toml")
+        >>> df = r.to_dataframe("nodes")
+        >>> len(df) == r.n_steps * len(r.x)
+        True
+        """
+        try:
+            pd = importlib.import_module("pandas")
+        except ImportError:
+            raise ImportError("to_dataframe needs pandas: pip install pandas") from None
+        n_s = self.n_steps
+        steps = np.arange(n_s)
+
+        def frame(n: int, columns: dict[str, Any]) -> Any:
+            head = {"step": np.repeat(steps, n), "load_factor": np.repeat(self.load_factor, n)}
+            return pd.DataFrame({**head, **columns})
+
+        def per_step(a: np.ndarray) -> np.ndarray:
+            return np.tile(a, n_s)
+
+        if kind == "nodes":
+            n = len(self.x)
+            cols = {"x": per_step(self.x), "node": per_step(np.arange(n))}
+            return frame(n, {**cols, **{f: self.history(f).reshape(-1) for f in NODE_FIELDS}})
+        if kind == "points":
+            n = len(self.point_x)
+            cols = {"x": per_step(self.point_x), "element": per_step(self.point_element)}
+            cols["point"] = per_step(self.point_index)
+            return frame(n, {**cols, **{f: self.history(f, "points").reshape(-1) for f in POINT_FIELDS}})
+        if kind == "connectors":
+            raw = self._raw["connectors"]
+            n = raw.shape[1]
+            cols = {"x": raw[:, :, 0].reshape(-1), "connector": per_step(np.arange(n))}
+            cols["element"] = raw[:, :, 5].reshape(-1).astype(int)
+            cols.update({f: raw[:, :, k].reshape(-1) for k, f in enumerate(CONNECTOR_FIELDS[1:5], 1)})
+            names = np.array(STATUS_NAMES)
+            cols["shear_status"] = names[raw[:, :, 6].reshape(-1).astype(int)]
+            cols["uplift_status"] = names[raw[:, :, 7].reshape(-1).astype(int)]
+            return frame(n, cols)
+        if kind == "contact":
+            raw = self._raw["contact"]
+            n = raw.shape[1]
+            get = {f: raw[:, :, k].reshape(-1) for k, f in enumerate(CONTACT_FIELDS)}
+            cols = {"x": get["x"], "element": get["element"].astype(int), "weight": get["weight"]}
+            cols.update(
+                gap=get["gap"], force=get["force"], status=np.where(get["force"] > 0.0, "closed", "open")
+            )
+            return frame(n, cols)
+        if kind == "steps":
+            return frame(1, {f: self._step_columns(f) for f in STEP_FIELDS if f != "load_factor"})
+        if kind == "fibers":
+            parts = []
+            for layer in ("steel", "concrete"):
+                lay = self.fiber_layout(layer)
+                nf, npt = len(lay["y"]), len(self.point_x)
+                if not nf:
+                    continue
+                cols = {
+                    "x": per_step(np.repeat(self.point_x, nf)),
+                    "element": per_step(np.repeat(self.point_element, nf)),
+                    "point": per_step(np.repeat(self.point_index, nf)),
+                    "layer": np.full(n_s * npt * nf, layer, dtype=object),
+                    "fiber": per_step(np.tile(np.arange(nf), npt)),
+                    "y": per_step(np.tile(lay["y"], npt)),
+                    "area": per_step(np.tile(lay["area"], npt)),
+                    "concrete": per_step(np.tile(lay["concrete"], npt)),
+                    "strain": self.history("strain", "fibers", layer).reshape(-1),
+                    "stress": self.history("stress", "fibers", layer).reshape(-1),
+                }
+                status = self.history("status", "fibers", layer).reshape(-1).astype(int)
+                parts.append(frame(npt * nf, {**cols, "status": np.array(STATUS_NAMES)[status]}))
+            if not parts:
+                columns = ["step", "load_factor", "x", "element", "point", "layer", "fiber", "y", "area"]
+                return pd.DataFrame(columns=[*columns, "concrete", "strain", "stress", "status"])
+            return pd.concat(parts, ignore_index=True)
+        if kind == "reactions":
+            n = len(self.restraints)
+            cols = {
+                "x": per_step(np.array([float(r["x"]) for r in self.restraints])),
+                "layer": per_step(np.array([r["layer"] for r in self.restraints], dtype=object)),
+                "dof": per_step(np.array([r["dof"] for r in self.restraints], dtype=object)),
+                "value": self._raw["reactions"].reshape(-1),
+            }
+            return frame(n, cols)
+        raise ValueError(
+            f"unknown kind {kind!r}: expected nodes, points, connectors, contact, steps, fibers or reactions"
+        )
 
     def summary(self) -> str:
         """A short text summary of the last converged step."""
@@ -227,23 +800,54 @@ class Results:
         if self.n_steps == 0:
             lines.append(f"no converged step: {self.stopped}")
             return "\n".join(lines)
-        v_a = self.node_values("v_a")
-        slip = self.node_values("slip")
-        gap = self.node_values("gap")
-        k = int(np.argmin(v_a))
-        ry = sum(r["value"] for r in self.reactions() if r["dof"] == "v")
+        d = self.summary_dict()
         lines += [
-            f"steps converged: {self.n_steps}, load factor {self.load_factor[-1]:.6g}, "
-            f"Newton iterations {int(self.iterations.sum())}",
-            f"max deflection (steel): {-v_a[k]:.6g} mm at x = {self.x[k]:.6g} mm",
-            f"max |slip|: {np.abs(slip).max():.6g} mm, slip at ends: {slip[0]:.6g} / {slip[-1]:.6g} mm",
-            f"gap range: {gap.min():.6g} to {gap.max():.6g} mm",
-            f"sum of vertical reactions: {ry:.6g} N",
+            f"steps converged: {self.n_steps}, load factor {d['load_factor']:.6g}, "
+            f"Newton iterations {d['newton_iterations']}",
+            f"max deflection (steel): {d['max_deflection_mm']:.6g} mm "
+            f"at x = {d['max_deflection_x_mm']:.6g} mm",
+            f"max |slip|: {d['max_abs_slip_mm']:.6g} mm, "
+            f"slip at ends: {d['end_slips_mm'][0]:.6g} / {d['end_slips_mm'][1]:.6g} mm",
+            f"gap range: {d['gap_range_mm'][0]:.6g} to {d['gap_range_mm'][1]:.6g} mm",
+            f"sum of vertical reactions: {d['total_load_N']:.6g} N",
         ]
         if self._raw["contact"].shape[1]:
             lines.append(
-                f"max penetration: {self.max_penetration.max():.3g} mm, Uzawa updates {int(self.uzawa.sum())}"
+                f"max penetration: {d['max_penetration_mm']:.3g} mm, Uzawa updates {int(self.uzawa.sum())}"
             )
         lines += [f"{e['what']} first at load factor {e['load_factor']:.6g}" for e in self.events]
         lines.append(f"ended: {self.ended}" if self.completed else f"status: stopped early: {self.stopped}")
         return "\n".join(lines)
+
+
+def _interp_extrapolate(xq: np.ndarray, xp: np.ndarray, fp: np.ndarray) -> np.ndarray:
+    """Piecewise-linear interpolation through (xp, fp), extended linearly beyond both ends."""
+    if len(xp) == 1:
+        return np.full_like(xq, fp[0])
+    out = np.interp(xq, xp, fp)
+    lo, hi = xq < xp[0], xq > xp[-1]
+    out[lo] = fp[0] + (xq[lo] - xp[0]) * (fp[1] - fp[0]) / (xp[1] - xp[0])
+    out[hi] = fp[-1] + (xq[hi] - xp[-1]) * (fp[-1] - fp[-2]) / (xp[-1] - xp[-2])
+    return out
+
+
+def _event_x(what: str) -> float | None:
+    """The position [mm] in an event description ("steel yields at x = 2428 mm")."""
+    m = re.search(r"at x = ([-0-9.eE+]+) mm", what)
+    return float(m.group(1)) if m else None
+
+
+def _layer_name(layer: str) -> str:
+    """``steel`` or ``concrete`` for a layer name or alias of the model file (``both``: steel)."""
+    return "concrete" if layer in ("concrete", "b", "slab") else "steel"
+
+
+def _half_depth(layout: dict[str, np.ndarray], top: bool) -> float | None:
+    """Half the depth of a builder's section from its fibre layers: the outermost layer on the
+    interface side (top of the steel, underside of the slab) plus half its thickness."""
+    y = layout["y"][layout["concrete"]] if layout["concrete"].any() else layout["y"]
+    ys = np.unique(y)
+    if len(ys) < 2:
+        return None
+    h = ys[-1] + (ys[-1] - ys[-2]) / 2.0 if top else -(ys[0] - (ys[1] - ys[0]) / 2.0)
+    return float(h) if h > 0.0 else None

@@ -140,6 +140,12 @@ pub enum SolveError {
         /// Tolerance [mm].
         tolerance: f64,
     },
+    /// The run was stopped at a step boundary on request (Ctrl-C).
+    #[error("interrupted by the user after step {step} (the converged steps are kept)")]
+    Interrupted {
+        /// Converged steps when it stopped.
+        step: usize,
+    },
     /// A state produced NaN or infinity.
     #[error("step {step}: {what} is not finite")]
     NonFinite {

@@ -57,3 +57,13 @@ pub fn run(spec: &spec::ModelSpec) -> Result<Results, ModelError> {
     let model = Model::from_spec(spec)?;
     Ok(solver::analyse(&model))
 }
+
+/// As [`run`], with an observer called after every converged increment (progress display, and
+/// stopping at a step boundary on Ctrl-C: see [`solver::analyse_observed`]).
+pub fn run_observed(
+    spec: &spec::ModelSpec,
+    observer: &mut dyn FnMut(&solver::Progress) -> solver::Flow,
+) -> Result<Results, ModelError> {
+    let model = Model::from_spec(spec)?;
+    Ok(solver::analyse_observed(&model, observer))
+}

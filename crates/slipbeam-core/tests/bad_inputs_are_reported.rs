@@ -12,17 +12,33 @@ fn every_bad_input_gives_its_expected_message() {
         .expect("corpus")
         .filter_map(|e| e.ok())
         .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml" || x == "json"))
         .collect();
     files.sort();
-    assert!(files.len() >= 40, "corpus too small: {}", files.len());
+    assert!(files.len() >= 110, "corpus too small: {}", files.len());
     for path in files {
-        let text = std::fs::read_to_string(&path).expect("read");
-        let expect = text
+        let bytes = std::fs::read(&path).expect("read");
+        // the header is the first line, or in NAME.expect for files that cannot carry a comment
+        let sidecar = std::fs::read(format!("{}.expect", path.display())).ok();
+        let header = String::from_utf8_lossy(sidecar.as_deref().unwrap_or(&bytes)).into_owned();
+        let expect = header
             .lines()
             .next()
             .and_then(|l| l.strip_prefix("# expect: "))
-            .expect("expect header");
-        let outcome = ModelSpec::from_toml(&text).and_then(|s| Model::from_spec(&s));
+            .expect("expect header")
+            .to_string();
+        let Ok(text) = String::from_utf8(bytes) else {
+            // not UTF-8: rejected by the reader before the core sees it (tests/test_cli.py)
+            continue;
+        };
+        let json = path.extension().is_some_and(|x| x == "json");
+        let outcome = if json {
+            ModelSpec::from_json(&text)
+        } else {
+            ModelSpec::from_toml(&text)
+        }
+        .and_then(|s| Model::from_spec(&s));
+        let expect = expect.as_str();
         match outcome {
             Ok(_) => panic!("{}: accepted, expected an error containing {expect:?}", path.display()),
             Err(e) => {

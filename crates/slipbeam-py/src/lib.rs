@@ -3,9 +3,10 @@
 
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::create_exception;
-use pyo3::exceptions::PyException;
+use pyo3::exceptions::{PyException, PyKeyboardInterrupt};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
+use slipbeam_core::solver::Flow;
 use slipbeam_core::spec::ModelSpec;
 use slipbeam_core::{Model, ModelError as CoreModelError, Results};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -36,6 +37,23 @@ fn model_error(py: Python<'_>, e: CoreModelError) -> PyErr {
     err
 }
 
+thread_local! {
+    /// Where the last panic on this thread happened (set by the panic hook of the module).
+    static PANIC_AT: std::cell::RefCell<String> = const { std::cell::RefCell::new(String::new()) };
+}
+
+/// Replaces the default panic hook (which prints a message and a backtrace to stderr) by one that
+/// only records where the panic happened: `guarded` reports it in the `InternalError`.
+fn quiet_panics() {
+    std::panic::set_hook(Box::new(|info| {
+        let at = info
+            .location()
+            .map(|l| format!(" at {}:{}", l.file(), l.line()))
+            .unwrap_or_default();
+        PANIC_AT.with(|p| *p.borrow_mut() = at);
+    }));
+}
+
 /// Runs `f` and turns a panic into `InternalError` so that no Rust panic reaches Python.
 fn guarded<T>(what: &str, f: impl FnOnce() -> T) -> PyResult<T> {
     catch_unwind(AssertUnwindSafe(f)).map_err(|p| {
@@ -44,7 +62,8 @@ fn guarded<T>(what: &str, f: impl FnOnce() -> T) -> PyResult<T> {
             .cloned()
             .or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string()))
             .unwrap_or_default();
-        InternalError::new_err(format!("internal error in {what}: {detail}"))
+        let at = PANIC_AT.with(|p| std::mem::take(&mut *p.borrow_mut()));
+        InternalError::new_err(format!("internal error in {what}: {detail}{at}"))
     })
 }
 
@@ -95,13 +114,52 @@ fn check<'py>(py: Python<'py>, spec_json: &str) -> PyResult<Bound<'py, PyDict>> 
 }
 
 /// Runs a model; returns the results as a dict of numpy arrays (see `slipbeam.results`).
+///
+/// `progress`, if given, is called after every converged increment as
+/// `progress(step, load_factor, iterations, fraction)`. At every step boundary pending signals
+/// are checked: a Ctrl-C (KeyboardInterrupt, raised by the handler or by `progress`) stops the
+/// analysis there and the converged steps come back with `interrupted = True`. Any other
+/// exception raised by `progress` stops the analysis and is re-raised.
 #[pyfunction]
-fn run<'py>(py: Python<'py>, spec_json: &str) -> PyResult<Bound<'py, PyDict>> {
+#[pyo3(signature = (spec_json, progress = None))]
+fn run<'py>(py: Python<'py>, spec_json: &str, progress: Option<Bound<'py, PyAny>>) -> PyResult<Bound<'py, PyDict>> {
     let spec = parse(py, spec_json)?;
+    let callback: Option<Py<PyAny>> = progress.map(Bound::unbind);
+    let mut interrupted = false;
+    let mut raised: Option<PyErr> = None;
     let results = py
-        .detach(|| guarded("analysis", || slipbeam_core::run(&spec)))?
+        .detach(|| {
+            guarded("analysis", || {
+                slipbeam_core::run_observed(&spec, &mut |p| {
+                    Python::attach(|py| {
+                        let outcome = py.check_signals().and_then(|()| match &callback {
+                            Some(cb) => cb
+                                .call1(py, (p.step, p.load_factor, p.iterations, p.fraction))
+                                .map(drop),
+                            None => Ok(()),
+                        });
+                        match outcome {
+                            Ok(()) => Flow::Continue,
+                            Err(e) => {
+                                if e.is_instance_of::<PyKeyboardInterrupt>(py) {
+                                    interrupted = true;
+                                } else {
+                                    raised = Some(e);
+                                }
+                                Flow::Stop
+                            }
+                        }
+                    })
+                })
+            })
+        })?
         .map_err(|e| model_error(py, e))?;
-    results_dict(py, &results)
+    if let Some(e) = raised {
+        return Err(e);
+    }
+    let d = results_dict(py, &results)?;
+    d.set_item("interrupted", interrupted)?;
+    Ok(d)
 }
 
 fn array2<'py>(py: Python<'py>, flat: Vec<f64>, rows: usize, cols: usize) -> PyResult<Bound<'py, PyAny>> {
@@ -303,6 +361,7 @@ fn stud_aci_pullout(d: f64, dh: f64, fc: f64, psi: f64) -> PyResult<f64> {
 /// The extension module.
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    quiet_panics();
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("SlipbeamError", m.py().get_type::<SlipbeamError>())?;
     m.add("ModelError", m.py().get_type::<ModelError>())?;

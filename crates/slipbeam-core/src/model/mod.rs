@@ -113,7 +113,7 @@ impl Model {
         if let Some(message) = mechanism::find(&restrained, &mesh.nodes, h_a, h_b, coupling, length) {
             return Err(ModelError::Mechanism { message });
         }
-        Ok(Self {
+        let model = Self {
             title: spec.title.clone(),
             spans: spec.beam.spans.clone(),
             h_a,
@@ -136,7 +136,35 @@ impl Model {
                 points: c.points,
             }),
             notes,
-        })
+        };
+        if let Some(message) = limits::result_memory_issue(model.analysis.stored_steps(), model.result_bytes_per_step())
+        {
+            return Err(ModelError::Invalid {
+                issues: vec![crate::error::Issue::new(model.analysis.steps_path(), message)],
+            });
+        }
+        Ok(model)
+    }
+
+    /// Bytes of one stored converged step (nodes, integration points, connectors, contact points,
+    /// fibres and reactions), for the memory limit ([`limits::result_memory_issue`]).
+    pub fn result_bytes_per_step(&self) -> usize {
+        use crate::results::{ConnectorResult, ContactResult, NodeResult, PointResult};
+        use std::mem::size_of;
+        let points = self.mesh.elements.len() * self.quadrature.len();
+        let fibres = |s: &Section| match s {
+            Section::Elastic(_) => 0,
+            Section::Fiber(f) => f.fibers().len(),
+        };
+        let fibre_bytes = 2 * size_of::<f64>() + size_of::<crate::material::Status>();
+        let connectors = match &self.connection {
+            connection::Layout::Smeared(_) => points,
+            connection::Layout::Discrete { rows, .. } => rows.len(),
+        };
+        let nodes = self.mesh.nodes.len();
+        nodes * (size_of::<NodeResult>() + size_of::<ContactResult>() + dofs::PER_NODE * size_of::<f64>())
+            + points * (size_of::<PointResult>() + fibre_bytes * (fibres(&self.section_a) + fibres(&self.section_b)))
+            + connectors * size_of::<ConnectorResult>()
     }
 
     /// Total length [mm].

@@ -36,6 +36,31 @@ pub fn resolve(spec: &ModelSpec) -> (ModelSpec, Vec<String>, Vec<Issue>) {
         }
         return (out, notes, issues);
     };
+    // The geometry is checked whenever it is given, used or not.
+    let given = [
+        ("d", Some(stud.d), "[mm]"),
+        ("h", stud.h, "[mm]"),
+        ("dh", stud.dh, "[mm]"),
+        ("fu", Some(stud.fu), "[MPa]"),
+        ("fc", stud.fc, "[MPa]"),
+        ("ec", stud.ec, "[MPa]"),
+        ("gamma_v", Some(stud.gamma_v), ""),
+        ("psi", Some(stud.psi), ""),
+    ];
+    let before = issues.len();
+    for (name, value, unit) in given {
+        if let Some(v) = value.filter(|v| !(v.is_finite() && *v > 0.0)) {
+            issues.push(Issue::new(
+                format!("connection.studs.stud.{name}"),
+                format!("must be a finite number > 0 {unit}, got {v}")
+                    .replace("  ", " ")
+                    .replace(" ,", ","),
+            ));
+        }
+    }
+    if issues.len() > before {
+        return (out, notes, issues);
+    }
     let slab = slab_concrete(&spec.layers.concrete.section);
     let fc = match (stud.fc, slab) {
         (Some(fc), _) => Some(fc),

@@ -1,6 +1,6 @@
 //! Field-by-field validation of a [`ModelSpec`]: every problem is reported with its path.
 
-use super::limits::MAX_ELEMENTS;
+use super::limits::{MAX_ELEMENTS, MIN_SPAN_FRACTION};
 use super::validate_analysis::check_analysis;
 use super::validate_connection::check_connection;
 use super::validate_section::check_layer;
@@ -114,6 +114,18 @@ pub(super) fn check(spec: &ModelSpec) -> Vec<Issue> {
         c.positive(&format!("beam.spans[{i}]"), l, "[mm]");
     }
     let length: f64 = spec.beam.spans.iter().sum();
+    // Positions are matched to within 1e-9 of the beam length; a span must be well above that.
+    for (i, &l) in spec.beam.spans.iter().enumerate() {
+        if l > 0.0 && l.is_finite() && length.is_finite() && l < MIN_SPAN_FRACTION * length.max(1.0) {
+            c.push(
+                format!("beam.spans[{i}]"),
+                format!(
+                    "a span of {l} mm is too short on a {length} mm beam (at least {:.3e} mm); check the units (mm)",
+                    MIN_SPAN_FRACTION * length.max(1.0)
+                ),
+            );
+        }
+    }
     // Positions can only be checked on a valid beam line.
     let length = if c.issues.is_empty() { length } else { f64::NAN };
     check_layer(&mut c, "layers.steel", &spec.layers.steel);

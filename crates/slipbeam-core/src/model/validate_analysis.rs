@@ -10,6 +10,7 @@ pub(super) fn check_analysis(c: &mut Checker, a: &AnalysisSpec, length: f64) {
         AnalysisSpec::LoadControl(s) => {
             c.count("analysis.steps", s.steps, 1, MAX_STEPS);
             c.finite("analysis.target", s.target);
+            increment_representable(c, s.target, s.steps);
         }
         AnalysisSpec::DisplacementControl(s) => {
             c.count("analysis.steps", s.steps, 1, MAX_STEPS);
@@ -19,6 +20,8 @@ pub(super) fn check_analysis(c: &mut Checker, a: &AnalysisSpec, length: f64) {
                     "analysis.target",
                     format!("must be a finite, non-zero displacement, got {}", s.target),
                 );
+            } else {
+                increment_representable(c, s.target, s.steps);
             }
         }
         AnalysisSpec::ArcLength(s) => {
@@ -72,5 +75,20 @@ fn check_newton(c: &mut Checker, n: &NewtonSpec) {
                 format!("must lie in (0, 1), got {d}"),
             );
         }
+    }
+}
+
+/// The increment target/steps must be a normal float and must move the control when added to
+/// the target (a denormal target like 5e-324 would step by zero for ever).
+fn increment_representable(c: &mut Checker, target: f64, steps: usize) {
+    if !target.is_finite() || target == 0.0 || steps == 0 {
+        return;
+    }
+    let nominal = target / steps as f64;
+    if !nominal.is_normal() || target.abs() < 1e-200 {
+        c.push(
+            "analysis.target",
+            format!("{target} is too small to step to in {steps} steps: give the target in N or mm"),
+        );
     }
 }

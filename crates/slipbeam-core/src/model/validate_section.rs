@@ -127,6 +127,12 @@ pub(super) fn check_material(c: &mut Checker, path: &str, m: &MaterialSpec) {
         }
         MaterialSpec::ConcreteEc2(s) => {
             c.positive(&format!("{path}.fcm"), s.fcm, "[MPa]");
+            if s.fcm.is_finite() && s.fcm > 200.0 {
+                c.push(
+                    format!("{path}.fcm"),
+                    format!("must be a mean strength in MPa (up to 200), got {} (in Pa?)", s.fcm),
+                );
+            }
             if let Some(v) = s.ecm {
                 c.positive(&format!("{path}.Ecm"), v, "[MPa]");
             }

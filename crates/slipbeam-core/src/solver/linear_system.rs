@@ -33,6 +33,7 @@ pub struct SparseSystem {
     numeric: NumericLu<usize, f64>,
     factored: bool,
     work: MemBuffer,
+    work_bytes: usize,
     /// Values in the order of the entries given to [`SparseSystem::new`] (duplicates summed).
     pub values: Vec<f64>,
 }
@@ -67,6 +68,7 @@ impl SparseSystem {
             lu_symbolic.solve_in_place_scratch::<f64>(1, Par::Seq),
         ]);
         let work = MemBuffer::try_new(req).map_err(|e| other(&e))?;
+        let work_bytes = req.size_bytes();
         Ok(Self {
             n,
             csc: vec![0.0; unique.len()],
@@ -76,6 +78,7 @@ impl SparseSystem {
             numeric: NumericLu::new(),
             factored: false,
             work,
+            work_bytes,
             values: vec![0.0; entries.len()],
         })
     }
@@ -83,6 +86,25 @@ impl SparseSystem {
     /// Number of equations.
     pub fn size(&self) -> usize {
         self.n
+    }
+
+    /// Stored nonzeros of the matrix pattern (each position once).
+    pub fn nonzeros(&self) -> usize {
+        self.csc.len()
+    }
+
+    /// Half-bandwidth of the pattern, max |row − col| over the stored entries.
+    pub fn bandwidth(&self) -> usize {
+        let (col_ptr, row_idx) = (self.symbolic.col_ptr(), self.symbolic.row_idx());
+        (0..self.n)
+            .flat_map(|c| row_idx[col_ptr[c]..col_ptr[c + 1]].iter().map(move |&r| r.abs_diff(c)))
+            .max()
+            .unwrap_or(0)
+    }
+
+    /// Bytes of the factorisation workspace allocated once for all iterations.
+    pub fn workspace_bytes(&self) -> usize {
+        self.work_bytes
     }
 
     /// The current matrix as (row, col, value) entries; repeated positions are to be summed.

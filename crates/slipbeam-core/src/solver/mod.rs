@@ -7,4 +7,4 @@ mod path;
 
 pub use assembly::Structure;
 pub use newton::{NewtonSettings, StepReport};
-pub use path::analyse;
+pub use path::{analyse, analyse_observed, Flow, Progress};

@@ -17,7 +17,10 @@
 //!
 //! Convergence: ‖r‖ ≤ tol · max(‖λF_ref‖, ‖R‖, 1 N) and ‖δu‖ ≤ tol_u ‖Δu‖ (the last
 //! correction against the whole increment); the second test is waived when the residual is 1000
-//! times below its tolerance (a linear step is exact after one solve).
+//! times below its tolerance (a linear step is exact after one solve), and the residual test is
+//! waived when the correction is 1000 times below its tolerance while the residual has stopped
+//! falling (the round-off floor of a stiff, finely meshed model under a tiny load, where
+//! ‖r‖ ≈ ε‖K‖‖u‖ exceeds tol · 1 N).
 
 use super::assembly::Structure;
 use super::linear_system::LinearError;
@@ -122,6 +125,7 @@ pub fn solve_increment(
 ) -> Result<StepReport, SolveError> {
     let mut report = StepReport::default();
     let mut last_du = f64::INFINITY;
+    let mut previous_norm = f64::INFINITY;
     let mut it = 0;
     loop {
         st.assemble(u, &mut ws.f_int, true).map_err(|e| SolveError::Singular {
@@ -138,13 +142,20 @@ pub fn solve_increment(
         report.residuals.push(norm / reference);
         let total = weighted_distance(st, u, start.u);
         let small_correction = last_du <= settings.displacement_tolerance * total;
+        // Round-off floor: a correction 1000 times below its tolerance while the residual has
+        // stopped falling (less than ×10 in the last iteration) means the state is exact to
+        // round-off; the residual of a stiff fine mesh under a tiny load cannot go lower.
+        let at_round_off =
+            it >= 2 && last_du <= 1e-3 * settings.displacement_tolerance * total && norm >= 0.1 * previous_norm;
         if it > 0
-            && norm <= settings.tolerance * reference
-            && (small_correction || norm <= 1e-3 * settings.tolerance * reference)
+            && ((norm <= settings.tolerance * reference
+                && (small_correction || norm <= 1e-3 * settings.tolerance * reference))
+                || at_round_off)
         {
             report.iterations = it;
             return Ok(report);
         }
+        previous_norm = norm;
         if it == settings.max_iterations {
             return Err(SolveError::NotConverged {
                 step,

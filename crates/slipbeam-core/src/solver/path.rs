@@ -17,11 +17,42 @@ use crate::model::Model;
 use crate::results::{Results, StepResult};
 use crate::spec::{AnalysisSpec, ContactMethod, DofSpec};
 
+/// Where a running analysis is, handed to the observer of [`analyse_observed`] after every
+/// converged increment.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Progress {
+    /// Converged increments so far.
+    pub step: usize,
+    /// Load factor of the last converged increment.
+    pub load_factor: f64,
+    /// Newton iterations of that increment.
+    pub iterations: usize,
+    /// How far along the path, 0 to 1: the control (load factor or displacement) over its target,
+    /// or for arc length the increments over `max_steps`.
+    pub fraction: f64,
+}
+
+/// The observer's answer: go on, or stop at this step boundary.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Flow {
+    /// Go on with the next increment.
+    Continue,
+    /// Stop here; the converged steps are kept.
+    Stop,
+}
+
 /// Iterations at or below which an increment counts as easy.
 const EASY_ITERATIONS: usize = 4;
 
 /// Runs the analysis of `model`.
 pub fn analyse(model: &Model) -> Results {
+    analyse_observed(model, &mut |_| Flow::Continue)
+}
+
+/// Runs the analysis of `model`, calling `observer` after every converged increment; the
+/// analysis stops at that step boundary when the observer answers [`Flow::Stop`] (a user's
+/// Ctrl-C), with the converged steps kept and `stopped` = [`SolveError::Interrupted`].
+pub fn analyse_observed(model: &Model, observer: &mut dyn FnMut(&Progress) -> Flow) -> Results {
     let mut results = Results::new(model);
     let mut st = match Structure::new(model, model.transform) {
         Ok(st) => st,
@@ -34,7 +65,7 @@ pub fn analyse(model: &Model) -> Results {
         }
     };
     let mut run = Run::new(model, &st);
-    let outcome = run.go(model, &mut st, &mut results);
+    let outcome = run.go(model, &mut st, &mut results, observer);
     match outcome {
         Ok(reason) => results.ended = reason,
         Err(e) => results.fail(e),
@@ -71,7 +102,13 @@ impl Run {
     }
 
     /// Runs to the end; returns why it ended, or the failure.
-    fn go(&mut self, model: &Model, st: &mut Structure, results: &mut Results) -> Result<String, SolveError> {
+    fn go(
+        &mut self,
+        model: &Model,
+        st: &mut Structure,
+        results: &mut Results,
+        observer: &mut dyn FnMut(&Progress) -> Flow,
+    ) -> Result<String, SolveError> {
         let max_cuts = model.analysis.newton().max_cuts;
         let drop = model.analysis.newton().stop_at_load_drop;
         let (mut size, mut cuts, mut easy) = (1.0_f64, 0_u32, 0_usize);
@@ -116,6 +153,15 @@ impl Run {
                         dl *= ratio.clamp(0.5, 2.0);
                     }
                     self.peak = self.peak.max(self.lambda.abs());
+                    let progress = Progress {
+                        step: results.steps.len(),
+                        load_factor: self.lambda,
+                        iterations: report.iterations,
+                        fraction: self.fraction_done(model, results.steps.len()),
+                    };
+                    if observer(&progress) == Flow::Stop {
+                        return Err(SolveError::Interrupted { step: progress.step });
+                    }
                     if let Some(d) = drop {
                         if self.lambda.abs() < (1.0 - d) * self.peak {
                             return Ok(format!(
@@ -145,6 +191,20 @@ impl Run {
                     }
                 }
             }
+        }
+    }
+
+    /// How far along the path the analysis is, 0 to 1 (arc length: increments of `max_steps`).
+    fn fraction_done(&self, model: &Model, steps: usize) -> f64 {
+        let f = match &model.analysis {
+            AnalysisSpec::LoadControl(s) => self.lambda / s.target,
+            AnalysisSpec::DisplacementControl(s) => self.u[global(model, &s.control)] / s.target,
+            AnalysisSpec::ArcLength(s) => steps as f64 / s.max_steps as f64,
+        };
+        if f.is_finite() {
+            f.clamp(0.0, 1.0)
+        } else {
+            0.0
         }
     }
 
@@ -255,8 +315,11 @@ impl Run {
 }
 
 /// `next`, or `target` if `next` went past it (increments of sign `nominal`).
+/// The next control value, snapped to the target when it would pass it or fall short of it by
+/// less than 1e-6 of a nominal increment (round-off of many summed increments must not leave a
+/// sliver step at the end).
 fn clamp_to_target(next: f64, target: f64, nominal: f64) -> f64 {
-    if (next - target) * nominal.signum() > 0.0 {
+    if (next - target) * nominal.signum() > -1e-6 * nominal.abs() {
         target
     } else {
         next

@@ -151,6 +151,24 @@ impl AnalysisSpec {
         }
     }
 
+    /// Converged steps the analysis stores at most: `steps` (a step cut into smaller increments
+    /// still stores one result per converged increment, so cutting can add some), or `max_steps`.
+    pub fn stored_steps(&self) -> usize {
+        match self {
+            Self::LoadControl(s) => s.steps,
+            Self::DisplacementControl(s) => s.steps,
+            Self::ArcLength(s) => s.max_steps,
+        }
+    }
+
+    /// Field path of the step count, for messages.
+    pub fn steps_path(&self) -> &'static str {
+        match self {
+            Self::ArcLength(_) => "analysis.max_steps",
+            _ => "analysis.steps",
+        }
+    }
+
     /// DOFs that need a node (control or monitored DOFs).
     pub fn dofs(&self) -> Vec<DofSpec> {
         match self {

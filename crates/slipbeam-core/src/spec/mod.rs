@@ -12,6 +12,7 @@ mod layer;
 mod load;
 mod material;
 mod mesh;
+mod precheck;
 mod support;
 pub(crate) mod tagged;
 
@@ -104,6 +105,13 @@ impl ModelSpec {
             format: "TOML",
             message: toml_message(&e, text),
         })?;
+        if let Ok(table) = text.parse::<toml::Table>() {
+            let mut issues = Vec::new();
+            precheck::toml_table(&table, "", &mut issues);
+            if !issues.is_empty() {
+                return Err(ModelError::Invalid { issues });
+            }
+        }
         serde_path_to_error::deserialize(de).map_err(|e| ModelError::Invalid {
             issues: vec![issue_from_path(e.path(), toml_message(e.inner(), text))],
         })
@@ -111,6 +119,13 @@ impl ModelSpec {
 
     /// Parses a JSON model (file contents or the Python builder's dict serialised to JSON).
     pub fn from_json(text: &str) -> Result<Self, ModelError> {
+        if let Ok(value) = serde_json::from_str::<serde_json::Value>(text) {
+            let mut issues = Vec::new();
+            precheck::json_document(&value, &mut issues);
+            if !issues.is_empty() {
+                return Err(ModelError::Invalid { issues });
+            }
+        }
         let mut de = serde_json::Deserializer::from_str(text);
         let spec: Self = serde_path_to_error::deserialize(&mut de).map_err(|e| {
             let inner = e.inner();
@@ -180,17 +195,28 @@ fn issue_from_path(path: &serde_path_to_error::Path, message: String) -> Issue {
         (false, false) => format!("{outer}.{inner}"),
     };
     Issue {
-        path,
-        message: plain_types(&rest),
+        path: precheck::printable(&path),
+        message: precheck::printable(&plain_types(&rest)),
     }
 }
 
 /// Replaces Rust type names in serde messages with words an engineer reads.
 fn plain_types(message: &str) -> String {
-    message
+    let mut out = message
         .replace("expected f64", "expected a number")
         .replace("expected usize", "expected a whole number ≥ 0")
-        .replace("expected a string", "expected text")
+        .replace("expected u32", "expected a whole number ≥ 0")
+        .replace(" as i128", "")
+        .replace("expected a string", "expected text");
+    // "expected struct ContactSpec" → "expected a table"
+    while let Some(i) = out.find("expected struct ") {
+        let start = i + "expected ".len();
+        let end = out[start + "struct ".len()..]
+            .find(|c: char| !c.is_alphanumeric() && c != '_')
+            .map_or(out.len(), |j| start + "struct ".len() + j);
+        out.replace_range(start..end, "a table");
+    }
+    out
 }
 
 /// serde_json appends " at line L column C" to data errors; for a dict coming from Python the

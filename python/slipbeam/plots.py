@@ -1,0 +1,702 @@
+"""Figures of a :class:`~slipbeam.results.Results`: load–displacement, deformed shape,
+distributions along the beam, section profiles and the connectors' interaction diagram.
+
+Every function draws with matplotlib on the ``ax`` it is given, or on a new
+:class:`matplotlib.figure.Figure` (not registered with pyplot, so nothing is shown and any backend,
+Agg included, works), and returns the Figure: save it with ``fig.savefig("name.png")``, or pass
+``ax`` from ``plt.subplots()`` to draw into an interactive window. Axis labels carry units: lengths
+and displacements in mm, forces in kN, moments in kN·m, stresses in MPa, strains in ‰ (the
+program's units are N and mm; the figures convert).
+
+Examples
+--------
+>>> import slipbeam
+>>> from slipbeam import plots
+>>> r = slipbeam.run("examples/newmark.toml")
+>>> fig = plots.load_displacement(r)
+>>> fig.axes[0].get_ylabel()
+'load P [kN] (sum of the vertical reactions)'
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
+
+from slipbeam.results import NODE_FIELDS, POINT_FIELDS, UNITS, Results
+
+__all__ = [
+    "deformed_shape",
+    "distribution",
+    "interaction_diagram",
+    "load_displacement",
+    "section_profile",
+    "standard_figures",
+]
+
+#: Size [in] and resolution [dpi] of a new figure (as the validation report's).
+FIGSIZE = (7.0, 4.2)
+DPI = 110
+_LAYER_SUFFIX = {"steel": "a", "concrete": "b"}
+_LAYER_WORD = {"steel": "steel", "concrete": "slab"}
+_COLOURS = {"steel": "tab:blue", "concrete": "tab:gray", "rebar": "tab:red", "gap": "tab:orange"}
+#: Quantities of :func:`distribution` beyond the nodal and integration-point fields.
+DISTRIBUTIONS = ("slip", "gap", "uplift", "contact", "shear", "tension", "N", "M")
+
+
+def _root(ax: Axes) -> Figure:
+    """The figure holding ``ax`` (the root figure for an Axes of a subfigure)."""
+    fig = ax.figure.figure
+    assert isinstance(fig, Figure)
+    return fig
+
+
+def _figure(ax: Axes | None, figsize: tuple[float, float] = FIGSIZE) -> tuple[Figure, Axes]:
+    if ax is not None:
+        return _root(ax), ax
+    fig = Figure(figsize=figsize, dpi=DPI, layout="constrained")
+    return fig, fig.add_subplot()
+
+
+def _finish(ax: Axes, title: str | None = None, outside: bool = False) -> None:
+    ax.grid(True, lw=0.3)
+    if title:
+        ax.set_title(title, fontsize=10)
+    if ax.get_legend_handles_labels()[0]:
+        if outside:
+            ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0))
+        else:
+            ax.legend(fontsize=8)
+
+
+def _step_text(results: Results, step: int) -> str:
+    s = step % results.n_steps if results.n_steps else step
+    return f"step {s}, λ = {results.load_factor[s]:.4g}"
+
+
+def _check_steps(results: Results) -> None:
+    if results.n_steps == 0:
+        raise ValueError(f"nothing to plot: no converged step ({results.stopped})")
+
+
+def _nice_floor(v: float) -> float:
+    """The largest of 1, 2, 5 × 10^k not above ``v`` (v > 0)."""
+    k = math.floor(math.log10(v))
+    for m in (5.0, 2.0, 1.0):
+        if m * 10.0**k <= v * (1 + 1e-12):
+            return m * 10.0**k
+    return 10.0**k
+
+
+def _samples(results: Results, per_element: int = 20) -> np.ndarray:
+    """Positions [mm]: the nodes and ``per_element - 1`` points inside every element."""
+    t = np.linspace(0.0, 1.0, per_element + 1)[:-1]
+    i, j = results.elements[:, 0], results.elements[:, 1]
+    xs = (results.x[i][:, None] + t[None, :] * (results.x[j] - results.x[i])[:, None]).ravel()
+    return np.append(np.sort(xs), results.x[-1])
+
+
+def _where(results: Results, x: float) -> str:
+    """``mid-span`` (when the spans are known and x is the middle of one) or ``x = … mm``."""
+    spans = ((results.spec or {}).get("beam") or {}).get("spans")
+    if spans:
+        ends = np.concatenate([[0.0], np.cumsum(spans)])
+        mids = (ends[:-1] + ends[1:]) / 2.0
+        if np.isclose(mids, x, rtol=0.0, atol=1e-6 * results.length).any():
+            return f"mid-span (x = {x:g} mm)"
+    return f"x = {x:g} mm"
+
+
+def _dof_field(dof: str, layer: str) -> str:
+    if dof in ("slip", "gap"):
+        return dof
+    if dof not in ("u", "v", "theta"):
+        raise ValueError(f"dof must be u, v, theta, slip or gap, got {dof!r}")
+    if layer not in _LAYER_SUFFIX:
+        raise ValueError(f"layer must be 'steel' or 'concrete', got {layer!r}")
+    return f"{dof}_{_LAYER_SUFFIX[layer]}"
+
+
+def _load_axis(results: Results, load: str) -> tuple[np.ndarray, str, float]:
+    """Load of every step in plot units, its axis label, and the factor from N (or λ)."""
+    if load not in ("total", "factor"):
+        raise ValueError(f"load must be 'total' or 'factor', got {load!r}")
+    total = results.total_load()
+    if load == "total" and np.abs(total).max(initial=0.0) > 0.0:
+        return total / 1e3, "load P [kN] (sum of the vertical reactions)", 1e-3
+    return results.load_factor.copy(), "load factor λ [-]", 1.0
+
+
+def load_displacement(
+    results: Results,
+    x: float | None = None,
+    layer: str = "steel",
+    dof: str = "v",
+    test_data: Any = None,
+    label: str | None = None,
+    ax: Axes | None = None,
+    load: str = "total",
+    events: bool = True,
+    test_label: str = "test",
+) -> Figure:
+    """Load against a displacement along the path, from the origin.
+
+    Parameters
+    ----------
+    results : Results
+        The analysis.
+    x : float, optional
+        Position [mm] of the displacement; default :meth:`Results.control_point` (the
+        controlled DOF or the main point load, with :attr:`Results.spec`).
+    layer : {"steel", "concrete"}
+        Layer of ``u``, ``v`` or ``theta``.
+    dof : {"v", "u", "theta", "slip", "gap"}
+        ``v`` is drawn as the deflection w = −v [mm] (downward positive); ``u`` [mm],
+        ``theta`` [rad], ``slip`` [mm] and ``gap`` [mm] as they are. Values between the nodes
+        come from :meth:`Results.value_at`.
+    test_data : array_like, optional
+        Measured (δ [mm], P) pairs, shape (n, 2), drawn as markers; P in N when ``load`` is
+        ``"total"`` (drawn in kN), a load factor otherwise.
+    label : str, optional
+        Legend entry of the computed curve (default: the model title, or "model").
+    ax : matplotlib.axes.Axes, optional
+        Where to draw (e.g. to overlay several analyses); a new figure otherwise.
+    load : {"total", "factor"}
+        Vertical axis: the total vertical load P [kN] (sum of the vertical reactions, equal to
+        the applied vertical load), or the load factor λ. ``"total"`` falls back to λ when there
+        is no vertical load (e.g. axial loading only).
+    events : bool
+        Mark the first occurrence of each event (cracking, yielding, …) on the curve.
+    test_label : str
+        Legend entry of ``test_data``.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    _check_steps(results)
+    xc, _ = results.control_point()
+    x = xc if x is None else float(x)
+    field = _dof_field(dof, layer)
+    delta = results.history_at(field, x)
+    if dof == "v":
+        delta = -delta
+    p, ylabel, to_plot = _load_axis(results, load)
+    delta, p = np.concatenate([[0.0], delta]), np.concatenate([[0.0], p])
+    fig, ax = _figure(ax)
+    (curve,) = ax.plot(delta, p, label=label or results.title or "model")
+    if events:
+        markers = "osD^v<>p"
+        for n, ev in enumerate(results.events):
+            k = int(ev["step"]) + 1
+            ax.plot(
+                delta[k],
+                p[k],
+                markers[n % len(markers)],
+                ls="none",
+                ms=5,
+                mfc="none",
+                color=curve.get_color(),
+                label=f"{ev['what']} (λ = {ev['load_factor']:.4g})",
+            )
+    if test_data is not None:
+        data = np.asarray(test_data, dtype=float).reshape(-1, 2)
+        ax.plot(data[:, 0], data[:, 1] * to_plot, "k.", ls="none", label=test_label)
+    where, word = _where(results, x), _LAYER_WORD.get(layer, layer)
+    xlabels = {
+        "v": f"deflection w = −v of the {word} at {where} [mm]",
+        "u": f"axial displacement u of the {word} at {where} [mm]",
+        "theta": f"rotation θ of the {word} at {where} [rad]",
+        "slip": f"slip s at {where} [mm]",
+        "gap": f"gap g (uplift > 0) at {where} [mm]",
+    }
+    ax.set_xlabel(xlabels[dof])
+    ax.set_ylabel(ylabel)
+    _finish(ax, results.title or "load–displacement")
+    return fig
+
+
+def _depths(results: Results) -> tuple[float, float, bool]:
+    """Steel and slab depths [mm] (twice h_a, h_b) and whether they are the real ones."""
+    offsets = results.layer_offsets()
+    if offsets is None:
+        return results.length / 12.0, results.length / 48.0, False
+    return 2.0 * offsets[0], 2.0 * offsets[1], True
+
+
+def deformed_shape(
+    results: Results,
+    step: int = -1,
+    scale: float | None = None,
+    uplift_scale: float | None = None,
+    ax: Axes | None = None,
+) -> Figure:
+    """Elevation of both layers, deformed, with the uplift magnified separately.
+
+    The steel is drawn below the interface and the slab above it at their depths (2 h_a and
+    2 h_b; schematic depths when they are unknown), both moved by ``scale`` × v_a(x). The slab
+    is moved further by ``uplift_scale`` × g(x), g = v_b − v_a, so the gap opens visibly where
+    the slab lifts off (shaded) and the layers overlap where they penetrate (shaded red): a
+    deflection of tens of millimetres and an uplift of hundredths of a millimetre are both
+    readable, as an engineer would sketch them.
+
+    Parameters
+    ----------
+    results : Results
+        The analysis.
+    step : int
+        Converged step (default: the last).
+    scale : float, optional
+        Exaggeration of the deflection (default: a round number drawing the largest deflection
+        at about 1.5 × the depth of the composite section, at least 1).
+    uplift_scale : float, optional
+        Exaggeration of the gap (default: a round number drawing the largest |gap| at about
+        0.3 × the depth, between ``scale`` and 1000 × ``scale`` so that round-off gaps of a
+        practically rigid uplift connection stay invisible).
+    ax : matplotlib.axes.Axes, optional
+        Where to draw.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    _check_steps(results)
+    xs = _samples(results)
+    v_a = results.value_at("v_a", xs, step)
+    gap = results.value_at("gap", xs, step)
+    d_a, d_b, real = _depths(results)
+    depth = d_a + d_b
+    vmax, gmax = float(np.abs(v_a).max()), float(np.abs(gap).max())
+    if scale is None:
+        scale = max(1.0, _nice_floor(1.5 * depth / vmax)) if vmax > 0.0 else 1.0
+    if uplift_scale is None:
+        big = _nice_floor(0.3 * depth / gmax) if gmax > 0.0 else scale
+        uplift_scale = min(max(scale, big), 1000.0 * scale)
+    steel_top = scale * v_a
+    slab_bottom = steel_top + uplift_scale * gap
+    fig, ax = _figure(ax, figsize=(9.0, 4.2))
+    ends = [results.x[0], results.x[-1]]
+    for lo, hi in ((-d_a, 0.0), (0.0, d_b)):
+        ax.plot(
+            [ends[0], ends[1], ends[1], ends[0], ends[0]],
+            [lo, lo, hi, hi, lo],
+            color="0.6",
+            lw=0.6,
+            ls="--",
+            label="undeformed" if lo < 0 else None,
+        )
+    ax.fill_between(xs, steel_top - d_a, steel_top, color=_COLOURS["steel"], alpha=0.35, label="steel (a)")
+    ax.fill_between(
+        xs, slab_bottom, slab_bottom + d_b, color=_COLOURS["concrete"], alpha=0.45, label="slab (b)"
+    )
+    ax.plot(xs, steel_top, color=_COLOURS["steel"], lw=0.8)
+    ax.plot(xs, slab_bottom, color="0.3", lw=0.8)
+    if (gap > 0).any():
+        ax.fill_between(
+            xs,
+            steel_top,
+            slab_bottom,
+            where=gap > 0,
+            color=_COLOURS["gap"],
+            alpha=0.8,
+            interpolate=True,
+            label=f"uplift g > 0 (max {gap.max():.3g} mm)",
+        )
+    if (gap < 0).any():
+        ax.fill_between(
+            xs,
+            slab_bottom,
+            steel_top,
+            where=gap < 0,
+            color="red",
+            alpha=0.8,
+            interpolate=True,
+            label=f"penetration g < 0 (max {-gap.min():.3g} mm)",
+        )
+    seen: set[tuple[float, str]] = set()
+    for r in results.restraints:
+        key = (float(r["x"]), r["layer"])
+        if r["dof"] != "v" or key in seen:
+            continue
+        seen.add(key)
+        v = scale * results.value_at("v_a", key[0], step)
+        if r["layer"] == "steel":
+            ax.plot(
+                key[0], v - d_a, "^", color="k", ms=8, ls="none", label="support" if len(seen) == 1 else None
+            )
+        else:
+            g = uplift_scale * results.value_at("gap", key[0], step)
+            ax.plot(
+                key[0],
+                v + g + d_b,
+                "v",
+                color="k",
+                ms=8,
+                ls="none",
+                label="support" if len(seen) == 1 else None,
+            )
+    kind = "section depths" if real else "schematic depths"
+    ax.set_xlabel("x [mm]")
+    ax.set_ylabel(f"y [mm] ({kind}; w ×{scale:g}, gap ×{uplift_scale:g})")
+    title = f"deformed shape, {_step_text(results, step)}: max w = {vmax:.3g} mm, max |g| = {gmax:.3g} mm"
+    _finish(ax, title, outside=True)
+    return fig
+
+
+def _connector_per_stud(results: Results) -> bool:
+    studs = ((results.spec or {}).get("connection") or {}).get("studs")
+    if results.spec is not None:
+        return isinstance(studs, dict) and studs.get("placement", "smeared") == "discrete"
+    cx = results.coordinates("connectors")["x"]
+    return not (len(cx) == len(results.point_x) and np.allclose(cx, results.point_x))
+
+
+def _by_element(results: Results, values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Integration-point values as one polyline per element, separated by NaN."""
+    xs: list[float] = []
+    ys: list[float] = []
+    for e in range(len(results.elements)):
+        idx = np.nonzero(results.point_element == e)[0]
+        xs += [*results.point_x[idx], np.nan]
+        ys += [*values[idx], np.nan]
+    return np.array(xs), np.array(ys)
+
+
+_POINT_UNITS = {"N": ("kN", 1e-3), "N·mm": ("kN·m", 1e-6)}
+
+
+def distribution(results: Results, field: str, step: int = -1, ax: Axes | None = None) -> Figure:
+    """A quantity along the beam at one step.
+
+    Parameters
+    ----------
+    results : Results
+        The analysis.
+    field : str
+        * ``"slip"`` [mm], ``"gap"`` (alias ``"uplift"``; > 0 separation) [mm]: the element
+          fields (:meth:`Results.value_at`, 20 samples per element);
+        * ``"contact"``: contact force per unit length [N/mm] (compression, > 0 where closed)
+          at the contact points (models with a ``[contact]`` table);
+        * ``"shear"``, ``"tension"``: connector shear and normal force (N/mm when smeared,
+          kN per stud when discrete) at the connectors, yielded ones marked;
+        * ``"N"``: axial force of both layers [kN]; ``"M"``: bending moment of both layers
+          and of the composite section M_a + M_b − N_b (h_a + h_b) [kN·m] (sagging positive),
+          at the integration points, element by element;
+        * any other nodal field (``u_a``, ``v_b``, ``theta_a``, …) sampled along the elements,
+          or integration-point field (``N_a``, ``M_b``, ``kappa_a``, ``D``, ``V``, …) at the
+          integration points (forces in kN, moments in kN·m).
+    step : int
+        Converged step (default: the last).
+    ax : matplotlib.axes.Axes, optional
+        Where to draw.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    _check_steps(results)
+    fig, ax = _figure(ax)
+    title = f"{{}} along the beam, {_step_text(results, step)}"
+    if field in ("slip", "gap", "uplift") or (field in NODE_FIELDS):
+        name = "gap" if field == "uplift" else field
+        xs = _samples(results)
+        labels = {"slip": "slip s [mm]", "gap": "gap g [mm] (> 0: uplift)"}
+        ax.plot(xs, results.value_at(name, xs, step), label=name)
+        ax.plot(results.x, results.node_values(name, step), ".", color="k", ms=3, ls="none", label="nodes")
+        ax.axhline(0.0, color="k", lw=0.5)
+        ax.set_ylabel(labels.get(name, f"{name} [{UNITS[name]}]"))
+        text = {"slip": "slip", "gap": "gap (uplift)"}.get(name, name)
+    elif field == "contact":
+        cx, force = results.contact_values("x", step), results.contact_values("force", step)
+        if not len(cx):
+            raise ValueError("the model has no contact (no [contact] table): no contact force to draw")
+        ax.plot(cx, force, "o-", ms=3, label="contact force")
+        ax.set_ylabel("contact force p [N/mm] (compression > 0)")
+        text = "contact force"
+    elif field in ("shear", "tension", "normal"):
+        col = "shear" if field == "shear" else "normal"
+        per_stud = _connector_per_stud(results)
+        cx, value = results.connector_values("x", step), results.connector_values(col, step)
+        value = value / 1e3 if per_stud else value
+        status = results.connector_status(step)
+        yielded = np.array([st[0 if col == "shear" else 1] == "yielded" for st in status], dtype=bool)
+        style = "o" if per_stud else "-"
+        ax.plot(cx, value, style, ms=4, label=f"connector {'shear' if col == 'shear' else 'normal'} force")
+        if yielded.any():
+            ax.plot(cx[yielded], value[yielded], "x", color="red", ls="none", label="yielded")
+        ax.axhline(0.0, color="k", lw=0.5)
+        unit = "kN per stud" if per_stud else "N/mm"
+        ax.set_ylabel(f"{'shear D' if col == 'shear' else 'normal force V (tension > 0)'} [{unit}]")
+        text = "connector shear" if col == "shear" else "connector normal force"
+    elif field in ("N", "M"):
+        scale, unit = (1e-3, "kN") if field == "N" else (1e-6, "kN·m")
+        for layer, sfx in (("steel", "a"), ("concrete", "b")):
+            xs_, ys_ = _by_element(results, results.point_values(f"{field}_{sfx}", step) * scale)
+            ax.plot(xs_, ys_, color=_COLOURS[layer], label=f"{_LAYER_WORD[layer]} {field}_{sfx}")
+        offsets = results.layer_offsets()
+        if field == "M" and offsets is not None:
+            m = results.point_values("M_a", step) + results.point_values("M_b", step)
+            m = m - results.point_values("N_b", step) * (offsets[0] + offsets[1])
+            xs_, ys_ = _by_element(results, m * scale)
+            ax.plot(xs_, ys_, color="k", label="composite M_a + M_b − N_b d")
+        ax.axhline(0.0, color="k", lw=0.5)
+        ax.set_ylabel(f"{'axial force N' if field == 'N' else 'bending moment M'} [{unit}]")
+        text = "layer axial forces" if field == "N" else "bending moments"
+    elif field in POINT_FIELDS:
+        unit, scale = _POINT_UNITS.get(UNITS[field], (UNITS[field], 1.0))
+        xs_, ys_ = _by_element(results, results.point_values(field, step) * scale)
+        ax.plot(xs_, ys_, label=field)
+        ax.axhline(0.0, color="k", lw=0.5)
+        ax.set_ylabel(f"{field} [{unit}]")
+        text = field
+    else:
+        raise KeyError(
+            f"unknown distribution {field!r}: expected one of {', '.join(DISTRIBUTIONS)} or a nodal "
+            "or integration-point field"
+        )
+    ax.set_xlabel("x [mm]")
+    _finish(ax, title.format(text))
+    return fig
+
+
+def _layer_profile(results: Results, layer: str, k: int, s: int) -> dict[str, np.ndarray] | None:
+    lay = results.fiber_layout(layer)
+    if not len(lay["y"]):
+        return None
+    return {
+        "y": lay["y"],
+        "concrete": lay["concrete"],
+        "strain": results.fiber_values(layer, "strain", s)[k],
+        "stress": results.fiber_values(layer, "stress", s)[k],
+    }
+
+
+def section_profile(results: Results, x: float, step: int = -1, ax: Sequence[Axes] | None = None) -> Figure:
+    """Strain and stress through the depth of both layers at the integration point nearest x.
+
+    Two panels from the fibre states: strain [‰] and stress [MPa] (tension positive) against
+    the height above the interface [mm]; the steel below, the slab above (its reinforcement
+    as markers). The jump of the strain at the interface is the slip strain of partial
+    interaction.
+
+    Parameters
+    ----------
+    results : Results
+        The analysis (fibre sections; an elastic layer is drawn from its generalised strains,
+        with no stress).
+    x : float
+        Position [mm]; the nearest integration point is used (:meth:`Results.nearest_point`).
+    step : int
+        Converged step (default: the last).
+    ax : pair of matplotlib.axes.Axes, optional
+        Where to draw the strain and the stress panels.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Raises
+    ------
+    ValueError
+        If the layers' positions (h_a, h_b) are unknown (elastic sections in results without
+        :attr:`Results.spec`).
+    """
+    _check_steps(results)
+    offsets = results.layer_offsets()
+    if offsets is None:
+        raise ValueError(
+            "section_profile needs h_a and h_b: results of Model.run (with spec) or fibre sections"
+        )
+    s = step % results.n_steps
+    k = results.nearest_point(x)
+    if ax is None:
+        fig = Figure(figsize=(8.0, 4.5), dpi=DPI, layout="constrained")
+        axes = fig.subplots(1, 2, sharey=True)
+        ax_eps, ax_sig = axes[0], axes[1]
+    else:
+        ax_eps, ax_sig = ax[0], ax[1]
+        fig = _root(ax_eps)
+    for layer, h, sfx in (("steel", -offsets[0], "a"), ("concrete", offsets[1], "b")):
+        prof = _layer_profile(results, layer, k, s)
+        word, colour = _LAYER_WORD[layer], _COLOURS[layer]
+        if prof is None:  # elastic layer: ε(y) = ε − κ y over the depth 2|h|
+            eps0 = results.point_values(f"eps_{sfx}", s)[k]
+            kappa = results.point_values(f"kappa_{sfx}", s)[k]
+            y = np.array([-abs(h), abs(h)])
+            ax_eps.plot((eps0 - kappa * y) * 1e3, y + h, color=colour, label=f"{word} (elastic)")
+            continue
+        body = prof["concrete"] if layer == "concrete" else np.ones_like(prof["concrete"])
+        order = np.argsort(prof["y"][body])
+        z = prof["y"][body][order] + h
+        ax_eps.plot(prof["strain"][body][order] * 1e3, z, ".-", ms=3, color=colour, label=word)
+        ax_sig.plot(prof["stress"][body][order], z, ".-", ms=3, color=colour, label=word)
+        bars = ~body
+        if bars.any():
+            zb = prof["y"][bars] + h
+            ax_eps.plot(
+                prof["strain"][bars] * 1e3, zb, "s", color=_COLOURS["rebar"], ls="none", label="reinforcement"
+            )
+            ax_sig.plot(
+                prof["stress"][bars], zb, "s", color=_COLOURS["rebar"], ls="none", label="reinforcement"
+            )
+    for a in (ax_eps, ax_sig):
+        a.axhline(0.0, color="k", lw=0.6)
+        a.axvline(0.0, color="k", lw=0.4)
+    ax_eps.set_xlabel("strain ε [‰] (tension > 0)")
+    ax_sig.set_xlabel("stress σ [MPa] (tension > 0)")
+    ax_eps.set_ylabel("height z above the interface [mm]")
+    e, i = int(results.point_element[k]), int(results.point_index[k])
+    where = f"x = {results.point_x[k]:.6g} mm (element {e}, point {i}), {_step_text(results, step)}"
+    _finish(ax_eps, f"strain at {where}")
+    _finish(ax_sig, "stress")
+    return fig
+
+
+def interaction_diagram(
+    results: Results,
+    step: int = -1,
+    du: float | None = None,
+    vu: float | None = None,
+    ax: Axes | None = None,
+) -> Figure:
+    """States of all connectors against the circular shear–tension yield surface.
+
+    (D/D_u)² + (V/V_u)² = 1 acts while a stud is in tension (V > 0); in compression the stud
+    is outside the interaction and only |D| ≤ D_u limits it (drawn dashed). Each connector is a
+    point (D/D_u, V/V_u), yielded ones marked. For an uncoupled connection the independent
+    limits |D| ≤ D_u, V ≤ V_u are drawn too.
+
+    Parameters
+    ----------
+    results : Results
+        The analysis.
+    step : int
+        Converged step (default: the last).
+    du, vu : float, optional
+        Shear and tensile strengths in the units of the connector outputs (N/mm smeared, N per
+        stud discrete); default :meth:`Results.connector_strength` (from the model).
+    ax : matplotlib.axes.Axes, optional
+        Where to draw.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Raises
+    ------
+    ValueError
+        If the strengths are neither given nor known from the model.
+    """
+    _check_steps(results)
+    if du is None or vu is None:
+        known = results.connector_strength()
+        if known is None:
+            raise ValueError(
+                "interaction_diagram needs D_u and V_u: pass du= and vu= (connector units) or results "
+                "of Model.run whose connection has shear.du and uplift.vu (or stud geometry)"
+            )
+        du = known[0] if du is None else du
+        vu = known[1] if vu is None else vu
+    d = results.connector_values("shear", step) / du
+    v = results.connector_values("normal", step) / vu
+    status = results.connector_status(step)
+    yielded = np.array(["yielded" in st for st in status], dtype=bool)
+    fig, ax = _figure(ax, figsize=(8.0, 4.5))
+    t = np.linspace(0.0, np.pi, 181)
+    ax.plot(np.cos(t), np.sin(t), color="k", label="(D/D_u)² + (V/V_u)² = 1 (stud in tension)")
+    bottom = min(-0.3, float(v.min(initial=0.0)) - 0.1)
+    ax.plot(
+        [1.0, 1.0, np.nan, -1.0, -1.0],
+        [0.0, bottom, np.nan, 0.0, bottom],
+        "k--",
+        lw=0.8,
+        label="|D| = D_u (compression: no interaction)",
+    )
+    model = ((results.spec or {}).get("connection") or {}).get("model", "coupled")
+    if model == "uncoupled":
+        ax.plot(
+            [-1.0, -1.0, 1.0, 1.0],
+            [0.0, 1.0, 1.0, 0.0],
+            ":",
+            color="tab:purple",
+            label="uncoupled limits |D| ≤ D_u, V ≤ V_u",
+        )
+    ax.plot(d[~yielded], v[~yielded], "o", ms=4, mfc="none", color="tab:blue", ls="none", label="elastic")
+    if yielded.any():
+        ax.plot(d[yielded], v[yielded], "x", ms=5, color="tab:red", ls="none", label="yielded")
+    util = np.sqrt(d**2 + np.maximum(v, 0.0) ** 2)
+    lim = max(1.2, float(np.abs(d).max(initial=0.0)) + 0.1)
+    ax.set_xlim(-lim, lim)
+    ax.set_ylim(bottom, max(1.2, float(v.max(initial=0.0)) + 0.1))
+    ax.set_aspect("equal", adjustable="box")
+    ax.axhline(0.0, color="k", lw=0.4)
+    ax.axvline(0.0, color="k", lw=0.4)
+    ax.set_xlabel("shear D / D_u [-]")
+    ax.set_ylabel("tension V / V_u [-] (> 0: stud in tension)")
+    _finish(ax, f"connectors, {_step_text(results, step)}: max utilisation {util.max(initial=0.0):.3f}", True)
+    return fig
+
+
+def standard_figures(results: Results, folder: str | Path) -> list[Path]:
+    """Writes the standard figures as PNG files into ``folder`` (and nowhere else).
+
+    ``load_displacement.png`` (at :meth:`Results.control_point`), ``deformed_shape.png``,
+    ``slip.png``, ``gap.png``, ``connector_shear.png``, ``connector_tension.png``,
+    ``axial_forces.png``, ``moments.png``, and when they apply ``contact.png`` (with contact),
+    ``section_profile.png`` (fibre sections; at the control point, last step) and
+    ``interaction.png`` (connector strengths known). Each file is written under a temporary
+    name in ``folder`` and renamed, so a file is either complete or absent.
+
+    Parameters
+    ----------
+    results : Results
+        The analysis; nothing is written without a converged step.
+    folder : str or Path
+        Target folder (created if missing).
+
+    Returns
+    -------
+    list of Path
+        The files written, in the order above.
+    """
+    if results.n_steps == 0:
+        return []
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    xc, _ = results.control_point()
+    jobs: list[tuple[str, Any]] = [
+        ("load_displacement", lambda: load_displacement(results)),
+        ("deformed_shape", lambda: deformed_shape(results)),
+        ("slip", lambda: distribution(results, "slip")),
+        ("gap", lambda: distribution(results, "gap")),
+        ("connector_shear", lambda: distribution(results, "shear")),
+        ("connector_tension", lambda: distribution(results, "tension")),
+        ("axial_forces", lambda: distribution(results, "N")),
+        ("moments", lambda: distribution(results, "M")),
+    ]
+    if len(results.contact_values("x")):
+        jobs.append(("contact", lambda: distribution(results, "contact")))
+    fibres = any(len(results.fiber_layout(layer)["y"]) for layer in ("steel", "concrete"))
+    if fibres and results.layer_offsets() is not None:
+        jobs.append(("section_profile", lambda: section_profile(results, xc)))
+    if results.connector_strength() is not None:
+        jobs.append(("interaction", lambda: interaction_diagram(results)))
+    written = []
+    for name, draw in jobs:
+        fig = draw()
+        path = folder / f"{name}.png"
+        tmp = folder / f".{name}.png.tmp"
+        try:
+            fig.savefig(tmp, format="png", metadata={"Software": None})
+            os.replace(tmp, path)
+        finally:
+            tmp.unlink(missing_ok=True)
+        written.append(path)
+    return written

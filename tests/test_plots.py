@@ -1,0 +1,219 @@
+"""The figures of slipbeam.plots, checked without looking at pixels: axis labels with units,
+the number of lines, and that the plotted data are the results' arrays.
+
+Runs on PI4 (fibre sections, contact) to 20 mm in 20 steps, its coupled-connector variant for the
+interaction diagram, and the elastic Newmark example.
+"""
+
+import re
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
+from matplotlib.figure import Figure
+
+import slipbeam
+from slipbeam import plots
+from slipbeam.results import Results
+
+UNIT = re.compile(r"\[[^\]]+\]")
+
+
+def run_with_spec(spec: dict) -> Results:
+    """Model.run, with the spec attached if Model.run does not attach it yet."""
+    model = slipbeam.Model.from_dict(spec)
+    r = model.run()
+    if r.spec is None:
+        r.spec = model.spec
+    return r
+
+
+def pi4_spec(root, **connection) -> dict:
+    spec = slipbeam.Model.from_file(root / "examples" / "pi4.toml").to_dict()
+    spec["analysis"].update(steps=20, target=-20.0)
+    spec["connection"].update(connection)
+    return spec
+
+
+@pytest.fixture(scope="module")
+def pi4(request):
+    return run_with_spec(pi4_spec(request.config.rootpath))
+
+
+@pytest.fixture(scope="module")
+def coupled(request):
+    return run_with_spec(pi4_spec(request.config.rootpath, model="coupled"))
+
+
+@pytest.fixture(scope="module")
+def newmark(request):
+    return run_with_spec(slipbeam.Model.from_file(request.config.rootpath / "examples" / "newmark.toml").spec)
+
+
+def data_lines(ax) -> list:
+    """The labelled lines (not the zero lines and other decorations)."""
+    return [line for line in ax.lines if not line.get_label().startswith("_")]
+
+
+def labels_have_units(ax) -> None:
+    assert UNIT.search(ax.get_xlabel()), ax.get_xlabel()
+    assert UNIT.search(ax.get_ylabel()), ax.get_ylabel()
+    assert ax.get_title()
+
+
+def test_load_displacement(pi4):
+    fig = plots.load_displacement(pi4)
+    assert isinstance(fig, Figure) and plt.get_fignums() == []  # not registered with pyplot
+    ax = fig.axes[0]
+    labels_have_units(ax)
+    assert "[mm]" in ax.get_xlabel() and "mid-span" in ax.get_xlabel() and "[kN]" in ax.get_ylabel()
+    assert len(ax.lines) == 1 + len(pi4.events)
+    w, p = ax.lines[0].get_data()
+    assert w[0] == p[0] == 0.0
+    assert np.allclose(w[1:], -pi4.history_at("v_a", 2500.0)) and np.allclose(p[1:], pi4.total_load() / 1e3)
+    cracks = ax.lines[1].get_data()
+    assert cracks[1][0] == pytest.approx(pi4.total_load()[pi4.events[0]["step"]] / 1e3)
+    assert ax.get_legend() is not None
+
+
+def test_load_displacement_overlay_and_other_dofs(pi4):
+    fig = plots.load_displacement(pi4, x=1250.0, layer="concrete", label="slab", events=False)
+    ax = fig.axes[0]
+    test = np.array([[0.0, 0.0], [5.0, 150e3], [10.0, 270e3]])  # (δ [mm], P [N])
+    again = plots.load_displacement(pi4, x=1250.0, dof="slip", test_data=test, ax=ax, events=False)
+    assert again is fig and len(ax.lines) == 3
+    assert np.allclose(ax.lines[0].get_xdata()[1:], -pi4.history_at("v_b", 1250.0))
+    assert np.allclose(ax.lines[1].get_xdata()[1:], pi4.history_at("slip", 1250.0))
+    assert np.allclose(ax.lines[2].get_ydata(), test[:, 1] / 1e3)  # drawn in kN
+    assert "slip" in ax.get_xlabel() and "[mm]" in ax.get_xlabel()
+    fig = plots.load_displacement(pi4, dof="theta", load="factor", events=False)
+    assert "[rad]" in fig.axes[0].get_xlabel() and fig.axes[0].get_ylabel() == "load factor λ [-]"
+    assert np.allclose(fig.axes[0].lines[0].get_ydata()[1:], pi4.load_factor)
+    with pytest.raises(ValueError, match="dof"):
+        plots.load_displacement(pi4, dof="w")
+
+
+def test_deformed_shape(pi4):
+    fig = plots.deformed_shape(pi4)
+    ax = fig.axes[0]
+    labels_have_units(ax)
+    scale = float(re.search(r"w ×(\S+),", ax.get_ylabel()).group(1))
+    uplift = float(re.search(r"gap ×(\S+)\)", ax.get_ylabel()).group(1))
+    assert scale == 20.0  # 1.5 × 500 mm / 20 mm rounded down to 1-2-5
+    assert scale < uplift <= 1000 * scale
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert any(t.startswith("uplift g > 0") for t in labels) and "steel (a)" in labels
+    # the steel's top line is the magnified deflection
+    top = next(line for line in ax.lines if len(line.get_xdata()) > 100)
+    assert np.allclose(top.get_ydata(), scale * pi4.value_at("v_a", top.get_xdata()))
+    fig = plots.deformed_shape(pi4, step=5, scale=100.0, uplift_scale=100.0)
+    assert "w ×100, gap ×100" in fig.axes[0].get_ylabel() and "step 5" in fig.axes[0].get_title()
+
+
+@pytest.mark.parametrize("field", ["slip", "gap", "uplift", "v_a"])
+def test_distribution_of_element_fields(pi4, field):
+    ax = plots.distribution(pi4, field, step=12).axes[0]
+    labels_have_units(ax)
+    name = "gap" if field == "uplift" else field
+    line, nodes = ax.lines[0], ax.lines[1]
+    assert np.allclose(line.get_ydata(), pi4.value_at(name, line.get_xdata(), 12))
+    assert np.array_equal(nodes.get_ydata(), pi4.node_values(name, 12))
+    assert line.get_xdata().min() == 0.0 and line.get_xdata().max() == 5000.0
+
+
+def test_distribution_of_forces(pi4):
+    ax = plots.distribution(pi4, "contact").axes[0]
+    assert "[N/mm]" in ax.get_ylabel() and np.array_equal(
+        ax.lines[0].get_ydata(), pi4.contact_values("force")
+    )
+    ax = plots.distribution(pi4, "shear").axes[0]
+    assert "[N/mm]" in ax.get_ylabel()  # smeared studs
+    assert np.array_equal(ax.lines[0].get_ydata(), pi4.connector_values("shear"))
+    n_yielded = sum(s == "yielded" for s, _ in pi4.connector_status())
+    assert len(ax.lines[1].get_xdata()) == n_yielded > 0
+    ax = plots.distribution(pi4, "tension").axes[0]
+    assert np.array_equal(ax.lines[0].get_ydata(), pi4.connector_values("normal"))
+    ax = plots.distribution(pi4, "N").axes[0]
+    assert "[kN]" in ax.get_ylabel() and len(data_lines(ax)) == 2
+    assert np.nanmax(ax.lines[0].get_ydata()) == pytest.approx(pi4.point_values("N_a").max() / 1e3)
+    assert np.nanmin(ax.lines[1].get_ydata()) == pytest.approx(pi4.point_values("N_b").min() / 1e3)
+    ax = plots.distribution(pi4, "M").axes[0]
+    assert "[kN·m]" in ax.get_ylabel() and len(data_lines(ax)) == 3  # steel, slab, composite
+    m = pi4.point_values("M_a") + pi4.point_values("M_b") - 250.0 * pi4.point_values("N_b")
+    assert np.nanmax(ax.lines[2].get_ydata()) == pytest.approx(m.max() / 1e6)
+    ax = plots.distribution(pi4, "kappa_a").axes[0]
+    assert "[1/mm]" in ax.get_ylabel()
+    with pytest.raises(KeyError, match="unknown distribution"):
+        plots.distribution(pi4, "temperature")
+
+
+def test_composite_moment_is_the_static_moment(newmark):
+    """Elastic, locking-free element: M_a + M_b − N_b d is the statical moment P x / 2."""
+    ax = plots.distribution(newmark, "M").axes[0]
+    x, m = ax.lines[2].get_data()
+    ok = ~np.isnan(x)
+    assert np.allclose(m[ok], 50e3 * np.minimum(x[ok], 5000 - x[ok]) / 1e6, atol=1e-6)
+    with pytest.raises(ValueError, match="no contact"):
+        plots.distribution(newmark, "contact")
+
+
+def test_section_profile(pi4):
+    fig = plots.section_profile(pi4, 2450.0)
+    eps_ax, sig_ax = fig.axes
+    assert "[‰]" in eps_ax.get_xlabel() and "[MPa]" in sig_ax.get_xlabel() and "[mm]" in eps_ax.get_ylabel()
+    k = pi4.nearest_point(2450.0)
+    assert f"x = {pi4.point_x[k]:.6g} mm" in eps_ax.get_title()
+    steel, slab, bars = eps_ax.lines[:3]
+    lay = pi4.fiber_layout("steel")
+    order = np.argsort(lay["y"])
+    assert np.allclose(steel.get_xdata(), pi4.fiber_values("steel", "strain")[k][order] * 1e3)
+    assert np.allclose(steel.get_ydata(), lay["y"][order] - 200.0)  # below the interface
+    assert slab.get_ydata().min() > 0 and slab.get_ydata().max() < 100.0 and len(bars.get_xdata()) == 2
+    assert np.allclose(np.sort(sig_ax.lines[0].get_xdata()), np.sort(pi4.fiber_values("steel", "stress")[k]))
+
+
+def test_section_profile_of_elastic_layers(newmark):
+    fig = plots.section_profile(newmark, 1000.0)
+    assert len(fig.axes[0].lines) >= 2  # strain lines of both elastic layers from ε and κ
+    with pytest.raises(ValueError, match="h_a and h_b"):
+        plots.section_profile(Results(newmark._raw), 1000.0)
+
+
+def test_interaction_diagram(coupled):
+    ax = plots.interaction_diagram(coupled).axes[0]
+    assert ax.get_xlabel() == "shear D / D_u [-]" and "V / V_u [-]" in ax.get_ylabel()
+    circle = ax.lines[0]
+    assert np.allclose(circle.get_xdata() ** 2 + circle.get_ydata() ** 2, 1.0)
+    states = [line for line in ax.lines if line.get_marker() in ("o", "x")]
+    assert sum(len(line.get_xdata()) for line in states) == len(coupled.connector_values("x"))
+    du, vu = 102e3 / 400, 127.6e3 / 400
+    d = np.concatenate([line.get_xdata() for line in states])
+    v = np.concatenate([line.get_ydata() for line in states])
+    assert np.sort(d) == pytest.approx(np.sort(coupled.connector_values("shear") / du))
+    assert (d**2 + np.maximum(v, 0) ** 2).max() <= 1.0 + 1e-6  # on or inside the surface
+    assert "max utilisation 1.000" in ax.get_title()
+    bare = Results(coupled._raw)
+    with pytest.raises(ValueError, match="D_u and V_u"):
+        plots.interaction_diagram(bare)
+    ax = plots.interaction_diagram(bare, du=du, vu=vu).axes[0]
+    assert len(ax.lines) == len(plots.interaction_diagram(coupled).axes[0].lines)
+
+
+def test_standard_figures(pi4, coupled, newmark, tmp_path):
+    folder = tmp_path / "figures"
+    files = plots.standard_figures(pi4, folder)
+    names = [f.name for f in files]
+    assert names[:2] == ["load_displacement.png", "deformed_shape.png"]
+    assert {"contact.png", "section_profile.png", "interaction.png", "moments.png"} <= set(names)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["figures"]  # nothing beside the folder
+    assert sorted(p.name for p in folder.iterdir()) == sorted(names)  # no leftovers
+    assert all(f.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for f in files)
+    elastic = plots.standard_figures(newmark, tmp_path / "newmark")
+    assert "contact.png" not in [f.name for f in elastic] and "section_profile.png" not in [
+        f.name for f in elastic
+    ]
+    assert plt.get_fignums() == []
