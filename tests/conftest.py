@@ -15,6 +15,11 @@ def root() -> Path:
 @pytest.fixture
 def newmark_spec() -> dict:
     """The Newmark worked example (theory.md §8.4) as a dict, 16 quadratic elements."""
+    return newmark_dict(16)
+
+
+def newmark_dict(elements: int) -> dict:
+    """The Newmark worked example (theory.md §8.4) as a dict on ``elements`` elements."""
     return {
         "title": "Newmark",
         "beam": {"spans": [5000.0]},
@@ -28,5 +33,5 @@ def newmark_spec() -> dict:
         "connection": {"shear": {"type": "linear", "k": 100.0}, "uplift": {"type": "linear", "k": 1e6}},
         "supports": [{"x": 0.0, "type": "pin"}, {"x": 5000.0, "type": "roller"}],
         "loads": [{"type": "point", "x": 2500.0, "fy": -100e3}],
-        "mesh": {"elements_per_span": 16},
+        "mesh": {"elements_per_span": elements},
     }

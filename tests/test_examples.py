@@ -35,9 +35,19 @@ def test_two_span_example():
     assert r.node_values("slip")[0] == pytest.approx(-0.1777850, rel=5e-3)
 
 
-def test_readme_python_example_runs(monkeypatch):
-    """The ten-line example of the README executes as written."""
+def test_readme_python_examples_run(monkeypatch, tmp_path):
+    """Both Python examples of the README execute as written; the builder example writes its
+    figure, and its beam carries the load statics require (sum of the reactions = λ)."""
     readme = (EXAMPLES.parent / "README.md").read_text(encoding="utf-8")
-    code = readme.split("```python\n", 1)[1].split("```", 1)[0]
-    monkeypatch.chdir(EXAMPLES.parent)
-    exec(compile(code, "README.md", "exec"), {})
+    blocks = [part.split("```", 1)[0] for part in readme.split("```python\n")[1:]]
+    assert len(blocks) == 2
+    spaces = []
+    for code in blocks:
+        namespace: dict = {}
+        monkeypatch.chdir(tmp_path)
+        exec(compile(code.replace('"examples/', f'"{EXAMPLES}/'), "README.md", "exec"), namespace)
+        spaces.append(namespace)
+    r = spaces[0]["results"]
+    assert r.completed
+    assert abs(r.total_load()[-1] - r.load_factor[-1]) <= 1e-6 * r.load_factor[-1]
+    assert (tmp_path / "pi4.png").stat().st_size > 0

@@ -18,8 +18,8 @@ Every model below really produces its failure (found by experiment, all small an
   penetration per increment is the same at every step of an elastic beam, so a tight tolerance
   fails at step 1 or, with cuts, only by a hair after many; growing arcs fail reliably later).
 
-Where the message does not yet say enough (where a singular tangent is, which fibre and law gave
-the NaN), the test states what a good message contains and is marked ``xfail(strict=True)``.
+The messages say where: the DOF without stiffness for a singular tangent (or the layer whose
+internal axial DOF failed), and the fibre, its height, its law and its position for a NaN.
 """
 
 import csv
@@ -31,6 +31,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import newmark_dict
 
 import slipbeam
 
@@ -41,21 +42,7 @@ EPP_STEEL = {"type": "steel_bilinear", "E": 210000.0, "fy": 355.0}  # Eh = 0: pe
 
 def newmark() -> dict:
     """Newmark's elastic beam (tests/conftest.py) on 4 elements: the base of most cases."""
-    return {
-        "title": "Newmark",
-        "beam": {"spans": [5000.0]},
-        "layers": {
-            "steel": {"h": 200.0, "section": {"type": "elastic", "E": 210000.0, "A": 8446.0, "I": 2.313e8}},
-            "concrete": {
-                "h": 50.0,
-                "section": {"type": "elastic", "E": 30000.0, "A": 80000.0, "I": 800 * 100**3 / 12},
-            },
-        },
-        "connection": {"shear": {"type": "linear", "k": 100.0}, "uplift": {"type": "linear", "k": 1e6}},
-        "supports": [{"x": 0.0, "type": "pin"}, {"x": 5000.0, "type": "roller"}],
-        "loads": [{"type": "point", "x": 2500.0, "fy": -100e3}],
-        "mesh": {"elements_per_span": 4},
-    }
+    return newmark_dict(4)
 
 
 # ----------------------------------------------------------------------------------- mechanisms
@@ -276,7 +263,6 @@ STOPPED = {
         lambda: singular_spec("default"),
         ["the tangent stiffness is singular", "element 4", "after halving the increment down to"],
     ),
-    "not_finite": (nan_spec, ["is not finite"]),
     "cuts_exhausted": (
         cuts_spec,
         [
@@ -317,11 +303,6 @@ def test_the_run_stops_with_the_reason_and_keeps_the_converged_steps(name):
     assert re.match(rf"{failing_step(r)}\b", r.stopped), r.stopped
     for fragment in STOPPED[name][1]:
         assert fragment in r.stopped, r.stopped
-    if name == "not_finite":
-        assert r.n_steps == 0  # the law is NaN at zero strain: the first step cannot converge
-        with pytest.raises(slipbeam.ConvergenceError, match="not finite"):
-            r.node_values("v_a")
-        return
     assert r.n_steps > 0
     assert np.all(np.diff(r.load_factor) > 0)  # the converged path, rising to the failure
     assert np.all(np.isfinite(r.node_values("v_a"))) and np.all(np.isfinite(r.point_values("N_a")))
@@ -439,11 +420,6 @@ def test_the_cli_exits_1_and_writes_the_converged_steps(name, tmp_path):
 # ------------------------------------------------------- what the messages should say, not yet
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="core: a numerically singular tangent is reported as 'the solution is not finite "
-    "(a numerically singular tangent)' without the DOF, layer or position",
-)
 def test_singular_tangent_names_the_dof_without_stiffness():
     """Nothing resists u of the steel layer at the loaded tip x = 5000 mm: a good message says
     so (as the structural case does: 'no stiffness against u of the steel layer at x = … mm')."""
@@ -451,11 +427,6 @@ def test_singular_tangent_names_the_dof_without_stiffness():
     assert "steel" in message and "x = 5000" in message, message
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="core: the element failure is given as the Rust identifier 'BubbleNotConverged', "
-    "without the layer whose bubble lost its stiffness",
-)
 def test_bubble_failure_is_in_words_and_names_the_layer():
     message = run("singular_bubble").stopped or ""
     assert "element 4" in message
@@ -463,14 +434,11 @@ def test_bubble_failure_is_in_words_and_names_the_layer():
     assert "steel" in message, message
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="core: a NaN is reported as 'the residual force is not finite', without the fibre, "
-    "the law or the layer that produced it",
-)
-def test_not_finite_names_the_fibre_and_the_law():
-    message = run("not_finite").stopped or ""
-    assert "steel" in message, message
-    assert re.search(r"fib(re|er)", message), message
-    assert re.search(r"y = 100|fibres\[0\]", message), message  # which fibre
-    assert "multilinear" in message, message  # which law
+def test_a_law_that_would_give_nan_is_refused_before_solving():
+    """The one input found to give NaN stresses (a multilinear law through (5e-324, 355 MPa),
+    infinite initial slope) is now refused by validation; where a NaN still arises, the message
+    names the fibre, its height, its law and its position (tested in the core:
+    crates/slipbeam-core/tests/non_finite_location.rs)."""
+    with pytest.raises(slipbeam.ModelError) as info:
+        slipbeam.Model.from_dict(nan_spec()).check()
+    assert "layers.steel.section.fibres[0].material.points[0]: the initial slope" in str(info.value)

@@ -116,7 +116,7 @@ pub enum SolveError {
         iteration: usize,
     },
     /// Every allowed cut of an increment failed.
-    #[error("{last} (after halving the increment down to {fraction:.3e} of its nominal size)")]
+    #[error("{last}{}", halving(*.fraction))]
     CutsExhausted {
         /// The failure of the smallest increment.
         last: Box<SolveError>,
@@ -154,4 +154,14 @@ pub enum SolveError {
         /// Which quantity.
         what: String,
     },
+}
+
+/// " (after halving the increment down to f of its nominal size)", or that no cut was allowed
+/// (the increment failed at its full size).
+fn halving(fraction: f64) -> String {
+    if fraction >= 1.0 {
+        " (no step cutting: newton.max_cuts = 0)".to_string()
+    } else {
+        format!(" (after halving the increment down to {fraction:.3e} of its nominal size)")
+    }
 }

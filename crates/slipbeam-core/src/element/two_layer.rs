@@ -48,12 +48,20 @@ pub struct PointState {
 }
 
 /// Element failure during state determination.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
 pub enum ElementError {
     /// The bubble stiffness K_ii is singular.
+    #[error("the internal axial stiffness (bubble DOFs of the locking-free element) is not finite")]
     SingularBubble,
     /// The bubble inner iteration did not converge.
-    BubbleNotConverged,
+    #[error(
+        "the internal axial DOF (bubble) of the {layer} layer did not converge: that layer is losing its axial \
+         stiffness there"
+    )]
+    BubbleNotConverged {
+        /// "steel" or "concrete": the layer with the larger internal residual.
+        layer: &'static str,
+    },
 }
 
 /// A connector inside an element.
@@ -330,7 +338,12 @@ impl TwoLayerElement {
             // −K_ei K_ii⁻¹ r_i to first order)
             return Ok(());
         }
-        Err(ElementError::BubbleNotConverged)
+        let layer = if f14[12].abs() >= f14[13].abs() {
+            "steel"
+        } else {
+            "concrete"
+        };
+        Err(ElementError::BubbleNotConverged { layer })
     }
 
     /// Σ over the points of w Bᵀ Σ and w Bᵀ k B (14 DOFs; bubble columns zero if unused):
@@ -399,6 +412,11 @@ impl TwoLayerElement {
     /// Connector points (position, weight, state).
     pub fn connectors(&self) -> &[ConnectorPoint] {
         &self.connectors
+    }
+
+    /// Position ξ ∈ [0, 1] of integration point `i`.
+    pub fn point_xi(&self, i: usize) -> f64 {
+        self.quad.xi[i]
     }
 
     /// Sections of the steel and the concrete at the integration points.

@@ -64,6 +64,17 @@ pub enum UniaxialLaw {
 }
 
 impl UniaxialLaw {
+    /// The law's name in words, for messages.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::Elastic { .. } => "elastic",
+            Self::Bilinear(_) => "bilinear (elastic–plastic) steel",
+            Self::Backbone(_) => "backbone (trilinear or multilinear)",
+            Self::Concrete(_) => "EC2 concrete",
+            Self::TensionPlastic(_) => "tension-plastic",
+        }
+    }
+
     /// The virgin state (zero strain) with its initial tangent.
     pub fn initial_state(&self) -> UniState {
         self.trial(&UniState::default(), 0.0)

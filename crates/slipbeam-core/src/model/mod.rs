@@ -81,7 +81,14 @@ impl Model {
     pub fn from_spec(spec: &ModelSpec) -> Result<Self, ModelError> {
         let (resolved, notes, mut issues) = studs::resolve(spec);
         let spec = &resolved;
-        issues.extend(validate::check(spec));
+        // a strength that could not be derived is already reported at the stud geometry
+        let derived = ["connection.shear.du", "connection.uplift.vu"];
+        let underived = !issues.is_empty();
+        issues.extend(
+            validate::check(spec)
+                .into_iter()
+                .filter(|i| !(underived && derived.contains(&i.path.as_str()) && i.message.contains("NaN"))),
+        );
         if !issues.is_empty() {
             return Err(ModelError::Invalid { issues });
         }

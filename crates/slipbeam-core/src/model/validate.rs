@@ -67,6 +67,16 @@ impl Checker {
             return;
         }
         let k0 = pts[0][1] / pts[0][0];
+        if !(k0.is_finite() && k0 < 1e12) {
+            self.push(
+                format!("{path}[0]"),
+                format!(
+                    "the initial slope y/x = {k0:e} is not a stiffness the program can use (below 1e12), got {:?}",
+                    pts[0]
+                ),
+            );
+            return;
+        }
         for i in 1..pts.len() {
             let (a, b) = (pts[i - 1], pts[i]);
             if b[0] <= a[0] || b[0].is_nan() {

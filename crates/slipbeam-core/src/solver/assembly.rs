@@ -126,7 +126,7 @@ impl Structure {
             }
             el.evaluate(&p, &mut fe, &mut ke).map_err(|err| ElementFailure {
                 element: e,
-                reason: format!("{err:?}"),
+                reason: err.to_string(),
             })?;
             for (r, &dr) in dofs.iter().enumerate() {
                 f_int[dr] += fe[r];
@@ -166,6 +166,61 @@ impl Structure {
             }
             None => format!("equation {q}"),
         }
+    }
+
+    /// Where the trial state first holds a NaN or an infinity, in words: a fibre (layer, height,
+    /// law, position) or a layer's section force, or a connector. `None` if everything is finite.
+    pub fn locate_non_finite(&self) -> Option<String> {
+        use crate::section::Section;
+        for (e, el) in self.elements.iter().enumerate() {
+            let g = el.geometry();
+            let (sa, sb) = el.sections();
+            for (layer, sections) in [("steel", sa), ("concrete", sb)] {
+                for (i, section) in sections.iter().enumerate() {
+                    let x = g.x_start + el.point_xi(i) * g.length;
+                    let at = format!("x = {x:.1} mm (element {}, point {})", e + 1, i + 1);
+                    if let Section::Fiber(f) = section {
+                        for (k, st) in f.fiber_states().iter().enumerate() {
+                            if !(st.sig.is_finite() && st.tan.is_finite()) {
+                                return Some(format!(
+                                    "the stress of the {layer} fibre at y = {} mm ({} law) at {at}",
+                                    f.fibers()[k].y,
+                                    f.law_of(k).name()
+                                ));
+                            }
+                        }
+                    }
+                    if section.force().iter().any(|v| !v.is_finite()) {
+                        return Some(format!("the section force of the {layer} layer at {at}"));
+                    }
+                }
+            }
+            for c in el.connectors() {
+                if c.connector.force().iter().any(|v| !v.is_finite()) {
+                    let x = g.x_start + c.xi * g.length;
+                    return Some(format!("the connector force at x = {x:.1} mm (element {})", e + 1));
+                }
+            }
+        }
+        None
+    }
+
+    /// The free DOF with the smallest diagonal stiffness relative to the largest, in words
+    /// (where a numerically singular tangent has lost its stiffness).
+    pub fn weakest_equation(&self) -> Option<String> {
+        let mut diag = vec![0.0_f64; self.system.size()];
+        for (r, c, v) in self.system.triplets() {
+            if r == c {
+                diag[r] += v;
+            }
+        }
+        let max = diag.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        let (q, d) = diag.iter().enumerate().min_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))?;
+        Some(format!(
+            "{} (diagonal stiffness {:.1e} of the largest)",
+            self.describe_equation(q),
+            d.abs() / max.max(f64::MIN_POSITIVE)
+        ))
     }
 
     /// Global DOFs of element `e`.

@@ -136,7 +136,7 @@ pub fn solve_increment(
         if !norm.is_finite() {
             return Err(SolveError::NonFinite {
                 step,
-                what: "the residual force".into(),
+                what: st.locate_non_finite().unwrap_or_else(|| "the residual force".into()),
             });
         }
         report.residuals.push(norm / reference);
@@ -311,7 +311,10 @@ fn singular(st: &Structure, step: usize, e: LinearError) -> SolveError {
         step,
         detail: match e {
             LinearError::Singular(q) => format!("no stiffness against {}", st.describe_equation(q)),
-            LinearError::NonFinite => "the solution is not finite (a numerically singular tangent)".into(),
+            LinearError::NonFinite => match st.weakest_equation() {
+                Some(w) => format!("numerically singular: the weakest is {w}"),
+                None => "the solution is not finite (a numerically singular tangent)".into(),
+            },
             LinearError::Other(m) => m,
         },
     }
