@@ -272,7 +272,8 @@ def small(spec: dict[str, Any]) -> dict[str, Any]:
     s["mesh"] = {"elements_per_span": max(1, 4 // len(spans)) if isinstance(spans, list) and spans else 4}
     a = s.get("analysis")
     if isinstance(a, dict):
-        steps = {"displacement_control": "steps", "arc_length": "max_steps"}.get(a.get("type"), "steps")
+        kind = a.get("type")
+        steps = {"arc_length": "max_steps"}.get(kind, "steps") if isinstance(kind, str) else "steps"
         a.setdefault(steps, 3)
         for key in ("steps", "max_steps"):
             if _is_int(a.get(key)):
