@@ -51,3 +51,25 @@ def test_readme_python_examples_run(monkeypatch, tmp_path):
     assert r.completed
     assert abs(r.total_load()[-1] - r.load_factor[-1]) <= 1e-6 * r.load_factor[-1]
     assert (tmp_path / "pi4.png").stat().st_size > 0
+
+
+def test_every_example_file_validates_against_the_json_schema():
+    """Each example model file, as written (not normalised), is valid by schema/model.schema.json
+    (an independent JSON Schema validator, not the program's own reader)."""
+    import json
+    import tomllib
+
+    import jsonschema
+
+    schema = json.loads((EXAMPLES.parent / "schema" / "model.schema.json").read_text(encoding="utf-8"))
+    validator = jsonschema.validators.validator_for(schema)(schema)
+    files = sorted(f for f in EXAMPLES.glob("*.toml") if not f.name.startswith("sweep_"))
+    assert len(files) >= 4
+    for f in files:
+        doc = tomllib.loads(f.read_text(encoding="utf-8"))
+        errors = [f"{list(e.path)}: {e.message}" for e in validator.iter_errors(doc)]
+        assert not errors, f"{f.name}: {errors}"
+    # and a file the program refuses is refused by the schema too
+    bad = tomllib.loads((EXAMPLES / "newmark.toml").read_text(encoding="utf-8"))
+    bad["beam"]["spans"] = "5000"
+    assert not validator.is_valid(bad)
