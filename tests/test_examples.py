@@ -57,9 +57,10 @@ def test_every_example_file_validates_against_the_json_schema():
     """Each example model file, as written (not normalised), is valid by schema/model.schema.json
     (an independent JSON Schema validator, not the program's own reader)."""
     import json
-    import tomllib
 
     import jsonschema
+
+    tomllib = pytest.importorskip("tomllib")  # Python ≥ 3.11 (tomli is the same API on 3.10)
 
     schema = json.loads((EXAMPLES.parent / "schema" / "model.schema.json").read_text(encoding="utf-8"))
     validator = jsonschema.validators.validator_for(schema)(schema)
