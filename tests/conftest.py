@@ -35,3 +35,13 @@ def newmark_dict(elements: int) -> dict:
         "loads": [{"type": "point", "x": 2500.0, "fy": -100e3}],
         "mesh": {"elements_per_span": elements},
     }
+
+
+def pi4_spec(root: Path, **connection: object) -> dict:
+    """examples/pi4.toml to 20 mm in 20 steps, with ``connection`` keys changed."""
+    import slipbeam
+
+    spec = slipbeam.Model.from_file(root / "examples" / "pi4.toml").to_dict()
+    spec["analysis"].update(steps=20, target=-20.0)
+    spec["connection"].update(connection)
+    return spec

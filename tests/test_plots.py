@@ -14,6 +14,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 import pytest
+from conftest import pi4_spec
 from matplotlib.figure import Figure
 
 import slipbeam
@@ -24,19 +25,7 @@ UNIT = re.compile(r"\[[^\]]+\]")
 
 
 def run_with_spec(spec: dict) -> Results:
-    """Model.run, with the spec attached if Model.run does not attach it yet."""
-    model = slipbeam.Model.from_dict(spec)
-    r = model.run()
-    if r.spec is None:
-        r.spec = model.spec
-    return r
-
-
-def pi4_spec(root, **connection) -> dict:
-    spec = slipbeam.Model.from_file(root / "examples" / "pi4.toml").to_dict()
-    spec["analysis"].update(steps=20, target=-20.0)
-    spec["connection"].update(connection)
-    return spec
+    return slipbeam.Model.from_dict(spec).run()
 
 
 @pytest.fixture(scope="module")
