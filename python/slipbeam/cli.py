@@ -114,6 +114,9 @@ def run(model: str, outdir: str | None, fmt: str, plot: bool, quiet: bool) -> No
         _fail("--plot needs an output folder", "add -o OUTPUT", EXIT_USAGE)
     m = _load(model)
     previous = signal.signal(signal.SIGTERM, _terminate) if _main_thread() else None
+    # a process started in the background inherits SIGINT ignored; Ctrl-C sent to it must still
+    # stop the run at a step boundary
+    previous_int = signal.signal(signal.SIGINT, signal.default_int_handler) if _main_thread() else None
     try:
         results = _run_with_progress(m, quiet)
     except _core.ModelError as exc:
@@ -123,6 +126,8 @@ def run(model: str, outdir: str | None, fmt: str, plot: bool, quiet: bool) -> No
     finally:
         if previous is not None:
             signal.signal(signal.SIGTERM, previous)
+        if previous_int is not None:
+            signal.signal(signal.SIGINT, previous_int)
     if outdir is not None:
         formats = ("csv", "json") if fmt == "both" else (fmt,)
         try:
