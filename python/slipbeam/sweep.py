@@ -47,6 +47,7 @@ import sys
 import tempfile
 import threading
 import time
+from abc import ABC, abstractmethod
 from collections.abc import Callable, Mapping, Sequence
 from concurrent.futures import Future, ProcessPoolExecutor
 from concurrent.futures import as_completed as futures_completed
@@ -188,7 +189,7 @@ def _known_keys(table: Mapping[str, Any], allowed: Sequence[str], where: str) ->
 # distributions
 
 
-class Distribution:
+class Distribution(ABC):
     """A continuous distribution of one parameter (see :class:`Normal`, :class:`LogNormal`,
     :class:`Uniform`).
 
@@ -199,25 +200,25 @@ class Distribution:
 
     kind: ClassVar[str] = ""
 
+    @abstractmethod
     def ppf(self, u: np.ndarray) -> np.ndarray:
         """Inverse CDF at probabilities ``u`` in (0, 1)."""
-        raise NotImplementedError
 
+    @abstractmethod
     def cdf(self, x: np.ndarray) -> np.ndarray:
         """CDF at ``x``."""
-        raise NotImplementedError
 
+    @abstractmethod
     def draw(self, rng: np.random.Generator, n: int) -> np.ndarray:
         """``n`` independent samples drawn with ``rng``."""
-        raise NotImplementedError
 
     def median(self) -> float:
         """The median (the value used to check the parameter path against the model)."""
         return float(self.ppf(np.array([0.5]))[0])
 
+    @abstractmethod
     def to_dict(self) -> dict[str, Any]:
         """The distribution as in the sweep file."""
-        raise NotImplementedError
 
 
 @dataclass(frozen=True)
