@@ -56,3 +56,21 @@ def test_arc_length_counts_its_max_steps() -> None:
     spec["analysis"] = {"type": "arc_length", "initial_load_factor": 1000.0, "max_steps": 1_000_000}
     with pytest.raises(slipbeam.ModelError, match=r"analysis\.max_steps"):
         slipbeam.Model.from_dict(spec).check()
+
+
+def test_a_deeply_nested_document_is_refused_without_a_crash() -> None:
+    """100 000 nested lists under a raised recursion limit used to overflow the C stack in the
+    JSON encoder (a segmentation fault found by the fuzzer); now refused before any recursion."""
+    code = (
+        "import sys; sys.setrecursionlimit(1_000_000)\n"
+        "import slipbeam\n"
+        "x = 1.0\n"
+        "for _ in range(100_000): x = [x]\n"
+        "try:\n"
+        "    slipbeam.Model.from_dict({'title': x})\n"
+        "except slipbeam.ModelError as e:\n"
+        "    print(e)\n"
+    )
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
+    assert "the model is nested more than 64 levels deep" in p.stdout

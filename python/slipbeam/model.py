@@ -41,6 +41,10 @@ class Model:
     """
 
     def __init__(self, spec: dict[str, Any]) -> None:
+        if _too_deep(spec):
+            raise _core.ModelError(
+                f"the model is nested more than {MAX_DEPTH} levels deep (a model has about 6): not a model"
+            )
         try:
             bad = _non_finite(spec, "")
             if bad is not None:
@@ -155,6 +159,23 @@ class Model:
         True
         """
         return Results(_core.run(json.dumps(self._spec), progress), spec=self.spec)
+
+
+#: Deepest nesting of dicts and lists accepted (a model has about 6 levels); deeper documents
+#: are refused before anything recursive (the JSON encoder, the core's readers) sees them.
+MAX_DEPTH = 64
+
+
+def _too_deep(obj: Any) -> bool:
+    """True if ``obj`` nests dicts/lists more than :data:`MAX_DEPTH` levels (iterative)."""
+    stack = [(obj, 0)]
+    while stack:
+        o, d = stack.pop()
+        if isinstance(o, dict | list | tuple):
+            if d >= MAX_DEPTH:
+                return True
+            stack.extend((v, d + 1) for v in (o.values() if isinstance(o, dict) else o))
+    return False
 
 
 def _unicode(text: str) -> str:
