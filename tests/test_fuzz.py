@@ -37,7 +37,8 @@ Environment variables:
 
 * ``SLIPBEAM_FUZZ_EXAMPLES`` — examples per in-process test (the command-line test gets 1/100 of
   it, at least 20);
-* ``SLIPBEAM_FUZZ_SEED`` — replay a seed printed by an earlier run;
+* ``SLIPBEAM_FUZZ_SEED`` — replay a seed printed by an earlier run (default: a fixed seed, so the
+  suite is reproducible; ``random`` for a fresh one);
 * ``SLIPBEAM_FUZZ_TIMEOUT`` — the watchdog [s];
 * ``SLIPBEAM_FUZZ_SHRINK=1`` — shrink failing examples to minimal ones (on by default when
   ``SLIPBEAM_FUZZ_EXAMPLES`` is set; off in the test suite, where shrinking could take minutes);
@@ -92,7 +93,9 @@ EXAMPLES = {name: slipbeam.Model.from_file(p).spec for name, p in _example_model
 EXAMPLE_TEXTS = {name: p.read_text(encoding="utf-8") for name, p in _example_models().items()}
 
 _N = int(os.environ.get("SLIPBEAM_FUZZ_EXAMPLES", "0") or 0)
-SEED = int(os.environ.get("SLIPBEAM_FUZZ_SEED") or random.SystemRandom().randrange(2**32))
+# A fixed seed in the test suite (CI is reproducible); SLIPBEAM_FUZZ_SEED=random for a fresh one.
+_SEED = os.environ.get("SLIPBEAM_FUZZ_SEED", "20261214")
+SEED = random.SystemRandom().randrange(2**32) if _SEED == "random" else int(_SEED)
 TIMEOUT = float(os.environ.get("SLIPBEAM_FUZZ_TIMEOUT", "30"))
 STRICT = os.environ.get("SLIPBEAM_FUZZ_STRICT", "") not in ("", "0")
 SHRINK = os.environ.get("SLIPBEAM_FUZZ_SHRINK", "1" if _N else "") not in ("", "0")

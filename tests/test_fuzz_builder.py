@@ -2,7 +2,8 @@
 the builder's calls. The only acceptable outcomes are a model, a ``BuilderTypeError`` (a wrong
 type, at the call) or a ``ModelError`` from the core (a wrong value, naming the field) with a
 one-line message; never another exception, a panic (``InternalError``) or a hang.
-``SLIPBEAM_FUZZ_EXAMPLES`` sets the number of examples (default 300)."""
+``SLIPBEAM_FUZZ_EXAMPLES`` sets the number of examples (default 300), ``SLIPBEAM_FUZZ_SEED=random``
+a fresh draw (the suite's draw is fixed)."""
 
 from __future__ import annotations
 
@@ -39,6 +40,8 @@ def one_line(exc: BaseException) -> None:
     deadline=None,
     suppress_health_check=[HealthCheck.too_slow],
     print_blob=True,
+    # reproducible in the test suite; SLIPBEAM_FUZZ_SEED=random explores afresh
+    derandomize=os.environ.get("SLIPBEAM_FUZZ_SEED") != "random",
 )
 @given(
     span=length,
