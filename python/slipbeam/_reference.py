@@ -77,6 +77,11 @@ _UNIT = re.compile(r"^(mm|mm²|mm⁴|rad|N|N/mm|N/mm²|N·mm|MPa|1/mm|-)( per st
 Schema = dict[str, Any]
 
 
+class UnsupportedSchemaError(Exception):
+    """A construct of the JSON Schema this generator does not render (so the reference would be
+    incomplete): the generator stops rather than leave it out."""
+
+
 class _Def:
     """A named definition of the schema and the model-file paths where it is used."""
 
@@ -96,7 +101,7 @@ class _Def:
             return "enum"
         if variants and all(v.get("type") == "object" and "const" in _type_prop(v) for v in variants):
             return "union"
-        raise NotImplementedError(f"schema definition {self.name}: unsupported shape")
+        raise UnsupportedSchemaError(f"schema definition {self.name}: unsupported shape")
 
 
 def _type_prop(variant: Schema) -> Schema:
@@ -107,7 +112,7 @@ def _type_prop(variant: Schema) -> Schema:
 def _ref_name(ref: str) -> str:
     prefix = "#/$defs/"
     if not ref.startswith(prefix):
-        raise NotImplementedError(f"unsupported $ref {ref}")
+        raise UnsupportedSchemaError(f"unsupported $ref {ref}")
     return ref[len(prefix) :]
 
 
@@ -144,7 +149,7 @@ def _toml(value: Any) -> str:
             return "{}"
         items = sorted(value.items(), key=lambda kv: (kv[0] != "type", kv[0]))
         return "{ " + ", ".join(f"{k} = {_toml(v)}" for k, v in items) + " }"
-    raise NotImplementedError(f"default value {value!r}")
+    raise UnsupportedSchemaError(f"default value {value!r}")
 
 
 class _Reference:
@@ -232,7 +237,7 @@ class _Reference:
         types = prop.get("type")
         names = [t for t in (types if isinstance(types, list) else [types]) if t != "null"]
         if len(names) != 1:
-            raise NotImplementedError(f"property type {types!r}")
+            raise UnsupportedSchemaError(f"property type {types!r}")
         t = names[0]
         if t == "array":
             items = prop.get("items", {})
@@ -240,18 +245,18 @@ class _Reference:
                 inner = items.get("items", {}).get("type")
                 n = items.get("minItems")
                 if n is None or n != items.get("maxItems") or inner != "number":
-                    raise NotImplementedError(f"array items {items!r}")
+                    raise UnsupportedSchemaError(f"array items {items!r}")
                 return "list of [" + ", ".join(["number"] * n) + "]", []
             inner = items.get("type")
             if inner not in ("number", "integer", "string"):
-                raise NotImplementedError(f"array items {items!r}")
+                raise UnsupportedSchemaError(f"array items {items!r}")
             return f"list of {inner}s", []
         if t == "integer":
             low = prop.get("minimum")
             return ("integer" if low is None else f"integer ≥ {low}"), []
         if t in ("number", "string", "boolean"):
             return t, []
-        raise NotImplementedError(f"property type {t!r}")
+        raise UnsupportedSchemaError(f"property type {t!r}")
 
     @staticmethod
     def _default(key: str, prop: Schema, required: list[str]) -> str:
@@ -374,7 +379,7 @@ def reference(schema: str | Schema | None = None) -> str:
 
     Raises
     ------
-    NotImplementedError
+    UnsupportedSchemaError
         If the schema uses a construct the generator does not know (extend it rather than let
         the reference leave something out).
     """
