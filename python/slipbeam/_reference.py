@@ -31,24 +31,13 @@ from collections.abc import Iterator
 from typing import Any
 
 from slipbeam import _core
+from slipbeam.builder import TABLE_ORDER
 
 __all__ = ["CONTEXT_UNITS", "main", "reference"]
 
 #: Order of the top-level keys (that of the model file and of ``docs/model-file.md``); keys not
 #: listed follow in the schema's order.
-TOP_ORDER = (
-    "title",
-    "kinematics",
-    "beam",
-    "layers",
-    "connection",
-    "contact",
-    "supports",
-    "loads",
-    "mesh",
-    "element",
-    "analysis",
-)
+TOP_ORDER = TABLE_ORDER
 
 #: Units the schema's descriptions do not state, by (definition, variant ``type`` or "", key).
 CONTEXT_UNITS: dict[tuple[str, str, str], str] = {

@@ -80,8 +80,9 @@ Dof: TypeAlias = Literal["u", "v", "theta"]
 #: Kinematics of the whole model.
 Kinematics: TypeAlias = Literal["auto", "linear", "corotational"]
 
-# Order of the top-level tables in :meth:`Beam.to_dict` (that of the model file).
-_ORDER = (
+#: Order of the top-level tables of the model file (that of :meth:`Beam.to_dict` and of
+#: docs/reference.md).
+TABLE_ORDER = (
     "title",
     "kinematics",
     "beam",
@@ -1470,7 +1471,7 @@ class Beam:
 
         ``Beam.build().to_dict()`` is the normalised spec, with the core's defaults.
         """
-        keys = [k for k in _ORDER if k in self._spec] + [k for k in self._spec if k not in _ORDER]
+        keys = [k for k in TABLE_ORDER if k in self._spec] + [k for k in self._spec if k not in TABLE_ORDER]
         return {k: copy.deepcopy(self._spec[k]) for k in keys}
 
     def build(self, *, check: bool = True) -> Model:
