@@ -21,6 +21,9 @@ def test_validate_writes_the_report(tmp_path):
         assert f"](validation/{name})" in text
         assert (tmp_path / "validation" / name).stat().st_size > 10_000
     assert "reconstructed" in text
+    chapman = text[text.index("## Chapman") :]
+    assert "Mean absolute error of the ultimate load: **" in chapman
+    assert "| beam | P_pl by hand [kN] |" in chapman  # the rigid-plastic check by hand
     numbers = json.loads((tmp_path / "validation" / "numbers.json").read_text())
     assert len(numbers) == 3
     assert not list(tmp_path.glob(".validation*"))  # no temporary files left

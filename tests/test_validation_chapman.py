@@ -1,11 +1,14 @@
 """Chapman & Balakrishnan (1964) A1–A6 from the published data by one rule: the service
-deflections against the measured ones (tests: mid-span deflection at 5 and 20 tons), the
-penetration, and the mean absolute error of the ultimate load reported.
+deflections against the measured ones (tests: mid-span deflection at 5 and 20 tons), the peak
+against the rigid-plastic load by hand (EN 1994-1-1 stress blocks), and the mean absolute error
+of the ultimate load reported.
 
 Not asserted here: the issue's bound of 15 % on every ultimate load, which this rule does not meet
-(it under-predicts by 11–32 %, docs/validation.md says why)."""
+(it under-predicts by 11–32 %; docs/validation.md shows why: the tests exceeded the rigid-plastic
+load by 15–39 %)."""
 
 import math
+from dataclasses import replace
 
 import pytest
 
@@ -14,7 +17,7 @@ from slipbeam.validation import chapman
 
 @pytest.fixture(scope="module")
 def rows():
-    return chapman.compute()
+    return chapman.compare()
 
 
 def test_service_deflections_within_ten_percent(rows):
@@ -28,8 +31,47 @@ def test_every_beam_reaches_a_peak_and_the_error_is_reported(rows):
     for r in rows:
         assert r["predicted"]["ultimate"] > chapman.LOAD_20T
         assert math.isfinite(r["error_ultimate"])
-    section = chapman.section(rows)
-    assert f"{chapman.mean_absolute_error(rows):.1f} %" in section.body
+    assert f"{chapman.mean_absolute_error(rows):.1f} %" in chapman.table(rows)
+
+
+def test_peak_is_the_rigid_plastic_load(rows):
+    """With EN 1992-1-1 crushing the peak is the rigid-plastic mechanism load, less what slip and
+    the crushing limit take away: a gross error of the section, the connection or the statics
+    would leave this band."""
+    for r in rows:
+        ratio = r["predicted"]["ultimate"] / chapman.rigid_plastic_load(r["beam"])["load"]
+        assert 0.85 <= ratio <= 1.05, (r["beam"], ratio)
+
+
+def test_rigid_plastic_load_by_hand():
+    """Without bars and with the neutral axis in the slab (EN 1994-1-1 §6.2.1.2):
+    x = A_a f_y/(0.85 f_c b), M_pl = A_a f_y (d/2 + h_c − x/2), P = 4 M_pl/L."""
+    rule = replace(chapman.RULE, include_rebar=False)
+    g = chapman.geometry()
+    for beam in chapman.BEAMS:
+        m = chapman.materials(beam)
+        area = 2 * g["bf"] * g["tf"] + (g["d"] - 2 * g["tf"]) * g["tw"]
+        na = area * m["fy"]
+        x = na / (0.85 * m["fc"] * g["slab_width"])
+        assert x < g["slab_depth"]
+        expected = 4 * na * (g["d"] / 2 + g["slab_depth"] - x / 2) / g["span"]
+        got = chapman.rigid_plastic_load(beam, rule)
+        assert got["load"] == pytest.approx(expected, rel=1e-9)
+        assert got["neutral_axis"] == pytest.approx(x, rel=1e-9)
+    # A1 by numbers: A_a = 8002 mm², f_y = 232.8 MPa, x = 81.5 mm → 358.7 kN
+    assert chapman.rigid_plastic_load("A1", rule)["load"] == pytest.approx(358.7e3, rel=1e-3)
+
+
+def test_rigid_plastic_bars_add_their_couple():
+    """Top bars above and bottom bars below the neutral axis of A1 (f_y,bar A = 475 kN each)
+    leave x unchanged and add the couple f_y,bar A × (bar lever arm) to M_pl."""
+    with_bars = chapman.rigid_plastic_load("A1")
+    without = chapman.rigid_plastic_load("A1", replace(chapman.RULE, include_rebar=False))
+    area = chapman.rebar_layer_area("A1")
+    lever = chapman.geometry()["slab_depth"] - 2 * chapman.RULE.bar_cover_in * chapman.INCH
+    assert with_bars["neutral_axis"] == pytest.approx(without["neutral_axis"], rel=1e-9)
+    couple = chapman.RULE.bar_fy_mpa * area * lever
+    assert with_bars["moment"] - without["moment"] == pytest.approx(couple, rel=1e-9)
 
 
 def test_measured_values_are_converted_to_si():

@@ -87,11 +87,13 @@ What the rule gives (``python -m slipbeam.validation.chapman`` prints the number
 The deflections at 5 and 20 tons agree within about 10 %. The ultimate loads are
 **under-predicted** by 11–32 %: the model's peak comes when the slab crushes at mid-span (top
 fibre ≈ 3 ‰, deflection 21–30 mm), before the steel strain-hardens, so f_u, E_sh and ε_sh do not
-matter; the tests' maximum loads are 1.13–1.37 times the rigid-plastic load of the data (flange
-f_y over the idealised section, 0.85 f_c block), which the model reaches only if the slab concrete
-keeps its strength to top-fibre strains of 0.8–2.3 %, far beyond unconfined concrete. A softening law
-more ductile than EN 1992-1-1's localises in one element (the slab kinks and lifts off the steel
-next to the load) and gives mesh-dependent peaks, so no such law is part of the rule.
+matter. :func:`rigid_plastic_load` checks the peaks by hand (EN 1994-1-1 stress blocks): they are
+0.91–1.02 times the rigid-plastic load P_pl, while the tests reached 1.15–1.39 P_pl.
+:func:`ductility_study` reruns the beams with a concrete that never softens: A1–A4 reach their
+test loads only at top-fibre strains of 0.7–1.7 %, far beyond unconfined concrete, and A5, A6 not
+at all by 120 mm (they have the fewest studs: connection degrees 1.42 and 1.01). A softening law more ductile
+than EN 1992-1-1's localises in one element (the slab kinks and lifts off the steel next to the
+load) and gives mesh-dependent peaks, so no such law is part of the rule.
 
 Run ``python -m slipbeam.validation.chapman`` for the table; ``--mesh`` adds the mesh study and
 ``--sensitivity`` the sensitivity of the ultimate load to the open assumptions.
@@ -522,6 +524,129 @@ def mesh_study(
     return {b: [predict(b, replace(RULE, element_length_mm=h))["ultimate"] for h in lengths] for b in beams}
 
 
+def rigid_plastic_load(beam: str, rule: Rule = RULE) -> dict[str, float]:
+    """The central load of the rigid-plastic mechanism at mid-span, by hand (EN 1994-1-1
+    §6.2.1.2 stress blocks), an independent check on the model's peak.
+
+    Stress blocks over the section of :func:`spec`: the slab concrete 0.85 f_c in compression
+    above the plastic neutral axis (no tension), the bars of the rule ±f_y,bar, the idealised
+    steel I ±f_y (no fillets). The neutral axis depth z below the slab top balances the axial
+    forces (bisection); M_pl is the moment of the blocks. Connection degree η = (studs between a
+    slab end and mid-span) × D_u / (slab compression force); for η < 1 the linear interpolation
+    M = M_pl,a + η (M_pl − M_pl,a) of EN 1994-1-1 §6.2.1.3(5), with M_pl,a = f_y W_pl,a of the
+    steel. P_pl = 4 M / L with L the span between the supports (216 in).
+
+    Returns
+    -------
+    dict
+        ``load`` [N], ``moment`` [N·mm], ``neutral_axis`` [mm below the slab top], ``eta`` (η, not
+        capped) and ``slab_force`` [N].
+    """
+    g = geometry()
+    m = materials(beam, rule)
+    hc, d, bf, tf, tw = g["slab_depth"], g["d"], g["bf"], g["tf"], g["tw"]
+    fc, fy = 0.85 * m["fc"], m["fy"]
+    area = rebar_layer_area(beam) if rule.include_rebar else 0.0
+    cover = rule.bar_cover_in * INCH
+    bars = [(cover, area), (hc - cover, area)]
+    # steel plates (top depth, bottom depth, width) below the slab top
+    plates = [(hc, hc + tf, bf), (hc + tf, hc + d - tf, tw), (hc + d - tf, hc + d, bf)]
+
+    def blocks(z: float) -> tuple[float, float, float]:
+        """(net compression [N], moment about the slab top [N·mm], slab force [N]) for the
+        neutral axis at depth z."""
+        xc = min(z, hc)
+        slab = fc * g["slab_width"] * xc
+        net, mom = slab, slab * xc / 2.0
+        for y, a in bars:
+            f = rule.bar_fy_mpa * a * (1.0 if y < z else -1.0)
+            net, mom = net + f, mom + f * y
+            slab += f if y < z else 0.0
+        for top, bot, w in plates:
+            above = min(max(z, top), bot)  # the part above z is in compression
+            c, t = fy * w * (above - top), fy * w * (bot - above)
+            net += c - t
+            mom += c * (top + above) / 2.0 - t * (above + bot) / 2.0
+        return net, mom, slab
+
+    lo, hi = 0.0, hc + d
+    for _ in range(200):
+        z = 0.5 * (lo + hi)
+        if blocks(z)[0] > 0.0:
+            hi = z
+        else:
+            lo = z
+    z = 0.5 * (lo + hi)
+    net, mom, slab = blocks(z)
+    # moment of the couple: compression above z, tension below (net ≈ 0, so any point will do)
+    m_pl = -mom + net * z
+    pairs_half = _beam(beam)["studs"] / 2.0
+    eta = pairs_half * stud_strength(rule) / slab
+    if eta < 1.0:
+        w_pl = bf * tf * (d - tf) + tw * (d - 2.0 * tf) ** 2 / 4.0
+        m_pl = fy * w_pl + eta * (m_pl - fy * w_pl)
+    return {"load": 4.0 * m_pl / g["span"], "moment": m_pl, "neutral_axis": z, "eta": eta, "slab_force": slab}
+
+
+#: Top-fibre strains of the concrete-ductility study (:func:`ductility_study`).
+DUCTILITY_STRAINS = (3.5e-3, 5e-3, 7e-3, 10e-3)
+#: Deflection to which the ductility study runs [mm].
+DUCTILITY_TARGET_MM = 120.0
+
+
+def non_softening_spec(
+    beam: str, rule: Rule = RULE, target_mm: float = DUCTILITY_TARGET_MM
+) -> dict[str, Any]:
+    """:func:`spec` with a slab concrete that never softens: the EN 1992-1-1 curve up to f_cm at
+    ε_c1 = 0.7 f_cm^0.31 ‰ (≤ 2.8 ‰, Table 3.1), then constant (ε_cu1 = ε_c1), and the path to
+    ``target_mm`` without the load-drop stop. Not a rule of the validation: a probe of how much
+    concrete ductility the tests' maximum loads imply."""
+    model = spec(beam, replace(rule, target_mm=target_mm))
+    concrete = model["layers"]["concrete"]["section"]["material"]
+    eps_c1 = min(0.7 * concrete["fcm"] ** 0.31, 2.8) * 1e-3
+    concrete["eps_c1"] = eps_c1
+    concrete["eps_cu1"] = eps_c1
+    model["analysis"]["newton"] = {}
+    return model
+
+
+def ductility_study(
+    beams: tuple[str, ...] = BEAMS, strains: tuple[float, ...] = DUCTILITY_STRAINS
+) -> dict[str, dict[str, Any]]:
+    """Load [N] and mid-span deflection [mm] when the most compressed concrete fibre of the slab
+    first reaches each of ``strains`` (magnitudes), with the non-softening concrete of
+    :func:`non_softening_spec`; None where the path to 120 mm never reaches it.
+
+    Per beam: ``loads``, ``deflections`` (one per strain), ``test_load_at`` (the deflection [mm]
+    and top-fibre strain where the path first reaches the test's maximum load, or None),
+    ``end_load`` [N] (at 120 mm), ``completed`` and ``stopped``."""
+    out: dict[str, dict[str, Any]] = {}
+    for b in beams:
+        model = non_softening_spec(b)
+        r = Model.from_dict(model).run()
+        mask = r.fiber_layout("concrete")["concrete"]
+        top = np.array([-r.fiber_values("concrete", "strain", s)[:, mask].min() for s in range(r.n_steps)])
+        mid = model["analysis"]["control"]["x"]
+        row: dict[str, Any] = {"completed": r.completed, "stopped": r.stopped, "loads": [], "deflections": []}
+        for eps in strains:
+            hit = np.nonzero(top >= eps)[0]
+            row["loads"].append(float(r.load_factor[hit[0]]) if hit.size else None)
+            w = float(r.deflection(mid, int(hit[0]), layer="steel")) if hit.size else None
+            row["deflections"].append(w)
+        reach = np.nonzero(r.load_factor >= measured(b)["ultimate"])[0]
+        row["test_load_at"] = (
+            {
+                "deflection": float(r.deflection(mid, int(reach[0]), layer="steel")),
+                "strain": float(top[reach[0]]),
+            }
+            if reach.size
+            else None
+        )
+        row["end_load"] = float(r.load_factor[-1])
+        out[b] = row
+    return out
+
+
 #: One-at-a-time variations of the open assumptions: (label, changes to :data:`RULE`).
 VARIATIONS: tuple[tuple[str, dict[str, Any]], ...] = (
     ("f_u = 30 tsi (463 MPa)", {"fu_mpa": 30.0 * TSI}),
@@ -596,13 +721,65 @@ def table(rows: list[dict[str, Any]]) -> str:
     return "\n".join(lines)
 
 
-def compute() -> list[dict[str, Any]]:
-    """Runs the six beams (:func:`compare`, a few seconds)."""
-    return compare()
+@dataclass
+class Study:
+    """The whole Chapman study: :func:`compare` rows, the rigid-plastic loads by hand
+    (:func:`rigid_plastic_load`) and the concrete-ductility probe (:func:`ductility_study`)."""
+
+    rows: list[dict[str, Any]]
+    plastic: dict[str, dict[str, float]]
+    ductility: dict[str, dict[str, Any]]
 
 
-def section(rows: list[dict[str, Any]]) -> Section:
-    """The report section: predicted against measured for A1–A6, with the rule's assumptions."""
+def compute() -> Study:
+    """Runs the six beams by the rule (:func:`compare`, a few seconds) and the ductility probe
+    (about half a minute)."""
+    return Study(compare(), {b: rigid_plastic_load(b) for b in BEAMS}, ductility_study())
+
+
+def _plastic_table(study: Study) -> str:
+    head = (
+        "| beam | P_pl by hand [kN] | connection degree η | test / P_pl | model peak / P_pl |\n"
+        "|---|---|---|---|---|\n"
+    )
+    lines = []
+    for r in study.rows:
+        pl = study.plastic[r["beam"]]
+        lines.append(
+            f"| {r['beam']} | {pl['load'] / 1e3:.1f} | {pl['eta']:.2f} | "
+            f"{r['measured']['ultimate'] / pl['load']:.2f} | {r['predicted']['ultimate'] / pl['load']:.2f} |"
+        )
+    return head + "\n".join(lines) + "\n"
+
+
+def _ductility_table(study: Study) -> str:
+    strains = " | ".join(f"ε = {1e3 * e:g} ‰" for e in DUCTILITY_STRAINS)
+    head = (
+        f"| beam | {strains} | test load reached at w [mm], top strain [‰] | load at "
+        f"{DUCTILITY_TARGET_MM:.0f} mm [kN] |\n|---|" + "---|" * (len(DUCTILITY_STRAINS) + 2) + "\n"
+    )
+    lines = []
+    for r in study.rows:
+        d = study.ductility[r["beam"]]
+        test = r["measured"]["ultimate"]
+        cells = [
+            "not reached" if p is None else f"{p / 1e3:.0f} kN ({_pct(p, test):+.0f} %), w = {w:.0f} mm"
+            for p, w in zip(d["loads"], d["deflections"], strict=True)
+        ]
+        at = d["test_load_at"]
+        reach = (
+            f"not reached by {DUCTILITY_TARGET_MM:.0f} mm"
+            if at is None
+            else f"{at['deflection']:.0f} mm, {1e3 * at['strain']:.1f} ‰"
+        )
+        lines.append(f"| {r['beam']} | " + " | ".join(cells) + f" | {reach} | {d['end_load'] / 1e3:.0f} |")
+    return head + "\n".join(lines) + "\n"
+
+
+def section(study: Study) -> Section:
+    """The report section: predicted against measured for A1–A6, the rigid-plastic check, the
+    concrete-ductility probe and the rule's assumptions."""
+    rows = study.rows
     mae = mean_absolute_error(rows)
 
     def draw_curves(ax: Any) -> None:
@@ -666,6 +843,27 @@ def section(rows: list[dict[str, Any]]) -> Section:
         if stopped
         else "Every run passes its peak"
     )
+    plastic = [study.plastic[r["beam"]]["load"] for r in rows]
+    to_test = [r["measured"]["ultimate"] / p for r, p in zip(rows, plastic, strict=True)]
+    to_model = [r["predicted"]["ultimate"] / p for r, p in zip(rows, plastic, strict=True)]
+    pl_lo, pl_hi = min(plastic) / 1e3, max(plastic) / 1e3
+    test_lo, test_hi, mod_lo, mod_hi = min(to_test), max(to_test), min(to_model), max(to_model)
+    plastic_table, ductility_table = _plastic_table(study), _ductility_table(study)
+    target, g_span = DUCTILITY_TARGET_MM, geometry()["span"]
+    never = [b for b, d in study.ductility.items() if d["test_load_at"] is None]
+    outside_text = ", ".join(r["beam"] for r in rows if abs(r["error_ultimate"]) > 15.0) or "any beam"
+    needed = [d["test_load_at"]["strain"] for d in study.ductility.values() if d["test_load_at"] is not None]
+    ductility_text = (
+        f"Even without softening, {', '.join(never)} never reach the test load by "
+        f"{DUCTILITY_TARGET_MM:.0f} mm (L/{g_span / DUCTILITY_TARGET_MM:.0f})"
+        if never
+        else "Without softening every beam reaches its test load"
+    ) + (
+        f"; the others reach it only at top-fibre strains of {1e3 * min(needed):.1f}–"
+        f"{1e3 * max(needed):.1f} ‰, {min(needed) / 3.5e-3:.1f}–{max(needed) / 3.5e-3:.1f} times ε_cu1."
+        if needed
+        else "."
+    )
     doc = __doc__ or ""
     rule = doc[doc.index("The rule (data") : doc.index("Reported quantities")].strip()
     rule = "\n".join(line for line in rule.splitlines()[2:])
@@ -695,14 +893,28 @@ Mean absolute error of the ultimate load: **{mae:.1f} %**; within 15 % of the te
 **What limits the agreement.** The service deflections agree within 10 % (the model has no shear
 deformation of the steel, about a tenth of the 5 t deflection by the thesis). The ultimate loads
 are {low} by {err_lo:.0f}–{err_hi:.0f} %: in the model the slab crushes at mid-span (EN 1992-1-1 law,
-ε_cu1 = 3.5 ‰) before the steel strain-hardens, so the peak is close to the rigid-plastic load of
-the section (38–39.5 t with the data), while the tests reached 1.13–1.37 times it at large
-deflections. That needs concrete strains well beyond 3.5 ‰ (confinement under the loading plate
-and in the wide slab) and steel strain hardening; the rule's hardening parameters hardly matter
-because the model never reaches them. A more ductile concrete law is not a fix here: with
-softening the peak becomes mesh-dependent (the crushing localises in one element). Not modelled:
-chemical bond (the tests slipped later than the model), self-weight (about 14 kN of central load),
-root fillets (+4 % steel area). {ended}; the ultimate is the largest load of the converged path.
+ε_cu1 = 3.5 ‰) before the steel strain-hardens, so f_u, E_sh and ε_sh hardly matter and the peak is
+the rigid-plastic load of the section. The hand check below (EN 1994-1-1 stress blocks, 0.85 f_c,
+flange f_y over the whole idealised I, the bars at f_y; independent of the program) gives
+P_pl = {pl_lo:.0f}–{pl_hi:.0f} kN: the model's peaks are {mod_lo:.2f}–{mod_hi:.2f} P_pl (below 1 where
+slip and the crushing limit cut the plastic redistribution), while the tests reached
+{test_lo:.2f}–{test_hi:.2f} P_pl.
+
+{plastic_table}
+To reach the tests' loads the slab concrete must hold its strength far beyond 3.5 ‰. The probe
+below reruns every beam with a concrete that never softens (the EN 1992-1-1 curve to f_cm at ε_c1,
+then constant; not a rule of the validation) to {target:.0f} mm and reads the load when the most
+compressed concrete fibre first reaches each strain:
+
+{ductility_table}
+{ductility_text} Confinement by the loading plate and the wide slab, strain hardening of the
+steel and stud strengths above the push-out values can explain such reserves, but the data give
+none of them, so the rule keeps the standard laws: with them the 15 % bound is not met by
+{outside_text}, and no uniform, documented assumption short of tuning closes the gap. A more ductile
+softening law is not a fix either: the crushing localises in one element and the peak becomes
+mesh-dependent. Not modelled: chemical bond (the tests slipped later than the model),
+self-weight (about 14 kN of central load), root fillets (+4 % steel area). {ended}; the ultimate
+is the largest load of the converged path.
 
 The rule and its assumptions, the same for all six beams (marked **[assumed]** where the data
 leave a value open):
@@ -752,6 +964,12 @@ leave a value open):
     ]
     numbers = {
         "mean_absolute_error_pct": mae,
+        "rigid_plastic_by_hand": study.plastic,
+        "non_softening_concrete_probe": {
+            "strains": list(DUCTILITY_STRAINS),
+            "target_mm": DUCTILITY_TARGET_MM,
+            "beams": study.ductility,
+        },
         "beams": {
             r["beam"]: {k: v for k, v in r["predicted"].items() if k not in ("load", "deflection")}
             | {
