@@ -402,7 +402,7 @@ def _kitchen_sinks() -> list[Beam]:
         uplift=linear(1e6),
         studs=stud_rows(400.0, first=200.0, d=19, fu=450, shear_strength="kim"),
     )
-    c.displacement_control(x=2500.0, target=-10.0, steps=10)
+    c.displacement_control(x=2500.0, target=-10.0, steps=10, snap_back="stop")
     c.support(0.0, restrain=["u", "v", "theta"])
     return [pi4(), a, b, c]
 

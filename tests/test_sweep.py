@@ -260,7 +260,8 @@ def test_runs_that_stop_early_are_recorded_with_their_reason():
     )
     rows = run_sweep(s, backend="serial").rows
     assert rows[0]["status"] == "completed" and rows[0]["n_steps"] == 100
-    assert rows[1]["status"] == "stopped" and 0 < rows[1]["n_steps"] < 100
+    # stopped short of 400 mm (cut steps and snap-back bridges can add steps beyond the nominal 100)
+    assert rows[1]["status"] == "stopped" and rows[1]["n_steps"] > 0 and rows[1]["completed"] is False
     assert rows[1]["reason"] == rows[1]["stopped"] and "did not converge" in rows[1]["reason"]
     assert rows[1]["peak_load"] > 0  # the converged part of the path is used
     assert rows[2]["status"] == "stopped" and rows[2]["n_steps"] == 0 and rows[2]["peak_load"] is None

@@ -1350,6 +1350,7 @@ class Beam:
         layer: LayerName | None = None,
         dof: Dof | None = None,
         steps: int | None = None,
+        snap_back: Literal["bridge", "stop"] | None = None,
         max_iterations: int | None = None,
         tolerance: float | None = None,
         displacement_tolerance: float | None = None,
@@ -1372,6 +1373,10 @@ class Beam:
             ``control.dof``; model-file default ``"v"``.
         steps : int, optional
             Number of steps; model-file default 100.
+        snap_back : {"bridge", "stop"}, optional
+            Where the DOF cannot advance (a snap-back, e.g. local crushing of the slab):
+            ``"bridge"`` (model-file default) passes it by controlling the rotation of the
+            softening hinge, ``"stop"`` ends the run there.
         max_iterations, tolerance, displacement_tolerance, max_cuts, stop_at_load_drop : optional
             Newton options, as in :meth:`load_control`.
 
@@ -1385,7 +1390,7 @@ class Beam:
         t = _Table("analysis", kind="displacement_control")
         c = _Table("analysis.control").need("x", x, _num).add("layer", layer, _str).add("dof", dof, _str)
         t.spec["control"] = c.spec
-        t.need("target", target, _num).add("steps", steps, _int)
+        t.need("target", target, _num).add("steps", steps, _int).add("snap_back", snap_back, _str)
         self._newton(t, max_iterations, tolerance, displacement_tolerance, max_cuts, stop_at_load_drop)
         self._spec["analysis"] = t.spec
 

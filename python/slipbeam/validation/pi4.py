@@ -243,7 +243,10 @@ Elastic range: w ≤ {f["elastic_limit_mm"]:.2f} mm (first cracking of the refer
   same curve"). The 2-element DB mesh is {100 * f["elastic_max_difference"][2]:.2f} % stiffer: slip
   locking of the linear-u element (its slip field cannot follow the exponential slip of partial
   interaction over a 2.5 m element; theory.md §1.5); the locking-free element with the same 2
-  elements is within {100 * f["locking_free_2_elastic_difference"]:.2f} %.
+  elements is within {100 * f["locking_free_2_elastic_difference"]:.2f} %. It is the element's own
+  elastic error at this connection stiffness (k = 250 N/mm², αL = 3.7): on an elastic beam of
+  PI4's proportions the 2-element DB mesh is as much stiffer than Newmark's closed form
+  (`tests/test_validation_pi4.py`); within 1 % it would need αL ≲ 2.5 (k ≲ 110 N/mm²).
 * Beyond the first yield of the steel (w = {f["steel_yield_mm"]:.1f} mm) the 2-element DB mesh is
   stiffer than the reference at every deflection (by at least
   {f["db2_minus_reference_beyond_yield_min"] / 1e3:.1f} kN): the linear-u element smears the plastic
@@ -251,6 +254,14 @@ Elastic range: w ≤ {f["elastic_limit_mm"]:.2f} mm (first cracking of the refer
 * 12 DB elements stay within {100 * f["max_difference"][12]:.2f} % of the reference at every
   deflection (largest near the knee of the curve; {100 * f["max_difference"][16]:.2f} % with 16), and
   48 DB elements within {100 * f["db48_vs_reference"]:.2f} %: both elements converge to the same curve.
+* Against the bounds of the validation: 1 % in the elastic range holds for 4, 8 and 12 DB elements
+  but not for 2 ({100 * f["elastic_max_difference"][2]:.2f} %, the element's elastic error above),
+  and 2 % at every deflection does not hold for 12 DB elements
+  ({100 * f["max_difference"][12]:.2f} %, between the first yield and the knee, where yielding
+  spreads from mid-span and the axial strain of each layer varies along an element more than the
+  linear-u element's constant axial strain can follow); it holds for 16. Neither depends on the step size or the reference mesh, and
+  the inputs are fixed by the data file, so these are properties of the paper's element with
+  these inputs, not errors of the model.
 
 {{fig:pi4_coupled}}
 

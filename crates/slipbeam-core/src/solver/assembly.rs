@@ -205,6 +205,37 @@ impl Structure {
         None
     }
 
+    /// Where the material softens most at the current (trial) state: the element and layer with
+    /// the largest Σ −E_t A over the fibres with a negative tangent E_t (all its integration
+    /// points), as the global rotation DOFs [θ_i, θ_j] of that layer at the element's two nodes,
+    /// whose difference (the element's relative rotation, free of rigid rotation) grows while a
+    /// crushing or cracking hinge opens there. `None` if no fibre softens.
+    pub fn softening_hinge(&self) -> Option<[usize; 2]> {
+        use crate::section::Section;
+        let mut best: Option<(f64, usize, usize)> = None;
+        for (e, el) in self.elements.iter().enumerate() {
+            let (sa, sb) = el.sections();
+            for (offset, sections) in [(TA, sa), (TB, sb)] {
+                let softening: f64 = sections
+                    .iter()
+                    .filter_map(|section| match section {
+                        Section::Fiber(f) => Some(f),
+                        Section::Elastic(_) => None,
+                    })
+                    .flat_map(|f| f.fiber_states().iter().zip(f.fibers().iter()))
+                    .map(|(st, fib)| (-st.tan).max(0.0) * fib.area)
+                    .sum();
+                if softening > 0.0 && best.is_none_or(|(w, _, _)| softening > w) {
+                    best = Some((softening, e, offset));
+                }
+            }
+        }
+        best.map(|(_, e, offset)| {
+            let [i, j] = self.connectivity[e];
+            [PER_NODE * i + offset, PER_NODE * j + offset]
+        })
+    }
+
     /// The free DOF with the smallest diagonal stiffness relative to the largest, in words
     /// (where a numerically singular tangent has lost its stiffness).
     pub fn weakest_equation(&self) -> Option<String> {

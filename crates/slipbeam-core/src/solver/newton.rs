@@ -5,6 +5,8 @@
 //! * load control: δλ = 0 (λ is set by the caller);
 //! * displacement control (Batoz & Dhatt 1979): u_c must reach its target,
 //!   δλ = (u_c* − u_c − δu_R,c)/δu_F,c;
+//! * indirect displacement control (de Borst 1987): a combination c·u of DOFs must reach its
+//!   target, δλ = (c·u* − c·u − c·δu_R)/c·δu_F (the snap-back bridge of the path driver);
 //! * arc length (Crisfield 1981, cylindrical): ‖Δu + δu‖ = Δl, the quadratic
 //!   a₁δλ² + a₂δλ + a₃ = 0 with a₁ = δu_F·δu_F, a₂ = 2δu_F·(Δu + δu_R),
 //!   a₃ = (Δu + δu_R)·(Δu + δu_R) − Δl²; the root whose Δu turns least is taken; the predictor
@@ -62,6 +64,15 @@ pub enum Constraint<'a> {
     Displacement {
         /// Global DOF index (free).
         dof: usize,
+        /// Value to reach.
+        target: f64,
+    },
+    /// Indirect displacement control (de Borst 1987): the linear combination Σ c_k u_k of two
+    /// global DOFs `terms` = [(dof, c)] must reach `target`,
+    /// δλ = (target − Σc(u + δu_R))/Σc δu_F.
+    Indirect {
+        /// (global DOF, coefficient) pairs.
+        terms: [(usize, f64); 2],
         /// Value to reach.
         target: f64,
     },
@@ -262,6 +273,28 @@ fn load_factor_correction(
                 });
             }
             Ok((target - u[dof] - ws.r[q]) / ws.du_f[q])
+        }
+        Constraint::Indirect { terms, target } => {
+            let (mut cu, mut cr, mut cf) = (0.0, 0.0, 0.0);
+            for (dof, c) in terms {
+                cu += c * u[dof];
+                // a restrained DOF keeps its value: no correction
+                if let Some(q) = st.equation(dof) {
+                    cr += c * ws.r[q];
+                    cf += c * ws.du_f[q];
+                }
+            }
+            let scale = terms
+                .iter()
+                .filter_map(|&(d, _)| st.equation(d))
+                .fold(0.0_f64, |m, q| m.max(ws.du_f[q].abs()));
+            if !cf.is_finite() || cf.abs() <= 1e-12 * scale {
+                return Err(SolveError::Singular {
+                    step,
+                    detail: "the indirectly controlled rotation does not change under the reference load".into(),
+                });
+            }
+            Ok((target - cu - cr) / cf)
         }
         Constraint::Arc { dl, previous, sign } => {
             let (mut ff, mut fa, mut aa, mut fp, mut ap) = (0.0, 0.0, 0.0, 0.0, 0.0);

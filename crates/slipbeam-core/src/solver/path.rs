@@ -5,6 +5,17 @@
 //!   state and is retried at half its size, down to 2^−max_cuts of the nominal increment; after
 //!   three consecutive easy increments (≤ 4 iterations) the size grows ×1.5 back towards the
 //!   nominal one.
+//! * Displacement control at a snap-back (`snap_back = "bridge"`, the default): when an
+//!   increment fails at the smallest size, the driver looks for the element and layer where the
+//!   material softens most (a crushing or cracking hinge) and goes on from the last converged
+//!   state under indirect displacement control (de Borst 1987) of that element's relative
+//!   rotation θ_j − θ_i, which keeps growing while the hinge opens and the rest of the beam
+//!   unloads, so the load and the controlled DOF may both fall back. Its increment starts at the
+//!   relative rotation of the last converged increment and adapts to the Newton iterations like an
+//!   arc length. Once the controlled DOF has passed the point where it stuck, displacement
+//!   control resumes. A bridge that fails, or more than [`BRIDGE_MAX_INCREMENTS`] bridging
+//!   increments in a run, end the analysis; the results' notes list every bridge. (A cylindrical
+//!   arc length is not used for this: at such a point it follows the elastic unloading branch.)
 //! * The analysis ends when the target is reached, at `max_steps` (arc length), when λ falls below
 //!   (1 − `stop_at_load_drop`) × its peak, or when an increment cannot be solved even at the
 //!   smallest size: the converged steps are kept in every case, and `Results::ended` says why.
@@ -15,7 +26,7 @@ use crate::error::SolveError;
 use crate::model::dofs::index;
 use crate::model::Model;
 use crate::results::{Results, StepResult};
-use crate::spec::{AnalysisSpec, ContactMethod, DofSpec};
+use crate::spec::{AnalysisSpec, ContactMethod, DofSpec, SnapBack};
 
 /// Where a running analysis is, handed to the observer of [`analyse_observed`] after every
 /// converged increment.
@@ -44,6 +55,32 @@ pub enum Flow {
 /// Iterations at or below which an increment counts as easy.
 const EASY_ITERATIONS: usize = 4;
 
+/// Bridging increments a run may take before the analysis gives up.
+pub const BRIDGE_MAX_INCREMENTS: usize = 1000;
+
+/// Newton iterations a bridging increment aims at; its size adapts as √(desired/actual).
+const BRIDGE_DESIRED_ITERATIONS: usize = 5;
+
+/// A snap-back of the controlled DOF being bridged by indirect displacement control.
+struct Bridge {
+    /// Global index of the controlled DOF.
+    dof: usize,
+    /// Value the controlled DOF must pass (in the direction `sign`) to resume.
+    pass: f64,
+    /// Sign of the displacement-control increments.
+    sign: f64,
+    /// Rotation DOFs [θ_i, θ_j] of the softening element's layer.
+    hinge: [usize; 2],
+    /// Direction in which θ_j − θ_i grows.
+    opening: f64,
+    /// Number of the first bridged step (1-based, as in the results).
+    first_step: usize,
+    /// Converged bridging increments so far.
+    increments: usize,
+    /// The failure that started the bridge (reported if the bridge cannot even start).
+    cause: SolveError,
+}
+
 /// Runs the analysis of `model`.
 pub fn analyse(model: &Model) -> Results {
     analyse_observed(model, &mut |_| Flow::Continue)
@@ -66,6 +103,16 @@ pub fn analyse_observed(model: &Model, observer: &mut dyn FnMut(&Progress) -> Fl
     };
     let mut run = Run::new(model, &st);
     let outcome = run.go(model, &mut st, &mut results, observer);
+    if let Some(b) = &run.bridge {
+        if b.increments > 0 {
+            results.notes.push(format!(
+                "steps {}–{}: the run ended while bridging a snap-back of the controlled DOF \
+                 (increments controlling the rotation of the softening hinge)",
+                b.first_step,
+                results.steps.len()
+            ));
+        }
+    }
     match outcome {
         Ok(reason) => results.ended = reason,
         Err(e) => results.fail(e),
@@ -81,6 +128,9 @@ struct Run {
     previous: Vec<f64>,
     peak: f64,
     settings: NewtonSettings,
+    bridge: Option<Bridge>,
+    /// Bridging increments so far in the run.
+    bridged: usize,
 }
 
 impl Run {
@@ -98,6 +148,8 @@ impl Run {
                 tolerance: ns.tolerance,
                 displacement_tolerance: ns.displacement_tolerance,
             },
+            bridge: None,
+            bridged: 0,
         }
     }
 
@@ -148,9 +200,12 @@ impl Run {
                         size = (size * 1.5).min(1.0);
                         easy = 0;
                     }
-                    if let AnalysisSpec::ArcLength(a) = &model.analysis {
-                        let ratio = (a.desired_iterations as f64 / report.iterations.max(1) as f64).sqrt();
+                    if let Some(desired) = self.adaptive_iterations(model) {
+                        let ratio = (desired as f64 / report.iterations.max(1) as f64).sqrt();
                         dl *= ratio.clamp(0.5, 2.0);
+                    }
+                    if self.bridge_passed(results)? {
+                        size = 1.0;
                     }
                     self.peak = self.peak.max(self.lambda.abs());
                     let progress = Progress {
@@ -177,21 +232,132 @@ impl Run {
                     self.lambda = lambda0;
                     step -= 1;
                     if size * 0.5 < 0.5_f64.powi(max_cuts as i32) {
-                        return Err(SolveError::CutsExhausted {
+                        let failure = SolveError::CutsExhausted {
                             last: Box::new(e),
                             cuts,
                             fraction: size,
-                        });
+                        };
+                        match self.bridge.take() {
+                            None => match self.start_bridge(model, st, failure, results.steps.len() + 1) {
+                                Ok(first_dl) => {
+                                    dl = first_dl;
+                                    (size, cuts, easy) = (1.0, 0, 0);
+                                    continue;
+                                }
+                                Err(failure) => return Err(failure),
+                            },
+                            Some(b) => {
+                                if b.increments == 0 {
+                                    results.notes.push(
+                                        "the displacement control could not advance, and control of the softening \
+                                         hinge could not bridge the point either"
+                                            .into(),
+                                    );
+                                    return Err(b.cause);
+                                }
+                                results.notes.push(format!(
+                                    "steps {}–{}: the bridge of a snap-back of the controlled DOF failed \
+                                     before the DOF came back to {:.6}",
+                                    b.first_step,
+                                    results.steps.len(),
+                                    b.pass
+                                ));
+                                return Err(failure);
+                            }
+                        }
                     }
                     cuts += 1;
                     easy = 0;
                     size *= 0.5;
-                    if matches!(model.analysis, AnalysisSpec::ArcLength(_)) {
+                    if self.adaptive_iterations(model).is_some() {
                         dl *= 0.5;
                     }
                 }
             }
         }
+    }
+
+    /// The desired iterations of adaptive increments in use (an arc-length analysis or a
+    /// snap-back bridge), or None under load or displacement control.
+    fn adaptive_iterations(&self, model: &Model) -> Option<usize> {
+        match &model.analysis {
+            AnalysisSpec::ArcLength(a) => Some(a.desired_iterations),
+            _ if self.bridge.is_some() => Some(BRIDGE_DESIRED_ITERATIONS),
+            _ => None,
+        }
+    }
+
+    /// Starts bridging a snap-back of the controlled DOF after `failure` (every cut of a
+    /// displacement-control increment failed at step `first_step`); returns the first increment
+    /// of the hinge rotation, or `failure` when there is nothing to bridge with (load or
+    /// arc-length control, `snap_back = "stop"`, no converged increment yet, no softening
+    /// material, or a hinge that did not rotate in the last increment).
+    fn start_bridge(
+        &mut self,
+        model: &Model,
+        st: &Structure,
+        failure: SolveError,
+        first_step: usize,
+    ) -> Result<f64, SolveError> {
+        let AnalysisSpec::DisplacementControl(s) = &model.analysis else {
+            return Err(failure);
+        };
+        if s.snap_back == SnapBack::Stop || self.previous.is_empty() {
+            return Err(failure);
+        }
+        let Some(hinge) = st.softening_hinge() else {
+            return Err(failure);
+        };
+        let opened = self.previous[hinge[1]] - self.previous[hinge[0]];
+        if !opened.is_finite() || opened == 0.0 {
+            return Err(failure);
+        }
+        let dof = global(model, &s.control);
+        let nominal = s.target / s.steps as f64;
+        let smallest = nominal * 0.5_f64.powi(s.newton.max_cuts as i32);
+        self.bridge = Some(Bridge {
+            dof,
+            pass: self.u[dof] + smallest,
+            sign: nominal.signum(),
+            hinge,
+            opening: opened.signum(),
+            first_step,
+            increments: 0,
+            cause: failure,
+        });
+        Ok(opened.abs())
+    }
+
+    /// After a converged increment: counts it if a bridge is on, and ends the bridge (with a
+    /// note) once the controlled DOF has passed the point where it stuck; Ok(true) when it
+    /// ended. More than [`BRIDGE_MAX_INCREMENTS`] bridging increments in the whole run end the
+    /// analysis with the failure that started the bridge.
+    fn bridge_passed(&mut self, results: &mut Results) -> Result<bool, SolveError> {
+        let Some(mut b) = self.bridge.take() else {
+            return Ok(false);
+        };
+        b.increments += 1;
+        self.bridged += 1;
+        let (first, last) = (b.first_step, results.steps.len());
+        if (self.u[b.dof] - b.pass) * b.sign >= 0.0 {
+            results.notes.push(format!(
+                "steps {first}–{last}: the controlled DOF could not reach {:.6} (a snap-back of \
+                 the equilibrium path); {} increments controlling the rotation of the softening \
+                 hinge bridged it, then displacement control resumed (analysis.snap_back = \"bridge\")",
+                b.pass, b.increments
+            ));
+            return Ok(true);
+        }
+        if self.bridged >= BRIDGE_MAX_INCREMENTS {
+            results.notes.push(format!(
+                "steps {first}–{last}: {BRIDGE_MAX_INCREMENTS} bridging increments in all did not bring \
+                 the controlled DOF back to {:.6}; the analysis stops",
+                b.pass
+            ));
+            return Err(b.cause);
+        }
+        self.bridge = Some(b);
+        Ok(false)
     }
 
     /// How far along the path the analysis is, 0 to 1 (arc length: increments of `max_steps`).
@@ -247,13 +413,18 @@ impl Run {
     ) -> Result<crate::solver::StepReport, SolveError> {
         let start = Start { u: u0, lambda: lambda0 };
         let f = &model.load;
-        let constraint = match &model.analysis {
-            AnalysisSpec::LoadControl(s) => {
+        let bridge = self.bridge.as_ref().map(|b| (b.hinge, b.opening));
+        let constraint = match (&model.analysis, bridge) {
+            (AnalysisSpec::DisplacementControl(_), Some((hinge, opening))) => Constraint::Indirect {
+                terms: [(hinge[1], 1.0), (hinge[0], -1.0)],
+                target: u0[hinge[1]] - u0[hinge[0]] + opening * *dl,
+            },
+            (AnalysisSpec::LoadControl(s), _) => {
                 let nominal = s.target / s.steps as f64;
                 self.lambda = clamp_to_target(lambda0 + nominal * size, s.target, nominal);
                 Constraint::Load
             }
-            AnalysisSpec::DisplacementControl(s) => {
+            (AnalysisSpec::DisplacementControl(s), None) => {
                 let dof = global(model, &s.control);
                 let nominal = s.target / s.steps as f64;
                 Constraint::Displacement {
@@ -261,7 +432,7 @@ impl Run {
                     target: clamp_to_target(u0[dof] + nominal * size, s.target, nominal),
                 }
             }
-            AnalysisSpec::ArcLength(s) => {
+            (AnalysisSpec::ArcLength(s), _) => {
                 if *dl == 0.0 {
                     *dl = initial_arc(st, f, s.initial_load_factor, step)?;
                 }

@@ -109,9 +109,28 @@ pub struct DisplacementControlSpec {
     /// Number of increments (default 100).
     #[serde(default = "hundred")]
     pub steps: usize,
+    /// What to do where the controlled DOF cannot advance although every cut was tried (a
+    /// snap-back: the equilibrium path turns back in that DOF, e.g. when the slab crushes over a
+    /// short length): `"bridge"` (default) goes on from the last converged state controlling
+    /// the relative rotation of the element where the material softens most, until the
+    /// controlled DOF has passed that point, then resumes displacement control (the results'
+    /// notes say which steps were bridged); `"stop"` ends the analysis there.
+    #[serde(default)]
+    pub snap_back: SnapBack,
     /// Newton settings.
     #[serde(default)]
     pub newton: NewtonSpec,
+}
+
+/// What a displacement-controlled analysis does at a snap-back of its controlled DOF.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum SnapBack {
+    /// Bridge it by indirect displacement control of the softening hinge, then resume.
+    #[default]
+    Bridge,
+    /// End the analysis with the failure (the converged steps are kept).
+    Stop,
 }
 
 /// Arc-length settings.

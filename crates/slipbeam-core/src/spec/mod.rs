@@ -16,7 +16,9 @@ mod precheck;
 mod support;
 pub(crate) mod tagged;
 
-pub use analysis::{AnalysisSpec, ArcLengthSpec, DisplacementControlSpec, DofSpec, LoadControlSpec, NewtonSpec};
+pub use analysis::{
+    AnalysisSpec, ArcLengthSpec, DisplacementControlSpec, DofSpec, LoadControlSpec, NewtonSpec, SnapBack,
+};
 pub use connection::{
     ConnectionSpec, ConnectorModel, ElasticPlasticSpec, HardeningSpec, InteractionHardening, LinearLawSpec,
     OllgaardSpec, Placement, PointsSpec, ShearLawSpec, StudShearFormula, StudSpec, StudsSpec, TensionPlasticSpec,

@@ -1,0 +1,82 @@
+"""Displacement control through a local snap-back (`analysis.snap_back`).
+
+PI4 (`examples/pi4.toml`, reconstructed materials) on 48 locking-free elements in 400 steps to
+50 mm: the top of the slab crushes over one integration point (EN 1992-1-1 law, linear drop to
+the residual after ε_cu1), the equilibrium path snaps back, and displacement control alone stops
+(measured: at 44.68 mm). The bridge controls the relative rotation of the softening element until
+the deflection has passed that point.
+
+References, all independent of the bridged numbers: vertical equilibrium of every bridged state
+(reactions = applied load, statics), the crushing strain of the hinge growing through every
+bridge (the path is the softening branch, not the elastic unloading a cylindrical arc length
+finds there), a deflection that falls back inside a bridge (which no displacement-controlled
+increment can produce: the snap-back is real), and the same steps as a run that stops there."""
+
+import re
+
+import numpy as np
+import pytest
+
+import slipbeam
+
+BRIDGE = re.compile(r"steps (\d+)–(\d+): the controlled DOF could not reach")
+
+
+def fine_pi4(root, snap_back: str | None = None) -> dict:
+    spec = slipbeam.Model.from_file(root / "examples" / "pi4.toml").to_dict()
+    spec["mesh"]["elements_per_span"] = 48
+    spec["element"]["axial"] = "quadratic"
+    spec["analysis"]["steps"] = 400
+    if snap_back is not None:
+        spec["analysis"]["snap_back"] = snap_back
+    return spec
+
+
+@pytest.fixture(scope="module")
+def bridged(request):
+    root = request.config.rootpath
+    return slipbeam.Model.from_dict(fine_pi4(root)).run()
+
+
+def bridges(r) -> list[tuple[int, int]]:
+    """(first, last) 0-based step indices of every bridge the notes report."""
+    return [(int(m.group(1)) - 1, int(m.group(2)) - 1) for n in r.notes if (m := BRIDGE.search(n))]
+
+
+def test_the_bridged_run_reaches_its_target(bridged):
+    assert bridged.completed, bridged.stopped
+    assert -bridged.history_at("v_b", 2500.0)[-1] == pytest.approx(50.0)
+    assert len(bridges(bridged)) >= 1
+
+
+def test_bridged_states_are_in_equilibrium(bridged):
+    for first, last in bridges(bridged):
+        for s in range(first, last + 1):
+            vertical = sum(r["value"] for r in bridged.reactions(s) if r["dof"] == "v")
+            assert vertical == pytest.approx(bridged.load_factor[s], rel=1e-6)
+
+
+def test_the_hinge_keeps_crushing_through_every_bridge(bridged):
+    mask = bridged.fiber_layout("concrete")["concrete"]
+    for first, last in bridges(bridged):
+        top = [
+            -bridged.fiber_values("concrete", "strain", s)[:, mask].min() for s in range(first - 1, last + 1)
+        ]
+        assert top[-1] > top[0] > 3.5e-3  # beyond ε_cu1: the softening branch
+        assert np.all(np.diff(top) > -1e-9)
+
+
+def test_the_deflection_falls_back_inside_a_bridge(bridged):
+    w = -bridged.history_at("v_b", 2500.0)
+    backwards = [np.min(np.diff(w[first - 1 : last + 1])) for first, last in bridges(bridged)]
+    assert min(backwards) < 0.0
+
+
+def test_without_the_bridge_the_run_stops_at_the_snap_back(bridged, request):
+    root = request.config.rootpath
+    stopped = slipbeam.Model.from_dict(fine_pi4(root, "stop")).run()
+    first = bridges(bridged)[0][0]
+    assert not stopped.completed
+    assert "did not converge" in str(stopped.stopped)
+    assert stopped.n_steps == first
+    np.testing.assert_array_equal(stopped.load_factor, bridged.load_factor[:first])
