@@ -208,3 +208,56 @@ fn revert_restores_the_committed_state_exactly() {
     st.assemble(&u1, &mut f3, true).expect("assembles");
     assert_eq!(f1, f3);
 }
+
+/// PI4 (`examples/pi4.toml`, reconstructed inputs) on 48 locking-free elements in 400 steps to
+/// 50 mm: the slab crushes over one integration point and the path snaps back (the mid-span
+/// deflection has to fall back), so plain displacement control stops. The bridge (indirect
+/// control of the softening hinge's rotation) passes it. References: the same steps as the
+/// stopped run up to the snap-back (bit for bit), vertical equilibrium of every state
+/// (reactions = applied load), a deflection that falls back inside a bridge (no displacement-
+/// controlled increment can produce that), and the target reached.
+#[test]
+fn displacement_control_bridges_a_local_snap_back() {
+    let text = include_str!("../../../examples/pi4.toml")
+        .replace("elements_per_span = 12", "elements_per_span = 48")
+        .replace("axial = \"linear\"", "axial = \"quadratic\"")
+        .replace("steps = 100", "steps = 400");
+    let stop = run(&text.replace("steps = 400", "steps = 400\nsnap_back = \"stop\""));
+    assert!(
+        stop.stopped.is_some(),
+        "plain displacement control passed the snap-back"
+    );
+    let bridged = run(&text);
+    assert!(bridged.stopped.is_none(), "{:?}", bridged.stopped);
+    let bridges: Vec<&String> = bridged.notes.iter().filter(|n| n.contains("snap-back")).collect();
+    assert!(!bridges.is_empty(), "no bridge reported: {:?}", bridged.notes);
+    let n = stop.steps.len();
+    for (a, b) in stop.steps.iter().zip(&bridged.steps[..n]) {
+        assert_eq!(a.load_factor, b.load_factor);
+    }
+    let mid = bridged
+        .node_x
+        .iter()
+        .position(|&x| x == 2500.0)
+        .expect("a node at mid-span");
+    let w: Vec<f64> = bridged.steps.iter().map(|s| -s.nodes[mid].v_b).collect();
+    assert!((w[w.len() - 1] - 50.0).abs() < 1e-9, "ended at {} mm", w[w.len() - 1]);
+    assert!(
+        w[n..].windows(2).any(|p| p[1] < p[0]),
+        "the deflection never fell back: no snap-back was bridged"
+    );
+    for s in &bridged.steps {
+        let vertical: f64 = bridged
+            .restraints
+            .iter()
+            .zip(&s.reactions)
+            .filter(|(r, _)| r.dof == slipbeam_core::spec::DofName::V)
+            .map(|(_, v)| v)
+            .sum();
+        assert!(
+            (vertical / s.load_factor - 1.0).abs() < 1e-6,
+            "{vertical} vs {}",
+            s.load_factor
+        );
+    }
+}
