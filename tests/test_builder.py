@@ -246,6 +246,11 @@ def test_mechanism_is_reported_at_build():
         (lambda: Beam(5000.0, title=3), "title", "must be a string, got 3 (int)"),
         (lambda: newmark().pin("0"), "supports[2].x", "must be a number, got '0' (str)"),
         (lambda: newmark().point_load(2500.0, fy="-1"), "loads[1].fy", "must be a number, got '-1' (str)"),
+        (
+            lambda: newmark().uniform_load(-1.0, constant=1),
+            "loads[1].constant",
+            "must be True or False, got 1 (int)",
+        ),
         (lambda: newmark().mesh(12.0), "mesh.elements_per_span", "must be a whole number, got 12.0 (float)"),
         (lambda: newmark().mesh(True), "mesh.elements_per_span", "must be a whole number, got True (bool)"),
         (
@@ -368,7 +373,7 @@ def _kitchen_sinks() -> list[Beam]:
     )
     a.contact(method="penalty", penalty=1e5, tolerance=1e-3, max_updates=25, points="integration_points")
     a.fixed(0.0, layer="both")
-    a.uniform_load(-1.0, from_=0.0, to=5000.0, layer="steel")
+    a.uniform_load(-1.0, from_=0.0, to=5000.0, layer="steel", constant=True)
     a.point_load(2500.0, fx=1.0, fy=-1.0, m=1.0, layer="concrete")
     a.mesh(element_length=250.0)
     a.load_control(

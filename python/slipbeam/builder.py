@@ -142,6 +142,13 @@ def _int(value: Any, where: str) -> int:
     raise BuilderTypeError(where, f"must be a whole number, got {_show(value)}")
 
 
+def _bool(value: Any, where: str) -> bool:
+    """True or False (numpy booleans accepted; not 0/1, not text)."""
+    if isinstance(value, bool) or type(value).__name__ == "bool_":
+        return bool(value)
+    raise BuilderTypeError(where, f"must be True or False, got {_show(value)}")
+
+
 def _str(value: Any, where: str) -> str:
     if isinstance(value, str):
         return value
@@ -1177,8 +1184,10 @@ class Beam:
         fy: float | None = None,
         m: float | None = None,
         layer: LayerName | None = None,
+        constant: bool | None = None,
     ) -> None:
-        """A point load (reference load × load factor): ``loads`` entry of type ``point``.
+        """A point load (reference load × load factor, or a constant dead load): ``loads`` entry
+        of type ``point``.
 
         Parameters
         ----------
@@ -1190,6 +1199,9 @@ class Beam:
             Moment, counter-clockwise [N·mm]; model-file default 0.
         layer : {"steel", "concrete"}, optional
             Loaded layer; model-file default ``"concrete"``.
+        constant : bool, optional
+            True for a dead load: applied in full before the analysis and held while the load
+            factor multiplies the other loads; model-file default False.
 
         Examples
         --------
@@ -1200,7 +1212,8 @@ class Beam:
         """
         loads = self._spec.setdefault("loads", [])
         t = _Table(f"loads[{len(loads)}]", kind="point").need("x", x, _num).add("layer", layer, _str)
-        loads.append(t.add("fx", fx, _num).add("fy", fy, _num).add("m", m, _num).spec)
+        t.add("fx", fx, _num).add("fy", fy, _num).add("m", m, _num).add("constant", constant, _bool)
+        loads.append(t.spec)
 
     def uniform_load(
         self,
@@ -1209,6 +1222,7 @@ class Beam:
         from_: float | None = None,
         to: float | None = None,
         layer: LayerName | None = None,
+        constant: bool | None = None,
     ) -> None:
         """A uniform transverse load [N/mm] over [``from_``, ``to``]: ``loads`` entry of type
         ``uniform`` (consistent nodal loads).
@@ -1223,6 +1237,9 @@ class Beam:
             End [mm]; default the end of the beam.
         layer : {"steel", "concrete"}, optional
             Loaded layer; model-file default ``"concrete"``.
+        constant : bool, optional
+            True for a dead load (self-weight): applied before the analysis and held, as for
+            :meth:`point_load`; model-file default False.
 
         Examples
         --------
@@ -1234,7 +1251,7 @@ class Beam:
         loads = self._spec.setdefault("loads", [])
         t = _Table(f"loads[{len(loads)}]", kind="uniform").need("qy", qy, _num)
         t.add("from", from_, _num).add("to", to, _num).add("layer", layer, _str)
-        loads.append(t.spec)
+        loads.append(t.add("constant", constant, _bool).spec)
 
     # --- discretisation ---------------------------------------------------------------------------
 

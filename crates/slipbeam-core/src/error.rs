@@ -115,6 +115,14 @@ pub enum SolveError {
         /// Iteration.
         iteration: usize,
     },
+    /// The constant (dead) loads could not be applied in full.
+    #[error("applying the constant loads (after {:.1} % of them): {last}", 100.0 * .fraction)]
+    ConstantLoads {
+        /// Fraction of the constant loads in equilibrium.
+        fraction: f64,
+        /// The failure of the last, smallest increment.
+        last: Box<SolveError>,
+    },
     /// Every allowed cut of an increment failed.
     #[error("{last}{}", halving(*.fraction))]
     CutsExhausted {

@@ -912,9 +912,10 @@ steel and stud strengths above the push-out values can explain such reserves, bu
 none of them, so the rule keeps the standard laws: with them the 15 % bound is not met by
 {outside_text}, and no uniform, documented assumption short of tuning closes the gap. A more ductile
 softening law is not a fix either: the crushing localises in one element and the peak becomes
-mesh-dependent. Not modelled: chemical bond (the tests slipped later than the model),
-self-weight (about 14 kN of central load), root fillets (+4 % steel area). {ended}; the ultimate
-is the largest load of the converged path.
+mesh-dependent. Not modelled: chemical bond (the tests slipped later than the model), root
+fillets (+4 % steel area) and self-weight, which takes about 14 kN of the central load's
+capacity: modelling it would lower the predicted jack loads by about 3 % and widen the gap.
+{ended}; the ultimate is the largest load of the converged path.
 
 The rule and its assumptions, the same for all six beams (marked **[assumed]** where the data
 leave a value open):

@@ -259,9 +259,9 @@ Elastic range: w ≤ {f["elastic_limit_mm"]:.2f} mm (first cracking of the refer
   and 2 % at every deflection does not hold for 12 DB elements
   ({100 * f["max_difference"][12]:.2f} %, between the first yield and the knee, where yielding
   spreads from mid-span and the axial strain of each layer varies along an element more than the
-  linear-u element's constant axial strain can follow); it holds for 16. Neither depends on the step size or the reference mesh, and
-  the inputs are fixed by the data file, so these are properties of the paper's element with
-  these inputs, not errors of the model.
+  linear-u element's constant axial strain can follow); it holds for 16. Neither depends on the
+  step size or the reference mesh, and the inputs are fixed by the data file, so these are
+  properties of the paper's element with these inputs, not errors of the model.
 
 {{fig:pi4_coupled}}
 

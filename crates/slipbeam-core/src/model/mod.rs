@@ -44,8 +44,10 @@ pub struct Model {
     pub mesh: Mesh,
     /// Restrained global DOFs, increasing, without repeats.
     pub restrained: Vec<usize>,
-    /// Reference load vector (6 per node) [N, N·mm].
+    /// Reference load vector (6 per node) [N, N·mm]: the loads the load factor multiplies.
     pub load: Vec<f64>,
+    /// Constant (dead) loads (6 per node) [N, N·mm], applied before the analysis; all zero if none.
+    pub constant_load: Vec<f64>,
     /// Axial interpolation.
     pub axial: AxialInterpolation,
     /// Integration rule.
@@ -128,7 +130,8 @@ impl Model {
             section_a,
             section_b,
             connection: layout,
-            load: loads::load_vector(&spec.loads, &mesh),
+            load: loads::load_vector(&spec.loads, &mesh, false),
+            constant_load: loads::load_vector(&spec.loads, &mesh, true),
             mesh,
             restrained,
             axial: spec.element.axial,

@@ -153,6 +153,13 @@ pub(super) fn check(spec: &ModelSpec) -> Vec<Issue> {
     for (i, l) in spec.loads.iter().enumerate() {
         check_load(&mut c, &format!("loads[{i}]"), l, length);
     }
+    if !spec.loads.is_empty() && spec.loads.iter().all(LoadSpec::is_constant) {
+        c.push(
+            "loads",
+            "every load is constant (`constant = true`): at least one must vary with the load factor \
+             (to analyse the dead load alone, give it without `constant`)",
+        );
+    }
     check_mesh(&mut c, &spec.mesh, spec);
     check_integration(&mut c, spec);
     check_analysis(&mut c, &spec.analysis, length);

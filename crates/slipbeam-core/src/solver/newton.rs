@@ -1,5 +1,6 @@
 //! Newton–Raphson for one increment under a path constraint (theory.md §7):
-//! r(u, λ) = λ F_ref − F_int(u) on the free DOFs; each iteration solves K δu_R = r and, when λ is
+//! r(u, λ) = λ F_ref + F_fixed − F_int(u) on the free DOFs (F_fixed: the constant loads once they
+//! are applied, else zero); each iteration solves K δu_R = r and, when λ is
 //! an unknown, K δu_F = F_ref, then δu = δu_R + δλ δu_F with δλ from the constraint:
 //!
 //! * load control: δλ = 0 (λ is set by the caller);
@@ -93,6 +94,7 @@ pub struct Workspace {
     f_int: Vec<f64>,
     r: Vec<f64>,
     du_f: Vec<f64>,
+    fixed: Vec<f64>,
 }
 
 impl Workspace {
@@ -102,7 +104,18 @@ impl Workspace {
             f_int: vec![0.0; n_dofs],
             r: vec![0.0; n_eq],
             du_f: vec![0.0; n_eq],
+            fixed: vec![0.0; n_dofs],
         }
+    }
+
+    /// Sets the load held constant in every later increment, F_fixed (global DOFs).
+    pub fn set_fixed_load(&mut self, f: &[f64]) {
+        self.fixed.copy_from_slice(f);
+    }
+
+    /// The load held constant, F_fixed.
+    pub fn fixed_load(&self) -> &[f64] {
+        &self.fixed
     }
 
     /// Internal forces from the last assembly.
@@ -217,11 +230,12 @@ pub fn solve_increment(
     }
 }
 
-/// Fills `ws.r` with the free part of λF_ref − F_int and returns (‖r‖, reference), weighted.
+/// Fills `ws.r` with the free part of λF_ref + F_fixed − F_int and returns (‖r‖, reference),
+/// weighted.
 fn residual(st: &Structure, ws: &mut Workspace, f_ref: &[f64], lambda: f64) -> (f64, f64) {
     let (mut r2, mut fext2, mut reac2) = (0.0, 0.0, 0.0);
-    for (d, (&fi, &fr)) in ws.f_int.iter().zip(f_ref).enumerate() {
-        let (w, fe) = (st.norm_weight(d), lambda * fr);
+    for (d, ((&fi, &fr), &fc)) in ws.f_int.iter().zip(f_ref).zip(&ws.fixed).enumerate() {
+        let (w, fe) = (st.norm_weight(d), lambda * fr + fc);
         fext2 += (w * fe).powi(2);
         match st.equation(d) {
             Some(q) => {

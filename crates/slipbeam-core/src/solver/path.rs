@@ -16,12 +16,15 @@
 //!   control resumes. A bridge that fails, or more than [`BRIDGE_MAX_INCREMENTS`] bridging
 //!   increments in a run, end the analysis; the results' notes list every bridge. (A cylindrical
 //!   arc length is not used for this: at such a point it follows the elastic unloading branch.)
+//! * Constant (dead) loads come first: load-controlled increments from none to all of them (one
+//!   increment, cut like any other), after which they are held in every residual,
+//!   r = λ F_ref + F_fixed − F_int; that state is stored as the first step, with λ = 0.
 //! * The analysis ends when the target is reached, at `max_steps` (arc length), when λ falls below
 //!   (1 − `stop_at_load_drop`) × its peak, or when an increment cannot be solved even at the
 //!   smallest size: the converged steps are kept in every case, and `Results::ended` says why.
 
 use super::assembly::Structure;
-use super::newton::{solve_increment, Constraint, NewtonSettings, Start, Workspace};
+use super::newton::{solve_increment, Constraint, NewtonSettings, Start, StepReport, Workspace};
 use crate::error::SolveError;
 use crate::model::dofs::index;
 use crate::model::Model;
@@ -163,9 +166,11 @@ impl Run {
     ) -> Result<String, SolveError> {
         let max_cuts = model.analysis.newton().max_cuts;
         let drop = model.analysis.newton().stop_at_load_drop;
+        self.apply_constant_loads(model, st, results)?;
         let (mut size, mut cuts, mut easy) = (1.0_f64, 0_u32, 0_usize);
         let mut dl = 0.0;
-        let mut step = 0;
+        // step numbers in messages are those of the results
+        let mut step = results.steps.len();
         loop {
             // Remaining distance to the target, or None for arc length (no fixed end).
             if let Some(done) = self.finished(model, results.steps.len()) {
@@ -179,7 +184,12 @@ impl Run {
                 Ok(mut report) => {
                     st.commit();
                     report.cuts = cuts;
-                    let f_ext: Vec<f64> = model.load.iter().map(|f| self.lambda * f).collect();
+                    let f_ext: Vec<f64> = model
+                        .load
+                        .iter()
+                        .zip(self.ws.fixed_load())
+                        .map(|(f, fc)| self.lambda * f + fc)
+                        .collect();
                     results.steps.push(StepResult::capture(
                         st,
                         model,
@@ -275,6 +285,89 @@ impl Run {
                 }
             }
         }
+    }
+
+    /// Applies the constant loads (if any) by load-controlled increments of their fraction μ from
+    /// 0 to 1, starting with one increment and cutting on failure like the analysis, then holds
+    /// them (F_fixed) and stores that state as the first step, with λ = 0.
+    fn apply_constant_loads(
+        &mut self,
+        model: &Model,
+        st: &mut Structure,
+        results: &mut Results,
+    ) -> Result<(), SolveError> {
+        if model.constant_load.iter().all(|&f| f == 0.0) {
+            return Ok(());
+        }
+        let max_cuts = model.analysis.newton().max_cuts;
+        let (mut mu, mut size, mut easy, mut increments) = (0.0_f64, 1.0_f64, 0_usize, 0_usize);
+        let mut total = StepReport::default();
+        while mu < 1.0 {
+            let u0 = self.u.clone();
+            let next = if mu + size >= 1.0 - 1e-9 { 1.0 } else { mu + size };
+            self.lambda = next;
+            let start = Start { u: &u0, lambda: mu };
+            let solved = Self::solve(
+                model,
+                st,
+                &mut self.ws,
+                (&mut self.u, &mut self.lambda),
+                self.settings,
+                &start,
+                &model.constant_load,
+                Constraint::Load,
+                1,
+            );
+            match solved {
+                Ok(report) => {
+                    st.commit();
+                    mu = next;
+                    increments += 1;
+                    total.iterations += report.iterations;
+                    total.uzawa += report.uzawa;
+                    total.residuals = report.residuals;
+                    easy = if report.iterations <= EASY_ITERATIONS {
+                        easy + 1
+                    } else {
+                        0
+                    };
+                    if easy >= 3 && size < 1.0 {
+                        size = (size * 1.5).min(1.0);
+                        easy = 0;
+                    }
+                }
+                Err(e) => {
+                    st.revert();
+                    self.u = u0;
+                    if size * 0.5 < 0.5_f64.powi(max_cuts as i32) {
+                        return Err(SolveError::ConstantLoads {
+                            fraction: mu,
+                            last: Box::new(e),
+                        });
+                    }
+                    size *= 0.5;
+                    total.cuts += 1;
+                    easy = 0;
+                }
+            }
+        }
+        self.lambda = 0.0;
+        self.ws.set_fixed_load(&model.constant_load);
+        results.steps.push(StepResult::capture(
+            st,
+            model,
+            0.0,
+            total,
+            &self.u,
+            self.ws.internal_force(),
+            &model.constant_load,
+        ));
+        results.notes.push(format!(
+            "step 1: the constant loads alone (load factor 0), applied in {increments} increment{}; \
+             from there the load factor multiplies the other loads",
+            if increments == 1 { "" } else { "s" }
+        ));
+        Ok(())
     }
 
     /// The desired iterations of adaptive increments in use (an arc-length analysis or a
@@ -410,7 +503,7 @@ impl Run {
         size: f64,
         dl: &mut f64,
         step: usize,
-    ) -> Result<crate::solver::StepReport, SolveError> {
+    ) -> Result<StepReport, SolveError> {
         let start = Start { u: u0, lambda: lambda0 };
         let f = &model.load;
         let bridge = self.bridge.as_ref().map(|b| (b.hinge, b.opening));
@@ -434,7 +527,7 @@ impl Run {
             }
             (AnalysisSpec::ArcLength(s), _) => {
                 if *dl == 0.0 {
-                    *dl = initial_arc(st, f, s.initial_load_factor, step)?;
+                    *dl = initial_arc(st, &self.u, f, s.initial_load_factor, step)?;
                 }
                 Constraint::Arc {
                     dl: *dl,
@@ -443,23 +536,39 @@ impl Run {
                 }
             }
         };
-        // Uzawa loop (theory.md §6.4): λ fixed during Newton, updated λ ← ⟨λ − p g⟩ until the
-        // penetration is within tolerance; material histories restart from the committed state
-        // at every update, the multipliers are committed with the increment.
+        Self::solve(
+            model,
+            st,
+            &mut self.ws,
+            (&mut self.u, &mut self.lambda),
+            self.settings,
+            &start,
+            f,
+            constraint,
+            step,
+        )
+    }
+
+    /// Newton under `constraint` from `start`, inside the Uzawa loop (theory.md §6.4): the
+    /// multipliers fixed during Newton, updated λ ← ⟨λ − p g⟩ until the penetration is within
+    /// tolerance; material histories restart from the committed state at every update, the
+    /// multipliers are committed with the increment.
+    #[allow(clippy::too_many_arguments)]
+    fn solve(
+        model: &Model,
+        st: &mut Structure,
+        ws: &mut Workspace,
+        (u, lambda): (&mut [f64], &mut f64),
+        settings: NewtonSettings,
+        start: &Start<'_>,
+        f: &[f64],
+        constraint: Constraint<'_>,
+        step: usize,
+    ) -> Result<StepReport, SolveError> {
         let uzawa = model.contact.filter(|c| c.method == ContactMethod::AugmentedLagrangian);
         let mut updates = 0;
         loop {
-            let mut report = solve_increment(
-                st,
-                &mut self.ws,
-                &start,
-                &mut self.u,
-                &mut self.lambda,
-                f,
-                constraint,
-                self.settings,
-                step,
-            )?;
+            let mut report = solve_increment(st, ws, start, u, lambda, f, constraint, settings, step)?;
             let pen = st.max_penetration();
             let tension = st.contact_in_tension();
             st.freeze_contact(false);
@@ -497,11 +606,11 @@ fn clamp_to_target(next: f64, target: f64, nominal: f64) -> f64 {
     }
 }
 
-/// Δl = |Δλ₁| ‖K₀⁻¹ F_ref‖ (weighted) at the virgin tangent.
-fn initial_arc(st: &mut Structure, f: &[f64], dlambda: f64, step: usize) -> Result<f64, SolveError> {
-    let u = vec![0.0; f.len()];
+/// Δl = |Δλ₁| ‖K⁻¹ F_ref‖ (weighted) with the tangent of the committed state `u` (the virgin
+/// tangent, or the one under the constant loads).
+fn initial_arc(st: &mut Structure, u: &[f64], f: &[f64], dlambda: f64, step: usize) -> Result<f64, SolveError> {
     let mut fi = vec![0.0; f.len()];
-    st.assemble(&u, &mut fi, true)
+    st.assemble(u, &mut fi, true)
         .map_err(|e| SolveError::Singular { step, detail: e.reason })?;
     st.system.factor().map_err(|e| SolveError::Singular {
         step,

@@ -1,4 +1,5 @@
-//! Loads (reference values, multiplied by the load factor λ of the analysis).
+//! Loads (reference values, multiplied by the load factor λ of the analysis), or constant loads
+//! (`constant = true`: a dead load, applied before the analysis and held while λ varies).
 //!
 //! Signs: forces along the global axes (x to the right, y upward), moments counter-clockwise.
 //! A gravity load is therefore negative: `fy = -100e3` N, `qy = -20` N/mm.
@@ -38,6 +39,10 @@ pub struct PointLoadSpec {
     /// Moment [N·mm], counter-clockwise positive.
     #[serde(default)]
     pub m: f64,
+    /// A constant (dead) load: applied in full before the analysis starts and held while the
+    /// load factor multiplies the other loads (default false).
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub constant: bool,
 }
 
 /// Uniformly distributed transverse load over [from, to].
@@ -55,6 +60,23 @@ pub struct UniformLoadSpec {
     pub layer: LayerName,
     /// Load per unit length [N/mm], positive upward.
     pub qy: f64,
+    /// A constant (dead) load, as for point loads (default false).
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub constant: bool,
+}
+
+impl LoadSpec {
+    /// True for a constant (dead) load.
+    pub fn is_constant(&self) -> bool {
+        match self {
+            Self::Point(p) => p.constant,
+            Self::Uniform(u) => u.constant,
+        }
+    }
+}
+
+fn is_false(b: &bool) -> bool {
+    !*b
 }
 
 fn concrete() -> LayerName {
