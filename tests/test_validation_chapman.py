@@ -4,8 +4,8 @@ against the rigid-plastic load by hand (EN 1994-1-1 stress blocks), and the mean
 of the ultimate load reported.
 
 Not asserted here: the issue's bound of 15 % on every ultimate load, which this rule does not meet
-(it under-predicts by 11–32 %; docs/validation.md shows why: the tests exceeded the rigid-plastic
-load by 15–39 %)."""
+(it under-predicts by 14–35 %; docs/validation.md shows why: the tests exceeded the rigid-plastic
+load by 19–45 %)."""
 
 import math
 from dataclasses import replace
@@ -46,7 +46,7 @@ def test_peak_is_the_rigid_plastic_load(rows):
 def test_rigid_plastic_load_by_hand():
     """Without bars and with the neutral axis in the slab (EN 1994-1-1 §6.2.1.2):
     x = A_a f_y/(0.85 f_c b), M_pl = A_a f_y (d/2 + h_c − x/2), P = 4 M_pl/L."""
-    rule = replace(chapman.RULE, include_rebar=False)
+    rule = replace(chapman.RULE, include_rebar=False, self_weight=False)
     g = chapman.geometry()
     for beam in chapman.BEAMS:
         m = chapman.materials(beam)
@@ -62,11 +62,28 @@ def test_rigid_plastic_load_by_hand():
     assert chapman.rigid_plastic_load("A1", rule)["load"] == pytest.approx(358.7e3, rel=1e-3)
 
 
+def test_rigid_plastic_self_weight_comes_off_the_jack_load():
+    """A uniform q over the whole length with overhangs a: the mid-span moment of q is
+    q L²/8 − q a²/2, so the jack load at the mechanism falls by 4/L of it."""
+    g = chapman.geometry()
+    slab_q = 24e-6 * g["slab_width"] * g["slab_depth"]  # 24 kN/m³ on 1219.2 × 152.4 mm
+    steel_q = 77e-6 * (2 * g["bf"] * g["tf"] + (g["d"] - 2 * g["tf"]) * g["tw"])
+    assert slab_q == pytest.approx(4.459, rel=1e-3)
+    q, a, span = slab_q + steel_q, 12 * 25.4, g["span"]
+    with_sw = chapman.rigid_plastic_load("A1")
+    without = chapman.rigid_plastic_load("A1", replace(chapman.RULE, self_weight=False))
+    assert without["load"] - with_sw["load"] == pytest.approx(
+        4 / span * (q * span**2 / 8 - q * a * a / 2), rel=1e-9
+    )
+    assert 13e3 < without["load"] - with_sw["load"] < 14e3  # ≈ 1.4 tons
+
+
 def test_rigid_plastic_bars_add_their_couple():
     """Top bars above and bottom bars below the neutral axis of A1 (f_y,bar A = 475 kN each)
     leave x unchanged and add the couple f_y,bar A × (bar lever arm) to M_pl."""
     with_bars = chapman.rigid_plastic_load("A1")
     without = chapman.rigid_plastic_load("A1", replace(chapman.RULE, include_rebar=False))
+    assert with_bars["dead_moment"] == without["dead_moment"]
     area = chapman.rebar_layer_area("A1")
     lever = chapman.geometry()["slab_depth"] - 2 * chapman.RULE.bar_cover_in * chapman.INCH
     assert with_bars["neutral_axis"] == pytest.approx(without["neutral_axis"], rel=1e-9)

@@ -21,11 +21,14 @@ Geometry and loading
   beyond the supports act). **[assumed]**: the supports are symmetric about mid-span (the json gives
   the span and the overall length only).
 * The load is a uniform load on the slab over 9 in centred at mid-span (the thesis spread the jack
-  load over the 9 in plate length), 1 N in total, so the load factor is the load in N. Self-weight
-  is **not** modelled (every load of the program is proportional to the load factor): the
-  self-weight moment at mid-span (≈ 19 kN·m) equals that of a central load of ≈ 14 kN (1.4 t),
-  which the test jack did not have to supply. **[assumed]**: the self-weight was carried before
-  the deflection readings were zeroed.
+  load over the 9 in plate length), 1 N in total, so the load factor is the jack load in N.
+* Self-weight as constant (dead) loads over the whole length, applied before the jack load: the
+  slab at **[assumed]** 24 kN/m³ (4.46 N/mm) and the steel at 77 kN/m³ over the modelled
+  section (0.62 N/mm). Its mid-span moment (≈ 19 kN·m) is that of a central load of ≈ 14 kN
+  (1.4 t) that the jack did not have to supply. **[assumed]**: the composite beam carried it
+  (propped construction; the plastic capacity does not depend on it), and the deflection and
+  slip readings were zeroed under it, so the predicted ones are measured from the dead-load
+  state.
 
 Steel beam
 
@@ -85,13 +88,14 @@ full-interaction calculation (75 of 711 × 10⁻⁴ in for A1), is not in the mo
 What the rule gives (``python -m slipbeam.validation.chapman`` prints the numbers)
 ---------------------------------------------------------------------------------
 The deflections at 5 and 20 tons agree within about 10 %. The ultimate loads are
-**under-predicted** by 11–32 %: the model's peak comes when the slab crushes at mid-span (top
+**under-predicted** by 14–35 %: the model's peak comes when the slab crushes at mid-span (top
 fibre ≈ 3 ‰, deflection 21–30 mm), before the steel strain-hardens, so f_u, E_sh and ε_sh do not
-matter. :func:`rigid_plastic_load` checks the peaks by hand (EN 1994-1-1 stress blocks): they are
-0.91–1.02 times the rigid-plastic load P_pl, while the tests reached 1.15–1.39 P_pl.
-:func:`ductility_study` reruns the beams with a concrete that never softens: A1–A4 reach their
-test loads only at top-fibre strains of 0.7–1.7 %, far beyond unconfined concrete, and A5, A6 not
-at all by 120 mm (they have the fewest studs: connection degrees 1.42 and 1.01). A softening law more ductile
+matter. :func:`rigid_plastic_load` checks the peaks by hand (EN 1994-1-1 stress blocks, the
+self-weight deducted): they are 0.91–1.02 times the rigid-plastic jack load P_pl, while the tests
+reached 1.19–1.45 P_pl. :func:`ductility_study` reruns the beams with a concrete that never
+softens: A1–A4 reach their test loads only at top-fibre strains of 0.7–1.7 %, far beyond
+unconfined concrete, and A5, A6 not at all by 120 mm (they have the fewest studs: connection
+degrees 1.42 and 1.01). A softening law more ductile
 than EN 1992-1-1's localises in one element (the slab kinks and lifts off the steel next to the
 load) and gives mesh-dependent peaks, so no such law is part of the rule.
 
@@ -149,6 +153,9 @@ class Rule:
     support_offset_in: float = 12.0
     load_length_in: float = 9.0
     point_load: bool = False
+    self_weight: bool = True
+    concrete_unit_weight_n_mm3: float = 24e-6
+    steel_unit_weight_n_mm3: float = 77e-6
     # steel beam
     fillet_r_mm: float = 0.0
     eps_sh_over_eps_y: float = 10.0
@@ -256,6 +263,17 @@ def geometry() -> dict[str, float]:
     }
 
 
+def self_weight(rule: Rule = RULE) -> tuple[float, float]:
+    """Self-weight per unit length [N/mm] of the slab and of the steel (the idealised section of
+    :func:`geometry`), from the rule's unit weights [N/mm³]."""
+    g = geometry()
+    steel_area = 2 * g["bf"] * g["tf"] + (g["d"] - 2 * g["tf"]) * g["tw"]
+    return (
+        rule.concrete_unit_weight_n_mm3 * g["slab_width"] * g["slab_depth"],
+        rule.steel_unit_weight_n_mm3 * steel_area,
+    )
+
+
 def spec(beam: str, rule: Rule = RULE) -> dict[str, Any]:
     """The model of one beam as a dict for :meth:`slipbeam.Model.from_dict`.
 
@@ -343,7 +361,19 @@ def spec(beam: str, rule: Rule = RULE) -> dict[str, Any]:
         f"Ollgaard studs D_u = {stud_strength(rule) / 1e3:.1f} kN (push-out mean), "
         f"k_v = {rule.kv_n_per_mm / 1e3:.0f} kN/mm, V_u = {vu / 1e3:.0f} kN (ACI pull-out, d_h = "
         f"{rule.head_diameter_in} in), symmetric supports {rule.support_offset_in} in from the ends"
+        + (
+            f", self-weight as dead load (slab {rule.concrete_unit_weight_n_mm3 * 1e6:g} kN/m³)"
+            if rule.self_weight
+            else ", no self-weight"
+        )
     )
+    loads = [load]
+    if rule.self_weight:
+        slab_q, steel_q = self_weight(rule)
+        loads += [
+            {"type": "uniform", "layer": "concrete", "qy": -slab_q, "constant": True},
+            {"type": "uniform", "layer": "steel", "qy": -steel_q, "constant": True},
+        ]
     model: dict[str, Any] = {
         "title": title,
         "beam": {"spans": [length]},
@@ -385,7 +415,7 @@ def spec(beam: str, rule: Rule = RULE) -> dict[str, Any]:
             {"x": offset, "layer": "steel", "type": "pin"},
             {"x": length - offset, "layer": "steel", "type": "roller"},
         ],
-        "loads": [load],
+        "loads": loads,
         "mesh": {"element_length": rule.element_length_mm},
         "element": {
             "axial": "quadratic",
@@ -466,19 +496,28 @@ def predict(beam: str, rule: Rule = RULE) -> dict[str, Any]:
     seconds = time.perf_counter() - t0
     if r.n_steps == 0:
         raise RuntimeError(f"{beam}: no converged step: {r.stopped}")
-    load = np.concatenate([[0.0], r.load_factor])
-    defl = np.concatenate([[0.0], [r.deflection(mid, s, layer="steel") for s in range(r.n_steps)]])
-    k = int(np.argmax(r.load_factor))
+    w = np.array([r.deflection(mid, s, layer="steel") for s in range(r.n_steps)])
     i_sup = int(np.argmin(np.abs(r.x - rule.support_offset_in * INCH)))
-    end_slip = np.array([abs(r.node_values("slip", s)[0]) for s in range(r.n_steps)])
-    slipped = np.nonzero(end_slip > 1e-4 * INCH)[0]
+    slip = np.array([r.node_values("slip", s) for s in range(r.n_steps)])
+    if rule.self_weight:
+        # step 1 is the dead-load state (load factor 0): the readings are zeroed there
+        load, defl = r.load_factor.copy(), w - w[0]
+        slip = slip - slip[0]
+    else:
+        load, defl = np.concatenate([[0.0], r.load_factor]), np.concatenate([[0.0], w])
+    # the jack-load steps (after the dead-load state) and the peak among them
+    first = 1 if rule.self_weight else 0
+    k = first + int(np.argmax(r.load_factor[first:]))
+    at_peak = k + 1 - first  # index of the peak in `load` and `defl`
+    end_slip = np.abs(slip[:, 0])
+    slipped = np.nonzero(end_slip[first:] > 1e-4 * INCH)[0] + first
     return {
         "ultimate": float(r.load_factor[k]),
-        "deflection_at_peak": float(defl[k + 1]),
+        "deflection_at_peak": float(defl[at_peak]),
         "deflection_5t": _rising_interp(load, defl, LOAD_5T),
         "deflection_20t": _rising_interp(load, defl, LOAD_20T),
         "end_slip_ultimate": float(end_slip[k]),
-        "support_slip_ultimate": float(abs(r.node_values("slip", k)[i_sup])),
+        "support_slip_ultimate": float(abs(slip[k, i_sup])),
         "first_end_slip_load": float(r.load_factor[slipped[0]]) if slipped.size else None,
         "max_penetration": float(np.max(r.max_penetration[: k + 1])),
         "max_penetration_path": float(np.max(r.max_penetration)),
@@ -534,13 +573,17 @@ def rigid_plastic_load(beam: str, rule: Rule = RULE) -> dict[str, float]:
     forces (bisection); M_pl is the moment of the blocks. Connection degree η = (studs between a
     slab end and mid-span) × D_u / (slab compression force); for η < 1 the linear interpolation
     M = M_pl,a + η (M_pl − M_pl,a) of EN 1994-1-1 §6.2.1.3(5), with M_pl,a = f_y W_pl,a of the
-    steel. P_pl = 4 M / L with L the span between the supports (216 in).
+    steel. With the rule's self-weight q (slab and steel, over the whole length, overhangs a
+    beyond the supports) the mechanism gives the central (jack) load
+    P_pl = 4 (M − q L²/8 + q a²/2) / L, with L the span between the supports (216 in); without
+    it, P_pl = 4 M / L.
 
     Returns
     -------
     dict
-        ``load`` [N], ``moment`` [N·mm], ``neutral_axis`` [mm below the slab top], ``eta`` (η, not
-        capped) and ``slab_force`` [N].
+        ``load`` [N] (the jack load), ``moment`` [N·mm], ``neutral_axis`` [mm below the slab top],
+        ``eta`` (η, not capped), ``slab_force`` [N] and ``dead_moment`` [N·mm] (of the
+        self-weight at mid-span).
     """
     g = geometry()
     m = materials(beam, rule)
@@ -585,7 +628,17 @@ def rigid_plastic_load(beam: str, rule: Rule = RULE) -> dict[str, float]:
     if eta < 1.0:
         w_pl = bf * tf * (d - tf) + tw * (d - 2.0 * tf) ** 2 / 4.0
         m_pl = fy * w_pl + eta * (m_pl - fy * w_pl)
-    return {"load": 4.0 * m_pl / g["span"], "moment": m_pl, "neutral_axis": z, "eta": eta, "slab_force": slab}
+    q = sum(self_weight(rule)) if rule.self_weight else 0.0
+    a = rule.support_offset_in * INCH
+    m_dead = q * g["span"] ** 2 / 8.0 - q * a * a / 2.0
+    return {
+        "load": 4.0 * (m_pl - m_dead) / g["span"],
+        "moment": m_pl,
+        "neutral_axis": z,
+        "eta": eta,
+        "slab_force": slab,
+        "dead_moment": m_dead,
+    }
 
 
 #: Top-fibre strains of the concrete-ductility study (:func:`ductility_study`).
@@ -627,16 +680,18 @@ def ductility_study(
         mask = r.fiber_layout("concrete")["concrete"]
         top = np.array([-r.fiber_values("concrete", "strain", s)[:, mask].min() for s in range(r.n_steps)])
         mid = model["analysis"]["control"]["x"]
+        # deflections from the dead-load state (step 1) when there is self-weight
+        w0 = r.deflection(mid, 0, layer="steel") if RULE.self_weight else 0.0
         row: dict[str, Any] = {"completed": r.completed, "stopped": r.stopped, "loads": [], "deflections": []}
         for eps in strains:
             hit = np.nonzero(top >= eps)[0]
             row["loads"].append(float(r.load_factor[hit[0]]) if hit.size else None)
-            w = float(r.deflection(mid, int(hit[0]), layer="steel")) if hit.size else None
+            w = float(r.deflection(mid, int(hit[0]), layer="steel")) - w0 if hit.size else None
             row["deflections"].append(w)
         reach = np.nonzero(r.load_factor >= measured(b)["ultimate"])[0]
         row["test_load_at"] = (
             {
-                "deflection": float(r.deflection(mid, int(reach[0]), layer="steel")),
+                "deflection": float(r.deflection(mid, int(reach[0]), layer="steel")) - w0,
                 "strain": float(top[reach[0]]),
             }
             if reach.size
@@ -666,6 +721,7 @@ VARIATIONS: tuple[tuple[str, dict[str, Any]], ...] = (
     ("bars f_y = 300 MPa", {"bar_fy_mpa": 300.0}),
     ("fillets r = 0.79 in (A = 12.94 in2)", {"fillet_r_mm": 0.79 * INCH}),
     ("concrete eps_c1 = 2.5 permille", {"eps_c1": 2.5e-3}),
+    ("no self-weight", {"self_weight": False}),
 )
 
 
@@ -895,10 +951,10 @@ deformation of the steel, about a tenth of the 5 t deflection by the thesis). Th
 are {low} by {err_lo:.0f}–{err_hi:.0f} %: in the model the slab crushes at mid-span (EN 1992-1-1 law,
 ε_cu1 = 3.5 ‰) before the steel strain-hardens, so f_u, E_sh and ε_sh hardly matter and the peak is
 the rigid-plastic load of the section. The hand check below (EN 1994-1-1 stress blocks, 0.85 f_c,
-flange f_y over the whole idealised I, the bars at f_y; independent of the program) gives
-P_pl = {pl_lo:.0f}–{pl_hi:.0f} kN: the model's peaks are {mod_lo:.2f}–{mod_hi:.2f} P_pl (below 1 where
-slip and the crushing limit cut the plastic redistribution), while the tests reached
-{test_lo:.2f}–{test_hi:.2f} P_pl.
+flange f_y over the whole idealised I, the bars at f_y, the self-weight's moment deducted;
+independent of the program) gives jack loads P_pl = {pl_lo:.0f}–{pl_hi:.0f} kN: the model's peaks
+are {mod_lo:.2f}–{mod_hi:.2f} P_pl (below 1 where slip and the crushing limit cut the plastic
+redistribution), while the tests reached {test_lo:.2f}–{test_hi:.2f} P_pl.
 
 {plastic_table}
 To reach the tests' loads the slab concrete must hold its strength far beyond 3.5 ‰. The probe
@@ -912,9 +968,9 @@ steel and stud strengths above the push-out values can explain such reserves, bu
 none of them, so the rule keeps the standard laws: with them the 15 % bound is not met by
 {outside_text}, and no uniform, documented assumption short of tuning closes the gap. A more ductile
 softening law is not a fix either: the crushing localises in one element and the peak becomes
-mesh-dependent. Not modelled: chemical bond (the tests slipped later than the model), root
-fillets (+4 % steel area) and self-weight, which takes about 14 kN of the central load's
-capacity: modelling it would lower the predicted jack loads by about 3 % and widen the gap.
+mesh-dependent. The self-weight (modelled) takes about 14 kN of the jack load's capacity; without
+it the errors would be about 3 % smaller (the sensitivity study). Not modelled: chemical bond
+(the tests slipped later than the model) and root fillets (+4 % steel area).
 {ended}; the ultimate is the largest load of the converged path.
 
 The rule and its assumptions, the same for all six beams (marked **[assumed]** where the data
