@@ -78,7 +78,8 @@ class Results:
         self._raw = raw
         self.spec: dict[str, Any] | None = spec
         self.title: str = raw["title"]
-        #: Values derived from the input (e.g. stud strengths), one sentence each.
+        #: Notes, one sentence each: values derived from the input (e.g. stud strengths), the
+        #: constant-load stage and the snap-back bridges of the path.
         self.notes: list[str] = list(raw["notes"])
         self.x: np.ndarray = raw["node_x"]
         self.elements: np.ndarray = raw["elements"].astype(int)
@@ -796,7 +797,7 @@ class Results:
     def summary(self) -> str:
         """A short text summary of the last converged step."""
         lines = [self.title or "slipbeam results"]
-        lines += [f"derived: {n}" for n in self.notes]
+        lines += [f"note: {n}" for n in self.notes]
         if self.n_steps == 0:
             lines.append(f"no converged step: {self.stopped}")
             return "\n".join(lines)

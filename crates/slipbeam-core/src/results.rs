@@ -317,7 +317,8 @@ pub struct Results {
     pub fibers_b: Vec<FiberInfo>,
     /// Integration points per element.
     pub points_per_element: usize,
-    /// Values derived from the input (e.g. stud strengths), one sentence each.
+    /// Notes, one sentence each: values derived from the input (e.g. stud strengths), the
+    /// constant-load stage and the snap-back bridges of the path.
     pub notes: Vec<String>,
 }
 
