@@ -325,6 +325,9 @@ def test_cuts_exhausted_stops_at_the_peak_load():
     r = run("cuts_exhausted")
     failing = float(re.search(r"\(load factor ([0-9.e+-]+)\)", r.stopped or "").group(1))
     assert r.load_factor[-1] < failing < PEAK_TARGET
+    # beyond the peak the load the beam cannot carry is the out-of-balance force: at the load
+    assert "largest residual at v of the concrete layer at x = 2000 mm" in r.stopped
+    assert "largest correction at v of the" in r.stopped
     passing = slipbeam.Model.from_dict(
         peak_spec(
             {

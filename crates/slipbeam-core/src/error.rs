@@ -80,7 +80,8 @@ pub enum SolveError {
     #[error(
         "step {step} (load factor {load_factor:.6}) did not converge in {iterations} iterations: \
          {} (residual {residual:.3e} N, tolerance {tolerance:.3e} N; last correction \
-         {correction:.3e} of the increment, tolerance {correction_tolerance:.1e})",
+         {correction:.3e} of the increment, tolerance {correction_tolerance:.1e}; largest residual \
+         at {residual_at}, largest correction at {correction_at})",
         unmet(*.residual, *.tolerance, *.correction, *.correction_tolerance)
     )]
     NotConverged {
@@ -98,6 +99,10 @@ pub enum SolveError {
         correction: f64,
         /// Its tolerance.
         correction_tolerance: f64,
+        /// The DOF with the largest (weighted) residual, in words.
+        residual_at: String,
+        /// The DOF with the largest (weighted) last correction, in words.
+        correction_at: String,
     },
     /// The tangent stiffness could not be factorised.
     #[error("step {step}: the tangent stiffness is singular ({detail})")]

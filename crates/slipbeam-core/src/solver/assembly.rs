@@ -162,7 +162,9 @@ impl Structure {
         match self.eq.iter().position(|&e| e == q) {
             Some(d) => {
                 let (node, layer, dof) = describe(d);
-                format!("{dof:?} of the {layer:?} layer at x = {} mm", self.node_x[node]).to_lowercase()
+                // positions to 0.001 mm: 4833.333 rather than 4833.333333333333
+                let x = (self.node_x[node] * 1000.0).round() / 1000.0;
+                format!("{dof:?} of the {layer:?} layer at x = {x} mm").to_lowercase()
             }
             None => format!("equation {q}"),
         }

@@ -149,6 +149,8 @@ pub fn solve_increment(
 ) -> Result<StepReport, SolveError> {
     let mut report = StepReport::default();
     let mut last_du = f64::INFINITY;
+    // equation of the largest weighted component of the last correction
+    let mut largest_correction = None;
     let mut previous_norm = f64::INFINITY;
     let mut it = 0;
     loop {
@@ -181,6 +183,11 @@ pub fn solve_increment(
         }
         previous_norm = norm;
         if it == settings.max_iterations {
+            let largest_residual = (0..ws.f_int.len())
+                .filter_map(|d| st.equation(d).map(|q| (q, (ws.r[q] * st.norm_weight(d)).abs())))
+                .max_by(|a, b| a.1.total_cmp(&b.1))
+                .map(|(q, _)| q);
+            let words = |q: Option<usize>| q.map_or_else(|| "no DOF".to_string(), |q| st.describe_equation(q));
             return Err(SolveError::NotConverged {
                 step,
                 load_factor: *lambda,
@@ -189,6 +196,8 @@ pub fn solve_increment(
                 tolerance: settings.tolerance * reference,
                 correction: last_du / total.max(f64::MIN_POSITIVE),
                 correction_tolerance: settings.displacement_tolerance,
+                residual_at: words(largest_residual),
+                correction_at: words(largest_correction),
             });
         }
         if it == FREEZE_CONTACT_AFTER {
@@ -211,6 +220,7 @@ pub fn solve_increment(
             }
         };
         let mut du2 = 0.0;
+        let mut du_max = -1.0;
         for (d, ud) in u.iter_mut().enumerate() {
             if let Some(q) = st.equation(d) {
                 let du = ws.r[q]
@@ -221,7 +231,11 @@ pub fn solve_increment(
                             ws.du_f[q]
                         };
                 *ud += du;
-                du2 += (du / st.norm_weight(d)).powi(2);
+                let weighted = (du / st.norm_weight(d)).abs();
+                du2 += weighted * weighted;
+                if weighted > du_max {
+                    (du_max, largest_correction) = (weighted, Some(q));
+                }
             }
         }
         *lambda += dlambda;
