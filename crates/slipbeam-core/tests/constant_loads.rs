@@ -10,40 +10,20 @@
 //! * every load constant: refused before solving, naming `loads`.
 
 mod common;
-use common::nonlinear::{peak, run_any};
-use common::{layers_toml, newmark_beam, rel, L};
+use common::nonlinear::{peak, run_any, vertical_reaction};
+use common::{newmark_beam, newmark_toml, rel, Load, L};
 use slipbeam_core::spec::ModelSpec;
 
+/// The Newmark beam (locking-free element, 5 Lobatto points) with its 20 N/mm as a dead load and
+/// a 1 N live load at mid-span; `analysis` is the body of the `[analysis]` table.
 fn newmark_dead_and_live(analysis: &str, n: usize) -> String {
-    let layers = layers_toml(100.0, 1.0e6);
-    format!(
-        r#"[beam]
-spans = [{L}]
-{layers}
-[[supports]]
-x = 0.0
-layer = "steel"
-type = "pin"
-[[supports]]
-x = {L}
-layer = "steel"
-type = "roller"
-[[loads]]
-type = "uniform"
-qy = -20.0
-constant = true
-[[loads]]
-type = "point"
-x = 2500.0
-fy = -1.0
-[mesh]
-elements_per_span = {n}
-[element]
-axial = "quadratic"
-[analysis]
-{analysis}
-"#
-    )
+    let dead_then_live = "qy = -20\nconstant = true\n[[loads]]\ntype = \"point\"\nx = 2500.0\nfy = -1.0\n";
+    let text = newmark_toml(100.0, 1.0e6, n, "quadratic", "gauss_lobatto", 5, Load::Uniform(20.0));
+    assert!(
+        text.contains("qy = -20\n"),
+        "the uniform load line of newmark_toml changed"
+    );
+    text.replace("qy = -20\n", dead_then_live) + "[analysis]\n" + analysis + "\n"
 }
 
 #[test]
@@ -70,13 +50,7 @@ fn a_dead_load_then_a_live_load_superpose_in_the_elastic_range() {
     assert!(rel(dead, wq) < 1e-4, "{dead} vs {wq}");
     assert!(rel(total, wq + wp) < 1e-4, "{total} vs {}", wq + wp);
     for (k, s) in r.steps.iter().enumerate() {
-        let vertical: f64 = r
-            .restraints
-            .iter()
-            .zip(&s.reactions)
-            .filter(|(d, _)| d.dof == slipbeam_core::spec::DofName::V)
-            .map(|(_, v)| v)
-            .sum();
+        let vertical = vertical_reaction(&r, k);
         let applied = s.load_factor + 20.0 * L;
         assert!(rel(vertical, applied) < 1e-9, "step {k}: {vertical} vs {applied}");
     }

@@ -10,7 +10,7 @@
 //!
 
 mod common;
-use common::nonlinear::{disp_control, run_any, simply_supported};
+use common::nonlinear::{disp_control, run_any, simply_supported, vertical_reaction};
 use slipbeam_core::spec::ModelSpec;
 use slipbeam_core::Results;
 
@@ -246,14 +246,8 @@ fn displacement_control_bridges_a_local_snap_back() {
         w[n..].windows(2).any(|p| p[1] < p[0]),
         "the deflection never fell back: no snap-back was bridged"
     );
-    for s in &bridged.steps {
-        let vertical: f64 = bridged
-            .restraints
-            .iter()
-            .zip(&s.reactions)
-            .filter(|(r, _)| r.dof == slipbeam_core::spec::DofName::V)
-            .map(|(_, v)| v)
-            .sum();
+    for (k, s) in bridged.steps.iter().enumerate() {
+        let vertical = vertical_reaction(&bridged, k);
         assert!(
             (vertical / s.load_factor - 1.0).abs() < 1e-6,
             "{vertical} vs {}",

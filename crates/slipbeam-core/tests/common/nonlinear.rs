@@ -59,6 +59,16 @@ pub fn peak(r: &Results) -> f64 {
     r.steps.iter().map(|s| s.load_factor).fold(0.0, f64::max)
 }
 
+/// Sum of the vertical (v) reactions of step `s` [N], positive upward.
+pub fn vertical_reaction(r: &Results, s: usize) -> f64 {
+    r.restraints
+        .iter()
+        .zip(&r.steps[s].reactions)
+        .filter(|(d, _)| d.dof == slipbeam_core::spec::DofName::V)
+        .map(|(_, v)| v)
+        .sum()
+}
+
 /// IPE400 (bilinear f_y = 240, E_h = 0.005 E) and an 800 × 100 slab (EC2 f_cm = 35, 10 layers)
 /// with a 628 mm² bar layer 25 mm above and below its axis.
 pub fn fibre_sections() -> (Section, Section) {
