@@ -46,12 +46,12 @@ def test_run_writes_all_outputs(tmp_path):
     assert leftovers == []
 
 
-def test_rerun_replaces_previous_output(tmp_path):
+def test_rerun_with_force_replaces_the_previous_output(tmp_path):
     out = tmp_path / "out"
-    (out).mkdir()
-    (out / "stale.csv").write_text("old")
-    assert slipbeam("run", "examples/newmark.toml", "-o", str(out), "--format", "json", "-q").returncode == 0
-    assert not (out / "stale.csv").exists()
+    assert slipbeam("run", "examples/newmark.toml", "-o", str(out), "-q").returncode == 0
+    assert (out / "nodes.csv").exists()
+    p = slipbeam("run", "examples/newmark.toml", "-o", str(out), "--format", "json", "-q", "--force")
+    assert p.returncode == 0, p.stderr
     assert (out / "results.json").exists() and not (out / "nodes.csv").exists()
 
 
@@ -82,7 +82,7 @@ def test_unwritable_output_is_a_clean_error(tmp_path):
     blocker = tmp_path / "file"
     blocker.write_text("x")
     p = slipbeam("run", "examples/newmark.toml", "-o", str(blocker / "sub"))
-    assert p.returncode == 4 and "error: cannot write" in p.stderr and "Traceback" not in p.stderr
+    assert p.returncode == 4 and "error: cannot create" in p.stderr and "Traceback" not in p.stderr
 
 
 @pytest.mark.parametrize("path", BAD, ids=[p.stem for p in BAD])

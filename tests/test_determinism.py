@@ -16,7 +16,9 @@ MODEL = ROOT / "examples" / "pi4.toml"  # fibre sections, contact with Uzawa upd
 
 
 def digest(folder: Path) -> dict[str, str]:
-    return {f.name: hashlib.sha256(f.read_bytes()).hexdigest() for f in sorted(folder.iterdir())}
+    """Hashes of the result files (not of the output marker, which holds the writer's pid)."""
+    files = (f for f in sorted(folder.iterdir()) if f.name != ".slipbeam-output.json")
+    return {f.name: hashlib.sha256(f.read_bytes()).hexdigest() for f in files}
 
 
 def test_two_runs_in_one_process_are_bit_identical() -> None:

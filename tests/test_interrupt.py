@@ -31,9 +31,9 @@ def long_model(tmp_path: Path) -> Path:
     return path
 
 
-def start(model: Path, out: Path) -> subprocess.Popen[str]:
+def start(model: Path, out: Path, *extra: str) -> subprocess.Popen[str]:
     return subprocess.Popen(
-        [sys.executable, "-m", "slipbeam", "run", str(model), "-o", str(out)],
+        [sys.executable, "-m", "slipbeam", "run", str(model), "-o", str(out), *extra],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
@@ -106,7 +106,7 @@ def test_a_killed_run_leaves_the_previous_output_complete(tmp_path: Path) -> Non
     )
     assert first.returncode == 0, first.stderr
     before = {f.name: f.read_bytes() for f in out.iterdir()}
-    p = start(long_model(tmp_path), out)
+    p = start(long_model(tmp_path), out, "--force")
     wait_until_stepping(p, out)
     p.kill()
     p.communicate(timeout=60)

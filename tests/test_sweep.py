@@ -420,12 +420,12 @@ names = ["peak_load", "deflection_at_peak", "slip_at_load:40e3", "completed", "s
 def test_cli_writes_the_documented_files(tmp_path):
     path = write_sweep(tmp_path, good_sweep_text())
     out = tmp_path / "out"
-    (out).mkdir()
-    (out / "stale.txt").write_text("old")
+    (out).mkdir()  # an empty folder is filled
     res = CliRunner().invoke(sweep_command, [str(path), "-o", str(out), "--workers", "2"])
     assert res.exit_code == 0, res.output
     assert "6 runs: 6 completed, 0 stopped, 0 failed" in res.stdout
-    assert sorted(p.name for p in out.iterdir()) == ["failed.csv", "runs.parquet", "sweep.json"]
+    files = sorted(p.name for p in out.iterdir())
+    assert files == [".slipbeam-output.json", "failed.csv", "runs.parquet", "sweep.json"]
     assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []  # no temporary folder
     api = run_sweep(Sweep.from_file(path), backend="serial")
     pq = pytest.importorskip("pyarrow.parquet")
@@ -440,7 +440,8 @@ def test_cli_writes_the_documented_files(tmp_path):
     failed = list(csv.DictReader((out / "failed.csv").open()))
     assert failed == []
     # CSV: the same values (floats round-trip), empty cells for missing values
-    res = CliRunner().invoke(sweep_command, [str(path), "-o", str(out), "--format", "csv", "-q"])
+    args = [str(path), "-o", str(out), "--format", "csv", "-q", "--force"]
+    res = CliRunner().invoke(sweep_command, args)
     assert res.exit_code == 0 and res.output == ""
     rows = list(csv.DictReader((out / "runs.csv").open()))
     assert [float(r["deflection_at_peak"]) for r in rows] == [r["deflection_at_peak"] for r in api.rows]

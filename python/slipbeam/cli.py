@@ -22,6 +22,7 @@ from typing import Any
 import click
 
 from slipbeam import _core
+from slipbeam import outdir as _outdir
 from slipbeam.model import Model
 from slipbeam.output import write_results
 from slipbeam.results import Results
@@ -92,7 +93,8 @@ def main() -> None:
 
 @main.command(epilog=EPILOG)
 @click.argument("model", type=click.Path(dir_okay=False))
-@click.option("-o", "--output", "outdir", type=click.Path(file_okay=False), help="Folder for the results.")
+@click.option("-o", "--output", "outdir", type=click.Path(), help="Folder for the results (new or empty).")
+@click.option("--force", is_flag=True, help="Replace a previous slipbeam output (never other files).")
 @click.option(
     "--format",
     "fmt",
@@ -103,8 +105,12 @@ def main() -> None:
 )
 @click.option("--plot", is_flag=True, help="Also write the standard figures (PNG) into OUTPUT/figures.")
 @click.option("-q", "--quiet", is_flag=True, help="Print nothing but errors (no progress bar, no summary).")
-def run(model: str, outdir: str | None, fmt: str, plot: bool, quiet: bool) -> None:
+def run(model: str, outdir: str | None, force: bool, fmt: str, plot: bool, quiet: bool) -> None:
     """Run MODEL (.toml or .json) and write the results to OUTPUT.
+
+    OUTPUT must be a new or empty folder; a previous slipbeam output is replaced with --force;
+    any other folder, a file or a device is refused before the analysis starts (slipbeam never
+    deletes files it did not write).
 
     A progress bar on stderr shows the steps, the load factor and the Newton iterations.
     Ctrl-C (or SIGTERM) stops the run at the next step boundary: the converged steps are
@@ -112,34 +118,30 @@ def run(model: str, outdir: str | None, fmt: str, plot: bool, quiet: bool) -> No
     """
     if plot and outdir is None:
         _fail("--plot needs an output folder", "add -o OUTPUT", EXIT_USAGE)
+    if outdir is not None:
+        _check_output(outdir, "run", force)
     m = _load(model)
     previous = signal.signal(signal.SIGTERM, _terminate) if _main_thread() else None
     # a process started in the background inherits SIGINT ignored; Ctrl-C sent to it must still
     # stop the run at a step boundary
     previous_int = signal.signal(signal.SIGINT, signal.default_int_handler) if _main_thread() else None
     try:
-        results = _run_with_progress(m, quiet)
-    except _core.ModelError as exc:
-        _report_model_error(exc, model)
-    except _core.InternalError as exc:
-        _internal(exc)
+        try:
+            results = _run_with_progress(m, quiet)
+        except _core.ModelError as exc:
+            _report_model_error(exc, model)
+        except _core.InternalError as exc:
+            _internal(exc)
+        if outdir is not None:
+            # the SIGTERM handler stays while writing: a signal then removes the temporary
+            # folder and leaves OUTPUT as it was
+            written = _write(results, outdir, force, fmt, plot)
     finally:
         if previous is not None:
             signal.signal(signal.SIGTERM, previous)
         if previous_int is not None:
             signal.signal(signal.SIGINT, previous_int)
     if outdir is not None:
-        formats = ("csv", "json") if fmt == "both" else (fmt,)
-        try:
-            written = write_results(results, outdir, formats, plots=plot)
-        except OSError as exc:
-            _fail(f"cannot write {outdir}: {exc.strerror or exc}", "choose a writable output folder", EXIT_IO)
-        except KeyboardInterrupt:
-            _fail(
-                f"interrupted while writing {outdir}",
-                "nothing was changed there: a previous output is still complete",
-                EXIT_INTERRUPTED,
-            )
         if not quiet:
             click.echo(f"results written to {written}")
     if not quiet:
@@ -156,6 +158,31 @@ def run(model: str, outdir: str | None, fmt: str, plot: bool, quiet: bool) -> No
             f"{results.n_steps} converged steps are kept; try more steps or check the model",
             EXIT_STOPPED,
         )
+
+
+def _check_output(outdir: str, kind: str, force: bool) -> None:
+    """Refuses an output path before any work is done (exit 4, nothing written)."""
+    try:
+        _outdir.check(outdir, kind, force)
+    except _outdir.OutputFolderError as exc:
+        _fail(str(exc), "nothing was run or written", EXIT_IO)
+
+
+def _write(results: Results, outdir: str, force: bool, fmt: str, plot: bool) -> Path:
+    formats = ("csv", "json") if fmt == "both" else (fmt,)
+    try:
+        return write_results(results, outdir, formats, plots=plot, force=force)
+    except _outdir.OutputFolderError as exc:
+        _fail(str(exc), "the results were not written", EXIT_IO)
+    except OSError as exc:
+        _fail(f"cannot write {outdir}: {exc.strerror or exc}", "choose a writable output folder", EXIT_IO)
+    except KeyboardInterrupt:
+        _fail(
+            f"interrupted while writing {outdir}",
+            "nothing was changed there: a previous output is still complete",
+            EXIT_INTERRUPTED,
+        )
+    raise AssertionError("unreachable: _fail exits")  # pragma: no cover
 
 
 def _main_thread() -> bool:
@@ -225,17 +252,24 @@ def schema(output: str | None) -> None:
 @click.option(
     "-o",
     "--output",
-    type=click.Path(file_okay=False),
+    type=click.Path(),
     default="docs",
     show_default=True,
     help="Folder for validation.md and validation/ (figures, CSV, JSON).",
 )
-def validate(output: str) -> None:
-    """Run PI4, CTB1 and Chapman & Balakrishnan A1–A6 and write the validation report."""
+@click.option("--force", is_flag=True, help="Replace a previous report in OUTPUT (never other files).")
+def validate(output: str, force: bool) -> None:
+    """Run PI4, CTB1 and Chapman & Balakrishnan A1–A6 and write the validation report.
+
+    OUTPUT may hold other files; its validation/ and validation.md are replaced only with
+    --force and only when slipbeam wrote them.
+    """
     from slipbeam.validation import validate as run_all
 
     try:
-        md = run_all(output, progress=lambda what: click.echo(what, err=True))
+        md = run_all(output, progress=lambda what: click.echo(what, err=True), force=force)
+    except _outdir.OutputFolderError as exc:
+        _fail(str(exc), "nothing was written", EXIT_IO)
     except OSError as exc:
         message = f"cannot write the report to {output}: {exc.strerror or exc}"
         _fail(message, "choose a writable folder", EXIT_IO)

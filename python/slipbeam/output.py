@@ -14,52 +14,62 @@ Files (``OUTDIR/``):
 * ``results.json`` — all of the above in one document;
 * ``summary.json`` and ``summary.txt`` — key numbers and whether the run completed.
 
-Everything is first written to a temporary folder beside ``OUTDIR`` and then renamed, so an
-interrupted write never leaves a half-written ``OUTDIR``.
+``OUTDIR`` follows the rules of :mod:`slipbeam.outdir`: a new or empty folder is filled, a previous
+slipbeam output is replaced only with ``force=True``, anything else is refused; everything is first
+written to a temporary folder beside ``OUTDIR`` that then takes its place in one switch, so an
+interrupted write never leaves a half-written ``OUTDIR`` and never touches a file slipbeam did not
+write.
 """
 
 from __future__ import annotations
 
 import csv
 import json
-import os
-import shutil
-import tempfile
 from contextlib import ExitStack
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from slipbeam import outdir as _outdir
 from slipbeam.results import CONNECTOR_FIELDS, NODE_FIELDS, POINT_FIELDS, STATUS_NAMES, Results
 
 
 def write_results(
-    results: Results, outdir: str | Path, formats: tuple[str, ...] = ("csv", "json"), plots: bool = False
+    results: Results,
+    outdir: str | Path,
+    formats: tuple[str, ...] = ("csv", "json"),
+    plots: bool = False,
+    force: bool = False,
 ) -> Path:
-    """Writes ``results`` into ``outdir`` (replacing a previous output folder).
+    """Writes ``results`` into ``outdir``.
 
     Parameters
     ----------
     results : Results
         What to write.
     outdir : str or Path
-        Target folder; created if missing.
+        Target folder: a new or empty folder, or (with ``force``) a previous slipbeam output;
+        the rules are those of :mod:`slipbeam.outdir`.
     formats : tuple of {"csv", "json"}
         Which table formats to write (the summary files are always written).
     plots : bool
         Also write the standard figures (:func:`slipbeam.plots.standard_figures`) into
         ``outdir/figures``.
+    force : bool
+        Replace a previous slipbeam output (never a folder slipbeam did not write).
 
     Returns
     -------
     Path
         The output folder.
+
+    Raises
+    ------
+    slipbeam.outdir.OutputFolderError
+        When ``outdir`` is refused (nothing is written then).
     """
-    target = Path(outdir).resolve()
-    target.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{target.name}.tmp-", dir=target.parent))
-    try:
+    with _outdir.writing(outdir, "run", force) as tmp:
         if "csv" in formats:
             _write_csv(results, tmp)
         if "json" in formats:
@@ -70,22 +80,7 @@ def write_results(
             from slipbeam.plots import standard_figures
 
             standard_figures(results, tmp / "figures")
-        _replace_dir(tmp, target)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
-    return target
-
-
-def _replace_dir(tmp: Path, target: Path) -> None:
-    if target.exists():
-        old = Path(tempfile.mkdtemp(prefix=f".{target.name}.old-", dir=target.parent))
-        old.rmdir()
-        os.replace(target, old)
-        os.replace(tmp, target)
-        shutil.rmtree(old, ignore_errors=True)
-    else:
-        os.replace(tmp, target)
+    return Path(outdir).resolve()
 
 
 def _dump(path: Path, doc: Any) -> None:

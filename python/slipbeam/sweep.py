@@ -40,11 +40,9 @@ import multiprocessing
 import os
 import re
 import secrets
-import shutil
 import signal
 import statistics
 import sys
-import tempfile
 import threading
 import time
 from abc import ABC, abstractmethod
@@ -59,8 +57,9 @@ import click
 import numpy as np
 
 from slipbeam import _core
+from slipbeam import outdir as _outdir
 from slipbeam.model import Model
-from slipbeam.output import _replace_dir, summary_document
+from slipbeam.output import summary_document
 from slipbeam.results import Results
 
 __all__ = [
@@ -1667,23 +1666,32 @@ class SweepResult:
             return np.array([math.nan if v is None else v for v in values], dtype=float)
         return np.array(values, dtype=object)
 
-    def write(self, out_dir: str | Path, format: str = "auto") -> Path:
+    def write(self, out_dir: str | Path, format: str = "auto", force: bool = False) -> Path:
         """Writes ``runs.parquet`` (or ``runs.csv``), ``failed.csv`` and ``sweep.json``.
 
-        The files are written into a temporary folder beside ``out_dir`` that then replaces it,
-        so an interrupted write never leaves a half-written folder.
+        ``out_dir`` follows the rules of :mod:`slipbeam.outdir`: a new or empty folder is
+        filled, a previous slipbeam output is replaced only with ``force``, anything else is
+        refused; the files are written into a temporary folder beside ``out_dir`` that then takes
+        its place in one switch, so an interrupted write never leaves a half-written folder.
 
         Parameters
         ----------
         out_dir : str or Path
-            Target folder (replaced if it exists).
+            Target folder.
         format : {"auto", "parquet", "csv"}
             Table format of the runs; ``auto``: Parquet if pyarrow is installed, else CSV.
+        force : bool
+            Replace a previous slipbeam output (never a folder slipbeam did not write).
 
         Returns
         -------
         Path
             The output folder.
+
+        Raises
+        ------
+        slipbeam.outdir.OutputFolderError
+            When ``out_dir`` is refused (nothing is written then).
         """
         if format not in ("auto", "parquet", "csv"):
             raise ValueError(f"format must be auto, parquet or csv, got {format!r}")
@@ -1695,10 +1703,7 @@ class SweepResult:
             except ModuleNotFoundError:
                 if format == "parquet":
                     raise ValueError("format='parquet' needs pyarrow (pip install pyarrow)") from None
-        target = Path(out_dir).resolve()
-        target.parent.mkdir(parents=True, exist_ok=True)
-        tmp = Path(tempfile.mkdtemp(prefix=f".{target.name}.tmp-", dir=target.parent))
-        try:
+        with _outdir.writing(out_dir, "sweep", force) as tmp:
             if pa is not None and pq is not None:
                 table_name = "runs.parquet"
                 self._write_parquet(tmp / table_name, pa, pq)
@@ -1712,11 +1717,7 @@ class SweepResult:
             (tmp / "sweep.json").write_text(
                 json.dumps(doc, indent=1, allow_nan=False, ensure_ascii=False) + "\n", encoding="utf-8"
             )
-            _replace_dir(tmp, target)
-        except BaseException:
-            shutil.rmtree(tmp, ignore_errors=True)
-            raise
-        return target
+        return Path(out_dir).resolve()
 
     def _write_parquet(self, path: Path, pa: Any, pq: Any) -> None:
         types = {"bool": pa.bool_(), "int": pa.int64(), "float": pa.float64(), "str": pa.string()}
@@ -1789,7 +1790,8 @@ def _fail(message: str, hint: str, code: int) -> None:
 
 @click.command("sweep", epilog=SWEEP_EPILOG)
 @click.argument("sweep_file", metavar="SWEEP", type=click.Path(dir_okay=False))
-@click.option("-o", "--output", "outdir", type=click.Path(file_okay=False), help="Folder for the tables.")
+@click.option("-o", "--output", "outdir", type=click.Path(), help="Folder for the tables (new or empty).")
+@click.option("--force", is_flag=True, help="Replace a previous slipbeam output (never other files).")
 @click.option(
     "--backend",
     type=click.Choice(BACKENDS),
@@ -1817,6 +1819,7 @@ def _fail(message: str, hint: str, code: int) -> None:
 def sweep_command(
     sweep_file: str,
     outdir: str | None,
+    force: bool,
     backend: str | None,
     workers: int | None,
     scheduler: str | None,
@@ -1855,6 +1858,10 @@ def sweep_command(
     if outdir is None:
         raise click.UsageError("give the output folder: -o/--output OUT (or --dry-run to see the samples)")
     try:
+        _outdir.check(outdir, "sweep", force)
+    except _outdir.OutputFolderError as exc:
+        _fail(str(exc), "nothing was run or written", EXIT_IO)
+    try:
         result = _run_with_bar(sweep, backend, workers, scheduler, quiet)
     except ValueError as exc:
         _fail(str(exc), "see `slipbeam sweep --help`", EXIT_USAGE)
@@ -1869,9 +1876,11 @@ def sweep_command(
     except KeyboardInterrupt:
         _fail("interrupted", "nothing was written", EXIT_INTERRUPTED)
     try:
-        written = result.write(outdir, fmt)
+        written = result.write(outdir, fmt, force)
     except ValueError as exc:
         _fail(str(exc), "use --format csv", EXIT_USAGE)
+    except _outdir.OutputFolderError as exc:
+        _fail(str(exc), "the runs were not written", EXIT_IO)
     except OSError as exc:
         _fail(f"cannot write {outdir}: {exc.strerror or exc}", "choose a writable output folder", EXIT_IO)
     except KeyboardInterrupt:
@@ -1887,7 +1896,7 @@ def sweep_command(
             f"{len(result.rows)} runs: {c['completed']} completed, {c['stopped']} stopped, "
             f"{c['failed']} failed ({result.wall_time:.1f} s, {where})"
         )
-        files = ", ".join(sorted(p.name for p in written.iterdir()))
+        files = ", ".join(sorted(p.name for p in written.iterdir() if not p.name.startswith(".")))
         click.echo(f"written to {written}: {files}")
         problems = result.failed_rows
         for row in problems[:5]:

@@ -24,11 +24,18 @@ def sections(progress: Callable[[str], None] = lambda _: None) -> list[Section]:
     return out
 
 
-def validate(outdir: str | Path = "docs", progress: Callable[[str], None] = lambda _: None) -> Path:
-    """Runs all studies and writes ``outdir/validation.md`` with ``outdir/validation/``."""
+def validate(
+    outdir: str | Path = "docs", progress: Callable[[str], None] = lambda _: None, force: bool = False
+) -> Path:
+    """Runs all studies and writes ``outdir/validation.md`` with ``outdir/validation/``.
+
+    ``force`` replaces a previous report there (:func:`slipbeam.validation.report.write`); a
+    folder that cannot take the report is refused before anything runs.
+    """
     from slipbeam import __version__
     from slipbeam.validation import report
 
+    report.check(outdir, force)
     secs = sections(progress)
     progress("writing the report")
-    return report.write(secs, outdir, __version__)
+    return report.write(secs, outdir, __version__, force)

@@ -1,19 +1,25 @@
 """Writes the validation report: ``DIR/validation.md`` and ``DIR/validation/`` (PNG figures,
-``numbers.json``, one CSV per table). The folder is built beside its target and renamed into
-place, the Markdown file is written to a temporary file and renamed, so an interrupted run never
-leaves a half-written report."""
+``numbers.json``, one CSV per table).
+
+``DIR`` may hold other files (``docs/``). ``DIR/validation/`` follows the rules of
+:mod:`slipbeam.outdir` (new, empty, or with ``force`` a previous report); its marker records the
+SHA-256 of the ``validation.md`` written with it, and an existing ``validation.md`` is replaced
+only with ``force`` and only while it is that file, unedited. The folder is built beside its
+target and switched into place, the Markdown file is written to a temporary file and renamed, so
+an interrupted run never leaves a half-written report."""
 
 from __future__ import annotations
 
 import csv
+import hashlib
 import json
 import os
-import shutil
+import stat
 import tempfile
 from pathlib import Path
 from typing import Any
 
-from slipbeam.output import _replace_dir
+from slipbeam import outdir as _outdir
 from slipbeam.validation.common import Section
 
 HEADER = """\
@@ -63,13 +69,40 @@ def markdown(sections: list[Section], version: str) -> str:
     return "\n".join(parts)
 
 
-def write(sections: list[Section], outdir: str | Path, version: str) -> Path:
-    """Writes the report into ``outdir``; returns the path of ``validation.md``."""
+def check(outdir: str | Path, force: bool = False) -> None:
+    """Refuses (:class:`slipbeam.outdir.OutputFolderError`) a report folder ``outdir`` whose
+    ``validation/`` or ``validation.md`` slipbeam may not replace; writes nothing."""
+    if os.fspath(outdir).strip() == "":
+        raise _outdir.OutputFolderError('the output path is empty (""): give a folder name')
+    target = Path(outdir)
+    if target.exists() and not target.is_dir():
+        raise _outdir.OutputFolderError(f"{outdir} is not a folder: give a folder for the report")
+    _outdir.check(target / "validation", "validation", force)
+    md = target / "validation.md"
+    try:
+        mode = os.lstat(md).st_mode
+    except FileNotFoundError:
+        return
+    marker = _outdir.read_marker(target / "validation") or {}
+    if not stat.S_ISREG(mode) or marker.get("report_sha256") != _sha256(md.read_bytes()):
+        raise _outdir.OutputFolderError(
+            f"{md} was not written by slipbeam validate (or was edited since): "
+            "move it away or give another folder; slipbeam never deletes files it did not write"
+        )
+
+
+def write(sections: list[Section], outdir: str | Path, version: str, force: bool = False) -> Path:
+    """Writes the report into ``outdir``; returns the path of ``validation.md``.
+
+    ``force`` replaces a previous report (see the module docstring); anything else in
+    ``outdir`` is left as it is.
+    """
+    check(outdir, force)
     target = Path(outdir).resolve()
     target.mkdir(parents=True, exist_ok=True)
-    folder = target / "validation"
-    tmp = Path(tempfile.mkdtemp(prefix=".validation.tmp-", dir=target))
-    try:
+    text = markdown(sections, version)
+    digest = {"report": "validation.md", "report_sha256": _sha256(text.encode("utf-8"))}
+    with _outdir.writing(target / "validation", "validation", force, extra=digest) as tmp:
         numbers = {}
         for s in sections:
             for f in s.figures:
@@ -81,13 +114,13 @@ def write(sections: list[Section], outdir: str | Path, version: str) -> Path:
                     w.writerows(rows)
             numbers[s.title] = _jsonable(s.numbers)
         (tmp / "numbers.json").write_text(json.dumps(numbers, indent=1) + "\n", encoding="utf-8")
-        _replace_dir(tmp, folder)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
     md = target / "validation.md"
     fd, name = tempfile.mkstemp(prefix=".validation.md.", dir=target)
     with os.fdopen(fd, "w", encoding="utf-8") as fh:
-        fh.write(markdown(sections, version))
+        fh.write(text)
     os.replace(name, md)
     return md
+
+
+def _sha256(data: bytes) -> str:
+    return hashlib.sha256(data).hexdigest()
