@@ -1,5 +1,7 @@
 """Shared fixtures: paths of the repository."""
 
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -45,3 +47,27 @@ def pi4_spec(root: Path, **connection: object) -> dict:
     spec["analysis"].update(steps=20, target=-20.0)
     spec["connection"].update(connection)
     return spec
+
+
+#: Ways of running the command line with its standard streams disturbed (see :func:`launch`).
+STREAMS = ["no-stdin", "no-stdout", "no-stderr", "full-stdout"]
+
+
+def launch(args: list[str], stream: str, cwd: Path, timeout: float = 300) -> subprocess.CompletedProcess:
+    """``python -m slipbeam ARGS`` with one standard stream closed (``no-stdin``, ``no-stdout``,
+    ``no-stderr``: the descriptor is closed before Python starts) or stdout on ``/dev/full``."""
+    closed = {"no-stdin": 0, "no-stdout": 1, "no-stderr": 2}.get(stream)
+    cmd = [sys.executable, "-m", "slipbeam", *args]
+    if closed is not None:
+        boot = f"import os, sys; os.close({closed}); os.execv(sys.executable, {cmd!r})"
+        cmd = [sys.executable, "-c", boot]
+    stdout: object = subprocess.PIPE
+    if stream == "full-stdout":
+        stdout = open("/dev/full", "w")
+    try:
+        return subprocess.run(
+            cmd, stdout=stdout, stderr=subprocess.PIPE, text=True, cwd=cwd, timeout=timeout, check=False
+        )
+    finally:
+        if stream == "full-stdout":
+            stdout.close()  # type: ignore[attr-defined]

@@ -15,8 +15,9 @@ What is fuzzed
   × 1e-6 … 1e9, or the whole geometry × 1e-12 … 1e300), long lists, random strings, unknown
   keys, deep nesting. Mutants that pass ``check()`` are also run with at most 3 steps on a mesh
   of at most 4 elements per beam (``small``);
-* the command line: a few mutated files (TOML or JSON) through ``python -m slipbeam.cli check``
-  and ``run``: exit code 0, 1, 3 or 4, no ``Traceback``, no ``panicked``.
+* the command line: a few mutated files (TOML or JSON) through ``python -m slipbeam check``
+  and ``run``, with the standard streams as pipes, one of them closed, or stdout on
+  ``/dev/full``: exit code 0, 1, 3 or 4, no ``Traceback``, no ``panicked``.
 
 Budget, seed and hangs
 ----------------------
@@ -57,7 +58,6 @@ import math
 import os
 import random
 import re
-import subprocess
 import sys
 import tempfile
 from collections.abc import Callable, Iterator
@@ -67,6 +67,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+from conftest import STREAMS, launch
 from hypothesis import HealthCheck, Phase, given, seed, settings
 from hypothesis import strategies as st
 
@@ -696,9 +697,15 @@ def test_mutated_examples(example):
 
 @seed(SEED)
 @fuzz_settings(max(20, _N // 100) if _N else 20, deadline=None)
-@given(example=mutated_examples(), as_json=st.booleans(), quiet=st.booleans())
-def test_cli_mutated_files(example, as_json, quiet):
-    """Mutated models as files through `check` and `run` in a subprocess."""
+@given(
+    example=mutated_examples(),
+    as_json=st.booleans(),
+    quiet=st.booleans(),
+    stream=st.sampled_from(["pipes", *STREAMS]),
+)
+def test_cli_mutated_files(example, as_json, quiet, stream):
+    """Mutated models as files through `check` and `run` in a subprocess, with the standard
+    streams as pipes or one of them closed or on a full device (``conftest.STREAMS``)."""
     name, spec = example
     if depth(spec) > 300:
         return
@@ -713,15 +720,7 @@ def test_cli_mutated_files(example, as_json, quiet):
             ["run", str(path), "-o", str(Path(tmp) / "out")] + (["-q"] if quiet else []),
         ]
         for args in runs:
-            p = subprocess.run(
-                [sys.executable, "-m", "slipbeam.cli", *args],
-                capture_output=True,
-                text=True,
-                errors="replace",
-                cwd=ROOT,
-                timeout=TIMEOUT,
-                check=False,
-            )
-            out = p.stdout + p.stderr
+            p = launch(args, stream, ROOT, timeout=TIMEOUT)
+            out = (p.stdout or "") + (p.stderr or "")
             assert p.returncode in {0, 1, 3, 4}, f"exit {p.returncode} for {args[0]} of {runnable!r}:\n{out}"
             assert "Traceback" not in out and "panicked" not in out, f"{args[0]} of {runnable!r}:\n{out}"

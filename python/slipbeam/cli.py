@@ -13,6 +13,7 @@ Exit codes
 
 from __future__ import annotations
 
+import os
 import signal
 import sys
 import threading
@@ -85,7 +86,70 @@ Units: N, mm, MPa. Exit codes: 0 ok, 1 stopped early, 2 usage, 3 invalid model, 
 """
 
 
-@click.group(epilog=EPILOG)
+class _StdoutError(Exception):
+    """Standard output cannot be written (a full device, a closed pipe, a closed descriptor)."""
+
+    def __init__(self, exc: OSError) -> None:
+        super().__init__(exc.strerror or str(exc))
+
+
+class _GuardedStdout:
+    """``sys.stdout`` whose write errors become :class:`_StdoutError` (told apart from the
+    OSErrors of files, which have their own messages)."""
+
+    def __init__(self, stream: Any) -> None:
+        self._stream = stream
+
+    def write(self, text: str) -> int:
+        try:
+            return int(self._stream.write(text))
+        except OSError as exc:
+            raise _StdoutError(exc) from None
+
+    def flush(self) -> None:
+        try:
+            self._stream.flush()
+        except OSError as exc:
+            raise _StdoutError(exc) from None
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self._stream, name)
+
+
+class _Group(click.Group):
+    """The command group, robust to the standard streams: a closed stdout or stderr is replaced
+    by the null device; stdout that cannot be written (``> /dev/full``, a closed pipe) ends the
+    command with a message on stderr and exit code 4 instead of a traceback."""
+
+    def main(self, *args: Any, **kwargs: Any) -> Any:
+        for name in ("stdin", "stdout", "stderr"):
+            if getattr(sys, name) is None:  # the descriptor was closed when Python started
+                setattr(sys, name, open(os.devnull, "r" if name == "stdin" else "w", encoding="utf-8"))
+        sys.stdout = _GuardedStdout(sys.stdout)
+        try:
+            return super().main(*args, **kwargs)
+        except _StdoutError as exc:
+            _silence_stdout()
+            _fail(f"cannot write to standard output: {exc}", "check where the output is redirected", EXIT_IO)
+
+    def invoke(self, ctx: click.Context) -> Any:
+        rv = super().invoke(ctx)
+        sys.stdout.flush()  # a full device shows here, while the error can still be reported
+        return rv
+
+
+def _silence_stdout() -> None:
+    """Points the stdout descriptor at the null device: nothing more can be written there, not
+    even the buffered text Python flushes at exit."""
+    try:
+        fd = sys.__stdout__.fileno() if sys.__stdout__ is not None else 1
+        with open(os.devnull, "w", encoding="utf-8") as null:
+            os.dup2(null.fileno(), fd)
+    except (OSError, ValueError):
+        pass
+
+
+@click.group(cls=_Group, epilog=EPILOG)
 @click.version_option(_core.__version__, prog_name="slipbeam")
 def main() -> None:
     """slipbeam: composite beams in partial interaction (slip and uplift)."""
@@ -185,6 +249,13 @@ def _write(results: Results, outdir: str, force: bool, fmt: str, plot: bool) -> 
     raise AssertionError("unreachable: _fail exits")  # pragma: no cover
 
 
+def _isatty(stream: Any) -> bool:
+    try:
+        return bool(stream.isatty())
+    except (AttributeError, ValueError, OSError):
+        return False
+
+
 def _main_thread() -> bool:
     return threading.current_thread() is threading.main_thread()
 
@@ -196,7 +267,7 @@ def _terminate(signum: int, frame: object) -> None:
 
 def _run_with_progress(m: Model, quiet: bool) -> Results:
     """Runs ``m`` with a progress bar on stderr (hidden when stderr is not a terminal)."""
-    if quiet or not sys.stderr.isatty():
+    if quiet or not _isatty(sys.stderr):
         return m.run()
     status = {"text": ""}
     bar_context: Any = click.progressbar(

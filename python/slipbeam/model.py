@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from slipbeam import _core
+from slipbeam._files import read_input_text
 from slipbeam.results import Results
 
 
@@ -75,6 +76,9 @@ class Model:
     def from_file(cls, path: str | Path) -> Model:
         """Model from a ``.toml`` or ``.json`` file (by extension; anything else is read as TOML).
 
+        Only a regular file of at most 64 MiB is read (:data:`slipbeam._files.MAX_INPUT_BYTES`),
+        UTF-8 with or without a byte-order mark.
+
         Raises
         ------
         slipbeam.ModelError
@@ -82,7 +86,7 @@ class Model:
         """
         p = Path(path)
         try:
-            text = p.read_text(encoding="utf-8")
+            text = read_input_text(p)
         except OSError as exc:
             raise _core.ModelError(f"cannot read {p}: {exc.strerror or exc}") from None
         except UnicodeDecodeError:

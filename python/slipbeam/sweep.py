@@ -58,6 +58,7 @@ import numpy as np
 
 from slipbeam import _core
 from slipbeam import outdir as _outdir
+from slipbeam._files import read_input_text
 from slipbeam.model import Model
 from slipbeam.output import summary_document
 from slipbeam.results import Results
@@ -597,10 +598,10 @@ def _toml_loads(text: str) -> dict[str, Any]:
 
 
 def _read_document(path: Path, where: str) -> dict[str, Any]:
-    """A TOML or JSON file as a dict (raises OSError if unreadable, SweepError if malformed)."""
-    raw = path.read_bytes()
+    """A TOML or JSON file as a dict (raises OSError if unreadable, not a regular file or above
+    64 MiB, SweepError if malformed)."""
     try:
-        text = raw.decode("utf-8")
+        text = read_input_text(path)
     except UnicodeDecodeError:
         raise SweepError(where, f"{path}: not a UTF-8 text file") from None
     if path.suffix.lower() == ".json":
@@ -780,6 +781,12 @@ class Sweep:
             label = "the inline model"
         elif isinstance(model, str | Path):
             path = Path(model)
+            if path.suffix.lower() not in (".toml", ".json"):
+                raise SweepError(
+                    "sweep.model",
+                    f"must name a model file ending in .toml or .json (relative to the sweep file), "
+                    f"got {_show(model)}",
+                )
             if not path.is_absolute():
                 path = base_dir / path
             self.model_file = path.resolve()
