@@ -17,6 +17,7 @@ import os
 import signal
 import sys
 import threading
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -117,25 +118,56 @@ class _GuardedStdout:
 
 
 class _Group(click.Group):
-    """The command group, robust to the standard streams: a closed stdout or stderr is replaced
-    by the null device; stdout that cannot be written (``> /dev/full``, a closed pipe) ends the
-    command with a message on stderr and exit code 4 instead of a traceback."""
+    """The command group, robust to the standard streams and to signals.
+
+    * A closed stdout or stderr is replaced by the null device; stdout that cannot be written
+      (``> /dev/full``, a closed pipe) ends the command with a message on stderr and exit code 4
+      instead of a traceback.
+    * SIGTERM is handled like Ctrl-C (both raise KeyboardInterrupt, also in a process started in
+      the background, which inherits SIGINT ignored). ``run`` stops at the next step boundary and
+      writes the converged steps; anywhere else (reading the model, checking the output folder)
+      the command ends with "interrupted", writes nothing, and exits with 130.
+    """
 
     def main(self, *args: Any, **kwargs: Any) -> Any:
         for name in ("stdin", "stdout", "stderr"):
             if getattr(sys, name) is None:  # the descriptor was closed when Python started
                 setattr(sys, name, open(os.devnull, "r" if name == "stdin" else "w", encoding="utf-8"))
         sys.stdout = _GuardedStdout(sys.stdout)
+        restore = _handle_signals()
         try:
             return super().main(*args, **kwargs)
         except _StdoutError as exc:
             _silence_stdout()
             _fail(f"cannot write to standard output: {exc}", "check where the output is redirected", EXIT_IO)
+        finally:
+            restore()
 
     def invoke(self, ctx: click.Context) -> Any:
-        rv = super().invoke(ctx)
+        try:
+            rv = super().invoke(ctx)
+        except KeyboardInterrupt:
+            _fail("interrupted by the user", "nothing was written", EXIT_INTERRUPTED)
         sys.stdout.flush()  # a full device shows here, while the error can still be reported
         return rv
+
+
+def _handle_signals() -> Callable[[], None]:
+    """SIGTERM and SIGINT raise KeyboardInterrupt (main thread only); returns the undo."""
+    if not _main_thread():
+        return lambda: None
+    previous = {sig: signal.signal(sig, _interrupt) for sig in (signal.SIGTERM, signal.SIGINT)}
+
+    def restore() -> None:
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
+
+    return restore
+
+
+def _interrupt(signum: int, frame: object) -> None:
+    """SIGTERM/SIGINT handler: stop like Ctrl-C (``run``: at the next step boundary)."""
+    raise KeyboardInterrupt
 
 
 def _silence_stdout() -> None:
@@ -185,27 +217,15 @@ def run(model: str, outdir: str | None, force: bool, fmt: str, plot: bool, quiet
     if outdir is not None:
         _check_output(outdir, "run", force)
     m = _load(model)
-    previous = signal.signal(signal.SIGTERM, _terminate) if _main_thread() else None
-    # a process started in the background inherits SIGINT ignored; Ctrl-C sent to it must still
-    # stop the run at a step boundary
-    previous_int = signal.signal(signal.SIGINT, signal.default_int_handler) if _main_thread() else None
     try:
-        try:
-            results = _run_with_progress(m, quiet)
-        except _core.ModelError as exc:
-            _report_model_error(exc, model)
-        except _core.InternalError as exc:
-            _internal(exc)
-        if outdir is not None:
-            # the SIGTERM handler stays while writing: a signal then removes the temporary
-            # folder and leaves OUTPUT as it was
-            written = _write(results, outdir, force, fmt, plot)
-    finally:
-        if previous is not None:
-            signal.signal(signal.SIGTERM, previous)
-        if previous_int is not None:
-            signal.signal(signal.SIGINT, previous_int)
+        results = _run_with_progress(m, quiet)
+    except _core.ModelError as exc:
+        _report_model_error(exc, model)
+    except _core.InternalError as exc:
+        _internal(exc)
     if outdir is not None:
+        # a signal while writing removes the temporary folder and leaves OUTPUT as it was
+        written = _write(results, outdir, force, fmt, plot)
         if not quiet:
             click.echo(f"results written to {written}")
     if not quiet:
@@ -258,11 +278,6 @@ def _isatty(stream: Any) -> bool:
 
 def _main_thread() -> bool:
     return threading.current_thread() is threading.main_thread()
-
-
-def _terminate(signum: int, frame: object) -> None:
-    """SIGTERM handler: stop like Ctrl-C, at the next step boundary."""
-    raise KeyboardInterrupt
 
 
 def _run_with_progress(m: Model, quiet: bool) -> Results:

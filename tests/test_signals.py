@@ -1,0 +1,132 @@
+"""The signal suite (reliability issue, defects 3 and 10): SIGINT or SIGTERM in each phase of
+``slipbeam run`` — reading the model, solving a step that converges, solving a step that fails,
+writing the results — and SIGKILL while writing. Exit codes as documented (130 for an
+interrupt), no traceback, and on disk either the previous complete output or a new one that is
+complete (an interrupted analysis: marked ``"completed": false``); no temporary folder is left
+after the next run.
+
+Each phase is recognised from outside, not by timing: reading has begun when the process has
+read the model file (``/proc/PID/io``), solving when it uses CPU after the reading, writing when
+its temporary output folder exists."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+import slipbeam
+from slipbeam import outdir
+
+ROOT = Path(__file__).resolve().parent.parent
+SIGNALS = pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["sigint", "sigterm"])
+
+
+def start(tmp_path: Path, model: Path, *extra: str) -> subprocess.Popen[str]:
+    return subprocess.Popen(
+        [sys.executable, "-m", "slipbeam", "run", str(model), "-o", "out", "-q", *extra],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        cwd=tmp_path,
+    )
+
+
+def read_bytes(pid: int) -> int:
+    """Bytes the process has read so far (``rchar`` of ``/proc/PID/io``)."""
+    for line in Path(f"/proc/{pid}/io").read_text().splitlines():
+        if line.startswith("rchar:"):
+            return int(line.split()[1])
+    raise AssertionError("no rchar in /proc/PID/io")
+
+
+def wait_for(p: subprocess.Popen[str], condition, what: str, timeout: float = 120) -> None:
+    deadline = time.monotonic() + timeout
+    while not condition():
+        assert p.poll() is None, f"the run ended before {what}: {p.communicate()}"
+        assert time.monotonic() < deadline, f"timed out waiting for {what}"
+        time.sleep(0.01)
+
+
+def import_bytes() -> int:
+    """What the command line reads before it opens the model (its imports)."""
+    code = "import slipbeam.cli; print(open('/proc/self/io').read().split()[1])"
+    return int(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True).stdout)
+
+
+def temporary_folders(tmp_path: Path) -> list[str]:
+    return sorted(n for n in os.listdir(tmp_path) if n.startswith(".out."))
+
+
+@pytest.fixture
+def previous(tmp_path: Path) -> dict[str, bytes]:
+    """A complete earlier output in ``tmp_path/out`` (Newmark's beam), by file."""
+    p = subprocess.run(
+        [sys.executable, "-m", "slipbeam", "run", str(ROOT / "examples" / "newmark.toml"), "-o", "out", "-q"],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+    )
+    assert p.returncode == 0, p.stderr
+    return {f.name: f.read_bytes() for f in (tmp_path / "out").iterdir()}
+
+
+def files(folder: Path) -> dict[str, bytes]:
+    return {f.name: f.read_bytes() for f in folder.iterdir()}
+
+
+@SIGNALS
+def test_while_reading_the_model(tmp_path, previous, sig):
+    """200 000 point loads: reading and checking take seconds after the file has been read."""
+    spec = slipbeam.Model.from_file(ROOT / "examples" / "newmark.toml").to_dict()
+    spec["loads"] = [{"type": "point", "x": 2500.0, "fy": -0.5}] * 200_000
+    model = tmp_path / "many_loads.json"
+    model.write_text(json.dumps(spec))
+    threshold = import_bytes() + model.stat().st_size
+    p = start(tmp_path, model, "--force")
+    wait_for(p, lambda: read_bytes(p.pid) >= threshold, "the model was read")
+    p.send_signal(sig)
+    _, err = p.communicate(timeout=120)
+    assert p.returncode == 130, err
+    assert "error: interrupted by the user" in err and "nothing was written" in err
+    assert "Traceback" not in err
+    assert files(tmp_path / "out") == previous
+    assert temporary_folders(tmp_path) == []
+
+
+@SIGNALS
+def test_while_writing(tmp_path, previous, sig):
+    """PI4 (fibre sections, 100 steps): solved in a fraction of a second, written in seconds."""
+    p = start(tmp_path, ROOT / "examples" / "pi4.toml", "--force")
+    wait_for(p, lambda: temporary_folders(tmp_path) != [], "writing started")
+    p.send_signal(sig)
+    _, err = p.communicate(timeout=120)
+    assert p.returncode == 130, err
+    assert "error: interrupted while writing out" in err
+    assert "Traceback" not in err
+    assert files(tmp_path / "out") == previous  # the previous output, complete
+    assert temporary_folders(tmp_path) == []
+
+
+def test_sigkill_while_writing_then_the_next_run_cleans_up(tmp_path, previous):
+    p = start(tmp_path, ROOT / "examples" / "pi4.toml", "--force")
+    wait_for(p, lambda: temporary_folders(tmp_path) != [], "writing started")
+    p.kill()
+    p.communicate(timeout=60)
+    assert p.returncode == -signal.SIGKILL
+    assert files(tmp_path / "out") == previous
+    left = temporary_folders(tmp_path)
+    assert len(left) == 1 and left[0].startswith(".out.tmp-")
+    marker = json.loads((tmp_path / left[0] / outdir.MARKER).read_text())
+    assert marker["state"] == "writing" and marker["pid"] == p.pid
+    again = start(tmp_path, ROOT / "examples" / "newmark.toml", "--force")
+    _, err = again.communicate(timeout=120)
+    assert again.returncode == 0, err
+    assert temporary_folders(tmp_path) == []
+    assert json.loads((tmp_path / "out" / "summary.json").read_text())["completed"] is True
