@@ -122,7 +122,7 @@ def test_stopped_analysis_keeps_converged_steps(newmark_spec):
     newmark_spec["analysis"] = {
         "type": "load_control",
         "steps": 2,
-        "newton": {"max_iterations": 1, "tolerance": 1e-300, "max_cuts": 2},
+        "newton": {"max_iterations": 1, "tolerance": 1e-300, "displacement_tolerance": 1e-300, "max_cuts": 2},
     }
     r = slipbeam.run(newmark_spec)
     assert not r.completed

@@ -70,7 +70,9 @@ def test_help_has_examples():
 def test_stopped_run_exits_1_and_keeps_output(tmp_path):
     model = tmp_path / "m.toml"
     text = (ROOT / "examples" / "newmark.toml").read_text()
-    newton = "newton = { max_iterations = 1, tolerance = 1e-300, max_cuts = 1 }"
+    newton = (
+        "newton = { max_iterations = 1, tolerance = 1e-300, displacement_tolerance = 1e-300, max_cuts = 1 }"
+    )
     model.write_text(text + f'\n[analysis]\ntype = "load_control"\nsteps = 2\n{newton}\n')
     p = slipbeam("run", str(model), "-o", str(tmp_path / "out"))
     assert p.returncode == 1

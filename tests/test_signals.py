@@ -130,3 +130,29 @@ def test_sigkill_while_writing_then_the_next_run_cleans_up(tmp_path, previous):
     assert again.returncode == 0, err
     assert temporary_folders(tmp_path) == []
     assert json.loads((tmp_path / "out" / "summary.json").read_text())["completed"] is True
+
+
+def cpu_seconds(pid: int) -> float:
+    """User + system CPU time of a process, from /proc (Linux)."""
+    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+@SIGNALS
+def test_while_a_step_keeps_failing(tmp_path, previous, sig):
+    """The reproducer of the probe: 3 000 elements and a tolerance of 1e-300, so the first step
+    fails, is cut and fails again for many seconds. Before, the signal was seen only after the
+    last cut (about 6 s) and then a panic in numpy's import (exit 1); now after the attempt that
+    was running (about 0.25 s here)."""
+    model = ROOT / "tests" / "repro" / "sigterm_during_failing_step.json"
+    p = start(tmp_path, model, "--force")
+    # start-up and reading take well under 1 s of CPU: by 2 s it is in the failing step
+    wait_for(p, lambda: cpu_seconds(p.pid) >= 2.0, "the step was being solved")
+    p.send_signal(sig)
+    _, err = p.communicate(timeout=120)
+    assert p.returncode == 130, err
+    # interrupted, not "cuts exhausted": the signal was taken between two attempts of the step
+    assert "interrupted by the user after step 0" in err
+    assert "Traceback" not in err and "panicked" not in err
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert summary["completed"] is False and summary["steps"] == 0

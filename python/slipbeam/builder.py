@@ -1517,6 +1517,7 @@ class Beam:
         >>> beam.steel(elastic_section(E=-1.0, A=8446, I=2.313e8), h=200)
         >>> beam.slab(elastic_section(E=30e3, A=80e3, I=6.67e7), h=50)
         >>> beam.connect(linear(100.0), linear(1e6))
+        >>> beam.point_load(2500.0, fy=-100e3)
         >>> import slipbeam
         >>> try:
         ...     beam.build()

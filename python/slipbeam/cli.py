@@ -14,6 +14,7 @@ Exit codes
 from __future__ import annotations
 
 import os
+import shutil
 import signal
 import sys
 import threading
@@ -26,7 +27,7 @@ import click
 from slipbeam import _core
 from slipbeam import outdir as _outdir
 from slipbeam.model import Model
-from slipbeam.output import write_results
+from slipbeam.output import OUTPUT_BYTES_PER_RESULT_BYTE, write_results
 from slipbeam.results import Results
 from slipbeam.sweep import sweep_command
 
@@ -217,6 +218,8 @@ def run(model: str, outdir: str | None, force: bool, fmt: str, plot: bool, quiet
     if outdir is not None:
         _check_output(outdir, "run", force)
     m = _load(model)
+    if outdir is not None:
+        _check_disk(m, model, outdir)
     try:
         results = _run_with_progress(m, quiet)
     except _core.ModelError as exc:
@@ -232,7 +235,7 @@ def run(model: str, outdir: str | None, force: bool, fmt: str, plot: bool, quiet
         click.echo(results.summary())
     if results.interrupted:
         _fail(
-            f"{results.stopped}",
+            results.stopped or "interrupted by the user after the analysis had reached its target",
             f"{results.n_steps} converged steps are kept{' in ' + outdir if outdir else ''}",
             EXIT_INTERRUPTED,
         )
@@ -250,6 +253,27 @@ def _check_output(outdir: str, kind: str, force: bool) -> None:
         _outdir.check(outdir, kind, force)
     except _outdir.OutputFolderError as exc:
         _fail(str(exc), "nothing was run or written", EXIT_IO)
+
+
+def _check_disk(m: Model, model: str, outdir: str) -> None:
+    """Refuses a run whose results would not fit on the disk of ``outdir`` (exit 4), from the
+    core's estimate of the stored results and the measured size of the written tables."""
+    try:
+        stored = m.check()["result_bytes"]
+    except _core.ModelError as exc:
+        _report_model_error(exc, model)
+    need = OUTPUT_BYTES_PER_RESULT_BYTE * stored
+    place = Path(outdir).resolve()
+    while not place.exists() and place != place.parent:
+        place = place.parent
+    free = shutil.disk_usage(place).free
+    if need > free:
+        _fail(
+            f"the results would take about {need / 1e9:.3g} GB on disk, more than the "
+            f"{free / 1e9:.3g} GB free in {place}",
+            "use fewer steps or a coarser mesh, or write to another disk; nothing was run or written",
+            EXIT_IO,
+        )
 
 
 def _write(results: Results, outdir: str, force: bool, fmt: str, plot: bool) -> Path:

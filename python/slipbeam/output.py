@@ -34,6 +34,11 @@ import numpy as np
 from slipbeam import outdir as _outdir
 from slipbeam.results import CONNECTOR_FIELDS, NODE_FIELDS, POINT_FIELDS, STATUS_NAMES, Results
 
+#: Bytes written per byte of stored results (``Model.check()["result_bytes"]``), CSV and JSON
+#: together: measured 5.66 for PI4 (fibre sections, 100 steps), 3.9 for Newmark's elastic beam;
+#: CSV alone 5.4, JSON alone 0.3–1.7. An estimate for the disk check of ``slipbeam run``.
+OUTPUT_BYTES_PER_RESULT_BYTE = 6.0
+
 
 def write_results(
     results: Results,

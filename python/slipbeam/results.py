@@ -12,6 +12,7 @@ from typing import Any
 
 import numpy as np
 
+from slipbeam import _core
 from slipbeam._core import SlipbeamError
 
 #: Columns of the nodal array: both layers' displacements, then slip and gap.
@@ -422,10 +423,13 @@ class Results:
         s = self._step(step)
         xq = np.asarray(x, dtype=float)
         xs = xq.reshape(-1)
-        outside = (xs < self.x[0] - 1e-9) | (xs > self.x[-1] + 1e-9) | ~np.isfinite(xs)
+        # the core's tolerance: a position it accepted on the beam is on the beam here too
+        tol = _core.position_tolerance(float(self.x[-1] - self.x[0]))
+        outside = (xs < self.x[0] - tol) | (xs > self.x[-1] + tol) | ~np.isfinite(xs)
         if outside.any():
             bad = xs[outside][0]
             raise ValueError(f"x = {bad} mm is outside the beam [{self.x[0]}, {self.x[-1]}] mm")
+        xs = np.clip(xs, self.x[0], self.x[-1])
         e, xi = self._locate(xs)
         if field in NODE_FIELDS:
             out = self._nodal_field(field, s, e, xi)
@@ -619,7 +623,10 @@ class Results:
         ``max_uplift_mm`` (largest positive nodal gap; 0 if none) with ``max_uplift_x_mm`` and
         ``max_uplift_step`` (None if none), ``max_nodal_penetration_mm`` (largest negative nodal gap, as a
         positive depth; 0 if none), ``max_penetration_mm`` (the core's largest penetration,
-        contact points and 21 samples per element; 0 without contact), ``first_yield`` and
+        contact points and 21 samples per element; 0 without contact); with contact
+        ``penetration_tolerance_mm`` and ``penetration_within_tolerance`` (False where the layers
+        penetrate between the contact points by more than the tolerance: the summary text then
+        says so in a warning line), ``first_yield`` and
         ``first_nonlinearity`` (the first event mentioning yielding, and the first event of any
         kind, as :meth:`first_event` dicts, or None).
         """
@@ -649,6 +656,13 @@ class Results:
             peak_load_factor=float(self.load_factor.max()),
             max_penetration_mm=float(self.max_penetration.max()),
         )
+        contact = (self.spec or {}).get("contact")
+        if contact is not None and self._raw["contact"].shape[1]:
+            tol = float(contact.get("tolerance", 1e-3))
+            doc.update(
+                penetration_tolerance_mm=tol,
+                penetration_within_tolerance=bool(doc["max_penetration_mm"] <= tol),
+            )
         total = self.total_load()
         peak = int(np.argmax(self.load_factor))
         xc, layer = self.control_point()
@@ -816,6 +830,13 @@ class Results:
             lines.append(
                 f"max penetration: {d['max_penetration_mm']:.3g} mm, Uzawa updates {int(self.uzawa.sum())}"
             )
+            if not d["penetration_within_tolerance"]:
+                lines.append(
+                    f"warning: the layers penetrate by up to {d['max_penetration_mm']:.3g} mm between the "
+                    f"contact points (tolerance {d['penetration_tolerance_mm']:g} mm; sampled at 21 points "
+                    "per element): non-penetration is not met there; refine the mesh or set "
+                    'contact.points = "integration_points"'
+                )
         lines += [f"{e['what']} first at load factor {e['load_factor']:.6g}" for e in self.events]
         lines.append(f"ended: {self.ended}" if self.completed else f"status: stopped early: {self.stopped}")
         return "\n".join(lines)

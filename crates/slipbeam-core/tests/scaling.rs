@@ -6,23 +6,24 @@ mod common;
 
 use common::{newmark_toml, Load};
 use slipbeam_core::element::Transform;
+use slipbeam_core::model::limits::MAX_ELEMENTS_PER_SPAN;
 use slipbeam_core::solver::Structure;
 use slipbeam_core::spec::ModelSpec;
 use slipbeam_core::Model;
 
 /// (equations, nonzeros, half-bandwidth, workspace bytes) of the tangent of an n-element
-/// Newmark beam (locking-free element; its bubble DOFs are condensed, not global).
+/// Newmark beam (locking-free element; its bubble DOFs are condensed, not global). Above the
+/// per-span limit (5 000 elements) the 5 m beam is given as two spans of 2.5 m without a support
+/// between them: the same beam, nodes and equations (the load puts a node at mid-span anyway).
 fn system(n: usize) -> (usize, usize, usize, usize) {
-    let spec = ModelSpec::from_toml(&newmark_toml(
-        100.0,
-        1e6,
-        n,
-        "quadratic",
-        "gauss_lobatto",
-        5,
-        Load::Point(1e5),
-    ))
-    .expect("valid model");
+    let mut text = newmark_toml(100.0, 1e6, n, "quadratic", "gauss_lobatto", 5, Load::Point(1e5));
+    if n > MAX_ELEMENTS_PER_SPAN {
+        text = text.replace("spans = [5000]", "spans = [2500, 2500]").replace(
+            &format!("elements_per_span = {n}"),
+            &format!("elements_per_span = {}", n / 2),
+        );
+    }
+    let spec = ModelSpec::from_toml(&text).expect("valid model");
     let model = Model::from_spec(&spec).expect("model builds");
     let mut st = Structure::new(&model, Transform::Linear).expect("system");
     let u = vec![0.0; model.n_dofs()];

@@ -97,7 +97,8 @@ fn defaults_take_the_slab_concrete_and_explicit_strengths_win() {
              [layers.concrete]\nsection = {{ type = \"rectangle\", width = 800.0, depth = 100.0, layers = 10, material = {EC2_38} }}\n\
              [connection]\nshear = {{ type = \"elastic_plastic\", k = 100.0e3{du} }}\nuplift = {{ type = \"linear\", k = 1e3 }}\n\
              studs = {{ spacing = 400.0, stud = {{ d = 19.0, h = 100.0, fu = 450.0 }} }}\n\
-             [[supports]]\nx = 0.0\ntype = \"pin\"\n[[supports]]\nx = 5000.0\ntype = \"roller\"\n"
+             [[supports]]\nx = 0.0\ntype = \"pin\"\n[[supports]]\nx = 5000.0\ntype = \"roller\"\n\
+             [[loads]]\ntype = \"point\"\nx = 2500.0\nfy = -1.0\n"
         )
     };
     let given = Model::from_spec(&ModelSpec::from_toml(&text(", du = 80.0e3")).expect("parses")).expect("valid");

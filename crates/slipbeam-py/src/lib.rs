@@ -109,8 +109,21 @@ fn check<'py>(py: Python<'py>, spec_json: &str) -> PyResult<Bound<'py, PyDict>> 
     d.set_item("dofs", model.n_dofs())?;
     d.set_item("restrained", model.restrained.len())?;
     d.set_item("length", model.length())?;
+    // an upper bound of the stored results [bytes]: every step the analysis may store
+    d.set_item(
+        "result_bytes",
+        model.analysis.stored_steps() * model.result_bytes_per_step(),
+    )?;
     d.set_item("notes", PyList::new(py, &model.notes)?)?;
     Ok(d)
+}
+
+/// Positions closer than this are the same point on a beam of `length` [mm]: the tolerance of
+/// the core's check that loads, supports and control points lie on the beam, for the lookups of
+/// `slipbeam.results` to use the same one.
+#[pyfunction]
+fn position_tolerance(length: f64) -> f64 {
+    slipbeam_core::model::position_tolerance(length)
 }
 
 /// Runs a model; returns the results as a dict of numpy arrays (see `slipbeam.results`).
@@ -127,33 +140,41 @@ fn run<'py>(py: Python<'py>, spec_json: &str, progress: Option<Bound<'py, PyAny>
     let callback: Option<Py<PyAny>> = progress.map(Bound::unbind);
     let mut interrupted = false;
     let mut raised: Option<PyErr> = None;
-    let results = py
-        .detach(|| {
-            guarded("analysis", || {
-                slipbeam_core::run_observed(&spec, &mut |p| {
-                    Python::attach(|py| {
-                        let outcome = py.check_signals().and_then(|()| match &callback {
-                            Some(cb) => cb
-                                .call1(py, (p.step, p.load_factor, p.iterations, p.fraction))
-                                .map(drop),
-                            None => Ok(()),
-                        });
-                        match outcome {
-                            Ok(()) => Flow::Continue,
-                            Err(e) => {
-                                if e.is_instance_of::<PyKeyboardInterrupt>(py) {
-                                    interrupted = true;
-                                } else {
-                                    raised = Some(e);
-                                }
-                                Flow::Stop
+    let results = py.detach(|| {
+        guarded("analysis", || {
+            slipbeam_core::run_observed(&spec, &mut |p| {
+                Python::attach(|py| {
+                    let outcome = py.check_signals().and_then(|()| match &callback {
+                        Some(cb) if p.converged => cb
+                            .call1(py, (p.step, p.load_factor, p.iterations, p.fraction))
+                            .map(drop),
+                        _ => Ok(()),
+                    });
+                    match outcome {
+                        Ok(()) => Flow::Continue,
+                        Err(e) => {
+                            if e.is_instance_of::<PyKeyboardInterrupt>(py) {
+                                interrupted = true;
+                            } else {
+                                raised = Some(e);
                             }
+                            Flow::Stop
                         }
-                    })
+                    }
                 })
             })
-        })?
-        .map_err(|e| model_error(py, e))?;
+        })
+    })?;
+    // A signal that arrived after the last check is taken now, before anything calls into
+    // Python again (building the numpy arrays would otherwise fail inside numpy's import).
+    if let Err(e) = py.check_signals() {
+        if e.is_instance_of::<PyKeyboardInterrupt>(py) {
+            interrupted = true;
+        } else {
+            raised.get_or_insert(e);
+        }
+    }
+    let results = results.map_err(|e| model_error(py, e))?;
     if let Some(e) = raised {
         return Err(e);
     }
@@ -362,6 +383,8 @@ fn stud_aci_pullout(d: f64, dh: f64, fc: f64, psi: f64) -> PyResult<f64> {
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     quiet_panics();
+    // load numpy's C API now, not first while a signal may be pending (results_dict)
+    PyArray1::<f64>::zeros(m.py(), 0, false);
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("SlipbeamError", m.py().get_type::<SlipbeamError>())?;
     m.add("ModelError", m.py().get_type::<ModelError>())?;
@@ -372,6 +395,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(schema, m)?)?;
     m.add_function(wrap_pyfunction!(check, m)?)?;
     m.add_function(wrap_pyfunction!(run, m)?)?;
+    m.add_function(wrap_pyfunction!(position_tolerance, m)?)?;
     m.add_function(wrap_pyfunction!(stud_kim, m)?)?;
     m.add_function(wrap_pyfunction!(stud_ec4, m)?)?;
     m.add_function(wrap_pyfunction!(stud_aashto, m)?)?;

@@ -67,21 +67,37 @@ impl Layout {
         }
     }
 
-    /// Whether the layers are tied in shear and vertically (for the mechanism check).
-    pub fn coupling(&self) -> super::mechanism::Coupling {
+    /// Whether the layers are tied in shear and where vertically (for the mechanism check). Rows
+    /// at one position (within the position tolerance of a beam of `length`) tie the gap at that
+    /// point only.
+    pub fn coupling(&self, length: f64) -> super::mechanism::Coupling {
+        use super::mechanism::{Coupling, NormalTie};
         match self {
             Self::Smeared(c) => {
                 let (ks, kv) = c.initial_stiffness();
-                super::mechanism::Coupling {
+                Coupling {
                     shear: ks > 0.0,
-                    normal: kv > 0.0,
+                    normal: if kv > 0.0 {
+                        NormalTie::Everywhere
+                    } else {
+                        NormalTie::None
+                    },
+                    rows: None,
                 }
             }
             Self::Discrete { rows, connector } => {
                 let (ks, kv) = connector.initial_stiffness();
-                super::mechanism::Coupling {
+                let first = rows.first().map(|r| r.0);
+                let spread = rows.iter().map(|r| r.0).fold(f64::NEG_INFINITY, f64::max)
+                    - rows.iter().map(|r| r.0).fold(f64::INFINITY, f64::min);
+                Coupling {
                     shear: ks > 0.0 && !rows.is_empty(),
-                    normal: kv > 0.0 && rows.len() >= 2,
+                    normal: match first {
+                        Some(x) if kv > 0.0 && spread <= tol(length) => NormalTie::OneRow(x),
+                        Some(_) if kv > 0.0 => NormalTie::Everywhere,
+                        _ => NormalTie::None,
+                    },
+                    rows: Some(rows.len()),
                 }
             }
         }

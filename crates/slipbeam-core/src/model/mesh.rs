@@ -30,27 +30,46 @@ impl Mesh {
     }
 }
 
-/// Builds the mesh of a validated spec.
+/// Builds the mesh of a validated spec (whose element count [`span_counts`] has been checked).
 pub fn build(spec: &ModelSpec) -> Mesh {
-    let ends = span_ends(&spec.beam.spans);
-    let length = *ends.last().unwrap_or(&0.0);
-    let keys = key_points(spec, &ends, length);
     let mut nodes = vec![0.0];
-    for w in ends.windows(2) {
-        let pieces: Vec<[f64; 2]> = pieces_in(&keys, w[0], w[1], length);
-        let counts = piece_counts(&spec.mesh, &pieces, w[1] - w[0]);
-        for (p, n) in pieces.iter().zip(counts) {
-            for k in 1..=n {
-                nodes.push(if k == n {
-                    p[1]
-                } else {
-                    p[0] + (p[1] - p[0]) * k as f64 / n as f64
-                });
-            }
+    for (p, n) in plan(spec).into_iter().flatten() {
+        for k in 1..=n {
+            nodes.push(if k == n {
+                p[1]
+            } else {
+                p[0] + (p[1] - p[0]) * k as f64 / n as f64
+            });
         }
     }
     let elements = (0..nodes.len() - 1).map(|i| [i, i + 1]).collect();
     Mesh { nodes, elements }
+}
+
+/// Number of elements in every span, without building the mesh (saturating: a count that does
+/// not fit a `usize` is `usize::MAX`), for the size limits checked before any allocation.
+pub fn span_counts(spec: &ModelSpec) -> Vec<usize> {
+    plan(spec)
+        .into_iter()
+        .map(|pieces| pieces.iter().fold(0usize, |sum, p| sum.saturating_add(p.1)))
+        .collect()
+}
+
+/// The pieces [x_start, x_end] of one span between key points, each with its element count.
+type Pieces = Vec<([f64; 2], usize)>;
+
+/// The pieces of every span, in beam order.
+fn plan(spec: &ModelSpec) -> Vec<Pieces> {
+    let ends = span_ends(&spec.beam.spans);
+    let length = *ends.last().unwrap_or(&0.0);
+    let keys = key_points(spec, &ends, length);
+    ends.windows(2)
+        .map(|w| {
+            let pieces: Vec<[f64; 2]> = pieces_in(&keys, w[0], w[1], length);
+            let counts = piece_counts(&spec.mesh, &pieces, w[1] - w[0]);
+            pieces.into_iter().zip(counts).collect()
+        })
+        .collect()
 }
 
 /// Cumulative span ends, starting at 0.
@@ -94,6 +113,10 @@ fn pieces_in(keys: &[f64], a: f64, b: f64, length: f64) -> Vec<[f64; 2]> {
     inside.windows(2).map(|w| [w[0], w[1]]).collect()
 }
 
+/// Elements of each piece of a span: ceil(piece / h) for an element length h (a count beyond
+/// `usize` saturates: `as` casts a too-large float to `usize::MAX`), else the span's n shared in
+/// proportion to the piece lengths, n·(piece / span) (the ratio first: n·piece could overflow
+/// to ∞ for a span near f64::MAX), at least one each.
 fn piece_counts(mesh: &MeshSpec, pieces: &[[f64; 2]], span: f64) -> Vec<usize> {
     if let Some(h) = mesh.element_length {
         return pieces
@@ -102,9 +125,10 @@ fn piece_counts(mesh: &MeshSpec, pieces: &[[f64; 2]], span: f64) -> Vec<usize> {
             .collect();
     }
     let n = mesh.elements_per_span.unwrap_or(DEFAULT_ELEMENTS_PER_SPAN);
-    let share: Vec<f64> = pieces.iter().map(|p| n as f64 * (p[1] - p[0]) / span).collect();
+    let share: Vec<f64> = pieces.iter().map(|p| n as f64 * ((p[1] - p[0]) / span)).collect();
     let mut counts: Vec<usize> = share.iter().map(|s| (s.floor() as usize).max(1)).collect();
-    while counts.iter().sum::<usize>() < n {
+    // Σ floor(share) ≥ n − pieces: at most one pass per piece
+    while counts.iter().fold(0usize, |sum, &c| sum.saturating_add(c)) < n {
         let (i, _) = share
             .iter()
             .zip(&counts)

@@ -22,6 +22,9 @@ use crate::spec::{
     ShearLawSpec, UpliftLawSpec,
 };
 pub use mesh::Mesh;
+/// Positions closer than this are the same point on a beam of the given length [mm]: the
+/// tolerance of every check that a position lies on the beam, and of every later lookup.
+pub use validate::tol as position_tolerance;
 
 /// Everything the solver needs.
 #[derive(Debug, Clone)]
@@ -94,6 +97,8 @@ impl Model {
         if !issues.is_empty() {
             return Err(ModelError::Invalid { issues });
         }
+        // reported with the memory limit below, once the model is built (both need the mesh size)
+        let fine_mesh = fine_mesh_issue(spec);
         let mesh = mesh::build(spec);
         let restrained = restrained_dofs(spec, &mesh);
         for d in spec.analysis.dofs() {
@@ -110,7 +115,7 @@ impl Model {
         }
         let length: f64 = spec.beam.spans.iter().sum();
         let layout = connection::Layout::new(&spec.connection, length, spec.contact.is_some());
-        let coupling = layout.coupling();
+        let coupling = layout.coupling(length);
         let layout_kv = layout.clone();
         let unknown = |path: &str| ModelError::Invalid {
             issues: vec![crate::error::Issue::new(path, "unknown catalogue section")],
@@ -147,11 +152,18 @@ impl Model {
             }),
             notes,
         };
-        if let Some(message) = limits::result_memory_issue(model.analysis.stored_steps(), model.result_bytes_per_step())
-        {
-            return Err(ModelError::Invalid {
-                issues: vec![crate::error::Issue::new(model.analysis.steps_path(), message)],
-            });
+        let mut issues: Vec<crate::error::Issue> = fine_mesh.into_iter().collect();
+        match limits::available_memory() {
+            Ok(available) => {
+                let (steps, bytes) = (model.analysis.stored_steps(), model.result_bytes_per_step());
+                if let Some(message) = limits::result_memory_issue(steps, bytes, available) {
+                    issues.push(crate::error::Issue::new(model.analysis.steps_path(), message));
+                }
+            }
+            Err(message) => issues.push(crate::error::Issue::new(limits::MEMORY_LIMIT_VAR, message)),
+        }
+        if !issues.is_empty() {
+            return Err(ModelError::Invalid { issues });
         }
         Ok(model)
     }
@@ -186,6 +198,26 @@ impl Model {
     pub fn n_dofs(&self) -> usize {
         dofs::PER_NODE * self.mesh.nodes.len()
     }
+}
+
+/// The first span with more than [`limits::MAX_ELEMENTS_PER_SPAN`] elements, reported at the mesh
+/// field: beyond that the assembled stiffness (condition number ∝ (span / element length)⁴)
+/// cannot be solved to the tolerances in double precision.
+fn fine_mesh_issue(spec: &ModelSpec) -> Option<crate::error::Issue> {
+    let max = limits::MAX_ELEMENTS_PER_SPAN;
+    let counts = mesh::span_counts(spec);
+    let (i, &n) = counts.iter().enumerate().find(|(_, &n)| n > max)?;
+    let span = spec.beam.spans[i];
+    let (path, given) = validate::mesh_field(&spec.mesh);
+    Some(crate::error::Issue::new(
+        path,
+        format!(
+            "{given} gives {n} elements on beam.spans[{i}] ({span} mm), more than the {max} per span that double \
+             precision resolves (the condition number of the stiffness grows as (span / element length)⁴): \
+             use at most {max} elements per span, at least {} mm long",
+            validate::short((span / max as f64 * 1e4).round() / 1e4)
+        ),
+    ))
 }
 
 /// Linear for `linear`, and for `auto` when every section and connector law is linear elastic;

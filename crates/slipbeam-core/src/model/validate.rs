@@ -1,6 +1,6 @@
 //! Field-by-field validation of a [`ModelSpec`]: every problem is reported with its path.
 
-use super::limits::{MAX_ELEMENTS, MIN_SPAN_FRACTION};
+use super::limits::{MAX_ELEMENTS, MAX_LENGTH, MIN_LENGTH, MIN_SPAN_FRACTION};
 use super::validate_analysis::check_analysis;
 use super::validate_connection::check_connection;
 use super::validate_section::check_layer;
@@ -21,19 +21,48 @@ impl Checker {
 
     pub(super) fn positive(&mut self, path: &str, v: f64, unit: &str) {
         if !(v.is_finite() && v > 0.0) {
-            self.push(path, format!("must be a finite number > 0 {unit}, got {v}"));
+            self.push(path, format!("must be a finite number > 0 {unit}, got {}", short(v)));
         }
     }
 
     pub(super) fn non_negative(&mut self, path: &str, v: f64, unit: &str) {
         if !(v.is_finite() && v >= 0.0) {
-            self.push(path, format!("must be a finite number ≥ 0 {unit}, got {v}"));
+            self.push(path, format!("must be a finite number ≥ 0 {unit}, got {}", short(v)));
+        }
+    }
+
+    /// A length [mm] that must lie in [min, [`MAX_LENGTH`]]; only finite values are checked here
+    /// (non-finite and non-positive ones are reported by [`Checker::positive`] and
+    /// [`Checker::non_negative`]), so a value gets one message.
+    pub(super) fn length(&mut self, path: &str, v: f64, min: f64) {
+        if v.is_finite() && v > 0.0 && !(min..=MAX_LENGTH).contains(&v) {
+            self.push(
+                path,
+                format!(
+                    "must be a length between {min} and {MAX_LENGTH:e} mm (10 km; lengths are in mm), got {}",
+                    short(v)
+                ),
+            );
+        }
+    }
+
+    /// A coordinate [mm] within ±[`MAX_LENGTH`] (finite values; others are reported by
+    /// [`Checker::finite`]).
+    pub(super) fn coordinate(&mut self, path: &str, v: f64) {
+        if v.is_finite() && v.abs() > MAX_LENGTH {
+            self.push(
+                path,
+                format!(
+                    "must lie within ±{MAX_LENGTH:e} mm (10 km; lengths are in mm), got {}",
+                    short(v)
+                ),
+            );
         }
     }
 
     pub(super) fn finite(&mut self, path: &str, v: f64) {
         if !v.is_finite() {
-            self.push(path, format!("must be a finite number, got {v}"));
+            self.push(path, format!("must be a finite number, got {}", short(v)));
         }
     }
 
@@ -104,13 +133,26 @@ impl Checker {
             return;
         }
         if !x.is_finite() || x < -tol(length) || x > length + tol(length) {
-            self.push(path, format!("must lie on the beam (0 ≤ x ≤ {length} mm), got {x}"));
+            self.push(
+                path,
+                format!("must lie on the beam (0 ≤ x ≤ {} mm), got {}", short(length), short(x)),
+            );
         }
     }
 }
 
+/// A number for a message: as given within 1e-3 ≤ |v| < 1e7, else in exponent form (1e308 would
+/// print 309 digits, 5e-324 330); NaN and infinities as Rust prints them.
+pub(super) fn short(v: f64) -> String {
+    if v == 0.0 || (1e-3..1e7).contains(&v.abs()) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}
+
 /// Positions closer than this are the same point [mm].
-pub(super) fn tol(length: f64) -> f64 {
+pub fn tol(length: f64) -> f64 {
     1e-9 * length.abs().max(1.0)
 }
 
@@ -122,11 +164,22 @@ pub(super) fn check(spec: &ModelSpec) -> Vec<Issue> {
     }
     for (i, &l) in spec.beam.spans.iter().enumerate() {
         c.positive(&format!("beam.spans[{i}]"), l, "[mm]");
+        c.length(&format!("beam.spans[{i}]"), l, MIN_LENGTH);
     }
     let length: f64 = spec.beam.spans.iter().sum();
+    let spans_in_range = spec.beam.spans.iter().all(|l| (MIN_LENGTH..=MAX_LENGTH).contains(l));
+    if spans_in_range && length > MAX_LENGTH {
+        c.push(
+            "beam.spans",
+            format!(
+                "the spans add up to {} mm: the beam must be at most {MAX_LENGTH:e} mm (10 km) long",
+                short(length)
+            ),
+        );
+    }
     // Positions are matched to within 1e-9 of the beam length; a span must be well above that.
     for (i, &l) in spec.beam.spans.iter().enumerate() {
-        if l > 0.0 && l.is_finite() && length.is_finite() && l < MIN_SPAN_FRACTION * length.max(1.0) {
+        if spans_in_range && length <= MAX_LENGTH && l < MIN_SPAN_FRACTION * length.max(1.0) {
             c.push(
                 format!("beam.spans[{i}]"),
                 format!(
@@ -153,7 +206,13 @@ pub(super) fn check(spec: &ModelSpec) -> Vec<Issue> {
     for (i, l) in spec.loads.iter().enumerate() {
         check_load(&mut c, &format!("loads[{i}]"), l, length);
     }
-    if !spec.loads.is_empty() && spec.loads.iter().all(LoadSpec::is_constant) {
+    if spec.loads.is_empty() {
+        c.push(
+            "loads",
+            "give at least one load: the analysis scales the loads that are not `constant` by the load \
+             factor (a point load of fy = -1 N makes the load factor the load in N)",
+        );
+    } else if spec.loads.iter().all(LoadSpec::is_constant) {
         c.push(
             "loads",
             "every load is constant (`constant = true`): at least one must vary with the load factor \
@@ -161,6 +220,10 @@ pub(super) fn check(spec: &ModelSpec) -> Vec<Issue> {
         );
     }
     check_mesh(&mut c, &spec.mesh, spec);
+    if c.issues.is_empty() {
+        // the exact count needs valid positions; it bounds the mesh before it is allocated
+        check_mesh_size(&mut c, spec);
+    }
     check_integration(&mut c, spec);
     check_analysis(&mut c, &spec.analysis, length);
     if let Some(ct) = &spec.contact {
@@ -235,6 +298,44 @@ fn check_mesh(c: &mut Checker, mesh: &MeshSpec, spec: &ModelSpec) {
             }
         }
         (None, None) => {}
+    }
+}
+
+/// The mesh field that sets the element count, and how it was given, for messages.
+pub(super) fn mesh_field(mesh: &MeshSpec) -> (&'static str, String) {
+    match (mesh.elements_per_span, mesh.element_length) {
+        (_, Some(h)) => ("mesh.element_length", format!("element_length = {h} mm")),
+        (Some(n), None) => ("mesh.elements_per_span", format!("elements_per_span = {n}")),
+        (None, None) => (
+            "mesh.elements_per_span",
+            format!(
+                "the default elements_per_span = {}",
+                super::mesh::DEFAULT_ELEMENTS_PER_SPAN
+            ),
+        ),
+    }
+}
+
+/// The exact element count of the mesh (every piece between nodes that must exist gets at least
+/// one element) must not exceed [`MAX_ELEMENTS`]; counted before the mesh is built.
+fn check_mesh_size(c: &mut Checker, spec: &ModelSpec) {
+    let total = super::mesh::span_counts(spec)
+        .into_iter()
+        .fold(0usize, |sum, n| sum.saturating_add(n));
+    if total > MAX_ELEMENTS {
+        let (path, given) = mesh_field(&spec.mesh);
+        let total = if total == usize::MAX {
+            "more than 1.8e19".to_string()
+        } else {
+            total.to_string()
+        };
+        c.push(
+            path,
+            format!(
+                "{given} gives {total} elements (at least one between nodes that must exist: span ends, \
+                 supports, loads), more than the {MAX_ELEMENTS} allowed: use fewer or longer elements"
+            ),
+        );
     }
 }
 

@@ -1,7 +1,7 @@
 //! Validation of the analysis settings.
 
 use super::limits::MAX_STEPS;
-use super::validate::Checker;
+use super::validate::{short, Checker};
 use crate::spec::{AnalysisSpec, NewtonSpec};
 
 /// Checks `analysis` on a beam of `length` (NaN when the beam itself is invalid).
@@ -18,7 +18,7 @@ pub(super) fn check_analysis(c: &mut Checker, a: &AnalysisSpec, length: f64) {
             if !(s.target.is_finite() && s.target != 0.0) {
                 c.push(
                     "analysis.target",
-                    format!("must be a finite, non-zero displacement, got {}", s.target),
+                    format!("must be a finite, non-zero displacement, got {}", short(s.target)),
                 );
             } else {
                 increment_representable(c, s.target, s.steps);
@@ -30,7 +30,7 @@ pub(super) fn check_analysis(c: &mut Checker, a: &AnalysisSpec, length: f64) {
             if !(s.initial_load_factor.is_finite() && s.initial_load_factor != 0.0) {
                 c.push(
                     "analysis.initial_load_factor",
-                    format!("must be finite and non-zero, got {}", s.initial_load_factor),
+                    format!("must be finite and non-zero, got {}", short(s.initial_load_factor)),
                 );
             }
             if let Some(t) = s.target_load_factor {
@@ -58,7 +58,7 @@ fn check_newton(c: &mut Checker, n: &NewtonSpec) {
         if !(v.is_finite() && v > 0.0 && v < 1.0) {
             c.push(
                 format!("analysis.newton.{name}"),
-                format!("must be a number in (0, 1), got {v}"),
+                format!("must be a number in (0, 1), got {}", short(v)),
             );
         }
     }
@@ -72,7 +72,7 @@ fn check_newton(c: &mut Checker, n: &NewtonSpec) {
         if !(d > 0.0 && d < 1.0) {
             c.push(
                 "analysis.newton.stop_at_load_drop",
-                format!("must lie in (0, 1), got {d}"),
+                format!("must lie in (0, 1), got {}", short(d)),
             );
         }
     }
@@ -88,7 +88,10 @@ fn increment_representable(c: &mut Checker, target: f64, steps: usize) {
     if !nominal.is_normal() || target.abs() < 1e-200 {
         c.push(
             "analysis.target",
-            format!("{target} is too small to step to in {steps} steps: give the target in N or mm"),
+            format!(
+                "{} is too small to step to in {steps} steps: give the target in N or mm",
+                short(target)
+            ),
         );
     }
 }

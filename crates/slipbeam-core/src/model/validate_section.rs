@@ -1,5 +1,6 @@
 //! Validation of layer sections and fibre materials.
 
+use super::limits::MIN_LENGTH;
 use super::validate::Checker;
 use crate::section::builders::catalogue;
 use crate::spec::{LayerSpec, MaterialSpec, SectionSpec};
@@ -7,7 +8,10 @@ use crate::spec::{LayerSpec, MaterialSpec, SectionSpec};
 /// Checks a layer at `path` (e.g. `layers.steel`).
 pub(super) fn check_layer(c: &mut Checker, path: &str, layer: &LayerSpec) {
     match layer.h {
-        Some(h) => c.non_negative(&format!("{path}.h"), h, "[mm]"),
+        Some(h) => {
+            c.non_negative(&format!("{path}.h"), h, "[mm]");
+            c.length(&format!("{path}.h"), h, 0.0);
+        }
         None if matches!(layer.section, SectionSpec::Elastic(_) | SectionSpec::Fibres(_)) => c.push(
             format!("{path}.h"),
             "missing: the distance from the layer's reference axis to the interface [mm] is required for this section",
@@ -24,6 +28,8 @@ pub(super) fn check_layer(c: &mut Checker, path: &str, layer: &LayerSpec) {
         SectionSpec::Rectangle(s) => {
             c.positive(&format!("{p}.width"), s.width, "[mm]");
             c.positive(&format!("{p}.depth"), s.depth, "[mm]");
+            c.length(&format!("{p}.width"), s.width, MIN_LENGTH);
+            c.length(&format!("{p}.depth"), s.depth, MIN_LENGTH);
             c.count(&format!("{p}.layers"), s.layers, 1, 1000);
             check_material(c, &format!("{p}.material"), &s.material);
             for (i, bar) in s.rebars.iter().enumerate() {
@@ -44,8 +50,10 @@ pub(super) fn check_layer(c: &mut Checker, path: &str, layer: &LayerSpec) {
         SectionSpec::ISection(s) => {
             for (name, v) in [("h", s.h), ("b", s.b), ("tw", s.tw), ("tf", s.tf)] {
                 c.positive(&format!("{p}.{name}"), v, "[mm]");
+                c.length(&format!("{p}.{name}"), v, MIN_LENGTH);
             }
             c.non_negative(&format!("{p}.r"), s.r, "[mm]");
+            c.length(&format!("{p}.r"), s.r, 0.0);
             if 2.0 * s.tf >= s.h {
                 c.push(
                     format!("{p}.tf"),
@@ -88,6 +96,7 @@ pub(super) fn check_layer(c: &mut Checker, path: &str, layer: &LayerSpec) {
             }
             for (i, f) in s.fibres.iter().enumerate() {
                 c.finite(&format!("{p}.fibres[{i}].y"), f.y);
+                c.coordinate(&format!("{p}.fibres[{i}].y"), f.y);
                 c.positive(&format!("{p}.fibres[{i}].area"), f.area, "[mm²]");
                 check_material(c, &format!("{p}.fibres[{i}].material"), &f.material);
             }

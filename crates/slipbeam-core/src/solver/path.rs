@@ -32,9 +32,13 @@ use crate::results::{Results, StepResult};
 use crate::spec::{AnalysisSpec, ContactMethod, DofSpec, SnapBack};
 
 /// Where a running analysis is, handed to the observer of [`analyse_observed`] after every
-/// converged increment.
+/// converged increment, and after every failed attempt at one (before it is cut), so that a
+/// user's Ctrl-C is honoured within one attempt even while a step keeps failing.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Progress {
+    /// True after a converged increment; false after a failed attempt (the fields then describe
+    /// the last converged increment).
+    pub converged: bool,
     /// Converged increments so far.
     pub step: usize,
     /// Load factor of the last converged increment.
@@ -89,9 +93,10 @@ pub fn analyse(model: &Model) -> Results {
     analyse_observed(model, &mut |_| Flow::Continue)
 }
 
-/// Runs the analysis of `model`, calling `observer` after every converged increment; the
-/// analysis stops at that step boundary when the observer answers [`Flow::Stop`] (a user's
-/// Ctrl-C), with the converged steps kept and `stopped` = [`SolveError::Interrupted`].
+/// Runs the analysis of `model`, calling `observer` after every converged increment and every
+/// failed attempt ([`Progress::converged`]); the analysis stops at that point when the observer
+/// answers [`Flow::Stop`] (a user's Ctrl-C), with the converged steps kept (a failed attempt is
+/// reverted first) and `stopped` = [`SolveError::Interrupted`].
 pub fn analyse_observed(model: &Model, observer: &mut dyn FnMut(&Progress) -> Flow) -> Results {
     let mut results = Results::new(model);
     let mut st = match Structure::new(model, model.transform) {
@@ -219,6 +224,7 @@ impl Run {
                     }
                     self.peak = self.peak.max(self.lambda.abs());
                     let progress = Progress {
+                        converged: true,
                         step: results.steps.len(),
                         load_factor: self.lambda,
                         iterations: report.iterations,
@@ -241,6 +247,16 @@ impl Run {
                     self.u = u0;
                     self.lambda = lambda0;
                     step -= 1;
+                    let progress = Progress {
+                        converged: false,
+                        step: results.steps.len(),
+                        load_factor: self.lambda,
+                        iterations: 0,
+                        fraction: self.fraction_done(model, results.steps.len()),
+                    };
+                    if observer(&progress) == Flow::Stop {
+                        return Err(SolveError::Interrupted { step: progress.step });
+                    }
                     if size * 0.5 < 0.5_f64.powi(max_cuts as i32) {
                         let failure = SolveError::CutsExhausted {
                             last: Box::new(e),

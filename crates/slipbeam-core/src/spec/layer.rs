@@ -19,7 +19,7 @@ pub struct LayersSpec {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct LayerSpec {
-    /// Distance [mm] from the layer's reference (centroidal) axis to the interface, ≥ 0:
+    /// Distance [mm] from the layer's reference (centroidal) axis to the interface, 0 to 1e7 mm:
     /// h_a for the steel (interface above its axis), h_b for the slab (interface below its axis).
     /// Required for `elastic` and `fibres` sections; the other builders default it to half the
     /// depth (interface at the top of the steel, at the underside of the slab).
@@ -57,9 +57,9 @@ tagged_enum!(SectionSpec {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct RectangleSpec {
-    /// Width [mm].
+    /// Width [mm], 0.001 to 1e7 mm.
     pub width: f64,
-    /// Depth [mm].
+    /// Depth [mm], 0.001 to 1e7 mm.
     pub depth: f64,
     /// Number of fibre layers through the depth (default 20).
     #[serde(default = "twenty")]
@@ -87,7 +87,7 @@ pub struct RebarSpec {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ISectionSpec {
-    /// Depth [mm].
+    /// Depth [mm], 0.001 to 1e7 mm (as b, tw, tf).
     pub h: f64,
     /// Flange width [mm].
     pub b: f64,
@@ -95,7 +95,7 @@ pub struct ISectionSpec {
     pub tw: f64,
     /// Flange thickness [mm].
     pub tf: f64,
-    /// Root radius [mm] (default 0).
+    /// Root radius [mm] (default 0, at most 1e7 mm).
     #[serde(default)]
     pub r: f64,
     /// Material.
@@ -136,7 +136,7 @@ pub struct FibresSpec {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct FibreSpec {
-    /// Height above the layer's reference axis [mm].
+    /// Height above the layer's reference axis [mm], within ±1e7 mm.
     pub y: f64,
     /// Area [mm²].
     pub area: f64,

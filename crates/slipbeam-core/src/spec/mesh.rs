@@ -5,7 +5,9 @@ use serde::{Deserialize, Serialize};
 
 /// How each span is divided. Nodes are always placed at span ends, supports, point loads and the
 /// ends of distributed loads; the elements are then distributed over the pieces in between.
-/// Give `elements_per_span` or `element_length`, not both; default 16 elements per span.
+/// Give `elements_per_span` or `element_length`, not both; default 16 elements per span. At most
+/// 200 000 elements in all and 5 000 in a span: finer meshes ask more than double precision
+/// resolves (the condition number of the stiffness grows as (span / element length)⁴).
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct MeshSpec {

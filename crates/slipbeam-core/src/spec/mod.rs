@@ -95,8 +95,9 @@ pub enum Kinematics {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct BeamSpec {
-    /// Span lengths [mm], laid end to end from x = 0. One span: a single-span beam; several:
-    /// a continuous beam (the supports still have to be listed in `supports`).
+    /// Span lengths [mm], laid end to end from x = 0, each 0.001 to 1e7 mm (10 km) and at most
+    /// 1e7 mm in all. One span: a single-span beam; several: a continuous beam (the supports
+    /// still have to be listed in `supports`).
     pub spans: Vec<f64>,
 }
 
