@@ -724,3 +724,119 @@ def test_cli_mutated_files(example, as_json, quiet, stream):
             out = (p.stdout or "") + (p.stderr or "")
             assert p.returncode in {0, 1, 3, 4}, f"exit {p.returncode} for {args[0]} of {runnable!r}:\n{out}"
             assert "Traceback" not in out and "panicked" not in out, f"{args[0]} of {runnable!r}:\n{out}"
+
+
+@seed(SEED)
+@fuzz_settings(80, deadline=None)
+@given(data=st.data())
+def test_sweep_files(data):
+    """Sweep documents, mostly valid ones with extreme or non-finite numbers in their
+    distributions and values, plus mutations (keys deleted, values of the wrong type, unknown
+    keys), through ``Sweep.from_dict``: a valid sweep whose sampled values are finite numbers, or
+    a ``SweepError`` naming a ``sweep…`` field in one line; about one in ten also as a TOML or
+    JSON file through ``slipbeam sweep FILE --dry-run``: exit 0, 2, 3 or 4 and no traceback."""
+    from slipbeam.sweep import Sweep, SweepError
+
+    extreme = st.sampled_from(
+        [0, 1, -1, 2.5, 100.0, -1e5, 1e-300, 5e-324, 1e154, -1e154, 1e200, 1e300, 1e308, 1.7e308,
+         -1.7e308, -1e308, math.inf, -math.inf, math.nan, 10**18, 2**63 - 1, 10**400]
+    )  # fmt: skip
+    numbers = (
+        extreme | extreme | st.floats(allow_nan=True, allow_infinity=True) | st.integers(-(2**70), 2**70)
+    )
+    scalars = numbers | st.sampled_from([None, True, "abc", "", [], {}, [1, 2], {"type": "normal"}])
+    keys = {"normal": ("mean", "std"), "uniform": ("low", "high"), "lognormal": ("median", "cov"),
+            "lognormal ": ("mean", "sigma")}  # fmt: skip
+    distribution = st.one_of(
+        *(
+            st.fixed_dictionaries({"type": st.just(kind.strip()), **{k: numbers for k in ks}})
+            for kind, ks in keys.items()
+        ),
+        st.fixed_dictionaries(
+            {"type": st.sampled_from(["normal", "lognormal", "uniform", "gamma"])},
+            optional={k: numbers for k in ("mean", "std", "median", "cov", "sigma", "low", "high")},
+        ),
+    )
+    paths = ["loads.0.fy", "connection.shear.k", "layers.steel.section.E", "connection.uplift.k"]
+    method = data.draw(st.sampled_from(["grid", "list", "lhs", "random"]), label="method")
+    sampled = method in ("lhs", "random")
+    n = data.draw(st.integers(1, 3), label="parameters")
+    chosen = data.draw(st.permutations(paths), label="paths")[:n]
+    length = data.draw(st.integers(1, 4), label="values")
+    parameters: list[dict[str, Any]] = [
+        {"path": path, "distribution": data.draw(distribution, label=path)}
+        if sampled
+        else {"path": path, "values": data.draw(st.lists(numbers, min_size=length, max_size=length))}
+        for path in chosen
+    ]
+    doc: dict[str, Any] = {
+        "model": str(ROOT / "examples" / "newmark.toml"),
+        "sampling": {"method": method},
+        "parameters": parameters,
+        "outputs": {"names": ["n_steps", "max_slip"]},
+    }
+    if sampled:
+        doc["sampling"]["samples"] = data.draw(st.integers(1, 40), label="samples")
+        doc["sampling"]["seed"] = data.draw(st.integers(0, 2**32), label="seed")
+    mutants = {
+        "sampling.method": st.sampled_from(["sobol", "grid", "lhs"]) | scalars,
+        "sampling.samples": st.sampled_from([0, 1_000_001, 10**30, 2.5]) | scalars,
+        "sampling.seed": st.integers(-(2**70), 2**70) | scalars,
+        "sampling.seeed": scalars,
+        "parameters": scalars,
+        "model": st.sampled_from(["nope.toml", "x.txt", ""]) | scalars,
+        "title": scalars,
+        "extra": scalars,
+        "outputs.names": st.lists(st.sampled_from(["peak_lod", "slip_at_load:-1", "event_load:", "run"]))
+        | scalars,
+        "outputs.point": st.fixed_dictionaries({"x": numbers}) | scalars,
+        "parameters.0.path": st.sampled_from(
+            ["loads.3.fy", "nope.x", "", "loads..fy", "mesh.elements_per_span"]
+        )
+        | scalars,
+        "parameters.0.name": st.sampled_from(["run", "status", "n_steps"]) | scalars,
+        "parameters.0.values": scalars,
+        "parameters.0.distribution": scalars | distribution,
+        "parameters.0.units": scalars,
+    }
+    for _ in range(data.draw(st.sampled_from([0, 0, 1, 1, 2]), label="mutations")):
+        where = data.draw(st.sampled_from(sorted(mutants)), label="mutated")
+        *parents, last = where.split(".")
+        node: Any = doc
+        for key in parents:
+            node = (
+                node[int(key)]
+                if isinstance(node, list)
+                else node.get(key)
+                if isinstance(node, dict)
+                else None
+            )
+        if isinstance(node, dict):
+            if data.draw(st.booleans(), label="delete") and last in node:
+                del node[last]
+            else:
+                node[last] = data.draw(mutants[where], label=where)
+    with watchdog(doc):
+        try:
+            sweep = Sweep.from_dict(doc, base_dir=ROOT)
+        except SweepError as exc:
+            _check_message(exc)
+            assert exc.field.startswith("sweep"), str(exc)
+        except OSError as exc:  # the model path mutated into one that does not exist
+            _check_message(exc)
+        else:
+            samples = sweep.samples()
+            assert len(samples) == sweep.n_runs
+            if sweep.method in ("lhs", "random"):
+                assert all(math.isfinite(v) for row in samples for k, v in row.items() if k != "run")
+        if data.draw(st.integers(0, 9), label="through the command line") != 7:
+            return
+        with tempfile.TemporaryDirectory() as tmp:
+            as_json = data.draw(st.booleans(), label="as_json") or not _toml_exact(doc)
+            path = Path(tmp) / f"sweep.{'json' if as_json else 'toml'}"
+            text = json.dumps(doc, allow_nan=True) if as_json else to_toml(doc)
+            path.write_text(text, encoding="utf-8")
+            p = launch(["sweep", str(path), "--dry-run"], "pipes", ROOT, timeout=TIMEOUT)
+            out = (p.stdout or "") + (p.stderr or "")
+            assert p.returncode in {0, 2, 3, 4}, f"exit {p.returncode} for {text!r}:\n{out}"
+            assert "Traceback" not in out and "panicked" not in out, f"{text!r}:\n{out}"

@@ -51,7 +51,8 @@ from typing import Any
 MARKER = ".slipbeam-output.json"
 """Name of the marker file that makes a folder a slipbeam output."""
 
-_SIGNALS = {signal.SIGINT, signal.SIGTERM}
+INTERRUPTS = {signal.SIGINT, signal.SIGTERM}
+"""The signals that stop a command (both raise KeyboardInterrupt in the command line)."""
 
 
 class OutputFolderError(OSError):
@@ -153,7 +154,7 @@ def writing(
         files = sorted(_entries(tmp) - {MARKER})
         done = {"state": "complete", "kind": kind, "pid": os.getpid(), "files": files, **(extra or {})}
         _write_marker(tmp, done)
-        with _signals_blocked():
+        with signals_blocked():
             check(target, kind, force)  # the target may have changed while we wrote
             _switch(tmp, target)
     except BaseException:
@@ -254,12 +255,13 @@ def _recover(target: Path) -> None:
 
 
 @contextlib.contextmanager
-def _signals_blocked() -> Iterator[None]:
-    """SIGINT and SIGTERM held back (main thread only) while the folders are switched."""
+def signals_blocked() -> Iterator[None]:
+    """SIGINT and SIGTERM held back (main thread only) for a step that must not be cut in two:
+    the switch of the folders here, the start or stop of a sweep's worker processes."""
     if threading.current_thread() is not threading.main_thread() or not hasattr(signal, "pthread_sigmask"):
         yield
         return
-    old = signal.pthread_sigmask(signal.SIG_BLOCK, _SIGNALS)
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, INTERRUPTS)
     try:
         yield
     finally:

@@ -28,8 +28,11 @@ Examples
 
 from __future__ import annotations
 
+import asyncio
+import collections
 import copy
 import csv
+import ctypes
 import functools
 import importlib
 import io
@@ -46,9 +49,8 @@ import sys
 import threading
 import time
 from abc import ABC, abstractmethod
-from collections.abc import Callable, Mapping, Sequence
-from concurrent.futures import Future, ProcessPoolExecutor
-from concurrent.futures import as_completed as futures_completed
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, ClassVar
@@ -66,16 +68,20 @@ from slipbeam.results import Results
 __all__ = [
     "BACKENDS",
     "DEFAULT_OUTPUTS",
+    "MAX_ATTEMPTS",
     "METHODS",
     "OUTPUTS",
     "PARAMETRISED_OUTPUTS",
+    "SCHEDULER_TIMEOUT",
     "Distribution",
     "LogNormal",
     "Normal",
     "Parameter",
     "Point",
+    "SchedulerError",
     "Sweep",
     "SweepError",
+    "SweepInterrupted",
     "SweepResult",
     "Uniform",
     "format_path",
@@ -165,7 +171,13 @@ def _is_number(value: Any) -> bool:
 
 def _number(table: Mapping[str, Any], key: str, where: str, *, positive: bool = False) -> float:
     value = table[key]
-    if not _is_number(value) or not math.isfinite(value):
+    try:
+        finite = _is_number(value) and math.isfinite(value)
+    except OverflowError:  # an integer beyond floating point
+        raise SweepError(
+            f"{where}.{key}", f"must be a finite number, got an integer of {len(str(abs(value)))} digits"
+        ) from None
+    if not finite:
         raise SweepError(f"{where}.{key}", f"must be a finite number, got {_show(value)}")
     if positive and value <= 0:
         raise SweepError(f"{where}.{key}", f"must be > 0, got {_show(value)}")
@@ -270,8 +282,13 @@ class LogNormal(Distribution):
         """From the median or the mean of X, and the CoV of X or the σ of ln X."""
         if (median is None) == (mean is None) or (cov is None) == (sigma is None):
             raise ValueError("give one of median and mean, and one of cov and sigma")
-        s = sigma if sigma is not None else math.sqrt(math.log1p(cov**2))  # type: ignore[operator]
-        mu = math.log(median) if median is not None else math.log(mean) - s**2 / 2  # type: ignore[arg-type]
+        if sigma is not None:
+            s = sigma
+        else:
+            c = float(cov)  # type: ignore[arg-type]
+            # beyond 1e150 cov² would overflow: ln(1 + cov²) = 2 ln cov + ln(1 + cov⁻²)
+            s = math.sqrt(math.log1p(c * c) if c < 1e150 else 2 * math.log(c) + math.log1p(c**-2))
+        mu = math.log(median) if median is not None else math.log(mean) - s * s / 2  # type: ignore[arg-type]
         given = {"median": median, "mean": mean, "cov": cov, "sigma": sigma}
         return cls(mu, s, tuple((k, v) for k, v in given.items() if v is not None))
 
@@ -322,7 +339,7 @@ _DISTRIBUTION_KEYS = {
 
 def _parse_distribution(value: Any, where: str) -> Distribution:
     if isinstance(value, Distribution):
-        return value
+        return _check_distribution(value, where)
     table = _table(value, where, '{ type = "normal", mean = 240, std = 12 }')
     kind = table.get("type")
     if kind not in _DISTRIBUTION_KEYS:
@@ -337,12 +354,12 @@ def _parse_distribution(value: Any, where: str) -> Distribution:
         return _number(table, key, where, positive=positive)
 
     if kind == "normal":
-        return Normal(need("mean"), need("std", positive=True))
+        return _check_distribution(Normal(need("mean"), need("std", positive=True)), where)
     if kind == "uniform":
         low, high = need("low"), need("high")
         if not high > low:
             raise SweepError(f"{where}.high", f"must be > low = {_show(low)}, got {_show(high)}")
-        return Uniform(low, high)
+        return _check_distribution(Uniform(low, high), where)
     centre = [k for k in ("median", "mean") if k in table]
     spread = [k for k in ("cov", "sigma") if k in table]
     if len(centre) != 1:
@@ -351,7 +368,45 @@ def _parse_distribution(value: Any, where: str) -> Distribution:
         raise SweepError(where, "a lognormal distribution needs exactly one of `cov` and `sigma`")
     c = _number(table, centre[0], where, positive=True)
     s = _number(table, spread[0], where, positive=True)
-    return LogNormal.from_moments(**{centre[0]: c, spread[0]: s})
+    return _check_distribution(LogNormal.from_moments(**{centre[0]: c, spread[0]: s}), where)
+
+
+def _check_distribution(dist: Distribution, where: str) -> Distribution:
+    """Refuses a distribution that floating point cannot sample: parameters that are not finite
+    numbers, a uniform width ``high − low`` that overflows, a lognormal whose ln X parameters
+    overflow. (Samples that are not finite are refused when they are drawn, :meth:`Sweep._draw`.)"""
+    if isinstance(dist, Normal):
+        fields: dict[str, Any] = {"mean": dist.mean, "std": dist.std}
+    elif isinstance(dist, Uniform):
+        fields = {"low": dist.low, "high": dist.high}
+    elif isinstance(dist, LogNormal):
+        fields = {"mu": dist.mu, "sigma": dist.sigma}
+    else:
+        return dist  # a user's own Distribution: its samples are checked when drawn
+    for key, value in fields.items():
+        if not _is_number(value) or not math.isfinite(value):
+            if isinstance(dist, LogNormal) and key == "mu" and dist.given:
+                given = dict(dist.given)  # μ = ln(mean) − σ²/2 overflowed: name what was given
+                spread = "sigma" if "sigma" in given else "cov"
+                raise SweepError(
+                    f"{where}.{spread}",
+                    f"too large for a lognormal: μ = ln(mean) − σ²/2 with σ = {dist.sigma!r} is not a "
+                    f"finite number, got {_show(given[spread])}",
+                )
+            raise SweepError(f"{where}.{key}", f"must be a finite number, got {_show(value)}")
+    if isinstance(dist, Normal | LogNormal) and fields["std" if isinstance(dist, Normal) else "sigma"] <= 0:
+        key = "std" if isinstance(dist, Normal) else "sigma"
+        raise SweepError(f"{where}.{key}", f"must be > 0, got {_show(fields[key])}")
+    if isinstance(dist, Uniform):
+        if not dist.high > dist.low:
+            raise SweepError(f"{where}.high", f"must be > low = {_show(dist.low)}, got {_show(dist.high)}")
+        if not math.isfinite(dist.high - dist.low):
+            raise SweepError(
+                where,
+                f"high − low must be finite, got {_show(dist.high)} − ({_show(dist.low)}) = "
+                f"{dist.high - dist.low!r}: narrow the range",
+            )
+    return dist
 
 
 # --------------------------------------------------------------------------------------------
@@ -863,6 +918,11 @@ class Sweep:
             for j, v in enumerate(values):
                 if v is None or (isinstance(v, float) and not math.isfinite(v)):
                     raise SweepError(f"{where}.values[{j}]", f"must be a finite value, got {_show(v)}")
+                if isinstance(v, int) and not isinstance(v, bool) and abs(v) > 2**1023:
+                    digits = len(str(abs(v)))
+                    raise SweepError(
+                        f"{where}.values[{j}]", f"must be a finite value, got an integer of {digits} digits"
+                    )
             param = Parameter(path, name, values=tuple(values))
         else:
             if values is not None:
@@ -996,16 +1056,29 @@ class Sweep:
         n = self.n_samples or 0
         rng = np.random.default_rng(self.seed)
         columns: list[np.ndarray] = []
-        for p in self.parameters:
+        for k, p in enumerate(self.parameters):
             dist = p.distribution
             assert dist is not None
-            if self.method == "random":
-                columns.append(dist.draw(rng, n))
-            else:  # lhs: one sample per stratum [k/n, (k+1)/n) of each dimension
-                strata = rng.permutation(n)
-                u = (strata + rng.random(n)) / n
-                u = np.clip(u, np.nextafter(0.0, 1.0), np.nextafter(1.0, 0.0))
-                columns.append(dist.ppf(u))
+            where = f"sweep.parameters[{k}].distribution"
+            try:
+                with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+                    if self.method == "random":
+                        column = np.asarray(dist.draw(rng, n), dtype=float)
+                    else:  # lhs: one sample per stratum [k/n, (k+1)/n) of each dimension
+                        strata = rng.permutation(n)
+                        u = (strata + rng.random(n)) / n
+                        u = np.clip(u, np.nextafter(0.0, 1.0), np.nextafter(1.0, 0.0))
+                        column = np.asarray(dist.ppf(u), dtype=float)
+            except (OverflowError, ValueError, ArithmeticError) as exc:
+                raise SweepError(where, f"cannot be sampled ({type(exc).__name__}: {exc})") from None
+            bad = np.flatnonzero(~np.isfinite(column))
+            if len(bad):
+                raise SweepError(
+                    where,
+                    f"gives samples that are not finite numbers ({float(column[bad[0]])!r} for run {bad[0]}, "
+                    f"{len(bad)} of {n}): the distribution is too wide for floating point",
+                )
+            columns.append(column)
         return [tuple(float(c[i]) for c in columns) for i in range(n)]
 
     @property
@@ -1277,21 +1350,6 @@ def _plain(value: Any) -> Any:
     return value
 
 
-_WORKER_JOB: _Job | None = None
-
-
-def _init_worker(job: _Job) -> None:
-    """Process-pool initializer: keep the job; leave Ctrl-C to the parent, which cancels."""
-    global _WORKER_JOB
-    _WORKER_JOB = job
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-
-
-def _execute_in_worker(values: tuple[Any, ...]) -> RunOutcome:
-    assert _WORKER_JOB is not None
-    return _execute(_WORKER_JOB, values)
-
-
 # --------------------------------------------------------------------------------------------
 # backends
 
@@ -1323,6 +1381,15 @@ class _Progress:
             )
 
 
+@dataclass
+class _State:
+    """What the backends have done so far; still there when the sweep is interrupted."""
+
+    outcomes: list[RunOutcome | None]
+    worker_deaths: list[dict[str, Any]]
+    address: str | None = None
+
+
 def _mp_context(name: str | None) -> multiprocessing.context.BaseContext:
     """fork on Linux when no other thread is running (fast, and safe then); else forkserver or
     spawn (these re-import ``__main__``: scripts need ``if __name__ == "__main__":``)."""
@@ -1334,48 +1401,348 @@ def _mp_context(name: str | None) -> multiprocessing.context.BaseContext:
     return multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
 
 
-def _run_serial(job: _Job, values: list[tuple[Any, ...]], notify: _Progress) -> list[RunOutcome]:
-    out = []
-    for v in values:
+def _run_serial(job: _Job, values: list[tuple[Any, ...]], notify: _Progress, state: _State) -> None:
+    for i, v in enumerate(values):
         outcome = _execute(job, v)
-        out.append(outcome)
+        state.outcomes[i] = outcome
         notify(outcome)
-    return out
+
+
+# ---- the local process pool ----------------------------------------------------------------
+
+#: How often a run is started before it is recorded as failed when the worker process running
+#: it dies (the out-of-memory killer, a crash): a run lost once is run again in a new worker.
+MAX_ATTEMPTS = 2
+#: Seconds the workers get to exit once the runs are done, before they are terminated.
+_STOP_GRACE = 5.0
+_PR_SET_PDEATHSIG = 1  # <linux/prctl.h>
+
+
+def _alive(pid: int) -> bool:
+    """True while process ``pid`` runs (a zombie, killed but not yet reaped, is not alive)."""
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except OSError:  # EPERM: it exists
+        pass
+    try:
+        with open(f"/proc/{pid}/stat", "rb") as f:
+            return f.read().rsplit(b")", 1)[1].split()[0] != b"Z"
+    except (OSError, IndexError):  # no /proc (not Linux)
+        return True
+
+
+def _watch_parent(driver_pid: int) -> None:
+    """Makes this worker die with the process that runs the sweep, even when that one is killed
+    (SIGKILL, the out-of-memory killer): on Linux the kernel sends SIGKILL to the worker when its
+    parent exits (``prctl(PR_SET_PDEATHSIG)``; with forkserver the parent is the fork server,
+    which exits with the sweep's process); elsewhere, and also on Linux, a thread checks every
+    second that the sweep's process is still there (the core lets other threads run)."""
+    parent = os.getppid()
+    # a worker of the fork server holds a copy of the end of the pipe whose closing tells the
+    # fork server that the sweep's process is gone: without it the server outlives the sweep
+    # (and its workers, whose parent it is, with it)
+    server = getattr(sys.modules.get("multiprocessing.forkserver"), "_forkserver", None)
+    fd = getattr(server, "_forkserver_alive_fd", None)
+    if isinstance(fd, int):
+        try:
+            os.close(fd)
+        except OSError:
+            pass
+        server._forkserver_alive_fd = None  # type: ignore[union-attr]
+    if sys.platform.startswith("linux"):
+        try:
+            ctypes.CDLL(None, use_errno=True).prctl(_PR_SET_PDEATHSIG, int(signal.SIGKILL), 0, 0, 0)
+        except (OSError, AttributeError):  # pragma: no cover - no libc prctl
+            pass
+    if not _alive(driver_pid):  # it died before prctl took effect
+        os._exit(1)
+
+    def poll() -> None:
+        while True:
+            time.sleep(1.0)
+            if os.getppid() != parent or not _alive(driver_pid):
+                os._exit(1)
+
+    threading.Thread(target=poll, name="slipbeam-parent-watch", daemon=True).start()
+
+
+def _worker_main(conn: Any, job: _Job, driver_pid: int) -> None:
+    """A worker of the process pool: runs the samples it is sent, ``(run, values)``, one at a
+    time, and sends back ``(run, outcome)``; stops on ``None`` or when the pipe closes."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is for the sweep's process: it stops us
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)  # not the handler a forked worker inherits
+    if hasattr(signal, "pthread_sigmask"):
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, _outdir.INTERRUPTS)  # held while the pool started us
+    _watch_parent(driver_pid)
+    none = tuple(None for _ in job.outputs)
+    while True:
+        try:
+            task = conn.recv()
+        except (EOFError, OSError):
+            return
+        if task is None:
+            return
+        run, values = task
+        try:
+            outcome = _execute(job, values)
+        except BaseException as exc:  # whatever it is, it is this run's failure
+            outcome = ("failed", f"{type(exc).__name__}: {exc}", none)
+        try:
+            conn.send((run, outcome))
+        except (EOFError, OSError):
+            return
+        except Exception as exc:  # an output that cannot be pickled
+            conn.send((run, ("failed", f"sending the outputs: {type(exc).__name__}: {exc}", none)))
+
+
+def _how_it_died(exitcode: int | None) -> str:
+    """``killed by SIGKILL (signal 9, e.g. the out-of-memory killer)``, ``exited with code 1``."""
+    if exitcode is None:
+        return "stopped answering"
+    if exitcode < 0:
+        try:
+            name = signal.Signals(-exitcode).name
+        except ValueError:
+            name = "an unknown signal"
+        text = f"killed by {name} (signal {-exitcode}"
+        return text + (", e.g. the out-of-memory killer)" if -exitcode == signal.SIGKILL else ")")
+    return f"exited with code {exitcode}"
+
+
+_TIMES = {1: "once", 2: "twice"}
+
+
+def _lost_reason(hows: Sequence[str]) -> str:
+    times = _TIMES.get(len(hows), f"{len(hows)} times")
+    return f"the worker process running it died {times}: {'; '.join(dict.fromkeys(hows))}"
+
+
+@dataclass
+class _Worker:
+    process: Any  # multiprocessing.process.BaseProcess
+    conn: Any  # multiprocessing.connection.Connection
+    run: int | None = None
+
+
+class _Pool:
+    """The local process pool: worker processes that each run one sample at a time, sent over
+    a pipe. The pool knows which run each worker has, so a worker that dies (the out-of-memory
+    killer, a crash) loses that run only: a new worker takes its place and the run is run again,
+    up to :data:`MAX_ATTEMPTS` times; the other workers go on undisturbed. An interrupt
+    terminates the workers at once."""
+
+    def __init__(self, job: _Job, values: list[tuple[Any, ...]], state: _State, notify: _Progress, ctx: Any):
+        self.job, self.values, self.state, self.notify, self.ctx = job, values, state, notify, ctx
+        self.workers: list[_Worker] = []
+        self.todo: collections.deque[int] = collections.deque(range(len(values)))
+        self.lost: dict[int, list[str]] = {}
+        self.none = tuple(None for _ in job.outputs)
+
+    def start(self) -> _Worker:
+        parent_end, child_end = self.ctx.Pipe()
+        process = self.ctx.Process(
+            target=_worker_main,
+            args=(child_end, self.job, os.getpid()),
+            name="slipbeam-sweep-worker",
+            daemon=True,
+        )
+        with _outdir.signals_blocked():  # the worker is in the list before an interrupt can be raised
+            try:
+                process.start()
+            finally:
+                child_end.close()
+            worker = _Worker(process, parent_end)
+            self.workers.append(worker)
+        return worker
+
+    def give(self, worker: _Worker) -> None:
+        """Sends the next run to ``worker`` (a worker found dead first is replaced, free)."""
+        while self.todo:
+            if worker.process.exitcode is not None:  # died while idle: no run lost
+                worker = self._replace(worker)
+                continue
+            run = self.todo.popleft()
+            worker.run = run
+            try:
+                worker.conn.send((run, self.values[run]))
+            except (EOFError, OSError):
+                pass  # it died: seen by wait() on its sentinel
+            return
+
+    def _replace(self, worker: _Worker) -> _Worker:
+        worker.process.join(1.0)
+        worker.conn.close()
+        self.workers.remove(worker)
+        return self.start()
+
+    def died(self, worker: _Worker) -> None:
+        run = worker.run
+        worker.process.join(1.0)
+        how = _how_it_died(worker.process.exitcode)
+        worker.conn.close()
+        self.workers.remove(worker)
+        if run is not None:
+            self.state.worker_deaths.append({"run": run, "how": how})
+            hows = self.lost.setdefault(run, [])
+            hows.append(how)
+            if len(hows) >= MAX_ATTEMPTS:
+                outcome: RunOutcome = ("failed", _lost_reason(hows), self.none)
+                self.state.outcomes[run] = outcome
+                self.notify(outcome)
+            else:
+                self.todo.appendleft(run)
+        if self.todo:
+            try:
+                self.give(self.start())
+            except OSError:  # cannot start a process now: go on with the others
+                if not self.workers:
+                    raise
+
+    def run(self, n: int) -> None:
+        wait = importlib.import_module("multiprocessing.connection").wait
+        for _ in range(n):
+            self.start()
+        for w in list(self.workers):
+            self.give(w)
+        while True:
+            busy = [w for w in self.workers if w.run is not None]
+            if not busy:
+                return
+            ready = set(wait([w.conn for w in busy] + [w.process.sentinel for w in busy]))
+            for w in busy:
+                if w.conn in ready:
+                    try:
+                        run, outcome = w.conn.recv()
+                    except (EOFError, OSError):  # it died while sending
+                        self.died(w)
+                        continue
+                    w.run = None
+                    self.state.outcomes[run] = outcome
+                    self.notify(outcome)
+                    self.give(w)
+                elif w.process.sentinel in ready:
+                    self.died(w)
+
+    def stop(self, graceful: bool) -> None:
+        """Ends every worker: asked to exit (``graceful``, after the last run), else terminated
+        at once (an interrupt: their current runs are abandoned); SIGKILL for any that lingers."""
+        with _outdir.signals_blocked():
+            if graceful:
+                for w in self.workers:
+                    try:
+                        w.conn.send(None)
+                    except (EOFError, OSError):
+                        pass
+                deadline = time.monotonic() + _STOP_GRACE
+                for w in self.workers:
+                    w.process.join(max(0.0, deadline - time.monotonic()))
+            for w in self.workers:
+                if w.process.exitcode is None:
+                    w.process.terminate()
+            for w in self.workers:
+                w.process.join(2.0)
+                if w.process.exitcode is None:
+                    w.process.kill()
+                    w.process.join()
+                w.conn.close()
+            self.workers.clear()
 
 
 def _run_process(
-    job: _Job, values: list[tuple[Any, ...]], workers: int | None, notify: _Progress, mp_context: str | None
-) -> list[RunOutcome]:
+    job: _Job,
+    values: list[tuple[Any, ...]],
+    workers: int | None,
+    notify: _Progress,
+    mp_context: str | None,
+    state: _State,
+) -> None:
+    if not values:
+        return
     n = max(1, min(workers or os.cpu_count() or 1, len(values)))
-    out: list[RunOutcome | None] = [None] * len(values)
-    pool = ProcessPoolExecutor(
-        n, mp_context=_mp_context(mp_context), initializer=_init_worker, initargs=(job,)
-    )
+    pool = _Pool(job, values, state, notify, _mp_context(mp_context))
+    graceful = False
     try:
-        index: dict[Future[RunOutcome], int] = {
-            pool.submit(_execute_in_worker, v): i for i, v in enumerate(values)
-        }
-        for fut in futures_completed(index):
-            try:
-                outcome = fut.result()
-            except Exception as exc:  # a worker died (BrokenProcessPool) or could not unpickle
-                outcome = (
-                    "failed",
-                    f"worker error: {type(exc).__name__}: {exc}",
-                    tuple(None for _ in job.outputs),
-                )
-            out[index[fut]] = outcome
-            notify(outcome)
-    except BaseException:
-        pool.shutdown(wait=True, cancel_futures=True)
-        raise
-    pool.shutdown(wait=True)
-    return [o for o in out if o is not None]
+        pool.run(n)
+        graceful = True
+    finally:
+        pool.stop(graceful)
+
+
+# ---- Dask ------------------------------------------------------------------------------------
+
+
+class SchedulerError(OSError):
+    """The Dask scheduler cannot be reached, or what answers at its address is not one; the
+    message names the address."""
+
+
+#: Seconds to connect to a Dask scheduler given by its address and to hear its answer.
+SCHEDULER_TIMEOUT = 10.0
+
+
+def _first_line(exc: BaseException) -> str:
+    text = str(exc).strip().splitlines()
+    line = text[0] if text else ""
+    line = line if len(line) <= 200 else line[:199] + "…"
+    return f"{type(exc).__name__}: {line}" if line else type(exc).__name__
+
+
+def _probe_scheduler(address: str, timeout: float) -> None:
+    """Connects to ``address`` and asks it who it is, all within ``timeout`` seconds; raises
+    :class:`SchedulerError` unless a Dask scheduler answers. (``distributed.Client`` alone waits
+    forever for a server that accepts the connection and says nothing, and lets the errors of
+    one that answers something else through: a 3 EiB allocation for an HTTP reply.)"""
+    connect = importlib.import_module("distributed.comm").connect
+    result: dict[str, Any] = {}
+
+    async def ask() -> Any:
+        comm = await connect(address, timeout=timeout)
+        try:
+            await comm.write({"op": "identity", "reply": True})
+            return await comm.read()
+        finally:
+            comm.abort()
+
+    budget = timeout + 2.0  # connect() gives up after `timeout`; its handshake never does
+
+    def probe() -> None:
+        try:
+            result["identity"] = asyncio.run(asyncio.wait_for(ask(), budget))
+        except asyncio.TimeoutError:
+            result["silent"] = True
+        except BaseException as exc:  # reported below, whatever it is
+            result["error"] = exc
+
+    thread = threading.Thread(target=probe, name="slipbeam-scheduler-probe", daemon=True)
+    thread.start()
+    thread.join(budget + 3.0)
+    if thread.is_alive() or result.get("silent"):
+        raise SchedulerError(
+            f"{address} accepted the connection but did not answer within {budget:g} s: it is not "
+            "a Dask scheduler (or a very busy one)"
+        )
+    exc = result.get("error")
+    if isinstance(exc, OSError):
+        raise SchedulerError(f"cannot reach the Dask scheduler {address}: {_first_line(exc)}")
+    if exc is not None:
+        raise SchedulerError(f"{address} answered, but it is not a Dask scheduler ({_first_line(exc)})")
+    identity = result.get("identity")
+    kind = identity.get("type") if isinstance(identity, dict) else None
+    if kind != "Scheduler":
+        got = f"a Dask {kind}" if isinstance(kind, str) else f"{type(identity).__name__} {identity!r:.80}"
+        raise SchedulerError(f"{address} answered, but it is not a Dask scheduler (it is {got})")
 
 
 def _run_dask(
-    job: _Job, values: list[tuple[Any, ...]], scheduler: Any, workers: int | None, notify: _Progress
-) -> tuple[list[RunOutcome], str]:
+    job: _Job,
+    values: list[tuple[Any, ...]],
+    scheduler: Any,
+    workers: int | None,
+    notify: _Progress,
+    state: _State,
+) -> None:
     try:
         distributed = importlib.import_module("distributed")
     except ModuleNotFoundError:
@@ -1397,7 +1764,13 @@ def _run_dask(
         elif isinstance(scheduler, distributed.Client):
             client = scheduler
         elif isinstance(scheduler, str):
-            client = distributed.Client(scheduler, timeout="10s")
+            _probe_scheduler(scheduler, SCHEDULER_TIMEOUT)
+            try:
+                client = distributed.Client(scheduler, timeout=f"{SCHEDULER_TIMEOUT}s")
+            except (OSError, ValueError, MemoryError) as exc:
+                raise SchedulerError(
+                    f"cannot connect to the Dask scheduler {scheduler}: {_first_line(exc)}"
+                ) from None
             owned.append(client)
         elif hasattr(scheduler, "scheduler_address"):  # a LocalCluster or another cluster object
             client = distributed.Client(scheduler)
@@ -1407,11 +1780,10 @@ def _run_dask(
                 "scheduler must be an address (tcp://...), a distributed.Client or a cluster, "
                 f"got {scheduler!r}"
             )
-        address = str(client.scheduler.address)
+        state.address = str(client.scheduler.address)
         job_future = client.scatter(job, broadcast=True, hash=False)
         futures = client.map(_execute, [job_future] * len(values), values, pure=False)
         index = {f.key: i for i, f in enumerate(futures)}
-        out: list[RunOutcome | None] = [None] * len(values)
         try:
             for fut in distributed.as_completed(futures):
                 try:
@@ -1419,15 +1791,35 @@ def _run_dask(
                 except Exception as exc:  # a worker died or the task could not run
                     none = tuple(None for _ in job.outputs)
                     outcome = ("failed", f"dask: {type(exc).__name__}: {exc}", none)
-                out[index[fut.key]] = outcome
+                state.outcomes[index[fut.key]] = outcome
                 notify(outcome)
         except BaseException:
             client.cancel(futures)
             raise
-        return [o for o in out if o is not None], address
     finally:
         for thing in owned:
             thing.close()
+
+
+class SweepInterrupted(KeyboardInterrupt):
+    """Raised by :func:`run_sweep` on Ctrl-C (and on SIGTERM in ``slipbeam sweep``); a
+    ``KeyboardInterrupt``.
+
+    Attributes
+    ----------
+    result : SweepResult
+        Every run: those that finished, and the others with status ``not_run``;
+        ``result.complete`` is False (unless the interrupt came after the last run), and
+        :meth:`SweepResult.write` records it in ``sweep.json`` (``"complete": false``).
+    """
+
+    def __init__(self, result: SweepResult) -> None:
+        super().__init__("the sweep was interrupted")
+        self.result = result
+
+
+#: ``reason`` of the runs an interrupt left without a result.
+NOT_RUN = "not run: the sweep was interrupted"
 
 
 def run_sweep(
@@ -1446,10 +1838,10 @@ def run_sweep(
     sweep : Sweep, str or Path
         The sweep, or a sweep file.
     backend : {"process", "serial", "dask"}, optional
-        ``process`` (default): a local ``concurrent.futures.ProcessPoolExecutor``; ``serial``: in
-        this process, one run after the other; ``dask``: a Dask cluster (``scheduler``), or a
-        temporary ``distributed.LocalCluster`` when no scheduler is given. Giving ``scheduler``
-        implies ``dask``.
+        ``process`` (default): a local pool of worker processes; ``serial``: in this process,
+        one run after the other; ``dask``: a Dask cluster (``scheduler``), or a temporary
+        ``distributed.LocalCluster`` when no scheduler is given. Giving ``scheduler`` implies
+        ``dask``.
     workers : int, optional
         Processes of the pool or of the temporary local cluster (default: the CPU count; never
         more than the runs). Not for an existing Dask cluster.
@@ -1474,10 +1866,12 @@ def run_sweep(
         If the backend options contradict each other.
     ImportError
         If the dask backend is asked for and ``distributed`` is not installed.
-    OSError
-        If a Dask scheduler cannot be reached.
-    KeyboardInterrupt
-        On Ctrl-C: pending runs are cancelled.
+    SchedulerError
+        (an ``OSError``) If the Dask scheduler at the address given cannot be reached within
+        :data:`SCHEDULER_TIMEOUT` seconds or what answers there is not a Dask scheduler.
+    SweepInterrupted
+        (a ``KeyboardInterrupt``) On Ctrl-C: pending runs are cancelled, the pool's workers are
+        terminated; ``.result`` holds the runs that finished.
     """
     if not isinstance(sweep, Sweep):
         sweep = Sweep.from_file(sweep)
@@ -1495,17 +1889,23 @@ def run_sweep(
         raise ValueError("the serial backend runs in this process: workers does not apply")
     job, values = sweep._job(), list(sweep._values)
     notify = _Progress(len(values), progress)
-    address: str | None = None
+    state = _State([None] * len(values), [])
+    interrupted = False
     start = time.perf_counter()
-    if backend == "serial":
-        outcomes = _run_serial(job, values, notify)
-    elif backend == "process":
-        outcomes = _run_process(job, values, workers, notify, mp_context)
-    else:
-        outcomes, address = _run_dask(job, values, scheduler, workers, notify)
+    try:
+        if backend == "serial":
+            _run_serial(job, values, notify, state)
+        elif backend == "process":
+            _run_process(job, values, workers, notify, mp_context, state)
+        else:
+            _run_dask(job, values, scheduler, workers, notify, state)
+    except KeyboardInterrupt:
+        interrupted = True
     elapsed = time.perf_counter() - start
+    none = tuple(None for _ in sweep.outputs)
     rows = []
-    for i, (vals, (status, reason, outs)) in enumerate(zip(values, outcomes, strict=True)):
+    for i, (vals, outcome) in enumerate(zip(values, state.outcomes, strict=True)):
+        status, reason, outs = outcome if outcome is not None else ("not_run", NOT_RUN, none)
         row: dict[str, Any] = {"run": i}
         row.update({p.name: v for p, v in zip(sweep.parameters, vals, strict=True)})
         row.update(status=status, reason=reason)
@@ -1515,7 +1915,19 @@ def run_sweep(
         n_workers: int | None = max(1, min(workers or os.cpu_count() or 1, len(values)))
     else:
         n_workers = workers if backend == "dask" else 1
-    return SweepResult(sweep, rows, backend, n_workers, address, elapsed)
+    result = SweepResult(
+        sweep,
+        rows,
+        backend,
+        n_workers,
+        state.address,
+        elapsed,
+        complete=all(o is not None for o in state.outcomes),
+        worker_deaths=state.worker_deaths,
+    )
+    if interrupted:
+        raise SweepInterrupted(result) from None
+    return result
 
 
 # --------------------------------------------------------------------------------------------
@@ -1528,7 +1940,7 @@ def _column_kind(values: Sequence[Any]) -> str:
         return "float"
     if all(isinstance(v, bool) for v in present):
         return "bool"
-    if all(isinstance(v, int) and not isinstance(v, bool) for v in present):
+    if all(isinstance(v, int) and not isinstance(v, bool) and -(2**63) <= v < 2**63 for v in present):
         return "int"
     if all(_is_number(v) for v in present):
         return "float"
@@ -1590,8 +2002,9 @@ class SweepResult:
         What was run.
     rows : list of dict
         One dict per run, by run index: ``run``, the parameters (by name), ``status``
-        (``completed``, ``stopped`` or ``failed``), ``reason`` (why it stopped or failed, else
-        None) and the outputs (None where a value does not exist, e.g. for a failed run).
+        (``completed``, ``stopped`` or ``failed``; ``not_run`` in an interrupted sweep),
+        ``reason`` (why it stopped or failed, else None) and the outputs (None where a value
+        does not exist, e.g. for a failed run).
     backend : str
         ``serial``, ``process`` or ``dask``.
     workers : int or None
@@ -1600,6 +2013,13 @@ class SweepResult:
         Address of the Dask scheduler.
     wall_time : float
         Seconds for all runs.
+    complete : bool
+        False if the sweep was interrupted (:class:`SweepInterrupted`): the runs without a
+        result have status ``not_run``.
+    worker_deaths : list of dict
+        Pool workers that died while running a run (``{"run": i, "how": "killed by SIGKILL
+        (signal 9, …)"}``, in order): a run lost once was run again in a new worker, a run lost
+        :data:`MAX_ATTEMPTS` times is recorded as failed.
     """
 
     def __init__(
@@ -1610,6 +2030,9 @@ class SweepResult:
         workers: int | None,
         scheduler: str | None,
         wall_time: float,
+        *,
+        complete: bool = True,
+        worker_deaths: Sequence[Mapping[str, Any]] = (),
     ) -> None:
         self.sweep = sweep
         self.rows = rows
@@ -1617,6 +2040,8 @@ class SweepResult:
         self.workers = workers
         self.scheduler = scheduler
         self.wall_time = wall_time
+        self.complete = complete
+        self.worker_deaths = [dict(d) for d in worker_deaths]
 
     @property
     def columns(self) -> list[str]:
@@ -1658,10 +2083,11 @@ class SweepResult:
         return pd.DataFrame({k: v for k, (_, v) in cols.items()}, columns=names)
 
     def counts(self) -> dict[str, int]:
-        """Number of runs per status: ``completed``, ``stopped``, ``failed``."""
+        """Number of runs per status: ``completed``, ``stopped``, ``failed`` (and ``not_run``
+        when the sweep was interrupted)."""
         c = {"completed": 0, "stopped": 0, "failed": 0}
         for row in self.rows:
-            c[row["status"]] += 1
+            c[row["status"]] = c.get(row["status"], 0) + 1
         return c
 
     def column(self, name: str) -> np.ndarray:
@@ -1738,15 +2164,18 @@ class SweepResult:
 
     def metadata(self) -> dict[str, Any]:
         """What ``sweep.json`` holds: the resolved sweep (model inline, seed), the model file,
-        backend, workers, scheduler, counts, wall time and the slipbeam and numpy versions."""
+        whether every run was run (``complete``), counts, the pool workers that died, backend,
+        workers, scheduler, wall time and the slipbeam and numpy versions."""
         model_file = self.sweep.model_file
         return {
             "slipbeam_version": _core.__version__,
             "numpy_version": np.__version__,
             "sweep": self.sweep.to_dict(inline_model=True),
             "model_file": None if model_file is None else str(model_file),
+            "complete": self.complete,
             "runs": len(self.rows),
             "counts": self.counts(),
+            "worker_deaths": self.worker_deaths,
             "backend": self.backend,
             "workers": self.workers,
             "scheduler": self.scheduler,
@@ -1756,9 +2185,10 @@ class SweepResult:
 
     def __repr__(self) -> str:
         c = self.counts()
+        not_run = f", {c['not_run']} not run (interrupted)" if c.get("not_run") else ""
         return (
             f"SweepResult({len(self.rows)} runs: {c['completed']} completed, {c['stopped']} stopped, "
-            f"{c['failed']} failed; {self.backend})"
+            f"{c['failed']} failed{not_run}; {self.backend})"
         )
 
 
@@ -1868,37 +2298,37 @@ def sweep_command(
         _outdir.check(outdir, "sweep", force)
     except _outdir.OutputFolderError as exc:
         _fail(str(exc), "nothing was run or written", EXIT_IO)
-    try:
-        result = _run_with_bar(sweep, backend, workers, scheduler, quiet)
-    except ValueError as exc:
-        _fail(str(exc), "see `slipbeam sweep --help`", EXIT_USAGE)
-    except ImportError as exc:
-        _fail(str(exc), "or use --backend process", EXIT_USAGE)
-    except (OSError, TimeoutError) as exc:
-        _fail(
-            f"cannot reach the Dask scheduler {scheduler}: {exc}",
-            "check the address and that it runs",
-            EXIT_IO,
-        )
-    except KeyboardInterrupt:
-        _fail("interrupted", "nothing was written", EXIT_INTERRUPTED)
-    try:
-        written = result.write(outdir, fmt, force)
-    except ValueError as exc:
-        _fail(str(exc), "use --format csv", EXIT_USAGE)
-    except _outdir.OutputFolderError as exc:
-        _fail(str(exc), "the runs were not written", EXIT_IO)
-    except OSError as exc:
-        _fail(f"cannot write {outdir}: {exc.strerror or exc}", "choose a writable output folder", EXIT_IO)
-    except KeyboardInterrupt:
-        _fail(
-            f"interrupted while writing {outdir}",
-            "a previous output there is still complete",
-            EXIT_INTERRUPTED,
-        )
+    with _interrupt_signals() as received:
+        try:
+            result = _run_with_bar(sweep, backend, workers, scheduler, quiet)
+        except SweepInterrupted as exc:
+            _interrupted(exc.result, received, outdir, fmt, force, quiet)
+        except KeyboardInterrupt:
+            _fail(f"interrupted by {_signal_name(received)}", "nothing was written", EXIT_INTERRUPTED)
+        except ValueError as exc:
+            _fail(str(exc), "see `slipbeam sweep --help`", EXIT_USAGE)
+        except ImportError as exc:
+            _fail(str(exc), "or use --backend process", EXIT_USAGE)
+        except SchedulerError as exc:
+            _fail(str(exc), "check the address and that a Dask scheduler runs there", EXIT_IO)
+        except (OSError, TimeoutError) as exc:
+            if scheduler is not None:
+                _fail(
+                    f"cannot reach the Dask scheduler {scheduler}: {exc}",
+                    "check the address and that it runs",
+                    EXIT_IO,
+                )
+            _fail(
+                f"cannot run the sweep: {exc.strerror or exc}",
+                "the worker processes could not be started: try fewer --workers or --backend serial",
+                EXIT_IO,
+            )
+        _note_worker_deaths(result, quiet)
+        written = _write_result(result, outdir, fmt, force)
     c = result.counts()
     if not quiet:
-        where = f"{result.backend}" + (f", {result.workers} workers" if result.workers else "")
+        n = result.workers
+        where = f"{result.backend}" + (f", {n} worker{'s' if n != 1 else ''}" if n else "")
         click.echo(
             f"{len(result.rows)} runs: {c['completed']} completed, {c['stopped']} stopped, "
             f"{c['failed']} failed ({result.wall_time:.1f} s, {where})"
@@ -1916,6 +2346,82 @@ def sweep_command(
             "see failed.csv for the reasons; `slipbeam check` the model with one sample's values",
             EXIT_NONE_COMPLETED,
         )
+
+
+@contextmanager
+def _interrupt_signals() -> Iterator[list[str]]:
+    """SIGTERM and SIGINT raise KeyboardInterrupt (main thread only), the name of the signal
+    appended to the list yielded: SIGTERM stops a sweep as Ctrl-C does."""
+    received: list[str] = []
+    if threading.current_thread() is not threading.main_thread():
+        yield received
+        return
+
+    def handler(signum: int, frame: object) -> None:
+        received.append("SIGTERM" if signum == signal.SIGTERM else "Ctrl-C (SIGINT)")
+        raise KeyboardInterrupt
+
+    previous = {sig: signal.signal(sig, handler) for sig in (signal.SIGTERM, signal.SIGINT)}
+    try:
+        yield received
+    finally:
+        for sig, old in previous.items():
+            if old is not None:
+                signal.signal(sig, old)
+
+
+def _signal_name(received: Sequence[str]) -> str:
+    return received[0] if received else "Ctrl-C"
+
+
+def _write_result(result: SweepResult, outdir: str, fmt: str, force: bool) -> Path:
+    try:
+        return result.write(outdir, fmt, force)
+    except ValueError as exc:
+        _fail(str(exc), "use --format csv", EXIT_USAGE)
+    except _outdir.OutputFolderError as exc:
+        _fail(str(exc), "the runs were not written", EXIT_IO)
+    except OSError as exc:
+        _fail(f"cannot write {outdir}: {exc.strerror or exc}", "choose a writable output folder", EXIT_IO)
+    except KeyboardInterrupt:
+        _fail(
+            f"interrupted while writing {outdir}",
+            "a previous output there is still complete",
+            EXIT_INTERRUPTED,
+        )
+    raise AssertionError("unreachable: _fail exits")  # pragma: no cover
+
+
+def _note_worker_deaths(result: SweepResult, quiet: bool) -> None:
+    deaths = result.worker_deaths
+    if not deaths or quiet:
+        return
+    first = deaths[0]
+    more = f" and {len(deaths) - 1} more" if len(deaths) > 1 else ""
+    click.echo(
+        f"note: {len(deaths)} worker process{'es' if len(deaths) > 1 else ''} died while running "
+        f"a run (run {first['run']}: {first['how']}{more}); a run lost once was run again in a new "
+        f"worker, a run lost {_TIMES.get(MAX_ATTEMPTS, f'{MAX_ATTEMPTS} times')} is recorded as failed",
+        err=True,
+    )
+
+
+def _interrupted(
+    result: SweepResult, received: Sequence[str], outdir: str, fmt: str, force: bool, quiet: bool
+) -> None:
+    """Ctrl-C or SIGTERM during the runs: the finished runs are written, marked incomplete."""
+    done = sum(row["status"] != "not_run" for row in result.rows)
+    what = f"interrupted by {_signal_name(received)} after {done} of {len(result.rows)} runs"
+    _note_worker_deaths(result, quiet)
+    if done == 0:
+        _fail(what, "nothing was written", EXIT_INTERRUPTED)
+    written = _write_result(result, outdir, fmt, force)
+    _fail(
+        what,
+        f'the finished runs are written to {written}, marked incomplete (sweep.json: "complete": '
+        "false; the other runs have status not_run)",
+        EXIT_INTERRUPTED,
+    )
 
 
 def _run_with_bar(
