@@ -49,7 +49,6 @@ from slipbeam.sweep import (
 ROOT = Path(__file__).resolve().parent.parent
 NEWMARK = ROOT / "examples" / "newmark.toml"
 PI4 = ROOT / "examples" / "pi4.toml"
-LINUX = pytest.mark.skipif(not Path("/proc/self/task").is_dir(), reason="needs Linux /proc")
 TICK = os.sysconf("SC_CLK_TCK") if hasattr(os, "sysconf") else 100
 SLOW = 10_000  # steps of a sample that runs for about 15 s
 LOST_TWICE = (
@@ -190,7 +189,6 @@ def read_runs(out: Path) -> list[dict[str, str]]:
 # ---- (5) SIGTERM, Ctrl-C and SIGKILL of a running sweep -----------------------------------------------
 
 
-@LINUX
 @pytest.mark.parametrize(
     ("sig", "name"), [(signal.SIGTERM, "SIGTERM"), (signal.SIGINT, "Ctrl-C (SIGINT)")], ids=["term", "int"]
 )
@@ -223,7 +221,6 @@ def test_a_signal_stops_the_sweep_terminates_the_workers_and_keeps_the_finished_
     assert [int(r["n_steps"]) > 0 for r in rows[:4]] == [True] * 4
 
 
-@LINUX
 @pytest.mark.parametrize("context", ["fork", "forkserver", "spawn"])
 def test_the_workers_die_with_a_killed_sweep(tmp_path, processes, context):
     path = pi4_sweep(tmp_path, [2, 2, SLOW, SLOW, SLOW])
@@ -276,7 +273,6 @@ def test_ctrl_c_in_python_gives_the_finished_runs():
 # ---- (6) a worker killed while it runs a sample --------------------------------------------------------
 
 
-@LINUX
 @pytest.mark.parametrize("kills", [1, 2], ids=["killed-once", "killed-twice"])
 def test_a_killed_worker_loses_only_its_run_which_is_run_again(tmp_path, processes, kills):
     """SIGKILL to the worker running a sample (as the out-of-memory killer does); with two kills
@@ -438,7 +434,8 @@ def test_integers_beyond_floating_point_are_refused(tmp_path, parameter, message
 def test_integers_beyond_64_bits_are_written_as_floats(tmp_path):
     s = Sweep(NEWMARK, [{"path": "loads.0.fy", "values": [-1000, -(10**29)]}], outputs=["n_steps"])
     result = run_sweep(s, backend="serial")
-    pq = pytest.importorskip("pyarrow.parquet")
+    import pyarrow.parquet as pq  # a test extra (pyproject.toml)
+
     table = pq.read_table(result.write(tmp_path / "out") / "runs.parquet")
     assert str(table.schema.field("loads.0.fy").type) == "double"
     assert table.column("loads.0.fy").to_pylist() == [-1000.0, -1e29]
@@ -534,7 +531,8 @@ def small_sweep_file(tmp_path: Path) -> Path:
 
 @pytest.mark.parametrize("server", ["junk", "http"], indirect=True)
 def test_a_server_that_is_not_a_dask_scheduler_exits_4(tmp_path, server):
-    pytest.importorskip("distributed")
+    import distributed  # noqa: F401  (a test extra: the Dask backend)
+
     out = tmp_path / "out"
     t0 = time.monotonic()
     p = subprocess.run(
@@ -552,7 +550,8 @@ def test_a_server_that_is_not_a_dask_scheduler_exits_4(tmp_path, server):
 
 @pytest.mark.parametrize("server", ["silent"], indirect=True)
 def test_a_silent_server_times_out(server, monkeypatch):
-    pytest.importorskip("distributed")
+    import distributed  # noqa: F401  (a test extra: the Dask backend)
+
     monkeypatch.setattr(sweep_module, "SCHEDULER_TIMEOUT", 1.0)
     sweep = Sweep(NEWMARK, [{"path": "loads.0.fy", "values": [-1e3]}])
     t0 = time.monotonic()
@@ -567,7 +566,8 @@ def test_a_silent_server_times_out(server, monkeypatch):
 
 
 def test_a_closed_port_cannot_be_reached(monkeypatch, tmp_path):
-    pytest.importorskip("distributed")
+    import distributed  # noqa: F401  (a test extra: the Dask backend)
+
     monkeypatch.setattr(sweep_module, "SCHEDULER_TIMEOUT", 1.0)
     with socket.create_server(("127.0.0.1", 0)) as s:
         port = s.getsockname()[1]  # closed when the block ends: nothing listens there

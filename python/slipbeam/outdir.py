@@ -211,8 +211,10 @@ def _write_marker(folder: Path, fields: dict[str, Any]) -> None:
     (folder / MARKER).write_text(json.dumps(doc, indent=1) + "\n", encoding="utf-8")
 
 
-def _alive(pid: Any) -> bool:
-    if not isinstance(pid, int) or pid <= 0:
+def process_alive(pid: Any) -> bool:
+    """True while process ``pid`` runs: not for a pid that is not a positive int, nor for a
+    zombie (killed but not yet reaped, seen in ``/proc/PID/stat`` on Linux)."""
+    if not isinstance(pid, int) or isinstance(pid, bool) or pid <= 0:
         return False
     if pid == os.getpid():
         return True
@@ -220,9 +222,13 @@ def _alive(pid: Any) -> bool:
         os.kill(pid, 0)
     except ProcessLookupError:
         return False
-    except PermissionError:
+    except OSError:  # EPERM: it exists
+        pass
+    try:
+        with open(f"/proc/{pid}/stat", "rb") as f:
+            return f.read().rsplit(b")", 1)[1].split()[0] != b"Z"
+    except (OSError, IndexError):  # no /proc (not Linux)
         return True
-    return True
 
 
 def _recover(target: Path) -> None:
@@ -245,7 +251,7 @@ def _recover(target: Path) -> None:
             with contextlib.suppress(OSError):
                 folder.rmdir()  # only if empty
             continue
-        if _alive(marker.get("pid")):
+        if process_alive(marker.get("pid")):
             continue
         old = folder.name.startswith(f".{target.name}.old-")
         if old and marker.get("state") == "complete" and not os.path.lexists(target):

@@ -1418,21 +1418,6 @@ _STOP_GRACE = 5.0
 _PR_SET_PDEATHSIG = 1  # <linux/prctl.h>
 
 
-def _alive(pid: int) -> bool:
-    """True while process ``pid`` runs (a zombie, killed but not yet reaped, is not alive)."""
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except OSError:  # EPERM: it exists
-        pass
-    try:
-        with open(f"/proc/{pid}/stat", "rb") as f:
-            return f.read().rsplit(b")", 1)[1].split()[0] != b"Z"
-    except (OSError, IndexError):  # no /proc (not Linux)
-        return True
-
-
 def _watch_parent(driver_pid: int) -> None:
     """Makes this worker die with the process that runs the sweep, even when that one is killed
     (SIGKILL, the out-of-memory killer): on Linux the kernel sends SIGKILL to the worker when its
@@ -1456,13 +1441,13 @@ def _watch_parent(driver_pid: int) -> None:
             ctypes.CDLL(None, use_errno=True).prctl(_PR_SET_PDEATHSIG, int(signal.SIGKILL), 0, 0, 0)
         except (OSError, AttributeError):  # pragma: no cover - no libc prctl
             pass
-    if not _alive(driver_pid):  # it died before prctl took effect
+    if not _outdir.process_alive(driver_pid):  # it died before prctl took effect
         os._exit(1)
 
     def poll() -> None:
         while True:
             time.sleep(1.0)
-            if os.getppid() != parent or not _alive(driver_pid):
+            if os.getppid() != parent or not _outdir.process_alive(driver_pid):
                 os._exit(1)
 
     threading.Thread(target=poll, name="slipbeam-parent-watch", daemon=True).start()
