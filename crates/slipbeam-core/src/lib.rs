@@ -38,6 +38,7 @@
 
 pub mod analytical;
 pub mod connector;
+pub mod constraint;
 pub mod element;
 pub mod error;
 pub mod material;

@@ -3,7 +3,8 @@
 //!
 //! Units: mm, rad, N, N·mm, N/mm.
 
-use crate::element::{corotational, PointState, Transform};
+use crate::element::shape::{TA, TB, UA, UB, VA, VB};
+use crate::element::PointState;
 use crate::error::SolveError;
 use crate::material::{Status, UniaxialLaw};
 use crate::model::dofs::{describe, PER_NODE};
@@ -11,6 +12,9 @@ use crate::model::Model;
 use crate::section::Section;
 use crate::solver::{StepReport, Structure};
 use crate::spec::{DofName, LayerName};
+
+/// Intervals along each element at which the penetration between contact points is sampled.
+pub const PENETRATION_SAMPLES: usize = 20;
 
 /// A restrained DOF.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -132,9 +136,11 @@ pub struct StepResult {
     pub connectors: Vec<ConnectorResult>,
     /// Contact points (empty without contact).
     pub contact: Vec<ContactResult>,
-    /// Largest penetration [mm]: at the contact points and sampled along every element (21
-    /// points each).
+    /// Largest penetration [mm]: at the contact points and sampled along every element with
+    /// contact points ([`PENETRATION_SAMPLES`] + 1 points each).
     pub max_penetration: f64,
+    /// Bubble DOFs [ũ_a, ũ_b] of every element [mm] (zero for linear axial interpolation).
+    pub bubbles: Vec<[f64; 2]>,
     /// Fibres of the steel (empty for an elastic section).
     pub fibers_a: FiberField,
     /// Fibres of the concrete layer.
@@ -142,70 +148,48 @@ pub struct StepResult {
 }
 
 impl StepResult {
-    /// Captures the converged state.
+    /// Captures the converged state from what the elements and the contact report (no
+    /// kinematics here: [`crate::element::ElementOutput`]).
     pub fn capture(
         st: &Structure,
-        model: &Model,
         load_factor: f64,
         newton: StepReport,
         u: &[f64],
         f_int: &[f64],
         f_ext: &[f64],
+        restrained: &[usize],
     ) -> Self {
-        let nodes: Vec<NodeResult> = u
+        let mut nodes: Vec<NodeResult> = u
             .chunks_exact(PER_NODE)
-            .map(|d| {
-                let (ub, vb, tb, ua, va, ta) = (d[0], d[1], d[2], d[3], d[4], d[5]);
-                NodeResult {
-                    u_a: ua,
-                    v_a: va,
-                    theta_a: ta,
-                    u_b: ub,
-                    v_b: vb,
-                    theta_b: tb,
-                    slip: ub - ua + model.h_a * ta + model.h_b * tb,
-                    gap: vb - va,
-                }
+            .map(|d| NodeResult {
+                u_a: d[UA],
+                v_a: d[VA],
+                theta_a: d[TA],
+                u_b: d[UB],
+                v_b: d[VB],
+                theta_b: d[TB],
+                slip: 0.0,
+                gap: 0.0,
             })
             .collect();
-        let mut nodes: Vec<NodeResult> = nodes;
-        if let Transform::Corotational { d } = model.transform {
-            // slip in the element frames (the global-DOF formula is only first order in the
-            // rotations): node i of every element, and node j of the last one
-            for (e, &[i, j]) in model.mesh.elements.iter().enumerate() {
-                let dofs = st.dofs_of(e);
-                let p: [f64; 12] = std::array::from_fn(|k| u[dofs[k]]);
-                let l = &corotational::frame(st.elements[e].geometry().length, d, &p).d_l;
-                let (ha, hb) = (model.h_a, model.h_b);
-                nodes[i].slip = l[0] + ha * l[5] + hb * l[2];
-                if e + 1 == model.mesh.elements.len() {
-                    nodes[j].slip = l[6] - l[9] + ha * l[11] + hb * l[8];
+        let (mut points, mut connectors, mut bubbles) = (Vec::new(), Vec::new(), Vec::new());
+        let (mut fibers_a, mut fibers_b) = (FiberField::default(), FiberField::default());
+        let (mut contact, mut max_penetration) = (Vec::new(), 0.0_f64);
+        let n_el = st.elements.len();
+        for (e, el) in st.elements.iter().enumerate() {
+            let out = el.output(&st.element_displacements(e, u));
+            let [i, j] = st.connectivity_of(e);
+            // node i of every element, and node j of the last one
+            for (k, node) in [(0, i), (1, j)] {
+                if k == 0 || e + 1 == n_el {
+                    nodes[node].slip = out.nodal_slip[k];
+                    nodes[node].gap = out.nodal_gap[k];
                 }
             }
-            // gap on the steel section normal, g = n(θ_a)·(x_b − x_a) − d: the frame-invariant
-            // gap the contact enforces (the chord-normal gap of an element frame is off by
-            // ≈ d θ̄²/2)
-            for n in nodes.iter_mut() {
-                let (du, dv, (s, c)) = (n.u_b - n.u_a, n.v_b - n.v_a, n.theta_a.sin_cos());
-                n.gap = -du * s + (d + dv) * c - d;
-            }
-        }
-        let mut points = Vec::new();
-        for (e, el) in st.elements.iter().enumerate() {
-            let dofs = st.dofs_of(e);
-            let p: [f64; 12] = std::array::from_fn(|k| u[dofs[k]]);
-            points.extend(
-                el.point_states(&p)
-                    .into_iter()
-                    .map(|state| PointResult { element: e, state }),
-            );
-        }
-        let reactions = model.restrained.iter().map(|&d| f_int[d] - f_ext[d]).collect();
-        let (mut connectors, mut fibers_a, mut fibers_b) = (Vec::new(), FiberField::default(), FiberField::default());
-        let (mut contact, mut max_penetration) = (Vec::new(), 0.0_f64);
-        for (e, el) in st.elements.iter().enumerate() {
+            bubbles.push(out.bubbles);
+            points.extend(out.points.into_iter().map(|state| PointResult { element: e, state }));
             let g = el.geometry();
-            for c in el.contact() {
+            for c in st.contact.points(e) {
                 contact.push(ContactResult {
                     element: e,
                     x: g.x_start + c.xi * g.length,
@@ -215,31 +199,25 @@ impl StepResult {
                 });
                 max_penetration = max_penetration.max(-c.gap);
             }
-            if !el.contact().is_empty() {
-                let dofs = st.dofs_of(e);
-                let p: [f64; 12] = std::array::from_fn(|k| u[dofs[k]]);
-                max_penetration = max_penetration.max(-el.min_gap(&p, 20));
-            }
-            for cp in el.connectors() {
-                let c = &cp.connector;
-                let [shear, normal] = c.force();
-                let (slip, gap) = c.strains();
-                let (shear_status, uplift_status) = c.status();
-                connectors.push(ConnectorResult {
-                    element: e,
-                    x: g.x_start + cp.xi * g.length,
-                    slip,
-                    gap,
-                    shear,
-                    normal,
-                    shear_status,
-                    uplift_status,
-                });
-            }
-            let (sa, sb) = el.sections();
+            let sampled = st
+                .contact
+                .sampled_min_gap(e, st.transform(), g.length, &out.local, PENETRATION_SAMPLES);
+            max_penetration = max_penetration.max(-sampled);
+            connectors.extend(out.connectors.into_iter().map(|c| ConnectorResult {
+                element: e,
+                x: c.x,
+                slip: c.slip,
+                gap: c.gap,
+                shear: c.shear,
+                normal: c.normal,
+                shear_status: c.shear_status,
+                uplift_status: c.uplift_status,
+            }));
+            let [sa, sb] = out.sections;
             sa.iter().for_each(|s| fibers_a.push(s));
             sb.iter().for_each(|s| fibers_b.push(s));
         }
+        let reactions = restrained.iter().map(|&d| f_int[d] - f_ext[d]).collect();
         Self {
             load_factor,
             newton,
@@ -249,6 +227,7 @@ impl StepResult {
             connectors,
             contact,
             max_penetration,
+            bubbles,
             fibers_a,
             fibers_b,
         }

@@ -11,8 +11,9 @@
 mod common;
 use common::nonlinear::{assert_really_nonlinear, fibre_sections};
 use slipbeam_core::connector::Connector;
+use slipbeam_core::constraint::{ContactPoint, ElementContact};
 use slipbeam_core::element::quadrature::Quadrature;
-use slipbeam_core::element::{ConnectorPoint, ContactPoint, ElementGeometry, Mat12, Transform, TwoLayerElement, Vec12};
+use slipbeam_core::element::{ConnectorPoint, ElementGeometry, Mat12, Transform, TwoLayerElement, Vec12};
 use slipbeam_core::material::{Backbone, BackbonePlasticity, TensionPlastic, UniaxialLaw};
 use slipbeam_core::section::{ElasticSection, Section};
 use slipbeam_core::spec::{AxialInterpolation, QuadratureRule};
@@ -101,15 +102,44 @@ fn rigid(omega: f64, t: (f64, f64), def: &Vec12) -> Vec12 {
     p
 }
 
-fn forces(el: &mut TwoLayerElement, p: &Vec12) -> (Vec12, Mat12) {
+/// An element alone, or with the contact points of its interface.
+trait Evaluate {
+    fn eval(&mut self, p: &Vec12, f: &mut Vec12, k: &mut Mat12);
+}
+
+impl Evaluate for TwoLayerElement {
+    fn eval(&mut self, p: &Vec12, f: &mut Vec12, k: &mut Mat12) {
+        self.evaluate(p, f, k).expect("evaluates");
+    }
+}
+
+/// An element with contact points (the constraint adds its terms inside the element).
+struct Contacted {
+    el: TwoLayerElement,
+    contact: ElementContact,
+}
+
+impl Contacted {
+    fn contact(&self) -> &[ContactPoint] {
+        &self.contact.points
+    }
+}
+
+impl Evaluate for Contacted {
+    fn eval(&mut self, p: &Vec12, f: &mut Vec12, k: &mut Mat12) {
+        self.el.evaluate_with(p, &mut self.contact, f, k).expect("evaluates");
+    }
+}
+
+fn forces(el: &mut impl Evaluate, p: &Vec12) -> (Vec12, Mat12) {
     let (mut f, mut k) = ([0.0; 12], [[0.0; 12]; 12]);
-    el.evaluate(p, &mut f, &mut k).expect("evaluates");
+    el.eval(p, &mut f, &mut k);
     (f, k)
 }
 
 /// Central differences of the internal force at `p` (steps `h` = (translations, rotations))
 /// against the tangent, to 1e-6 of the largest entry (rotation rows/columns scaled by `len`).
-fn assert_tangent(el: &mut TwoLayerElement, p: &Vec12, h: (f64, f64), len: f64, what: &str) {
+fn assert_tangent(el: &mut impl Evaluate, p: &Vec12, h: (f64, f64), len: f64, what: &str) {
     let (_, k) = forces(el, p);
     let kmax = k.iter().flatten().fold(0.0_f64, |m, v| m.max(v.abs()));
     let rot = |i: usize| if i % 3 == 2 { len } else { 1.0 };
@@ -220,7 +250,7 @@ fn tangent_matches_finite_differences_at_large_rotation() {
 }
 
 /// Contact points at ξ = 0, ½, 1 with multiplier `lambda` [N/mm] and penalty 1e4 N/mm².
-fn with_contact(el: TwoLayerElement, lambda: f64) -> TwoLayerElement {
+fn with_contact(el: TwoLayerElement, lambda: f64) -> Contacted {
     let points = [0.0, 0.5, 1.0]
         .map(|xi| ContactPoint {
             xi,
@@ -232,7 +262,10 @@ fn with_contact(el: TwoLayerElement, lambda: f64) -> TwoLayerElement {
             frozen: None,
         })
         .to_vec();
-    el.with_contact(points)
+    Contacted {
+        el,
+        contact: ElementContact { points },
+    }
 }
 
 /// Node i: steel section rotated by φ (local), slab node exactly on its normal at distance d:

@@ -102,6 +102,45 @@ pub fn fill_b(b: &mut BMatrix, xi: f64, l: f64, h_a: f64, h_b: f64) {
     b[4][BUBBLE_B] = bubble;
 }
 
+/// Rows over the 14 element DOFs of Δu = u_b − u_a, Δv = v_b − v_a and θ_a = v_a′ at ξ: the
+/// inputs of the gap measure ([`super::Transform::gap`]), from the same interpolation as B.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GapRows {
+    /// Δu = u_b − u_a (linear, plus the bubbles).
+    pub du: [f64; ALL],
+    /// Δv = v_b − v_a (Hermite).
+    pub dv: [f64; ALL],
+    /// θ_a = v_a′ (Hermite derivative).
+    pub th: [f64; ALL],
+}
+
+impl GapRows {
+    /// The rows at ξ ∈ [0, 1] of an element of length `l` [mm].
+    pub fn new(xi: f64, l: f64) -> Self {
+        let [n, dn, _] = hermite(xi, l);
+        let (mut du, mut dv, mut th) = ([0.0; ALL], [0.0; ALL], [0.0; ALL]);
+        let bubble = 4.0 * xi * (1.0 - xi);
+        (du[UB], du[6 + UB], du[UA], du[6 + UA]) = (1.0 - xi, xi, xi - 1.0, -xi);
+        (du[BUBBLE_B], du[BUBBLE_A]) = (bubble, -bubble);
+        for (k, (ia, ib)) in [(VA, VB), (TA, TB), (6 + VA, 6 + VB), (6 + TA, 6 + TB)]
+            .into_iter()
+            .enumerate()
+        {
+            dv[ib] = n[k];
+            dv[ia] = -n[k];
+            th[ia] = dn[k];
+        }
+        Self { du, dv, th }
+    }
+}
+
+/// Slip at node `node` (0 = i, 1 = j) from the element's local nodal displacements `d`:
+/// s = u_b − u_a + h_a θ_a + h_b θ_b, the slip row of B at ξ = 0 or 1, where the bubbles vanish.
+pub fn nodal_slip(d: &[f64; NODAL], node: usize, h_a: f64, h_b: f64) -> f64 {
+    let o = 6 * node;
+    d[o + UB] - d[o + UA] + h_a * d[o + TA] + h_b * d[o + TB]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -11,8 +11,8 @@
 
 use super::condense::{bubble_correction, condense_bubbles};
 use super::quadrature::Quadrature;
-use super::shape::{fill_b, hermite, BMatrix, ALL, BUBBLE_A, BUBBLE_B, NODAL, STRAINS, TA, TB, UA, UB, VA, VB};
-use super::{Mat12, Transform, Vec12};
+use super::shape::{fill_b, nodal_slip, BMatrix, ALL, NODAL, STRAINS, TA, UA, UB, VA, VB};
+use super::{ConnectorOutput, ElementOutput, InterfaceTerms, Mat12, Transform, Vec12};
 use crate::connector::Connector;
 use crate::section::Section;
 use crate::spec::AxialInterpolation;
@@ -75,34 +75,6 @@ pub struct ConnectorPoint {
     pub connector: Connector,
 }
 
-/// A non-penetration contact point (augmented Lagrangian, theory.md §6.2):
-/// f_l += −w⟨λ − p g⟩ a_g, K_l += w p a_gᵀa_g while λ − p g ≥ 0 (closed).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ContactPoint {
-    /// Position ξ ∈ [0, 1].
-    pub xi: f64,
-    /// Tributary length w [mm].
-    pub weight: f64,
-    /// Penalty p [N/mm²].
-    pub penalty: f64,
-    /// Committed multiplier λ [N/mm] (compressive contact force per unit length, ≥ 0).
-    pub lambda: f64,
-    /// Multiplier of the current Uzawa iteration.
-    pub lambda_trial: f64,
-    /// Gap at the last evaluation [mm].
-    pub gap: f64,
-    /// Status frozen during the late iterations of a Newton solve (avoids open/closed chatter,
-    /// theory.md §6.5); `None` when free.
-    pub frozen: Option<bool>,
-}
-
-impl ContactPoint {
-    /// Contact force per unit length ⟨λ − p g⟩ [N/mm] at the last evaluation.
-    pub fn force(&self) -> f64 {
-        (self.lambda_trial - self.penalty * self.gap).max(0.0)
-    }
-}
-
 /// Two-layer element with its integration-point states.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TwoLayerElement {
@@ -113,7 +85,6 @@ pub struct TwoLayerElement {
     sections_a: Vec<Section>,
     sections_b: Vec<Section>,
     connectors: Vec<ConnectorPoint>,
-    contact: Vec<ContactPoint>,
     bubble: [f64; 2],
     bubble_committed: [f64; 2],
     b: BMatrix,
@@ -139,133 +110,21 @@ impl TwoLayerElement {
             sections_a: vec![section_a.clone(); n],
             sections_b: vec![section_b.clone(); n],
             connectors,
-            contact: Vec::new(),
             bubble: [0.0; 2],
             bubble_committed: [0.0; 2],
             b: [[0.0; ALL]; STRAINS],
         }
     }
 
-    /// Adds non-penetration contact points.
-    pub fn with_contact(mut self, contact: Vec<ContactPoint>) -> Self {
-        self.contact = contact;
-        self
-    }
-
-    /// Contact points.
-    pub fn contact(&self) -> &[ContactPoint] {
-        &self.contact
-    }
-
-    /// Uzawa update λ ← ⟨λ − p g⟩ of every contact point (trial multipliers); unfreezes.
-    pub fn uzawa_update(&mut self) {
-        for c in self.contact.iter_mut() {
-            c.lambda_trial = c.force();
-            c.frozen = None;
-        }
-    }
-
-    /// Freezes (`true`) or frees the open/closed status of the contact points.
-    pub fn freeze_contact(&mut self, freeze: bool) {
-        for c in self.contact.iter_mut() {
-            c.frozen = freeze.then_some(c.lambda_trial - c.penalty * c.gap >= 0.0);
-        }
-    }
-
-    /// True if a point held closed by the freeze carries tension (λ − p g < 0).
-    pub fn contact_in_tension(&self) -> bool {
-        self.contact
-            .iter()
-            .any(|c| c.frozen == Some(true) && c.lambda_trial - c.penalty * c.gap < 0.0)
-    }
-
-    /// Largest penetration max(0, −g) at the contact points [mm].
-    pub fn max_penetration(&self) -> f64 {
-        self.contact.iter().fold(0.0_f64, |m, c| m.max(-c.gap))
-    }
-
-    /// Smallest gap along the element, sampled at `n` + 1 points, for displacements `p` [mm]
-    /// (the gap measure of [`Self::gap_measure`]).
-    pub fn min_gap(&self, p: &Vec12, n: usize) -> f64 {
-        let q = self.local_q(p);
-        (0..=n).fold(f64::INFINITY, |m, k| {
-            let rows = GapRows::new(k as f64 / n as f64, self.geom.length);
-            m.min(self.gap_measure(&rows, &q, ALL).0)
-        })
-    }
-
     /// Local displacements (with the current bubble DOFs for quadratic axial interpolation).
     fn local_q(&self, p: &Vec12) -> [f64; ALL] {
         let mut q = [0.0; ALL];
-        let mut d_l = [0.0; NODAL];
-        self.transform.local_displacements(self.geom.length, p, &mut d_l);
-        q[..NODAL].copy_from_slice(&d_l);
+        q[..NODAL].copy_from_slice(self.transform.frame(self.geom.length, p).local());
         if self.axial == AxialInterpolation::Quadratic {
             q[12] = self.bubble[0];
             q[13] = self.bubble[1];
         }
         q
-    }
-
-    /// The gap used by the contact, with the inputs of its derivatives: (g, Δu, Δv, θ_a).
-    ///
-    /// Linear kinematics: g = Δv = v_b − v_a (the g row of B).
-    /// Co-rotational kinematics: the rotation-consistent gap of theory.md §2.6, measured on the
-    /// normal n = (−sin θ_a, cos θ_a) of the steel section,
-    /// g* = n·(x_b − x_a) − d = −Δu sin θ_a + (d + Δv) cos θ_a − d, Δu = u_b − u_a.
-    /// It is invariant under the frame rotation, so at a node both adjacent elements see the
-    /// same gap (the chord-normal gap Δv differs between them by ≈ d θ̄²/2) and a rigid rotation
-    /// of the section pair gives g* = 0 exactly.
-    fn gap_measure(&self, rows: &GapRows, q: &[f64; ALL], ncol: usize) -> (f64, f64, f64, f64) {
-        let dot = |r: &[f64; ALL]| r[..ncol].iter().zip(&q[..ncol]).map(|(a, b)| a * b).sum::<f64>();
-        let (du, dv, th) = (dot(&rows.du), dot(&rows.dv), dot(&rows.th));
-        let g = match self.transform {
-            Transform::Linear => dv,
-            Transform::Corotational { d } => -du * th.sin() + (d + dv) * th.cos() - d,
-        };
-        (g, du, dv, th)
-    }
-
-    /// Adds the closed-contact terms f += −w t ∇g, K += w p ∇g∇gᵀ − w t ∇²g (t = λ − p g).
-    #[allow(clippy::too_many_arguments)]
-    fn add_contact(
-        &self,
-        rows: &GapRows,
-        (du, dv, th): (f64, f64, f64),
-        t: f64,
-        c: &ContactPoint,
-        ncol: usize,
-        f: &mut [f64; ALL],
-        k: &mut [[f64; ALL]; ALL],
-    ) {
-        let mut grad = rows.dv;
-        // ∇²g = −cos θ (Δu⊗θ + θ⊗Δu) − sin θ (Δv⊗θ + θ⊗Δv) + (Δu sin θ − (d + Δv) cos θ) θ⊗θ
-        let mut curv = None;
-        if let Transform::Corotational { d } = self.transform {
-            let (s, co) = th.sin_cos();
-            let gt = -du * co - (d + dv) * s;
-            for r in 0..ncol {
-                grad[r] = -s * rows.du[r] + co * rows.dv[r] + gt * rows.th[r];
-            }
-            curv = Some((co, s, du * s - (d + dv) * co));
-        }
-        let w = c.weight;
-        for r in 0..ncol {
-            f[r] -= w * t * grad[r];
-            for col in 0..ncol {
-                k[r][col] += w * c.penalty * grad[r] * grad[col];
-            }
-        }
-        if let Some((co, s, tt)) = curv {
-            let (a, b, h) = (&rows.du, &rows.dv, &rows.th);
-            for r in 0..ncol {
-                for col in 0..ncol {
-                    let hess = -co * (a[r] * h[col] + h[r] * a[col]) - s * (b[r] * h[col] + h[r] * b[col])
-                        + tt * h[r] * h[col];
-                    k[r][col] -= w * t * hess;
-                }
-            }
-        }
     }
 
     /// Geometry.
@@ -276,46 +135,58 @@ impl TwoLayerElement {
     /// Global internal force and tangent for global element displacements `p`. Updates the
     /// trial state of every point (and the bubble DOFs).
     pub fn evaluate(&mut self, p: &Vec12, f: &mut Vec12, k: &mut Mat12) -> Result<(), ElementError> {
+        self.evaluate_with(p, &mut (), f, k)
+    }
+
+    /// As [`Self::evaluate`], with the interface terms of a constraint added inside the
+    /// element's local problem (so that they enter the bubble condensation).
+    pub fn evaluate_with<T: InterfaceTerms + ?Sized>(
+        &mut self,
+        p: &Vec12,
+        terms: &mut T,
+        f: &mut Vec12,
+        k: &mut Mat12,
+    ) -> Result<(), ElementError> {
+        let frame = self.transform.frame(self.geom.length, p);
         let mut q = [0.0; ALL];
-        let mut d_l = [0.0; NODAL];
-        self.transform.local_displacements(self.geom.length, p, &mut d_l);
-        q[..NODAL].copy_from_slice(&d_l);
+        q[..NODAL].copy_from_slice(frame.local());
         let mut f14 = [0.0; ALL];
         let mut k14 = [[0.0; ALL]; ALL];
         match self.axial {
             AxialInterpolation::Linear => {
-                self.integrate(&q, &mut f14, &mut k14, false);
+                self.integrate(terms, &q, &mut f14, &mut k14, false);
                 for r in 0..NODAL {
                     f[r] = f14[r];
                     k[r].copy_from_slice(&k14[r][..NODAL]);
                 }
             }
             AxialInterpolation::Quadratic => {
-                self.solve_bubbles(&mut q, &mut f14, &mut k14)?;
+                self.solve_bubbles(terms, &mut q, &mut f14, &mut k14)?;
                 condense_bubbles(&f14, &k14, f, k).ok_or(ElementError::SingularBubble)?;
             }
         }
-        self.transform.to_global(self.geom.length, p, f, k);
+        frame.to_global(f, k);
         Ok(())
     }
 
     /// Inner Newton on the bubble DOFs, starting from the current trial values, with
     /// backtracking (the step is halved while it does not reduce the internal residual: the
     /// internal problem is non-smooth with yielding, cracking and softening fibres).
-    fn solve_bubbles(
+    fn solve_bubbles<T: InterfaceTerms + ?Sized>(
         &mut self,
+        terms: &mut T,
         q: &mut [f64; ALL],
         f14: &mut [f64; ALL],
         k14: &mut [[f64; ALL]; ALL],
     ) -> Result<(), ElementError> {
-        let eval = |el: &mut Self, q: &mut [f64; ALL], f: &mut [f64; ALL], k: &mut [[f64; ALL]; ALL]| {
+        let eval = |el: &mut Self, terms: &mut T, q: &mut [f64; ALL], f: &mut [f64; ALL], k: &mut [[f64; ALL]; ALL]| {
             q[12] = el.bubble[0];
             q[13] = el.bubble[1];
-            el.integrate(q, f, k, true);
+            el.integrate(terms, q, f, k, true);
             let scale = f.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
             (f[12].abs().max(f[13].abs()), scale)
         };
-        let (mut res, mut scale) = eval(self, q, f14, k14);
+        let (mut res, mut scale) = eval(self, terms, q, f14, k14);
         for _ in 0..MAX_INNER {
             if res <= INNER_TOL * scale {
                 return Ok(());
@@ -325,7 +196,7 @@ impl TwoLayerElement {
             let mut step = 1.0;
             loop {
                 self.bubble = [start[0] + step * d[0], start[1] + step * d[1]];
-                let (r, sc) = eval(self, q, f14, k14);
+                let (r, sc) = eval(self, terms, q, f14, k14);
                 if r < res || step < 1e-3 {
                     (res, scale) = (r, sc);
                     break;
@@ -347,8 +218,16 @@ impl TwoLayerElement {
     }
 
     /// Σ over the points of w Bᵀ Σ and w Bᵀ k B (14 DOFs; bubble columns zero if unused):
-    /// sections (rows ε_a … κ_b) at the integration points, connectors (rows s, g) at theirs.
-    fn integrate(&mut self, q: &[f64; ALL], f: &mut [f64; ALL], k: &mut [[f64; ALL]; ALL], bubbles: bool) {
+    /// sections (rows ε_a … κ_b) at the integration points, connectors (rows s, g) at theirs;
+    /// then the interface terms of a constraint (`terms`).
+    fn integrate<T: InterfaceTerms + ?Sized>(
+        &mut self,
+        terms: &mut T,
+        q: &[f64; ALL],
+        f: &mut [f64; ALL],
+        k: &mut [[f64; ALL]; ALL],
+        bubbles: bool,
+    ) {
         *f = [0.0; ALL];
         *k = [[0.0; ALL]; ALL];
         let g = self.geom;
@@ -396,17 +275,7 @@ impl TwoLayerElement {
                 k,
             );
         }
-        for i in 0..self.contact.len() {
-            let rows = GapRows::new(self.contact[i].xi, g.length);
-            let (gap, du, dv, th) = self.gap_measure(&rows, q, ncol);
-            let c = &mut self.contact[i];
-            c.gap = gap;
-            if c.frozen.unwrap_or(c.lambda_trial - c.penalty * gap >= 0.0) {
-                // closed: a compressive normal force ⟨λ − p g⟩ with tangent p on ∇g
-                let (t, c) = (c.lambda_trial - c.penalty * gap, *c);
-                self.add_contact(&rows, (du, dv, th), t, &c, ncol, f, k);
-            }
-        }
+        terms.add(&self.transform, g.length, q, ncol, f, k);
     }
 
     /// Connector points (position, weight, state).
@@ -458,62 +327,65 @@ impl TwoLayerElement {
             .collect()
     }
 
-    /// Accepts the trial state of every point, the bubble DOFs and the contact multipliers.
+    /// What the element reports at the converged displacements `p` (using the trial state of
+    /// the last [`Self::evaluate`] at `p`): its local displacements with the bubbles, the slip
+    /// and gap at its nodes, the point states, its connectors and its sections.
+    ///
+    /// Nodal slip: [`nodal_slip`] on the local displacements (co-rotational: in the element
+    /// frame, exact at any rotation). Nodal gap: [`Transform::gap_of`] on the global nodal
+    /// values (the measure is frame-invariant, so both elements at a node agree).
+    pub fn output(&self, p: &Vec12) -> ElementOutput<'_> {
+        let local = self.local_q(p);
+        let d: &[f64; NODAL] = local[..NODAL].try_into().expect("12 nodal DOFs");
+        let g = self.geom;
+        let gap = |o: usize| {
+            self.transform
+                .gap_of(p[o + UB] - p[o + UA], p[o + VB] - p[o + VA], p[o + TA])
+                .g
+        };
+        ElementOutput {
+            local,
+            nodal_slip: [nodal_slip(d, 0, g.h_a, g.h_b), nodal_slip(d, 1, g.h_a, g.h_b)],
+            nodal_gap: [gap(0), gap(6)],
+            bubbles: self.bubble,
+            points: self.point_states(p),
+            connectors: self
+                .connectors
+                .iter()
+                .map(|cp| {
+                    let c = &cp.connector;
+                    let (slip, gap) = c.strains();
+                    let [shear, normal] = c.force();
+                    let (shear_status, uplift_status) = c.status();
+                    ConnectorOutput {
+                        x: g.x_start + cp.xi * g.length,
+                        slip,
+                        gap,
+                        shear,
+                        normal,
+                        shear_status,
+                        uplift_status,
+                    }
+                })
+                .collect(),
+            sections: [&self.sections_a, &self.sections_b],
+        }
+    }
+
+    /// Accepts the trial state of every point and the bubble DOFs.
     pub fn commit(&mut self) {
-        self.contact.iter_mut().for_each(|c| {
-            c.lambda = c.lambda_trial;
-            c.frozen = None;
-        });
         self.sections_a.iter_mut().for_each(Section::commit);
         self.sections_b.iter_mut().for_each(Section::commit);
         self.connectors.iter_mut().for_each(|c| c.connector.commit());
         self.bubble_committed = self.bubble;
     }
 
-    /// Returns every point, the bubble DOFs and the contact multipliers to the last committed
-    /// state.
+    /// Returns every point and the bubble DOFs to the last committed state.
     pub fn revert(&mut self) {
-        self.contact.iter_mut().for_each(|c| {
-            c.lambda_trial = c.lambda;
-            c.frozen = None;
-        });
-        self.revert_history();
-    }
-
-    /// Returns the material histories and bubble DOFs to the committed state but keeps the trial
-    /// multipliers (between Uzawa updates of one increment).
-    pub fn revert_history(&mut self) {
         self.sections_a.iter_mut().for_each(Section::revert);
         self.sections_b.iter_mut().for_each(Section::revert);
         self.connectors.iter_mut().for_each(|c| c.connector.revert());
         self.bubble = self.bubble_committed;
-    }
-}
-
-/// Rows over the 14 element DOFs of Δu = u_b − u_a, Δv = v_b − v_a and θ_a = v_a′ at ξ: the
-/// inputs of the gap measure.
-struct GapRows {
-    du: [f64; ALL],
-    dv: [f64; ALL],
-    th: [f64; ALL],
-}
-
-impl GapRows {
-    fn new(xi: f64, l: f64) -> Self {
-        let [n, dn, _] = hermite(xi, l);
-        let (mut du, mut dv, mut th) = ([0.0; ALL], [0.0; ALL], [0.0; ALL]);
-        let bubble = 4.0 * xi * (1.0 - xi);
-        (du[UB], du[6 + UB], du[UA], du[6 + UA]) = (1.0 - xi, xi, xi - 1.0, -xi);
-        (du[BUBBLE_B], du[BUBBLE_A]) = (bubble, -bubble);
-        for (k, (ia, ib)) in [(VA, VB), (TA, TB), (6 + VA, 6 + VB), (6 + TA, 6 + TB)]
-            .into_iter()
-            .enumerate()
-        {
-            dv[ib] = n[k];
-            dv[ia] = -n[k];
-            th[ia] = dn[k];
-        }
-        Self { du, dv, th }
     }
 }
 

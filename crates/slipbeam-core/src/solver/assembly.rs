@@ -2,25 +2,30 @@
 //! eliminated), and assembly of the internal force vector and the tangent stiffness.
 
 use super::linear_system::{LinearError, SparseSystem};
+use crate::constraint::Contact;
 use crate::element::quadrature::Quadrature;
 use crate::element::shape::{TA, TB};
-use crate::element::{ConnectorPoint, ContactPoint, ElementGeometry, Mat12, Transform, TwoLayerElement, Vec12};
+use crate::element::{
+    ConnectorPoint, Element, ElementError, ElementGeometry, Mat12, Transform, TwoLayerElement, Vec12,
+};
 use crate::model::connection::Layout;
-use crate::model::dofs::{describe, PER_NODE};
+use crate::model::dofs::PER_NODE;
 use crate::model::Model;
-use crate::spec::ContactPoints;
 use std::sync::Arc;
 
 /// Marks a restrained DOF in the equation map.
 const FIXED: usize = usize::MAX;
 
-/// Elements, equation numbering and the global system.
+/// Elements, the constraints on them, equation numbering and the global system.
 pub struct Structure {
     /// Elements in beam order.
-    pub elements: Vec<TwoLayerElement>,
-    connectivity: Vec<[usize; 2]>,
-    node_x: Vec<f64>,
-    eq: Vec<usize>,
+    pub elements: Vec<Element>,
+    /// Non-penetration of the layers (no points without contact).
+    pub contact: Contact,
+    pub(super) connectivity: Vec<[usize; 2]>,
+    pub(super) node_x: Vec<f64>,
+    pub(super) eq: Vec<usize>,
+    transform: Transform,
     moment_weight: f64,
     /// The tangent on the free DOFs.
     pub system: SparseSystem,
@@ -32,7 +37,7 @@ pub struct ElementFailure {
     /// Element index.
     pub element: usize,
     /// What failed.
-    pub reason: String,
+    pub error: ElementError,
 }
 
 impl Structure {
@@ -40,31 +45,33 @@ impl Structure {
     pub fn new(model: &Model, transform: Transform) -> Result<Self, LinearError> {
         let quad = Arc::new(model.quadrature.clone());
         let nodes = &model.mesh.nodes;
-        let elements = model
+        let geoms: Vec<ElementGeometry> = model
             .mesh
             .elements
             .iter()
+            .map(|&[i, j]| ElementGeometry {
+                length: nodes[j] - nodes[i],
+                x_start: nodes[i],
+                h_a: model.h_a,
+                h_b: model.h_b,
+            })
+            .collect();
+        let elements = geoms
+            .iter()
             .enumerate()
-            .map(|(e, &[i, j])| {
-                let geom = ElementGeometry {
-                    length: nodes[j] - nodes[i],
-                    x_start: nodes[i],
-                    h_a: model.h_a,
-                    h_b: model.h_b,
-                };
-                let connectors = connector_points(model, e, &geom, &quad);
-                TwoLayerElement::new(
-                    geom,
+            .map(|(e, geom)| {
+                Element::TwoLayer(TwoLayerElement::new(
+                    *geom,
                     model.axial,
                     transform,
                     quad.clone(),
                     &model.section_a,
                     &model.section_b,
-                    connectors,
-                )
-                .with_contact(contact_points(model, &geom, &quad))
+                    connector_points(model, e, geom, &quad),
+                ))
             })
             .collect();
+        let contact = Contact::new(model.contact, &geoms, &quad);
         let mut eq = vec![0; model.n_dofs()];
         for &r in &model.restrained {
             eq[r] = FIXED;
@@ -90,9 +97,11 @@ impl Structure {
         let mean_length = model.length() / connectivity.len().max(1) as f64;
         Ok(Self {
             elements,
+            contact,
             connectivity,
             node_x: nodes.clone(),
             eq,
+            transform,
             moment_weight: 1.0 / mean_length,
             system,
         })
@@ -124,10 +133,8 @@ impl Structure {
             for (pk, &d) in p.iter_mut().zip(&dofs) {
                 *pk = u[d];
             }
-            el.evaluate(&p, &mut fe, &mut ke).map_err(|err| ElementFailure {
-                element: e,
-                reason: err.to_string(),
-            })?;
+            el.evaluate(&p, self.contact.of_element(e), &mut fe, &mut ke)
+                .map_err(|error| ElementFailure { element: e, error })?;
             for (r, &dr) in dofs.iter().enumerate() {
                 f_int[dr] += fe[r];
             }
@@ -157,141 +164,48 @@ impl Structure {
         }
     }
 
-    /// Words for equation `q`: node position, layer and DOF.
-    pub fn describe_equation(&self, q: usize) -> String {
-        match self.eq.iter().position(|&e| e == q) {
-            Some(d) => {
-                let (node, layer, dof) = describe(d);
-                // positions to 0.001 mm: 4833.333 rather than 4833.333333333333
-                let x = (self.node_x[node] * 1000.0).round() / 1000.0;
-                format!("{dof:?} of the {layer:?} layer at x = {x} mm").to_lowercase()
-            }
-            None => format!("equation {q}"),
-        }
-    }
-
-    /// Where the trial state first holds a NaN or an infinity, in words: a fibre (layer, height,
-    /// law, position) or a layer's section force, or a connector. `None` if everything is finite.
-    pub fn locate_non_finite(&self) -> Option<String> {
-        use crate::section::Section;
-        for (e, el) in self.elements.iter().enumerate() {
-            let g = el.geometry();
-            let (sa, sb) = el.sections();
-            for (layer, sections) in [("steel", sa), ("concrete", sb)] {
-                for (i, section) in sections.iter().enumerate() {
-                    let x = g.x_start + el.point_xi(i) * g.length;
-                    let at = format!("x = {x:.1} mm (element {}, point {})", e + 1, i + 1);
-                    if let Section::Fiber(f) = section {
-                        for (k, st) in f.fiber_states().iter().enumerate() {
-                            if !(st.sig.is_finite() && st.tan.is_finite()) {
-                                return Some(format!(
-                                    "the stress of the {layer} fibre at y = {} mm ({} law) at {at}",
-                                    f.fibers()[k].y,
-                                    f.law_of(k).name()
-                                ));
-                            }
-                        }
-                    }
-                    if section.force().iter().any(|v| !v.is_finite()) {
-                        return Some(format!("the section force of the {layer} layer at {at}"));
-                    }
-                }
-            }
-            for c in el.connectors() {
-                if c.connector.force().iter().any(|v| !v.is_finite()) {
-                    let x = g.x_start + c.xi * g.length;
-                    return Some(format!("the connector force at x = {x:.1} mm (element {})", e + 1));
-                }
-            }
-        }
-        None
-    }
-
-    /// Where the material softens most at the current (trial) state: the element and layer with
-    /// the largest Σ −E_t A over the fibres with a negative tangent E_t (all its integration
-    /// points), as the global rotation DOFs [θ_i, θ_j] of that layer at the element's two nodes,
-    /// whose difference (the element's relative rotation, free of rigid rotation) grows while a
-    /// crushing or cracking hinge opens there. `None` if no fibre softens.
-    pub fn softening_hinge(&self) -> Option<[usize; 2]> {
-        use crate::section::Section;
-        let mut best: Option<(f64, usize, usize)> = None;
-        for (e, el) in self.elements.iter().enumerate() {
-            let (sa, sb) = el.sections();
-            for (offset, sections) in [(TA, sa), (TB, sb)] {
-                let softening: f64 = sections
-                    .iter()
-                    .filter_map(|section| match section {
-                        Section::Fiber(f) => Some(f),
-                        Section::Elastic(_) => None,
-                    })
-                    .flat_map(|f| f.fiber_states().iter().zip(f.fibers().iter()))
-                    .map(|(st, fib)| (-st.tan).max(0.0) * fib.area)
-                    .sum();
-                if softening > 0.0 && best.is_none_or(|(w, _, _)| softening > w) {
-                    best = Some((softening, e, offset));
-                }
-            }
-        }
-        best.map(|(_, e, offset)| {
-            let [i, j] = self.connectivity[e];
-            [PER_NODE * i + offset, PER_NODE * j + offset]
-        })
-    }
-
-    /// The free DOF with the smallest diagonal stiffness relative to the largest, in words
-    /// (where a numerically singular tangent has lost its stiffness).
-    pub fn weakest_equation(&self) -> Option<String> {
-        let mut diag = vec![0.0_f64; self.system.size()];
-        for (r, c, v) in self.system.triplets() {
-            if r == c {
-                diag[r] += v;
-            }
-        }
-        let max = diag.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-        let (q, d) = diag.iter().enumerate().min_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))?;
-        Some(format!(
-            "{} (diagonal stiffness {:.1e} of the largest)",
-            self.describe_equation(q),
-            d.abs() / max.max(f64::MIN_POSITIVE)
-        ))
-    }
-
     /// Global DOFs of element `e`.
     pub fn dofs_of(&self, e: usize) -> [usize; 12] {
         element_dofs(self.connectivity[e])
     }
 
-    /// Commits the trial state of every element.
-    pub fn commit(&mut self) {
-        self.elements.iter_mut().for_each(TwoLayerElement::commit);
+    /// Nodes [i, j] of element `e`.
+    pub fn connectivity_of(&self, e: usize) -> [usize; 2] {
+        self.connectivity[e]
     }
 
-    /// Largest penetration at the contact points [mm].
-    pub fn max_penetration(&self) -> f64 {
-        self.elements.iter().fold(0.0_f64, |m, e| m.max(e.max_penetration()))
+    /// The kinematics of the elements.
+    pub fn transform(&self) -> &Transform {
+        &self.transform
+    }
+
+    /// The displacements of element `e` taken from the global ones.
+    pub fn element_displacements(&self, e: usize, u: &[f64]) -> Vec12 {
+        let dofs = self.dofs_of(e);
+        std::array::from_fn(|k| u[dofs[k]])
+    }
+
+    /// Commits the trial state of every element and constraint.
+    pub fn commit(&mut self) {
+        self.elements.iter_mut().for_each(Element::commit);
+        self.contact.commit();
     }
 
     /// Freezes or frees the contact status of every point.
     pub fn freeze_contact(&mut self, freeze: bool) {
-        self.elements.iter_mut().for_each(|e| e.freeze_contact(freeze));
-    }
-
-    /// True if a frozen-closed contact point carries tension.
-    pub fn contact_in_tension(&self) -> bool {
-        self.elements.iter().any(TwoLayerElement::contact_in_tension)
+        self.contact.freeze(freeze);
     }
 
     /// Uzawa update of every multiplier, then back to the committed material states.
     pub fn uzawa_update(&mut self) {
-        for e in self.elements.iter_mut() {
-            e.uzawa_update();
-            e.revert_history();
-        }
+        self.contact.uzawa_update();
+        self.elements.iter_mut().for_each(Element::revert);
     }
 
-    /// Reverts every element to its committed state.
+    /// Reverts every element and constraint to its committed state.
     pub fn revert(&mut self) {
-        self.elements.iter_mut().for_each(TwoLayerElement::revert);
+        self.contact.revert();
+        self.elements.iter_mut().for_each(Element::revert);
     }
 }
 
@@ -321,30 +235,6 @@ fn connector_points(model: &Model, e: usize, g: &ElementGeometry, quad: &Quadrat
                 })
                 .collect()
         }
-    }
-}
-
-/// Contact points of an element: its ends (weight L/2 each) or its integration points (w·L).
-fn contact_points(model: &Model, g: &ElementGeometry, quad: &Quadrature) -> Vec<ContactPoint> {
-    let Some(c) = model.contact else { return Vec::new() };
-    let penalty = c.penalty;
-    let point = |xi: f64, weight: f64| ContactPoint {
-        xi,
-        weight,
-        penalty,
-        lambda: 0.0,
-        lambda_trial: 0.0,
-        gap: 0.0,
-        frozen: None,
-    };
-    match c.points {
-        ContactPoints::Nodes => vec![point(0.0, g.length / 2.0), point(1.0, g.length / 2.0)],
-        ContactPoints::IntegrationPoints => quad
-            .xi
-            .iter()
-            .zip(&quad.weight)
-            .map(|(&xi, &w)| point(xi, w * g.length))
-            .collect(),
     }
 }
 

@@ -33,7 +33,7 @@ use crate::error::SolveError;
 const FREEZE_CONTACT_AFTER: usize = 8;
 
 /// Iteration limits and tolerances.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct NewtonSettings {
     /// Maximum corrections per increment.
     pub max_iterations: usize,
@@ -156,7 +156,7 @@ pub fn solve_increment(
     loop {
         st.assemble(u, &mut ws.f_int, true).map_err(|e| SolveError::Singular {
             step,
-            detail: format!("element {} failed: {}", e.element + 1, e.reason),
+            detail: format!("element {} failed: {}", e.element + 1, e.error),
         })?;
         let (norm, reference) = residual(st, ws, f_ref, *lambda);
         if !norm.is_finite() {

@@ -1,0 +1,192 @@
+//! Path controls (theory.md §7): each one owns its state, builds the constraint of the next
+//! increment, adapts itself after an accepted or failed increment, and says when its stage is
+//! finished. The driver ([`super::driver`]) runs any of them with one step-cutting loop.
+//!
+//! | control | constraint of an increment | state | ends |
+//! |---|---|---|---|
+//! | [`LoadControl`] | λ = λ₀ + Δλ (fixed) | — | λ reaches its target |
+//! | [`DisplacementControl`] | u_c = u_c,0 + Δu_c; at a snap-back the [`Bridge`] of [`snap_back`] | the bridge | u_c reaches its target |
+//! | [`ArcLength`] | ‖Δu‖ = Δl (cylindrical) | Δl, adapted to the iterations | a target, or `max_steps` |
+//!
+//! Adding a control: a module with its state and the five methods below, one variant here, and
+//! its spec (`spec/analysis.rs`) with its conversion in [`PathControl::from_spec`].
+
+mod arc_length;
+mod displacement;
+mod load;
+pub mod snap_back;
+
+pub use arc_length::ArcLength;
+pub use displacement::DisplacementControl;
+pub use load::LoadControl;
+pub use snap_back::{Bridge, BRIDGE_MAX_INCREMENTS};
+
+use super::assembly::Structure;
+use super::newton::Constraint;
+use crate::error::SolveError;
+use crate::model::dofs::index;
+use crate::model::Model;
+use crate::spec::{AnalysisSpec, DofSpec};
+
+/// The committed state an increment starts from, as a path control sees it.
+#[derive(Debug, Clone, Copy)]
+pub struct At<'a> {
+    /// Displacements (global DOFs).
+    pub u: &'a [f64],
+    /// Load factor of the stage.
+    pub lambda: f64,
+    /// The last converged increment Δu of the stage (empty before the first).
+    pub previous: &'a [f64],
+    /// Steps stored so far in the whole analysis.
+    pub steps: usize,
+}
+
+/// Why a stage ended without a failure.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Ended {
+    /// In words, for `Results::ended`.
+    pub reason: String,
+    /// True when the stage reached its target (the next stage may start from there).
+    pub target: bool,
+}
+
+impl Ended {
+    fn target(reason: String) -> Self {
+        Self { reason, target: true }
+    }
+}
+
+/// A path control with its state.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PathControl {
+    /// Load control.
+    Load(LoadControl),
+    /// Displacement control, with the snap-back bridge.
+    Displacement(DisplacementControl),
+    /// Arc length.
+    ArcLength(ArcLength),
+}
+
+impl PathControl {
+    /// The control of an analysis spec on `model` (the control DOFs located on its mesh).
+    pub fn from_spec(model: &Model, spec: &AnalysisSpec) -> Self {
+        match spec {
+            AnalysisSpec::LoadControl(s) => Self::Load(LoadControl::new(s.target, s.steps)),
+            AnalysisSpec::DisplacementControl(s) => Self::Displacement(DisplacementControl::new(
+                dof_of(model, &s.control),
+                s.target,
+                s.steps,
+                s.newton.max_cuts,
+                s.snap_back,
+            )),
+            AnalysisSpec::ArcLength(s) => {
+                Self::ArcLength(ArcLength::new(s, s.control.as_ref().map(|c| dof_of(model, c))))
+            }
+        }
+    }
+
+    /// The constraint of the next increment of relative size `size` from `at` with reference
+    /// load `f`, and the load factor to set when the constraint fixes it (load control). An
+    /// error is a failed attempt (cut like any other).
+    pub fn constraint<'a>(
+        &mut self,
+        st: &mut Structure,
+        at: &At<'a>,
+        f: &[f64],
+        size: f64,
+        step: usize,
+    ) -> Result<(Constraint<'a>, Option<f64>), SolveError> {
+        match self {
+            Self::Load(c) => Ok((Constraint::Load, Some(c.next(at, size)))),
+            Self::Displacement(c) => Ok((c.constraint(at, size), None)),
+            Self::ArcLength(c) => Ok((c.constraint(st, at, f, step)?, None)),
+        }
+    }
+
+    /// After an accepted increment with `iterations` Newton iterations, now at `at`: adapts the
+    /// increment and ends a bridge. Ok(true) when the increments go back to the nominal size.
+    pub fn accepted(&mut self, iterations: usize, at: &At<'_>, notes: &mut Vec<String>) -> Result<bool, SolveError> {
+        match self {
+            Self::Load(_) => Ok(false),
+            Self::Displacement(c) => c.accepted(iterations, at, notes),
+            Self::ArcLength(c) => {
+                c.accepted(iterations);
+                Ok(false)
+            }
+        }
+    }
+
+    /// After a failed attempt that will be retried at half the size.
+    pub fn failed(&mut self) {
+        match self {
+            Self::Load(_) => {}
+            Self::Displacement(c) => c.failed(),
+            Self::ArcLength(c) => c.failed(),
+        }
+    }
+
+    /// After an attempt failed at the smallest size with `failure` (step `first_step`): Ok when
+    /// the control goes on another way (a snap-back bridge starts; the increments restart at
+    /// full size), else the error that ends the analysis.
+    pub fn exhausted(
+        &mut self,
+        st: &Structure,
+        failure: SolveError,
+        at: &At<'_>,
+        first_step: usize,
+        notes: &mut Vec<String>,
+    ) -> Result<(), SolveError> {
+        match self {
+            Self::Displacement(c) => c.exhausted(st, failure, at, first_step, notes),
+            Self::Load(_) | Self::ArcLength(_) => Err(failure),
+        }
+    }
+
+    /// Why the stage is finished at `at`, if it is.
+    pub fn finished(&self, at: &At<'_>) -> Option<Ended> {
+        match self {
+            Self::Load(c) => c.finished(at),
+            Self::Displacement(c) => c.finished(at),
+            Self::ArcLength(c) => c.finished(at),
+        }
+    }
+
+    /// How far along the stage, 0 to 1 (arc length: stored steps over `max_steps`).
+    pub fn fraction(&self, at: &At<'_>) -> f64 {
+        let f = match self {
+            Self::Load(c) => c.fraction(at),
+            Self::Displacement(c) => c.fraction(at),
+            Self::ArcLength(c) => c.fraction(at),
+        };
+        if f.is_finite() {
+            f.clamp(0.0, 1.0)
+        } else {
+            0.0
+        }
+    }
+
+    /// When the analysis ends in this stage with `last_step` stored: a note if it ended inside
+    /// a bridge.
+    pub fn closing_note(&self, last_step: usize, notes: &mut Vec<String>) {
+        if let Self::Displacement(c) = self {
+            c.closing_note(last_step, notes);
+        }
+    }
+}
+
+/// The next control value, snapped to the target when it would pass it or fall short of it by
+/// less than 1e-6 of a nominal increment (round-off of many summed increments must not leave a
+/// sliver step at the end); increments have the sign of `nominal`.
+fn clamp_to_target(next: f64, target: f64, nominal: f64) -> f64 {
+    if (next - target) * nominal.signum() > -1e-6 * nominal.abs() {
+        target
+    } else {
+        next
+    }
+}
+
+/// Global index of a DOF given by position (the mesh has a node there).
+fn dof_of(model: &Model, d: &DofSpec) -> usize {
+    let node = model.mesh.node_at(d.x).unwrap_or(0);
+    index(node, d.layer, d.dof)
+}

@@ -1,0 +1,149 @@
+//! The snap-back bridge of displacement control (`snap_back = "bridge"`, the default): when an
+//! increment fails at the smallest size, the driver looks for the element and layer where the
+//! material softens most (a crushing or cracking hinge, [`Structure::softening_hinge`]) and goes
+//! on from the last converged state under indirect displacement control (de Borst 1987) of that
+//! element's relative rotation θ_j − θ_i, which keeps growing while the hinge opens and the rest
+//! of the beam unloads, so the load and the controlled DOF may both fall back. Its increment
+//! starts at the relative rotation of the last converged increment and adapts to the Newton
+//! iterations like an arc length. Once the controlled DOF has passed the point where it stuck,
+//! displacement control resumes. A bridge that fails, or more than [`BRIDGE_MAX_INCREMENTS`]
+//! bridging increments in a stage, end the analysis; the results' notes list every bridge. (A
+//! cylindrical arc length is not used for this: at such a point it follows the elastic
+//! unloading branch.)
+
+use super::At;
+use crate::error::SolveError;
+use crate::solver::assembly::Structure;
+use crate::solver::newton::Constraint;
+
+/// Bridging increments a stage may take before the analysis gives up.
+pub const BRIDGE_MAX_INCREMENTS: usize = 1000;
+
+/// Newton iterations a bridging increment aims at; its size adapts as √(desired/actual).
+pub(super) const BRIDGE_DESIRED_ITERATIONS: usize = 5;
+
+/// A snap-back of the controlled DOF being bridged by indirect displacement control.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Bridge {
+    /// Global index of the controlled DOF.
+    dof: usize,
+    /// Value the controlled DOF must pass (in the direction `sign`) to resume.
+    pass: f64,
+    /// Sign of the displacement-control increments.
+    sign: f64,
+    /// Rotation DOFs [θ_i, θ_j] of the softening element's layer.
+    hinge: [usize; 2],
+    /// Direction in which θ_j − θ_i grows.
+    opening: f64,
+    /// Number of the first bridged step (1-based, as in the results).
+    first_step: usize,
+    /// Converged bridging increments so far.
+    increments: usize,
+    /// Increment of the relative hinge rotation [rad].
+    pub(super) dl: f64,
+    /// The failure that started the bridge (reported if the bridge cannot even start).
+    cause: SolveError,
+}
+
+impl Bridge {
+    /// Starts bridging after `failure` (every cut of a displacement-control increment failed
+    /// at step `first_step`), to go on until DOF `dof` passes `pass`; or `failure` when there
+    /// is nothing to bridge with (no converged increment yet, no softening material, or a hinge
+    /// that did not rotate in the last increment).
+    pub(super) fn start(
+        st: &Structure,
+        failure: SolveError,
+        at: &At<'_>,
+        dof: usize,
+        pass: f64,
+        nominal: f64,
+        first_step: usize,
+    ) -> Result<Self, SolveError> {
+        if at.previous.is_empty() {
+            return Err(failure);
+        }
+        let Some(hinge) = st.softening_hinge() else {
+            return Err(failure);
+        };
+        let opened = at.previous[hinge[1]] - at.previous[hinge[0]];
+        if !opened.is_finite() || opened == 0.0 {
+            return Err(failure);
+        }
+        Ok(Self {
+            dof,
+            pass,
+            sign: nominal.signum(),
+            hinge,
+            opening: opened.signum(),
+            first_step,
+            increments: 0,
+            dl: opened.abs(),
+            cause: failure,
+        })
+    }
+
+    /// The indirect constraint θ_j − θ_i = (θ_j − θ_i)₀ ± Δl.
+    pub(super) fn constraint<'a>(&self, at: &At<'a>) -> Constraint<'a> {
+        let h = self.hinge;
+        Constraint::Indirect {
+            terms: [(h[1], 1.0), (h[0], -1.0)],
+            target: at.u[h[1]] - at.u[h[0]] + self.opening * self.dl,
+        }
+    }
+
+    /// After a converged bridging increment (the `bridged`-th of the stage), at `at`: Ok(true)
+    /// with a note once the controlled DOF has passed the point where it stuck; the failure
+    /// that started the bridge when the stage has bridged [`BRIDGE_MAX_INCREMENTS`] times.
+    pub(super) fn passed(&mut self, at: &At<'_>, bridged: usize, notes: &mut Vec<String>) -> Result<bool, SolveError> {
+        self.increments += 1;
+        let (first, last) = (self.first_step, at.steps);
+        if (at.u[self.dof] - self.pass) * self.sign >= 0.0 {
+            notes.push(format!(
+                "steps {first}–{last}: the controlled DOF could not reach {:.6} (a snap-back of \
+                 the equilibrium path); {} increments controlling the rotation of the softening \
+                 hinge bridged it, then displacement control resumed (analysis.snap_back = \"bridge\")",
+                self.pass, self.increments
+            ));
+            return Ok(true);
+        }
+        if bridged >= BRIDGE_MAX_INCREMENTS {
+            notes.push(format!(
+                "steps {first}–{last}: {BRIDGE_MAX_INCREMENTS} bridging increments in all did not bring \
+                 the controlled DOF back to {:.6}; the analysis stops",
+                self.pass
+            ));
+            return Err(self.cause.clone());
+        }
+        Ok(false)
+    }
+
+    /// The bridge failed with `failure` at its smallest increment, `steps` stored: the error
+    /// that ends the analysis, with a note.
+    pub(super) fn failed(self, failure: SolveError, steps: usize, notes: &mut Vec<String>) -> SolveError {
+        if self.increments == 0 {
+            notes.push(
+                "the displacement control could not advance, and control of the softening hinge could not \
+                 bridge the point either"
+                    .into(),
+            );
+            return self.cause;
+        }
+        notes.push(format!(
+            "steps {}–{steps}: the bridge of a snap-back of the controlled DOF failed before the DOF came \
+             back to {:.6}",
+            self.first_step, self.pass
+        ));
+        failure
+    }
+
+    /// The analysis ended inside this bridge at `last_step`.
+    pub(super) fn closing_note(&self, last_step: usize, notes: &mut Vec<String>) {
+        if self.increments > 0 {
+            notes.push(format!(
+                "steps {}–{last_step}: the run ended while bridging a snap-back of the controlled DOF \
+                 (increments controlling the rotation of the softening hinge)",
+                self.first_step
+            ));
+        }
+    }
+}

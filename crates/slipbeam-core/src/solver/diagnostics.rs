@@ -1,0 +1,107 @@
+//! Diagnostics of a failing state in words, for the messages of [`crate::SolveError`]: where an
+//! equation lives, where a NaN first appears, where the material softens most (the hinge the
+//! snap-back bridge controls) and which DOF has lost its stiffness.
+
+use super::assembly::Structure;
+use crate::element::shape::{TA, TB};
+use crate::model::dofs::{describe, PER_NODE};
+use crate::section::Section;
+
+impl Structure {
+    /// Words for equation `q`: node position, layer and DOF.
+    pub fn describe_equation(&self, q: usize) -> String {
+        match self.eq.iter().position(|&e| e == q) {
+            Some(d) => {
+                let (node, layer, dof) = describe(d);
+                // positions to 0.001 mm: 4833.333 rather than 4833.333333333333
+                let x = (self.node_x[node] * 1000.0).round() / 1000.0;
+                format!("{dof:?} of the {layer:?} layer at x = {x} mm").to_lowercase()
+            }
+            None => format!("equation {q}"),
+        }
+    }
+
+    /// Where the trial state first holds a NaN or an infinity, in words: a fibre (layer, height,
+    /// law, position) or a layer's section force, or a connector. `None` if everything is finite.
+    pub fn locate_non_finite(&self) -> Option<String> {
+        for (e, el) in self.elements.iter().enumerate() {
+            let g = el.geometry();
+            let (sa, sb) = el.sections();
+            for (layer, sections) in [("steel", sa), ("concrete", sb)] {
+                for (i, section) in sections.iter().enumerate() {
+                    let x = g.x_start + el.point_xi(i) * g.length;
+                    let at = format!("x = {x:.1} mm (element {}, point {})", e + 1, i + 1);
+                    if let Section::Fiber(f) = section {
+                        for (k, st) in f.fiber_states().iter().enumerate() {
+                            if !(st.sig.is_finite() && st.tan.is_finite()) {
+                                return Some(format!(
+                                    "the stress of the {layer} fibre at y = {} mm ({} law) at {at}",
+                                    f.fibers()[k].y,
+                                    f.law_of(k).name()
+                                ));
+                            }
+                        }
+                    }
+                    if section.force().iter().any(|v| !v.is_finite()) {
+                        return Some(format!("the section force of the {layer} layer at {at}"));
+                    }
+                }
+            }
+            for c in el.connectors() {
+                if c.connector.force().iter().any(|v| !v.is_finite()) {
+                    let x = g.x_start + c.xi * g.length;
+                    return Some(format!("the connector force at x = {x:.1} mm (element {})", e + 1));
+                }
+            }
+        }
+        None
+    }
+
+    /// Where the material softens most at the current (trial) state: the element and layer with
+    /// the largest Σ −E_t A over the fibres with a negative tangent E_t (all its integration
+    /// points), as the global rotation DOFs [θ_i, θ_j] of that layer at the element's two nodes,
+    /// whose difference (the element's relative rotation, free of rigid rotation) grows while a
+    /// crushing or cracking hinge opens there. `None` if no fibre softens.
+    pub fn softening_hinge(&self) -> Option<[usize; 2]> {
+        let mut best: Option<(f64, usize, usize)> = None;
+        for (e, el) in self.elements.iter().enumerate() {
+            let (sa, sb) = el.sections();
+            for (offset, sections) in [(TA, sa), (TB, sb)] {
+                let softening: f64 = sections
+                    .iter()
+                    .filter_map(|section| match section {
+                        Section::Fiber(f) => Some(f),
+                        Section::Elastic(_) => None,
+                    })
+                    .flat_map(|f| f.fiber_states().iter().zip(f.fibers().iter()))
+                    .map(|(st, fib)| (-st.tan).max(0.0) * fib.area)
+                    .sum();
+                if softening > 0.0 && best.is_none_or(|(w, _, _)| softening > w) {
+                    best = Some((softening, e, offset));
+                }
+            }
+        }
+        best.map(|(_, e, offset)| {
+            let [i, j] = self.connectivity[e];
+            [PER_NODE * i + offset, PER_NODE * j + offset]
+        })
+    }
+
+    /// The free DOF with the smallest diagonal stiffness relative to the largest, in words
+    /// (where a numerically singular tangent has lost its stiffness).
+    pub fn weakest_equation(&self) -> Option<String> {
+        let mut diag = vec![0.0_f64; self.system.size()];
+        for (r, c, v) in self.system.triplets() {
+            if r == c {
+                diag[r] += v;
+            }
+        }
+        let max = diag.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        let (q, d) = diag.iter().enumerate().min_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))?;
+        Some(format!(
+            "{} (diagonal stiffness {:.1e} of the largest)",
+            self.describe_equation(q),
+            d.abs() / max.max(f64::MIN_POSITIVE)
+        ))
+    }
+}

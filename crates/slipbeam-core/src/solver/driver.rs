@@ -1,0 +1,454 @@
+//! The analysis driver (theory.md §7): an analysis is a list of [`Stage`]s, each a path control
+//! ([`super::control`]) with its reference load; one step-cutting loop runs every stage.
+//!
+//! * **Stages.** A stage's load factor λ multiplies its own reference load F; the loads of the
+//!   stages before it are held at their final values, F_held, in every residual
+//!   r = λ F + F_held − F_int. Each stage starts from the converged state of the one before, with
+//!   λ = 0. A stage that reaches its target passes on to the next; one that ends otherwise (load
+//!   drop, `max_steps`) ends the analysis. The model's analysis is one stage, preceded by the
+//!   constant (dead) loads when there are any: a load-controlled stage from none to all of them
+//!   (one increment, cut like any other), stored once at its end as the first step, with λ = 0.
+//! * **Step cutting** ([`Cutter`]): an increment that fails (no convergence, singular tangent, no
+//!   arc root) reverts every trial state and is retried at half its size, down to 2^−max_cuts of
+//!   the nominal increment; after three consecutive easy increments (≤ 4 iterations) the size
+//!   grows ×1.5 back towards the nominal one. At the smallest size the path control may go on
+//!   another way (the snap-back bridge of displacement control) or the analysis stops.
+//! * **Stopping:** at the target, at `max_steps` (arc length), when λ falls below
+//!   (1 − `stop_at_load_drop`) × its peak in the stage, when an increment cannot be solved even at
+//!   the smallest size, or when the observer says stop: the converged steps are kept in every
+//!   case, and `Results::ended` says why.
+
+use super::assembly::Structure;
+use super::control::{At, Ended, PathControl};
+use super::newton::{NewtonSettings, Start, StepReport, Workspace};
+use super::uzawa;
+use crate::error::SolveError;
+use crate::model::Model;
+use crate::results::{Results, StepResult};
+
+/// Where a running analysis is, handed to the observer of [`analyse_observed`] after every
+/// stored increment, and after every failed attempt at one (before it is cut), so that a
+/// user's Ctrl-C is honoured within one attempt even while a step keeps failing.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Progress {
+    /// True after a converged increment; false after a failed attempt (the fields then describe
+    /// the last converged increment).
+    pub converged: bool,
+    /// Converged increments so far.
+    pub step: usize,
+    /// Load factor of the last converged increment.
+    pub load_factor: f64,
+    /// Newton iterations of that increment.
+    pub iterations: usize,
+    /// How far along the stage, 0 to 1: the control (load factor or displacement) over its
+    /// target, or for arc length the increments over `max_steps`.
+    pub fraction: f64,
+}
+
+/// The observer's answer: go on, or stop at this step boundary.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Flow {
+    /// Go on with the next increment.
+    Continue,
+    /// Stop here; the converged steps are kept.
+    Stop,
+}
+
+/// What a stage is for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StageKind {
+    /// The constant loads: stored once, at the end (λ = 0 from there on), with a note.
+    ConstantLoads,
+    /// A loading stage: every converged increment is stored.
+    Loading,
+}
+
+/// One stage of an analysis.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Stage {
+    /// What it is for.
+    pub kind: StageKind,
+    /// Its path control.
+    pub control: PathControl,
+    /// The reference load its λ multiplies (6 per node) [N, N·mm].
+    pub load: Vec<f64>,
+    /// Newton settings.
+    pub newton: NewtonSettings,
+    /// Cuts allowed per increment.
+    pub max_cuts: u32,
+    /// Stop when λ falls below (1 − this) × its peak.
+    pub stop_at_load_drop: Option<f64>,
+}
+
+impl Stage {
+    /// The stages of `model`: its constant loads (if any), then its analysis.
+    pub fn of_model(model: &Model) -> Vec<Self> {
+        let ns = model.analysis.newton();
+        let newton = NewtonSettings {
+            max_iterations: ns.max_iterations,
+            tolerance: ns.tolerance,
+            displacement_tolerance: ns.displacement_tolerance,
+        };
+        let mut stages = Vec::new();
+        if model.constant_load.iter().any(|&f| f != 0.0) {
+            stages.push(Self {
+                kind: StageKind::ConstantLoads,
+                control: PathControl::Load(super::control::LoadControl::new(1.0, 1)),
+                load: model.constant_load.clone(),
+                newton,
+                max_cuts: ns.max_cuts,
+                stop_at_load_drop: None,
+            });
+        }
+        stages.push(Self {
+            kind: StageKind::Loading,
+            control: PathControl::from_spec(model, &model.analysis),
+            load: model.load.clone(),
+            newton,
+            max_cuts: ns.max_cuts,
+            stop_at_load_drop: ns.stop_at_load_drop,
+        });
+        stages
+    }
+}
+
+/// Iterations at or below which an increment counts as easy.
+const EASY_ITERATIONS: usize = 4;
+
+/// The size of the next increment relative to the nominal one: halved on failure, grown back
+/// after easy increments.
+struct Cutter {
+    size: f64,
+    cuts: u32,
+    easy: usize,
+    max_cuts: u32,
+}
+
+impl Cutter {
+    fn new(max_cuts: u32) -> Self {
+        Self {
+            size: 1.0,
+            cuts: 0,
+            easy: 0,
+            max_cuts,
+        }
+    }
+
+    /// After a converged increment of `iterations`.
+    fn converged(&mut self, iterations: usize) {
+        self.easy = if iterations <= EASY_ITERATIONS {
+            self.easy + 1
+        } else {
+            0
+        };
+        self.cuts = 0;
+        if self.easy >= 3 && self.size < 1.0 {
+            self.size = (self.size * 1.5).min(1.0);
+            self.easy = 0;
+        }
+    }
+
+    /// False when the size is already the smallest allowed.
+    fn can_halve(&self) -> bool {
+        self.size * 0.5 >= 0.5_f64.powi(self.max_cuts as i32)
+    }
+
+    fn halve(&mut self) {
+        self.cuts += 1;
+        self.easy = 0;
+        self.size *= 0.5;
+    }
+
+    fn restart(&mut self) {
+        (self.size, self.cuts, self.easy) = (1.0, 0, 0);
+    }
+}
+
+/// Runs the analysis of `model`.
+pub fn analyse(model: &Model) -> Results {
+    analyse_observed(model, &mut |_| Flow::Continue)
+}
+
+/// Runs the analysis of `model`, calling `observer` after every stored increment and every
+/// failed attempt ([`Progress::converged`]); the analysis stops at that point when the observer
+/// answers [`Flow::Stop`] (a user's Ctrl-C), with the converged steps kept (a failed attempt is
+/// reverted first) and `stopped` = [`SolveError::Interrupted`].
+pub fn analyse_observed(model: &Model, observer: &mut dyn FnMut(&Progress) -> Flow) -> Results {
+    analyse_stages(model, Stage::of_model(model), observer)
+}
+
+/// Runs `stages` one after the other on `model` (whose own analysis and constant loads are not
+/// used: see [`Stage::of_model`] for those).
+pub fn analyse_stages(model: &Model, mut stages: Vec<Stage>, observer: &mut dyn FnMut(&Progress) -> Flow) -> Results {
+    let mut results = Results::new(model);
+    let mut st = match Structure::new(model, model.transform) {
+        Ok(st) => st,
+        Err(e) => {
+            results.fail(SolveError::Singular {
+                step: 0,
+                detail: format!("{e:?}"),
+            });
+            return results;
+        }
+    };
+    let n = model.n_dofs();
+    let mut run = Run {
+        ws: Workspace::new(n, st.n_equations()),
+        u: vec![0.0; n],
+        lambda: 0.0,
+        previous: Vec::new(),
+        held: vec![0.0; n],
+    };
+    let mut outcome = Ok(Ended {
+        reason: "no stage to run".into(),
+        target: true,
+    });
+    let mut last = None;
+    for (k, stage) in stages.iter_mut().enumerate() {
+        last = Some(k);
+        outcome = run.stage(model, stage, &mut st, &mut results, observer);
+        if !matches!(&outcome, Ok(e) if e.target) {
+            break;
+        }
+    }
+    if let Some(k) = last {
+        stages[k].control.closing_note(results.steps.len(), &mut results.notes);
+    }
+    match outcome {
+        Ok(ended) => results.ended = ended.reason,
+        Err(e) => results.fail(e),
+    }
+    results
+}
+
+/// State of a running analysis.
+struct Run {
+    ws: Workspace,
+    u: Vec<f64>,
+    /// Load factor of the current stage.
+    lambda: f64,
+    /// The last converged increment Δu of the current stage (empty before the first).
+    previous: Vec<f64>,
+    /// Loads held from the stages before, F_held.
+    held: Vec<f64>,
+}
+
+impl Run {
+    fn at<'a>(&'a self, u: &'a [f64], lambda: f64, steps: usize) -> At<'a> {
+        At {
+            u,
+            lambda,
+            previous: &self.previous,
+            steps,
+        }
+    }
+
+    /// Runs one stage to its end; returns why it ended, or the failure. Its loads are held
+    /// afterwards.
+    fn stage(
+        &mut self,
+        model: &Model,
+        stage: &mut Stage,
+        st: &mut Structure,
+        results: &mut Results,
+        observer: &mut dyn FnMut(&Progress) -> Flow,
+    ) -> Result<Ended, SolveError> {
+        self.ws.set_fixed_load(&self.held);
+        (self.lambda, self.previous) = (0.0, Vec::new());
+        let mut cut = Cutter::new(stage.max_cuts);
+        let mut peak = 0.0_f64;
+        // the constant loads: one stored step for all their increments
+        let (mut total, mut increments) = (StepReport::default(), 0_usize);
+        loop {
+            if let Some(done) = stage
+                .control
+                .finished(&self.at(&self.u, self.lambda, results.steps.len()))
+            {
+                self.hold(stage);
+                if stage.kind == StageKind::ConstantLoads {
+                    self.store_constant_loads(model, st, results, total, increments);
+                }
+                return Ok(done);
+            }
+            // step numbers in messages are those of the results
+            let step = results.steps.len() + 1;
+            let u0 = self.u.clone();
+            let lambda0 = self.lambda;
+            let attempt = self.increment(stage, st, &u0, lambda0, cut.size, step);
+            match attempt {
+                Ok(mut report) => {
+                    st.commit();
+                    increments += 1;
+                    match stage.kind {
+                        StageKind::Loading => {
+                            report.cuts = cut.cuts;
+                            self.store(st, model, report.clone(), &stage.load, results);
+                        }
+                        StageKind::ConstantLoads => {
+                            total.iterations += report.iterations;
+                            total.uzawa += report.uzawa;
+                            total.residuals = report.residuals.clone();
+                        }
+                    }
+                    self.previous = self.u.iter().zip(&u0).map(|(a, b)| a - b).collect();
+                    cut.converged(report.iterations);
+                    let at = At {
+                        u: &self.u,
+                        lambda: self.lambda,
+                        previous: &self.previous,
+                        steps: results.steps.len(),
+                    };
+                    if stage.control.accepted(report.iterations, &at, &mut results.notes)? {
+                        cut.size = 1.0;
+                    }
+                    if stage.kind == StageKind::ConstantLoads {
+                        continue;
+                    }
+                    peak = peak.max(self.lambda.abs());
+                    let progress = Progress {
+                        converged: true,
+                        step: results.steps.len(),
+                        load_factor: self.lambda,
+                        iterations: report.iterations,
+                        fraction: stage.control.fraction(&at),
+                    };
+                    if observer(&progress) == Flow::Stop {
+                        return Err(SolveError::Interrupted { step: progress.step });
+                    }
+                    if let Some(d) = stage.stop_at_load_drop {
+                        if self.lambda.abs() < (1.0 - d) * peak {
+                            return Ok(Ended {
+                                reason: format!(
+                                    "the load factor fell to {:.4} after the peak {:.4} (stop_at_load_drop = {d})",
+                                    self.lambda, peak
+                                ),
+                                target: false,
+                            });
+                        }
+                    }
+                }
+                Err(e) => {
+                    st.revert();
+                    self.u = u0;
+                    self.lambda = lambda0;
+                    let at = self.at(&self.u, self.lambda, results.steps.len());
+                    let progress = Progress {
+                        converged: false,
+                        step: results.steps.len(),
+                        load_factor: self.lambda,
+                        iterations: 0,
+                        fraction: stage.control.fraction(&at),
+                    };
+                    if observer(&progress) == Flow::Stop {
+                        return Err(SolveError::Interrupted { step: progress.step });
+                    }
+                    if !cut.can_halve() {
+                        if stage.kind == StageKind::ConstantLoads {
+                            return Err(SolveError::ConstantLoads {
+                                fraction: lambda0,
+                                last: Box::new(e),
+                            });
+                        }
+                        let failure = SolveError::CutsExhausted {
+                            last: Box::new(e),
+                            cuts: cut.cuts,
+                            fraction: cut.size,
+                        };
+                        stage.control.exhausted(st, failure, &at, step, &mut results.notes)?;
+                        cut.restart();
+                        continue;
+                    }
+                    cut.halve();
+                    total.cuts += 1;
+                    stage.control.failed();
+                }
+            }
+        }
+    }
+
+    /// One increment of relative size `size` from (`u0`, `lambda0`), inside the Uzawa loop.
+    fn increment(
+        &mut self,
+        stage: &mut Stage,
+        st: &mut Structure,
+        u0: &[f64],
+        lambda0: f64,
+        size: f64,
+        step: usize,
+    ) -> Result<StepReport, SolveError> {
+        let at = At {
+            u: u0,
+            lambda: lambda0,
+            previous: &self.previous,
+            steps: step - 1,
+        };
+        let (constraint, lambda) = stage.control.constraint(st, &at, &stage.load, size, step)?;
+        if let Some(l) = lambda {
+            self.lambda = l;
+        }
+        let start = Start { u: u0, lambda: lambda0 };
+        uzawa::solve(
+            st,
+            &mut self.ws,
+            (&mut self.u, &mut self.lambda),
+            stage.newton,
+            &start,
+            &stage.load,
+            constraint,
+            step,
+        )
+    }
+
+    /// Stores the converged state: external load λ F + F_held.
+    fn store(&self, st: &Structure, model: &Model, report: StepReport, load: &[f64], results: &mut Results) {
+        let f_ext: Vec<f64> = load
+            .iter()
+            .zip(self.ws.fixed_load())
+            .map(|(f, fc)| self.lambda * f + fc)
+            .collect();
+        results.steps.push(StepResult::capture(
+            st,
+            self.lambda,
+            report,
+            &self.u,
+            self.ws.internal_force(),
+            &f_ext,
+            &model.restrained,
+        ));
+    }
+
+    /// Holds the loads of a finished stage: F_held += λ F, and λ = 0.
+    fn hold(&mut self, stage: &Stage) {
+        for (h, f) in self.held.iter_mut().zip(&stage.load) {
+            *h += self.lambda * f;
+        }
+        self.lambda = 0.0;
+        self.ws.set_fixed_load(&self.held);
+    }
+
+    /// Stores the state under the constant loads alone (after [`Self::hold`]) as one step.
+    fn store_constant_loads(
+        &self,
+        model: &Model,
+        st: &Structure,
+        results: &mut Results,
+        total: StepReport,
+        increments: usize,
+    ) {
+        results.steps.push(StepResult::capture(
+            st,
+            0.0,
+            total,
+            &self.u,
+            self.ws.internal_force(),
+            &self.held,
+            &model.restrained,
+        ));
+        results.notes.push(format!(
+            "step {}: the constant loads alone (load factor 0), applied in {increments} increment{}; \
+             from there the load factor multiplies the other loads",
+            results.steps.len(),
+            if increments == 1 { "" } else { "s" }
+        ));
+    }
+}
