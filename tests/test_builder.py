@@ -6,8 +6,10 @@ P = 100 kN (theory.md §8.4; independent of the builder), and the core's own err
 """
 
 import doctest
+import importlib
 import json
 import pickle
+import pkgutil
 from pathlib import Path
 
 import numpy as np
@@ -287,7 +289,8 @@ def test_type_errors_are_reported_at_the_call(call, where, message):
     assert err.issues[0][0] == where
     assert str(err).startswith(f"{where}: ")
     assert message in str(err)
-    assert Path(info.traceback[-1].path).name == "builder.py"  # raised by the builder, not the core
+    # raised by the builder (the package slipbeam/builder/), not the core
+    assert Path(info.traceback[-1].path).parent == Path(builder.__file__).parent
     assert pickle.loads(pickle.dumps(err)).issues == err.issues
 
 
@@ -437,9 +440,13 @@ def test_every_key_of_the_model_file_is_reachable():
 
 
 def test_docstring_examples():
-    failures, tried = doctest.testmod(builder)
-    assert tried > 30
-    assert failures == 0
+    """The examples of the package and of each of its modules, with the public names in scope."""
+    names = [f"{builder.__name__}.{m.name}" for m in pkgutil.iter_modules(builder.__path__)]
+    modules = [builder, *map(importlib.import_module, names)]
+    public = {name: getattr(builder, name) for name in builder.__all__}
+    results = [doctest.testmod(module, extraglobs=public) for module in modules]
+    assert sum(r.attempted for r in results) > 30
+    assert sum(r.failed for r in results) == 0
 
 
 def test_builder_how_to_runs(monkeypatch):

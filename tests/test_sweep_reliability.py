@@ -34,7 +34,6 @@ import numpy as np
 import pytest
 
 import slipbeam
-from slipbeam import sweep as sweep_module
 from slipbeam.sweep import (
     NOT_RUN,
     SchedulerError,
@@ -552,7 +551,7 @@ def test_a_server_that_is_not_a_dask_scheduler_exits_4(tmp_path, server):
 def test_a_silent_server_times_out(server, monkeypatch):
     import distributed  # noqa: F401  (a test extra: the Dask backend)
 
-    monkeypatch.setattr(sweep_module, "SCHEDULER_TIMEOUT", 1.0)
+    monkeypatch.setattr("slipbeam.sweep.dask_backend.SCHEDULER_TIMEOUT", 1.0)
     sweep = Sweep(NEWMARK, [{"path": "loads.0.fy", "values": [-1e3]}])
     t0 = time.monotonic()
     with pytest.raises(SchedulerError) as err:
@@ -568,7 +567,7 @@ def test_a_silent_server_times_out(server, monkeypatch):
 def test_a_closed_port_cannot_be_reached(monkeypatch, tmp_path):
     import distributed  # noqa: F401  (a test extra: the Dask backend)
 
-    monkeypatch.setattr(sweep_module, "SCHEDULER_TIMEOUT", 1.0)
+    monkeypatch.setattr("slipbeam.sweep.dask_backend.SCHEDULER_TIMEOUT", 1.0)
     with socket.create_server(("127.0.0.1", 0)) as s:
         port = s.getsockname()[1]  # closed when the block ends: nothing listens there
     address = f"tcp://127.0.0.1:{port}"

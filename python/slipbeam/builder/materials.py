@@ -1,0 +1,144 @@
+"""Fibre materials (``section.material``, rebars, fibres): elastic, steel and concrete laws, and
+the multilinear law (also a shear law of the connection).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Literal
+
+from slipbeam.builder._checks import Spec, _num, _points, _str, _Table
+
+
+def elastic(E: float) -> Spec:
+    """Linear elastic fibre material ``{type = "elastic", E}``.
+
+    Parameters
+    ----------
+    E : float
+        Young's modulus [MPa].
+
+    Examples
+    --------
+    >>> elastic(E=210e3)
+    {'type': 'elastic', 'E': 210000.0}
+    """
+    return _Table("elastic", call=True, kind="elastic").need("E", E, _num).spec
+
+
+def steel_bilinear(*, E: float, fy: float, Eh: float | None = None) -> Spec:
+    """Elastic–plastic steel with linear kinematic hardening ``{type = "steel_bilinear"}``.
+
+    For structural steel and reinforcement.
+
+    Parameters
+    ----------
+    E : float
+        Young's modulus [MPa].
+    fy : float
+        Yield stress [MPa].
+    Eh : float, optional
+        Post-yield slope [MPa]; model-file default 0 (perfectly plastic).
+
+    Examples
+    --------
+    >>> steel_bilinear(E=210e3, fy=240, Eh=1050)
+    {'type': 'steel_bilinear', 'E': 210000.0, 'fy': 240.0, 'Eh': 1050.0}
+    """
+    t = _Table("steel_bilinear", call=True, kind="steel_bilinear")
+    return t.need("E", E, _num).need("fy", fy, _num).add("Eh", Eh, _num).spec
+
+
+def steel_trilinear(*, E: float, fy: float, eps_sh: float, Esh: float, fu: float) -> Spec:
+    """Steel with a yield plateau and strain hardening ``{type = "steel_trilinear"}``.
+
+    Yield plateau to ``eps_sh``, hardening ``Esh`` up to ``fu``, constant beyond; isotropic
+    hardening, symmetric.
+
+    Parameters
+    ----------
+    E : float
+        Young's modulus [MPa].
+    fy : float
+        Yield stress [MPa].
+    eps_sh : float
+        Strain at the end of the yield plateau [-].
+    Esh : float
+        Hardening slope [MPa].
+    fu : float
+        Ultimate stress [MPa].
+
+    Examples
+    --------
+    >>> steel_trilinear(E=200e3, fy=355, eps_sh=0.015, Esh=4000, fu=510)["eps_sh"]
+    0.015
+    """
+    t = _Table("steel_trilinear", call=True, kind="steel_trilinear")
+    t.need("E", E, _num).need("fy", fy, _num).need("eps_sh", eps_sh, _num)
+    return t.need("Esh", Esh, _num).need("fu", fu, _num).spec
+
+
+def concrete_ec2(
+    fcm: float,
+    *,
+    Ecm: float | None = None,
+    fct: float | None = None,
+    eps_c1: float | None = None,
+    eps_cu1: float | None = None,
+    tension: Literal["softening", "none"] | None = None,
+    softening_factor: float | None = None,
+    residual: float | None = None,
+) -> Spec:
+    """EN 1992-1-1 §3.1.5 concrete ``{type = "concrete_ec2"}`` from its mean strength.
+
+    Parameters left out follow from ``fcm`` in the core (EC2 Table 3.1).
+
+    Parameters
+    ----------
+    fcm : float
+        Mean cylinder compressive strength [MPa] (positive).
+    Ecm : float, optional
+        Secant modulus [MPa]; default from ``fcm`` (EC2 Table 3.1).
+    fct : float, optional
+        Tensile strength [MPa]; default f_ctm from ``fcm``.
+    eps_c1, eps_cu1 : float, optional
+        Strain at the peak stress and ultimate strain [-]; defaults from ``fcm``.
+    tension : {"softening", "none"}, optional
+        Tension branch; model-file default ``"softening"``.
+    softening_factor : float, optional
+        Tension softening to ``softening_factor`` × the cracking strain; default 10.
+    residual : float, optional
+        Residual compressive stress beyond ε_cu1, as a fraction of f_cm; model-file default
+        0.2 (``docs/formulation.md``).
+
+    Examples
+    --------
+    >>> concrete_ec2(35)
+    {'type': 'concrete_ec2', 'fcm': 35.0}
+    >>> concrete_ec2(35, Ecm=32000, fct=2.7)
+    {'type': 'concrete_ec2', 'fcm': 35.0, 'Ecm': 32000.0, 'fct': 2.7}
+    """
+    t = _Table("concrete_ec2", call=True, kind="concrete_ec2").need("fcm", fcm, _num)
+    t.add("Ecm", Ecm, _num).add("fct", fct, _num).add("eps_c1", eps_c1, _num)
+    t.add("eps_cu1", eps_cu1, _num).add("tension", tension, _str)
+    return t.add("softening_factor", softening_factor, _num).add("residual", residual, _num).spec
+
+
+def multilinear(points: Sequence[Sequence[float]]) -> Spec:
+    """Multilinear law ``{type = "multilinear", points}``: a fibre material or a shear law.
+
+    As a material the points are ``[strain, stress]`` (first point = elastic limit; symmetric,
+    isotropic hardening, constant beyond the last point); as a shear law (``connection.shear``)
+    they are ``[slip, force]``, a push-out curve.
+
+    Parameters
+    ----------
+    points : sequence of [float, float]
+        The backbone, from the first point outwards.
+
+    Examples
+    --------
+    >>> multilinear([[0.5, 80e3], [6.0, 110e3]])
+    {'type': 'multilinear', 'points': [[0.5, 80000.0], [6.0, 110000.0]]}
+    """
+    return _Table("multilinear", call=True, kind="multilinear").need("points", points, _points).spec
