@@ -168,8 +168,11 @@ def test_section_profile(pi4):
 def test_section_profile_of_elastic_layers(newmark):
     fig = plots.section_profile(newmark, 1000.0)
     assert len(fig.axes[0].lines) >= 2  # strain lines of both elastic layers from ε and κ
-    with pytest.raises(ValueError, match="h_a and h_b"):
-        plots.section_profile(Results(newmark._raw), 1000.0)
+    # the results carry h_a, h_b from the core: the same figure without the model spec
+    bare = plots.section_profile(Results(newmark._raw), 1000.0)
+    assert [list(ln.get_ydata()) for ln in bare.axes[0].lines] == [
+        list(ln.get_ydata()) for ln in fig.axes[0].lines
+    ]
 
 
 def test_interaction_diagram(coupled):
@@ -185,11 +188,14 @@ def test_interaction_diagram(coupled):
     assert np.sort(d) == pytest.approx(np.sort(coupled.connector_values("shear") / du))
     assert (d**2 + np.maximum(v, 0) ** 2).max() <= 1.0 + 1e-6  # on or inside the surface
     assert "max utilisation 1.000" in ax.get_title()
-    bare = Results(coupled._raw)
-    with pytest.raises(ValueError, match="D_u and V_u"):
-        plots.interaction_diagram(bare)
+    bare = Results(coupled._raw)  # the strengths come from the core, not from the spec
     ax = plots.interaction_diagram(bare, du=du, vu=vu).axes[0]
-    assert len(ax.lines) == len(plots.interaction_diagram(coupled).axes[0].lines)
+    assert len(ax.lines) == len(plots.interaction_diagram(bare).axes[0].lines)
+
+
+def test_interaction_diagram_needs_strengths(newmark):
+    with pytest.raises(ValueError, match="D_u and V_u"):
+        plots.interaction_diagram(newmark)  # linear connector laws: no strength
 
 
 def test_standard_figures(pi4, coupled, newmark, tmp_path):

@@ -89,21 +89,46 @@ def test_value_at_matches_the_newmark_closed_form_between_the_nodes(uniform_spec
     assert r.value_at("slip", xs) == pytest.approx(newmark_uniform_slip(40.0, xs), abs=1e-4)
 
 
+@pytest.mark.parametrize("kinematics", ["linear", "corotational"])
 @pytest.mark.parametrize("axial", ["quadratic", "linear"])
-def test_value_at_reproduces_the_element_fields(uniform_spec, axial):
+def test_value_at_reproduces_the_element_fields(uniform_spec, axial, kinematics):
+    """value_at (the core's element interpolation, with the bubbles) against the element's own
+    evaluations: the nodal DOFs, and the slip and gap the element and its constraint computed
+    at the integration points (5 Gauss–Lobatto points: arbitrary ξ inside the element) while
+    they integrated; to 1e-12 of each field's largest value (of the deflection for the gap, a
+    difference of deflections). Co-rotational: the gap of the fields is the rotation-consistent
+    measure of the contact (the integration-point strain g is the chord-normal one the
+    connectors see), so it is compared with the contact gap at the same points. With linear
+    kinematics also du/dx = ε and dv/dx = θ."""
     uniform_spec["element"] = {"axial": axial}
+    uniform_spec["kinematics"] = kinematics
+    uniform_spec["loads"] = [{"type": "uniform", "qy": -400.0}]  # rotations ~1e-2 rad
+    uniform_spec["contact"] = {"points": "integration_points"}
     r = slipbeam.run(uniform_spec)
     for f in NODE_FIELDS:
-        assert np.allclose(r.value_at(f, r.x), r.node_values(f), rtol=0, atol=1e-14), f
-    for f in ("slip", "gap"):  # quadratic and cubic in each element, through the points
-        assert np.allclose(r.value_at(f, r.point_x), r.point_values(f), rtol=0, atol=1e-12), f
+        ref = r.node_values(f)
+        assert np.allclose(r.value_at(f, r.x), ref, rtol=0, atol=1e-12 * np.abs(ref).max()), f
+    # per element (at a shared Lobatto point the co-rotational frames of the two elements differ)
+    fields = r.fields_at(r.point_element, r.point_xi)
+    assert np.array_equal(r.contact_values("x"), r.point_x)
+    assert np.array_equal(r.contact_values("element"), r.point_element)
+    reference = {"slip": r.point_values("slip"), "gap": r.contact_values("gap")}
+    scale = {"slip": np.abs(reference["slip"]).max(), "gap": np.abs(r.node_values("v_a")).max()}
+    for f in ("slip", "gap"):
+        got = fields[:, NODE_FIELDS.index(f)]
+        assert np.abs(got).max() > 1e-6, f  # not trivially zero
+        assert np.allclose(got, reference[f], rtol=0, atol=1e-12 * scale[f]), f
+    if kinematics == "corotational":
+        return
+    for f in ("slip", "gap"):  # value_at at x is the same evaluation
+        assert np.allclose(r.value_at(f, r.point_x), r.point_values(f), rtol=0, atol=1e-12 * scale[f]), f
     inner = (r.point_xi > 0) & (r.point_xi < 1)
     xp, h = r.point_x[inner], 1e-3
     for u, eps in (("u_a", "eps_a"), ("u_b", "eps_b")):  # du/dx = ε, with the bubble
         du = (r.value_at(u, xp + h) - r.value_at(u, xp - h)) / (2 * h)
         assert np.allclose(du, r.point_values(eps)[inner], rtol=0, atol=1e-9 * np.abs(du).max())
     dv = (r.value_at("v_b", xp + h) - r.value_at("v_b", xp - h)) / (2 * h)
-    assert np.allclose(dv, r.value_at("theta_b", xp), rtol=1e-6, atol=1e-12)
+    assert np.allclose(dv, r.value_at("theta_b", xp), rtol=0, atol=1e-9 * np.abs(dv).max())
     if axial == "linear":  # no bubble: u linear between the nodes
         assert np.allclose(r.value_at("u_a", xp), np.interp(xp, r.x, r.node_values("u_a")), atol=1e-14)
 
@@ -117,6 +142,7 @@ def test_polynomial_fields_are_interpolated_exactly(newmark_spec, rule):
     x, xp = raw["node_x"], raw["point_x"]
     nodes, points = raw["nodes"][-1], raw["points"][-1]
     nodes[:, NODE_FIELDS.index("u_a")] = 0.1 + 2e-4 * x
+    raw["bubbles"][-1] = 0.0  # u linear: no bubble
     points[:, POINT_FIELDS.index("eps_a")] = 2e-4
     nodes[:, NODE_FIELDS.index("v_a")] = 1.0 + 1e-3 * x - 2e-7 * x**2 + 3e-11 * x**3
     nodes[:, NODE_FIELDS.index("theta_a")] = 1e-3 - 4e-7 * x + 9e-11 * x**2
@@ -168,13 +194,14 @@ def test_histories_with_their_coordinates(pi4):
 
 def test_model_facts(pi4, newmark):
     assert pi4.control_point() == (2500.0, "concrete")
-    assert pi4.layer_offsets() == pytest.approx((200.0, 50.0))  # IPE400 and the 100 mm slab, from fibres
-    assert newmark.layer_offsets() == (200.0, 50.0)  # from the spec
+    assert pi4.layer_offsets() == pytest.approx((200.0, 50.0))  # IPE400 (400/2) and the 100 mm slab
+    assert newmark.layer_offsets() == (200.0, 50.0)  # given in the model
     assert pi4.connector_strength() == pytest.approx((102e3 / 400, 127.6e3 / 400))  # smeared per mm
-    bare = Results(pi4._raw)  # no spec: fall back on what the results hold
+    assert newmark.connector_strength() is None  # linear connector laws have no strength
+    bare = Results(pi4._raw)  # no spec: what the core resolved is still there
     assert bare.control_point() == (2500.0, "steel")
-    assert bare.connector_strength() is None
-    assert Results(newmark._raw).layer_offsets() is None  # elastic sections: no fibres, no h
+    assert bare.layer_offsets() == pi4.layer_offsets()
+    assert bare.connector_strength() == pi4.connector_strength()
     assert pi4.nearest_point(2500.0) in np.nonzero(pi4.point_x == 2500.0)[0]
     assert pi4.point_element[pi4.nearest_point(2500.0)] == 6  # the element value_at uses
 
@@ -195,7 +222,9 @@ def test_summary_dict(pi4):
     assert d["max_nodal_penetration_mm"] == pytest.approx(max(0.0, -gaps.min()))
     assert d["max_abs_slip_all_steps_mm"] == np.abs(pi4.history("slip")).max()
     first = d["first_yield"]
-    assert first["what"].startswith("steel yields") and first["x"] == pytest.approx(2428.0)
+    assert first["kind"] == "steel_yields" and first["layer"] == "steel"
+    assert first["what"].startswith("steel yields") and first["x"] == pytest.approx(2428.0, abs=0.5)
+    assert first["x"] in pi4.point_x  # at an integration point, not parsed from the sentence
     assert first["load_factor"] == next(e["load_factor"] for e in pi4.events if "yield" in e["what"])
     assert d["first_nonlinearity"]["what"].startswith("concrete cracks")
     assert pi4.first_event("connectors yield")["step"] > first["step"]

@@ -124,6 +124,9 @@ def test_the_disk_check_refuses_a_run_that_would_not_fit(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     res = CliRunner().invoke(cli_module.main, ["run", str(ROOT / "examples" / "pi4.toml"), "-o", "out"])
     assert res.exit_code == 4, res.output
-    assert "the results would take about 0.0366 GB on disk, more than the 1e-06 GB free" in res.output
+    # the estimate: 6 × the core's bound of the stored results (steps × bytes per step)
+    stored = slipbeam.Model.from_file(ROOT / "examples" / "pi4.toml").check()["result_bytes"]
+    need = f"{stored * 6 / 1e9:.3g}"
+    assert f"the results would take about {need} GB on disk, more than the 1e-06 GB free" in res.output
     assert not (tmp_path / "out").exists()
     monkeypatch.setattr(cli_module.shutil, "disk_usage", shutil.disk_usage)

@@ -3,12 +3,17 @@
 from collections.abc import Callable
 from typing import Any
 
+import numpy as np
+import numpy.typing as npt
+
 __all__ = [
     "InternalError",
     "ModelError",
     "SlipbeamError",
     "__version__",
     "check",
+    "columns",
+    "fields_at",
     "json_to_toml",
     "normalize_json",
     "position_tolerance",
@@ -36,6 +41,17 @@ def json_to_toml(spec_json: str) -> str: ...
 def schema() -> str: ...
 def check(spec_json: str) -> dict[str, Any]: ...
 def position_tolerance(length: float) -> float: ...
+def columns() -> dict[str, list[str]]: ...
+def fields_at(
+    kinematics: str,
+    layer_distance: float,
+    geometry: npt.NDArray[np.float64],
+    elements: npt.NDArray[np.float64],
+    nodes: npt.NDArray[np.float64],
+    bubbles: npt.NDArray[np.float64],
+    element: npt.NDArray[np.float64],
+    xi: npt.NDArray[np.float64],
+) -> npt.NDArray[np.float64]: ...
 def run(
     spec_json: str, progress: Callable[[int, float, int, float], object] | None = None
 ) -> dict[str, Any]: ...

@@ -223,12 +223,11 @@ def load_displacement(
     return fig
 
 
-def _depths(results: Results) -> tuple[float, float, bool]:
-    """Steel and slab depths [mm] (twice h_a, h_b) and whether they are the real ones."""
-    offsets = results.layer_offsets()
-    if offsets is None:
-        return results.length / 12.0, results.length / 48.0, False
-    return 2.0 * offsets[0], 2.0 * offsets[1], True
+def _depths(results: Results) -> tuple[float, float]:
+    """Steel and slab depths [mm]: twice h_a and h_b (exact for sections symmetric about their
+    reference axes, as the builders make them)."""
+    h_a, h_b = results.layer_offsets()
+    return 2.0 * h_a, 2.0 * h_b
 
 
 def deformed_shape(
@@ -241,7 +240,7 @@ def deformed_shape(
     """Elevation of both layers, deformed, with the uplift magnified separately.
 
     The steel is drawn below the interface and the slab above it at their depths (2 h_a and
-    2 h_b; schematic depths when they are unknown), both moved by ``scale`` × v_a(x). The slab
+    2 h_b, from the core), both moved by ``scale`` × v_a(x). The slab
     is moved further by ``uplift_scale`` × g(x), g = v_b − v_a, so the gap opens visibly where
     the slab lifts off (shaded) and the layers overlap where they penetrate (shaded red): a
     deflection of tens of millimetres and an uplift of hundredths of a millimetre are both
@@ -271,7 +270,7 @@ def deformed_shape(
     xs = _samples(results)
     v_a = results.value_at("v_a", xs, step)
     gap = results.value_at("gap", xs, step)
-    d_a, d_b, real = _depths(results)
+    d_a, d_b = _depths(results)
     depth = d_a + d_b
     vmax, gmax = float(np.abs(v_a).max()), float(np.abs(gap).max())
     if scale is None:
@@ -342,9 +341,8 @@ def deformed_shape(
                 ls="none",
                 label="support" if len(seen) == 1 else None,
             )
-    kind = "section depths" if real else "schematic depths"
     ax.set_xlabel("x [mm]")
-    ax.set_ylabel(f"y [mm] ({kind}; w ×{scale:g}, gap ×{uplift_scale:g})")
+    ax.set_ylabel(f"y [mm] (section depths 2 h_a, 2 h_b; w ×{scale:g}, gap ×{uplift_scale:g})")
     title = f"deformed shape, {_step_text(results, step)}: max w = {vmax:.3g} mm, max |g| = {gmax:.3g} mm"
     _finish(ax, title, outside=True)
     return fig
@@ -441,7 +439,7 @@ def distribution(results: Results, field: str, step: int = -1, ax: Axes | None =
             xs_, ys_ = _by_element(results, results.point_values(f"{field}_{sfx}", step) * scale)
             ax.plot(xs_, ys_, color=_COLOURS[layer], label=f"{_LAYER_WORD[layer]} {field}_{sfx}")
         offsets = results.layer_offsets()
-        if field == "M" and offsets is not None:
+        if field == "M":
             m = results.point_values("M_a", step) + results.point_values("M_b", step)
             m = m - results.point_values("N_b", step) * (offsets[0] + offsets[1])
             xs_, ys_ = _by_element(results, m * scale)
@@ -501,19 +499,9 @@ def section_profile(results: Results, x: float, step: int = -1, ax: Sequence[Axe
     Returns
     -------
     matplotlib.figure.Figure
-
-    Raises
-    ------
-    ValueError
-        If the layers' positions (h_a, h_b) are unknown (elastic sections in results without
-        :attr:`Results.spec`).
     """
     _check_steps(results)
     offsets = results.layer_offsets()
-    if offsets is None:
-        raise ValueError(
-            "section_profile needs h_a and h_b: results of Model.run (with spec) or fibre sections"
-        )
     s = step % results.n_steps
     k = results.nearest_point(x)
     if ax is None:
@@ -599,8 +587,8 @@ def interaction_diagram(
         known = results.connector_strength()
         if known is None:
             raise ValueError(
-                "interaction_diagram needs D_u and V_u: pass du= and vu= (connector units) or results "
-                "of Model.run whose connection has shear.du and uplift.vu (or stud geometry)"
+                "interaction_diagram needs D_u and V_u: pass du= and vu= (connector units); the "
+                "connection of these results has a law without a strength (linear)"
             )
         du = known[0] if du is None else du
         vu = known[1] if vu is None else vu
@@ -684,7 +672,7 @@ def standard_figures(results: Results, folder: str | Path) -> list[Path]:
     if len(results.contact_values("x")):
         jobs.append(("contact", lambda: distribution(results, "contact")))
     fibres = any(len(results.fiber_layout(layer)["y"]) for layer in ("steel", "concrete"))
-    if fibres and results.layer_offsets() is not None:
+    if fibres:
         jobs.append(("section_profile", lambda: section_profile(results, xc)))
     if results.connector_strength() is not None:
         jobs.append(("interaction", lambda: interaction_diagram(results)))

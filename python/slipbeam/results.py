@@ -7,7 +7,6 @@ the last converged step.
 from __future__ import annotations
 
 import importlib
-import re
 from typing import Any
 
 import numpy as np
@@ -15,13 +14,12 @@ import numpy as np
 from slipbeam import _core
 from slipbeam._core import SlipbeamError
 
-#: Columns of the nodal array: both layers' displacements, then slip and gap.
-NODE_FIELDS = ("u_a", "v_a", "theta_a", "u_b", "v_b", "theta_b", "slip", "gap")
+_COLUMNS = _core.columns()
+#: Columns of the nodal array (the element fields of the core): both layers' displacements,
+#: then slip and gap.
+NODE_FIELDS: tuple[str, ...] = tuple(_COLUMNS["nodes"])
 #: Columns of the integration-point array: generalised strains, then stresses.
-POINT_FIELDS = (
-    "eps_a", "kappa_a", "eps_b", "kappa_b", "slip", "gap",
-    "N_a", "M_a", "N_b", "M_b", "D", "V",
-)  # fmt: skip
+POINT_FIELDS: tuple[str, ...] = tuple(_COLUMNS["points"])
 #: Units of every field.
 UNITS = {
     "u_a": "mm", "v_a": "mm", "theta_a": "rad", "u_b": "mm", "v_b": "mm", "theta_b": "rad",
@@ -30,10 +28,10 @@ UNITS = {
 }  # fmt: skip
 
 
-#: Columns of the connector array.
-CONNECTOR_FIELDS = ("x", "slip", "gap", "shear", "normal", "element")
+#: Columns of the connector array (then the two status codes).
+CONNECTOR_FIELDS: tuple[str, ...] = tuple(_COLUMNS["connectors"][:6])
 #: Columns of the contact array.
-CONTACT_FIELDS = ("x", "gap", "force", "weight", "element")
+CONTACT_FIELDS: tuple[str, ...] = tuple(_COLUMNS["contact"])
 #: Status codes of fibres and connectors.
 STATUS_NAMES = ("elastic", "cracked", "yielded", "crushed")
 #: Columns of the per-step table (``history(field, "steps")``, ``to_dataframe("steps")``).
@@ -65,7 +63,15 @@ class Results:
     spec : dict or None
         The normalised model spec the results come from (set by :meth:`Model.run`; None for
         results built from the core's output alone). :meth:`control_point`,
-        :meth:`layer_offsets` and :meth:`connector_strength` use it.
+        :meth:`control_point` uses it.
+    events : list of dict
+        First occurrences along the path, in order: ``step``, ``load_factor``, ``kind``
+        (``steel_yields``, ``reinforcement_yields``, ``concrete_cracks``, ``concrete_crushes``,
+        ``connectors_yield_in_shear``, ``connectors_yield_in_uplift``), ``layer`` (``steel``,
+        ``concrete`` or ``interface``), ``x`` [mm] and ``what`` (a sentence).
+    derived : list of dict
+        Values the core derived from the input (stud strengths): ``field``, ``value``, ``unit``,
+        ``source``.
 
     Examples
     --------
@@ -97,9 +103,8 @@ class Results:
         #: Uzawa multiplier updates of every step.
         self.uzawa: np.ndarray = raw["uzawa"].astype(int)
         self.cuts: np.ndarray = raw["cuts"].astype(int)
-        self.events: list[dict[str, Any]] = [
-            {"step": s, "load_factor": lam, "what": what} for s, lam, what in raw["events"]
-        ]
+        self.events: list[dict[str, Any]] = [dict(e) for e in raw["events"]]
+        self.derived: list[dict[str, Any]] = [dict(d) for d in raw["derived"]]
 
     @property
     def n_steps(self) -> int:
@@ -374,22 +379,14 @@ class Results:
     def value_at(self, field: str, x: float | np.ndarray | list[float], step: int = -1) -> Any:
         """A field at any position, interpolated consistently with the element.
 
-        Nodal fields (:data:`NODE_FIELDS`) use the element's shape functions:
-
-        * ``v_a``, ``v_b``: cubic Hermite in the nodal v and θ; ``theta_a``, ``theta_b``: its
-          derivative dv/dx (so ``-value_at("v_a", x)`` is :meth:`deflection`);
-        * ``u_a``, ``u_b``: linear between the nodes plus the bubble 4ξ(1−ξ)ũ of the locking-free
-          element; ũ is not an output of the core and is recovered from the integration-point
-          strains (ε = du/dx: ũ = L/4 × the slope of ε in 1−2ξ), so it is zero for the
-          paper's element (constant ε) and exact for the quadratic one;
-        * ``slip``: s = u_b − u_a + h_a θ_a + h_b θ_b is quadratic in each element: linear
-          between the nodal slips plus a term 4ξ(1−ξ)c fitted to the integration-point slips;
-        * ``gap``: g = v_b − v_a: linear between the nodal gaps plus the cubic part of the
-          Hermite interpolant of v_b − v_a.
-
-        Under small-displacement kinematics these are exactly the finite-element fields (the
-        nodal and integration-point values are reproduced); under co-rotational kinematics they
-        interpolate the global nodal values (and the frame-local slip and gap of the outputs).
+        Nodal fields (:data:`NODE_FIELDS`: ``u_a, v_a, theta_a, u_b, v_b, theta_b, slip, gap``)
+        are evaluated by the core with the element's own interpolation and its bubble DOFs
+        (``slipbeam_core::element::fields``): linear plus bubble axial displacements, cubic
+        Hermite deflections, θ = dv/dx, the slip row of B and the gap measure of the
+        kinematics; under co-rotational kinematics the displacements and rotations are global
+        (the local fields carried by the element's current frame) and slip and gap are measured
+        in the frame, as the element measures them. They reproduce the nodal values and the
+        integration-point slip and gap of the element.
 
         Integration-point fields (``eps_a, kappa_a, eps_b, kappa_b, N_a, M_a, N_b, M_b, D,
         V``) are interpolated **linearly between the integration points of the element**
@@ -432,7 +429,7 @@ class Results:
         xs = np.clip(xs, self.x[0], self.x[-1])
         e, xi = self._locate(xs)
         if field in NODE_FIELDS:
-            out = self._nodal_field(field, s, e, xi)
+            out = self.fields_at(e, xi, s)[:, NODE_FIELDS.index(field)]
         elif field in POINT_FIELDS:
             out = self._point_field(field, s, e, xi)
         else:
@@ -451,67 +448,21 @@ class Results:
         i, j = self.elements[e, 0], self.elements[e, 1]
         return e, np.clip((xs - self.x[i]) / (self.x[j] - self.x[i]), 0.0, 1.0)
 
-    def _nodal_field(self, field: str, s: int, e: np.ndarray, xi: np.ndarray) -> np.ndarray:
-        nodes = self._raw["nodes"][s]
-        i, j = self.elements[e, 0], self.elements[e, 1]
-        length = self.x[j] - self.x[i]
-        col = {f: k for k, f in enumerate(NODE_FIELDS)}
-
-        def linear(c: int) -> np.ndarray:
-            return (1.0 - xi) * nodes[i, c] + xi * nodes[j, c]
-
-        def hermite(vi: np.ndarray, ti: np.ndarray, vj: np.ndarray, tj: np.ndarray, d: int) -> np.ndarray:
-            x2, x3 = xi * xi, xi * xi * xi
-            if d == 0:
-                n = (1 - 3 * x2 + 2 * x3, length * (xi - 2 * x2 + x3), 3 * x2 - 2 * x3, length * (x3 - x2))
-            else:
-                n = (
-                    (6 * x2 - 6 * xi) / length,
-                    1 - 4 * xi + 3 * x2,
-                    (6 * xi - 6 * x2) / length,
-                    3 * x2 - 2 * xi,
-                )
-            return n[0] * vi + n[1] * ti + n[2] * vj + n[3] * tj
-
-        bubble = 4.0 * xi * (1.0 - xi)
-        layer = field[-1]
-        if field in ("v_a", "v_b", "theta_a", "theta_b"):
-            v, t = col[f"v_{layer}"], col[f"theta_{layer}"]
-            return hermite(nodes[i, v], nodes[i, t], nodes[j, v], nodes[j, t], 0 if field[0] == "v" else 1)
-        if field in ("u_a", "u_b"):
-            return linear(col[field]) + bubble * self._axial_bubble(s, layer)[e]
-        if field == "slip":
-            return linear(col["slip"]) + bubble * self._slip_bubble(s)[e]
-        dv = nodes[:, col["v_b"]] - nodes[:, col["v_a"]]
-        dt = nodes[:, col["theta_b"]] - nodes[:, col["theta_a"]]
-        cubic = hermite(dv[i], dt[i], dv[j], dt[j], 0) - ((1.0 - xi) * dv[i] + xi * dv[j])
-        return linear(col["gap"]) + cubic
-
-    def _axial_bubble(self, s: int, layer: str) -> np.ndarray:
-        """ũ of every element [mm] from ε = (u_j − u_i)/L + 4(1 − 2ξ)ũ/L at its points."""
-        pe, n_el = self.point_element, len(self.elements)
-        eps = self._raw["points"][s, :, POINT_FIELDS.index(f"eps_{layer}")]
-        t = 1.0 - 2.0 * self.point_xi
-        count = np.maximum(np.bincount(pe, minlength=n_el), 1)
-        mt = np.bincount(pe, t, minlength=n_el) / count
-        me = np.bincount(pe, eps, minlength=n_el) / count
-        dt = t - mt[pe]
-        stt = np.bincount(pe, dt * dt, minlength=n_el)
-        ste = np.bincount(pe, dt * (eps - me[pe]), minlength=n_el)
-        slope = np.divide(ste, stt, out=np.zeros(n_el), where=stt > 1e-12)
-        length = self.x[self.elements[:, 1]] - self.x[self.elements[:, 0]]
-        return slope * length / 4.0
-
-    def _slip_bubble(self, s: int) -> np.ndarray:
-        """Coefficient c of 4ξ(1−ξ) in the slip of every element [mm], fitted to its points."""
-        pe, n_el, xi = self.point_element, len(self.elements), self.point_xi
-        slip = self._raw["nodes"][s, :, NODE_FIELDS.index("slip")]
-        i, j = self.elements[pe, 0], self.elements[pe, 1]
-        rest = self._raw["points"][s, :, POINT_FIELDS.index("slip")] - ((1 - xi) * slip[i] + xi * slip[j])
-        w = 4.0 * xi * (1.0 - xi)
-        sww = np.bincount(pe, w * w, minlength=n_el)
-        return np.divide(
-            np.bincount(pe, w * rest, minlength=n_el), sww, out=np.zeros(n_el), where=sww > 1e-12
+    def fields_at(self, element: np.ndarray, xi: np.ndarray, step: int = -1) -> np.ndarray:
+        """The nodal fields (columns :data:`NODE_FIELDS`) at natural coordinates ``xi`` ∈ [0, 1]
+        of elements ``element`` (0-based), by the core's element interpolation; shape
+        (len(xi), 8)."""
+        s = self._step(step)
+        e = np.asarray(element, dtype=float).reshape(-1)
+        return _core.fields_at(
+            self._raw["kinematics"],
+            float(self._raw["layer_distance"]),
+            self._raw["element_geometry"],
+            self._raw["elements"],
+            self._raw["nodes"][s],
+            self._raw["bubbles"][s],
+            e,
+            np.asarray(xi, dtype=float).reshape(-1),
         )
 
     def _point_field(self, field: str, s: int, e: np.ndarray, xi: np.ndarray) -> np.ndarray:
@@ -540,12 +491,13 @@ class Results:
     # ------------------------------------------------------------------ model-dependent facts
 
     def first_event(self, what: str) -> dict[str, Any] | None:
-        """The first event whose description contains ``what`` (``"yield"``, ``"steel yields"``,
-        ``"concrete cracks"``, ``"connectors yield in shear"``, …), as a dict with ``step``,
-        ``load_factor``, ``what`` and its position ``x`` [mm]; None if it never happened."""
+        """The first event of kind ``what`` (``"steel_yields"``, …, see :attr:`events`) or whose
+        description contains ``what`` (``"yield"``, ``"steel yields"``, ``"concrete cracks"``,
+        ``"connectors yield in shear"``, …), as a dict with ``step``, ``load_factor``,
+        ``kind``, ``layer``, ``x`` [mm] and ``what``; None if it never happened."""
         for ev in self.events:
-            if what in ev["what"]:
-                return {**ev, "x": _event_x(ev["what"])}
+            if ev["kind"] == what or what in ev["what"]:
+                return dict(ev)
         return None
 
     def control_point(self) -> tuple[float, str]:
@@ -566,47 +518,21 @@ class Results:
         peak = int(np.argmax(self.load_factor))
         return float(self.x[int(np.argmax(np.abs(self.node_values("v_a", peak))))]), "steel"
 
-    def layer_offsets(self) -> tuple[float, float] | None:
-        """(h_a, h_b) [mm]: distances of the steel and slab reference axes from the interface.
-
-        From :attr:`spec` where it gives ``h``; otherwise from the fibre layout, as the
-        section builders place the axis (half the depth: the outermost fibre layer at the
-        interface plus half its thickness; exact for the builders' uniform layers). None if
-        neither is known (elastic sections without :attr:`spec`)."""
-        out = []
-        for layer in ("steel", "concrete"):
-            h = (((self.spec or {}).get("layers") or {}).get(layer) or {}).get("h")
-            if h is None:
-                h = _half_depth(self.fiber_layout(layer), top=layer == "steel")
-            if h is None:
-                return None
-            out.append(float(h))
-        return out[0], out[1]
+    def layer_offsets(self) -> tuple[float, float]:
+        """(h_a, h_b) [mm]: distances of the steel and slab reference axes from the interface, as
+        the core resolved them from the model."""
+        h_a, h_b = self._raw["h"]
+        return float(h_a), float(h_b)
 
     def connector_strength(self) -> tuple[float, float] | None:
         """(D_u, V_u): shear and tensile strengths of the connection in the units of the
         connector outputs (per unit length [N/mm] for a smeared connection, per stud [N] for
-        discrete studs); from :attr:`spec` (``connection.shear.du``, ``connection.uplift.vu``,
-        smeared by per_row/spacing) or the derived values in :attr:`notes`. None if unknown."""
-        conn = (self.spec or {}).get("connection")
-        if not conn:
-            return None
-        du, vu = conn.get("shear", {}).get("du"), conn.get("uplift", {}).get("vu")
-        for note in self.notes:
-            m = re.match(r"connection\.(shear\.du|uplift\.vu) = ([0-9.eE+-]+) N per stud", note)
-            if m and m.group(1) == "shear.du" and du is None:
-                du = float(m.group(2))
-            elif m and m.group(1) == "uplift.vu" and vu is None:
-                vu = float(m.group(2))
+        discrete studs), as the core resolved them (given, or derived from the stud geometry:
+        :attr:`derived`). None if a law has no strength (linear laws)."""
+        du, vu = self._raw["connector_strength"]
         if du is None or vu is None:
             return None
-        studs = conn.get("studs")
-        factor = 1.0
-        if studs and studs.get("placement", "smeared") == "smeared":
-            if not studs.get("spacing"):
-                return None
-            factor = float(studs.get("per_row", 1)) / float(studs["spacing"])
-        return float(du) * factor, float(vu) * factor
+        return float(du), float(vu)
 
     # ------------------------------------------------------------------ summaries and tables
 
@@ -669,7 +595,7 @@ class Results:
         gaps = self.history("gap")
         up = np.unravel_index(int(np.argmax(gaps)), gaps.shape)
         lifted = bool(gaps[up] > 0.0)
-        first_any = {**self.events[0], "x": _event_x(self.events[0]["what"])} if self.events else None
+        first_any = dict(self.events[0]) if self.events else None
         doc.update(
             total_load_N=float(total[-1]),
             peak_step=peak,
@@ -853,23 +779,6 @@ def _interp_extrapolate(xq: np.ndarray, xp: np.ndarray, fp: np.ndarray) -> np.nd
     return out
 
 
-def _event_x(what: str) -> float | None:
-    """The position [mm] in an event description ("steel yields at x = 2428 mm")."""
-    m = re.search(r"at x = ([-0-9.eE+]+) mm", what)
-    return float(m.group(1)) if m else None
-
-
 def _layer_name(layer: str) -> str:
     """``steel`` or ``concrete`` for a layer name or alias of the model file (``both``: steel)."""
     return "concrete" if layer in ("concrete", "b", "slab") else "steel"
-
-
-def _half_depth(layout: dict[str, np.ndarray], top: bool) -> float | None:
-    """Half the depth of a builder's section from its fibre layers: the outermost layer on the
-    interface side (top of the steel, underside of the slab) plus half its thickness."""
-    y = layout["y"][layout["concrete"]] if layout["concrete"].any() else layout["y"]
-    ys = np.unique(y)
-    if len(ys) < 2:
-        return None
-    h = ys[-1] + (ys[-1] - ys[-2]) / 2.0 if top else -(ys[0] - (ys[1] - ys[0]) / 2.0)
-    return float(h) if h > 0.0 else None

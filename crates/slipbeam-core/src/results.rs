@@ -1,17 +1,28 @@
 //! What a converged step stores: nodal displacements of both layers, slip and gap at the nodes,
-//! generalised strains and stresses at every integration point, and support reactions.
+//! the bubble DOFs, generalised strains and stresses at every integration point, and support
+//! reactions; and what the results carry of the model: the element geometry and kinematics (so
+//! that the fields between the nodes are evaluated by the element's own interpolation,
+//! [`Results::fields_at`]), the connector strengths and the derived input values, and the events
+//! of the path as typed records.
 //!
 //! Units: mm, rad, N, N·mm, N/mm.
 
+use crate::element::fields::{fields_at, N_FIELDS};
 use crate::element::shape::{TA, TB, UA, UB, VA, VB};
-use crate::element::PointState;
+use crate::element::{ConnectorOutput, ElementGeometry, PointState, Transform, Vec12};
 use crate::error::SolveError;
 use crate::material::{Status, UniaxialLaw};
 use crate::model::dofs::{describe, PER_NODE};
-use crate::model::Model;
+use crate::model::{Derived, Model};
 use crate::section::Section;
 use crate::solver::{StepReport, Structure};
 use crate::spec::{DofName, LayerName};
+
+/// Names of the integration-point values: the generalised strains
+/// ([`PointState::strain`]), then the stresses ([`PointState::force`]).
+pub const POINT_FIELDS: [&str; 12] = [
+    "eps_a", "kappa_a", "eps_b", "kappa_b", "slip", "gap", "N_a", "M_a", "N_b", "M_b", "D", "V",
+];
 
 /// Intervals along each element at which the penetration between contact points is sampled.
 pub const PENETRATION_SAMPLES: usize = 20;
@@ -51,6 +62,61 @@ pub struct NodeResult {
     pub gap: f64,
 }
 
+impl NodeResult {
+    /// The values in the order of [`crate::element::fields::FIELDS`].
+    pub fn values(&self) -> [f64; N_FIELDS] {
+        [
+            self.u_a,
+            self.v_a,
+            self.theta_a,
+            self.u_b,
+            self.v_b,
+            self.theta_b,
+            self.slip,
+            self.gap,
+        ]
+    }
+
+    /// The node from values in the order of [`crate::element::fields::FIELDS`].
+    pub fn from_values(v: &[f64; N_FIELDS]) -> Self {
+        let [u_a, v_a, theta_a, u_b, v_b, theta_b, slip, gap] = *v;
+        Self {
+            u_a,
+            v_a,
+            theta_a,
+            u_b,
+            v_b,
+            theta_b,
+            slip,
+            gap,
+        }
+    }
+
+    /// The six displacements in the element's nodal DOF order ([`crate::element::shape`]).
+    fn dofs(&self) -> [f64; PER_NODE] {
+        let mut d = [0.0; PER_NODE];
+        (d[UA], d[VA], d[TA], d[UB], d[VB], d[TB]) =
+            (self.u_a, self.v_a, self.theta_a, self.u_b, self.v_b, self.theta_b);
+        d
+    }
+}
+
+/// The fields [u_a, v_a, θ_a, u_b, v_b, θ_b, s, g] at ξ ∈ [0, 1] of an element with geometry
+/// `g` and kinematics `transform` between the nodes `ends` = [i, j] with bubble DOFs `bubbles`:
+/// [`fields_at`] on the element's nodal displacements.
+pub fn element_fields(
+    transform: &Transform,
+    g: &ElementGeometry,
+    ends: [&NodeResult; 2],
+    bubbles: [f64; 2],
+    xi: f64,
+) -> [f64; N_FIELDS] {
+    let mut p: Vec12 = [0.0; 12];
+    p[..PER_NODE].copy_from_slice(&ends[0].dofs());
+    p[PER_NODE..].copy_from_slice(&ends[1].dofs());
+    fields_at(transform, g, &p, bubbles, xi)
+}
+
 /// An integration point state with its element.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PointResult {
@@ -60,25 +126,13 @@ pub struct PointResult {
     pub state: PointState,
 }
 
-/// A connector's state at a converged step.
+/// A connector's state at a converged step, with its element.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ConnectorResult {
     /// Element index.
     pub element: usize,
-    /// Position [mm].
-    pub x: f64,
-    /// Slip [mm].
-    pub slip: f64,
-    /// Gap [mm].
-    pub gap: f64,
-    /// Shear: per unit length [N/mm] (smeared) or per stud [N] (discrete).
-    pub shear: f64,
-    /// Normal force, same units (> 0 resists separation).
-    pub normal: f64,
-    /// Shear law status.
-    pub shear_status: Status,
-    /// Uplift law status.
-    pub uplift_status: Status,
+    /// Position, slip, gap, forces and statuses.
+    pub state: ConnectorOutput,
 }
 
 /// A contact point at a converged step.
@@ -177,18 +231,19 @@ impl StepResult {
         let (mut contact, mut max_penetration) = (Vec::new(), 0.0_f64);
         let n_el = st.elements.len();
         for (e, el) in st.elements.iter().enumerate() {
-            let out = el.output(&st.element_displacements(e, u));
+            let p = st.element_displacements(e, u);
+            let out = el.output(&p);
+            let g = el.geometry();
             let [i, j] = st.connectivity_of(e);
             // node i of every element, and node j of the last one
-            for (k, node) in [(0, i), (1, j)] {
-                if k == 0 || e + 1 == n_el {
-                    nodes[node].slip = out.nodal_slip[k];
-                    nodes[node].gap = out.nodal_gap[k];
+            for (xi, node) in [(0.0, i), (1.0, j)] {
+                if xi == 0.0 || e + 1 == n_el {
+                    let [.., slip, gap] = fields_at(st.transform(), g, &p, out.bubbles, xi);
+                    (nodes[node].slip, nodes[node].gap) = (slip, gap);
                 }
             }
             bubbles.push(out.bubbles);
             points.extend(out.points.into_iter().map(|state| PointResult { element: e, state }));
-            let g = el.geometry();
             for c in st.contact.points(e) {
                 contact.push(ContactResult {
                     element: e,
@@ -203,16 +258,11 @@ impl StepResult {
                 .contact
                 .sampled_min_gap(e, st.transform(), g.length, &out.local, PENETRATION_SAMPLES);
             max_penetration = max_penetration.max(-sampled);
-            connectors.extend(out.connectors.into_iter().map(|c| ConnectorResult {
-                element: e,
-                x: c.x,
-                slip: c.slip,
-                gap: c.gap,
-                shear: c.shear,
-                normal: c.normal,
-                shear_status: c.shear_status,
-                uplift_status: c.uplift_status,
-            }));
+            connectors.extend(
+                out.connectors
+                    .into_iter()
+                    .map(|state| ConnectorResult { element: e, state }),
+            );
             let [sa, sb] = out.sections;
             sa.iter().for_each(|s| fibers_a.push(s));
             sb.iter().for_each(|s| fibers_b.push(s));
@@ -262,6 +312,69 @@ impl FiberField {
     }
 }
 
+/// What can happen for the first time along the path (the kinds of [`Event`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EventKind {
+    /// A steel fibre of the steel layer yields.
+    SteelYields,
+    /// A reinforcement (non-concrete) fibre of the slab yields.
+    ReinforcementYields,
+    /// A concrete fibre cracks.
+    ConcreteCracks,
+    /// A concrete fibre crushes (past its strain at the peak stress).
+    ConcreteCrushes,
+    /// A connector yields in shear.
+    ConnectorsYieldInShear,
+    /// A connector yields in uplift.
+    ConnectorsYieldInUplift,
+}
+
+impl EventKind {
+    /// Every kind, in the order events are looked for at a step.
+    pub const ALL: [Self; 6] = [
+        Self::SteelYields,
+        Self::ReinforcementYields,
+        Self::ConcreteCracks,
+        Self::ConcreteCrushes,
+        Self::ConnectorsYieldInShear,
+        Self::ConnectorsYieldInUplift,
+    ];
+
+    /// Identifier (`steel_yields`, …).
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::SteelYields => "steel_yields",
+            Self::ReinforcementYields => "reinforcement_yields",
+            Self::ConcreteCracks => "concrete_cracks",
+            Self::ConcreteCrushes => "concrete_crushes",
+            Self::ConnectorsYieldInShear => "connectors_yield_in_shear",
+            Self::ConnectorsYieldInUplift => "connectors_yield_in_uplift",
+        }
+    }
+
+    /// Words for a report (`steel yields`, …).
+    pub fn description(self) -> &'static str {
+        match self {
+            Self::SteelYields => "steel yields",
+            Self::ReinforcementYields => "reinforcement yields",
+            Self::ConcreteCracks => "concrete cracks",
+            Self::ConcreteCrushes => "concrete crushes",
+            Self::ConnectorsYieldInShear => "connectors yield in shear",
+            Self::ConnectorsYieldInUplift => "connectors yield in uplift",
+        }
+    }
+
+    /// Where it happens: `steel` (layer a), `concrete` (layer b, reinforcement included) or
+    /// `interface` (the connectors).
+    pub fn layer(self) -> &'static str {
+        match self {
+            Self::SteelYields => "steel",
+            Self::ReinforcementYields | Self::ConcreteCracks | Self::ConcreteCrushes => "concrete",
+            Self::ConnectorsYieldInShear | Self::ConnectorsYieldInUplift => "interface",
+        }
+    }
+}
+
 /// Something that happened for the first time along the path.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Event {
@@ -269,8 +382,17 @@ pub struct Event {
     pub step: usize,
     /// Load factor of that step.
     pub load_factor: f64,
-    /// What happened ("steel yields", "concrete cracks", …) and where (x [mm]).
-    pub what: String,
+    /// What happened.
+    pub kind: EventKind,
+    /// Where [mm]: the integration point (fibres) or the connector.
+    pub x: f64,
+}
+
+impl Event {
+    /// A sentence: "steel yields at x = 2428 mm".
+    pub fn what(&self) -> String {
+        format!("{} at x = {:.0} mm", self.kind.description(), self.x)
+    }
 }
 
 /// The outcome of an analysis.
@@ -299,6 +421,18 @@ pub struct Results {
     /// Notes, one sentence each: values derived from the input (e.g. stud strengths), the
     /// constant-load stage and the snap-back bridges of the path.
     pub notes: Vec<String>,
+    /// Geometry of every element (length, position, h_a, h_b).
+    pub geometry: Vec<ElementGeometry>,
+    /// Element kinematics.
+    pub transform: Transform,
+    /// Steel reference axis to interface h_a and interface to slab reference axis h_b [mm].
+    pub h: [f64; 2],
+    /// Shear and uplift strengths of the connection [D_u, V_u] in the units of the connector
+    /// outputs (per unit length [N/mm] when smeared, per stud [N] when discrete); `None` for a
+    /// law without a strength (linear).
+    pub connector_strength: [Option<f64>; 2],
+    /// Values derived from the input (stud strengths), as records.
+    pub derived: Vec<Derived>,
 }
 
 impl Results {
@@ -329,6 +463,11 @@ impl Results {
             fibers_b: layout(&model.section_b),
             points_per_element: model.quadrature.len(),
             notes: model.notes.clone(),
+            geometry: model.element_geometry(),
+            transform: model.transform,
+            h: [model.h_a, model.h_b],
+            connector_strength: model.connector_strength,
+            derived: model.derived.clone(),
         }
     }
 
@@ -336,16 +475,15 @@ impl Results {
     /// reinforcement yielding, connectors yielding in shear or in uplift; with the step, the load
     /// factor and the position.
     pub fn events(&self) -> Vec<Event> {
-        let mut seen: Vec<&'static str> = Vec::new();
-        let mut out = Vec::new();
+        let mut out: Vec<Event> = Vec::new();
         for (k, s) in self.steps.iter().enumerate() {
-            let mut note = |what: &'static str, x: f64| {
-                if !seen.contains(&what) {
-                    seen.push(what);
+            let mut note = |kind: EventKind, x: f64| {
+                if !out.iter().any(|e| e.kind == kind) {
                     out.push(Event {
                         step: k,
                         load_factor: s.load_factor,
-                        what: format!("{what} at x = {x:.0} mm"),
+                        kind,
+                        x,
                     });
                 }
             };
@@ -356,24 +494,38 @@ impl Results {
                     let x = s.points.get(point).map_or(0.0, |p| p.state.x);
                     let concrete = info[fiber].concrete;
                     match (st, concrete, layer) {
-                        (Status::Yielded, false, 0) => note("steel yields", x),
-                        (Status::Yielded, false, _) => note("reinforcement yields", x),
-                        (Status::Cracked, true, _) => note("concrete cracks", x),
-                        (Status::Crushed, true, _) => note("concrete crushes", x),
+                        (Status::Yielded, false, 0) => note(EventKind::SteelYields, x),
+                        (Status::Yielded, false, _) => note(EventKind::ReinforcementYields, x),
+                        (Status::Cracked, true, _) => note(EventKind::ConcreteCracks, x),
+                        (Status::Crushed, true, _) => note(EventKind::ConcreteCrushes, x),
                         _ => {}
                     }
                 }
             }
-            for c in &s.connectors {
+            for c in s.connectors.iter().map(|c| &c.state) {
                 if c.shear_status == Status::Yielded {
-                    note("connectors yield in shear", c.x);
+                    note(EventKind::ConnectorsYieldInShear, c.x);
                 }
                 if c.uplift_status == Status::Yielded {
-                    note("connectors yield in uplift", c.x);
+                    note(EventKind::ConnectorsYieldInUplift, c.x);
                 }
             }
         }
         out
+    }
+
+    /// The fields [u_a, v_a, θ_a, u_b, v_b, θ_b, s, g] of converged step `step` at ξ ∈ [0, 1]
+    /// of element `e` ([`element_fields`]).
+    pub fn fields_at(&self, step: usize, e: usize, xi: f64) -> [f64; N_FIELDS] {
+        let s = &self.steps[step];
+        let [i, j] = self.elements[e];
+        element_fields(
+            &self.transform,
+            &self.geometry[e],
+            [&s.nodes[i], &s.nodes[j]],
+            s.bubbles[e],
+            xi,
+        )
     }
 
     /// Records a failure that ends the analysis.

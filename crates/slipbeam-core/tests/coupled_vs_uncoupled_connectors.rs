@@ -23,7 +23,13 @@ fn pi4(model: &str) -> Results {
 #[test]
 fn coupled_and_uncoupled_agree_while_elastic() {
     let (c, u) = (pi4("coupled"), pi4("uncoupled"));
-    let max_slip = |r: &Results, k: usize| r.steps[k].connectors.iter().map(|c| c.slip.abs()).fold(0.0, f64::max);
+    let max_slip = |r: &Results, k: usize| {
+        r.steps[k]
+            .connectors
+            .iter()
+            .map(|c| c.state.slip.abs())
+            .fold(0.0, f64::max)
+    };
     for k in [0, 2] {
         let (lc, lu) = (c.steps[k].load_factor, u.steps[k].load_factor);
         println!("step {k}: coupled {lc:.0} N, uncoupled {lu:.0} N");

@@ -42,8 +42,8 @@ fn smeared_and_discrete_studs_against_newmark() {
         let left: f64 = r.steps[0]
             .connectors
             .iter()
-            .filter(|c| c.x < L / 2.0)
-            .map(|c| 2.0 * c.shear)
+            .filter(|c| c.state.x < L / 2.0)
+            .map(|c| 2.0 * c.state.shear)
             .sum();
         println!(
             "e = {e}: {n} rows, w = {:.5} mm ({:+.3} %), Σ shear left half = {left:.0} N",

@@ -1,11 +1,14 @@
 //! Python binding `slipbeam._core`: conversions between the Rust core and Python (JSON text for
 //! specs, numpy arrays for results) and the mapping of errors to exceptions. No physics here.
 
-use numpy::{PyArray1, PyArrayMethods};
+use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::create_exception;
 use pyo3::exceptions::{PyException, PyKeyboardInterrupt};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
+use slipbeam_core::element::fields::{FIELDS, N_FIELDS};
+use slipbeam_core::element::{ElementGeometry, Transform};
+use slipbeam_core::results::{element_fields, NodeResult, POINT_FIELDS};
 use slipbeam_core::solver::Flow;
 use slipbeam_core::spec::ModelSpec;
 use slipbeam_core::{Model, ModelError as CoreModelError, Results};
@@ -183,6 +186,102 @@ fn run<'py>(py: Python<'py>, spec_json: &str, progress: Option<Bound<'py, PyAny>
     Ok(d)
 }
 
+/// Columns of the connector table (statuses as codes of `slipbeam.results.STATUS_NAMES`).
+const CONNECTOR_COLUMNS: [&str; 8] = [
+    "x",
+    "slip",
+    "gap",
+    "shear",
+    "normal",
+    "element",
+    "shear_status",
+    "uplift_status",
+];
+/// Columns of the contact table.
+const CONTACT_COLUMNS: [&str; 5] = ["x", "gap", "force", "weight", "element"];
+
+/// Names of the columns of the results tables: `nodes` (the element fields), `points`,
+/// `connectors`, `contact`.
+#[pyfunction]
+fn columns(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("nodes", PyList::new(py, FIELDS)?)?;
+    d.set_item("points", PyList::new(py, POINT_FIELDS)?)?;
+    d.set_item("connectors", PyList::new(py, CONNECTOR_COLUMNS)?)?;
+    d.set_item("contact", PyList::new(py, CONTACT_COLUMNS)?)?;
+    Ok(d)
+}
+
+/// The element fields (columns `columns()["nodes"]`) at positions ξ ∈ [0, 1] of elements
+/// `element`, by the element's own interpolation (`slipbeam_core::element::fields`), for one
+/// step: `geometry` (n_el × 4: x_start, length, h_a, h_b [mm]), `elements` (n_el × 2 node
+/// indices), `nodes` (n_nodes × 8, the step's nodal table), `bubbles` (n_el × 2).
+#[pyfunction]
+#[allow(clippy::too_many_arguments)]
+fn fields_at<'py>(
+    py: Python<'py>,
+    kinematics: &str,
+    layer_distance: f64,
+    geometry: PyReadonlyArray2<'py, f64>,
+    elements: PyReadonlyArray2<'py, f64>,
+    nodes: PyReadonlyArray2<'py, f64>,
+    bubbles: PyReadonlyArray2<'py, f64>,
+    element: PyReadonlyArray1<'py, f64>,
+    xi: PyReadonlyArray1<'py, f64>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let transform = match kinematics {
+        "linear" => Transform::Linear,
+        "corotational" => Transform::Corotational { d: layer_distance },
+        other => return Err(InternalError::new_err(format!("unknown kinematics {other:?}"))),
+    };
+    let (geometry, elements, nodes, bubbles) = (
+        geometry.as_array(),
+        elements.as_array(),
+        nodes.as_array(),
+        bubbles.as_array(),
+    );
+    let (element, xi) = (element.as_array(), xi.as_array());
+    let (n_el, n_nodes) = (elements.nrows(), nodes.nrows());
+    let shapes_ok = geometry.shape() == [n_el, 4]
+        && elements.ncols() == 2
+        && nodes.ncols() == N_FIELDS
+        && bubbles.shape() == [n_el, 2]
+        && element.len() == xi.len();
+    if !shapes_ok {
+        return Err(InternalError::new_err("fields_at: inconsistent array shapes"));
+    }
+    let node = |k: f64| -> PyResult<NodeResult> {
+        let k = k as usize;
+        if k >= n_nodes {
+            return Err(InternalError::new_err(format!("fields_at: node {k} out of range")));
+        }
+        let row: [f64; N_FIELDS] = std::array::from_fn(|c| nodes[[k, c]]);
+        Ok(NodeResult::from_values(&row))
+    };
+    let mut out = Vec::with_capacity(N_FIELDS * xi.len());
+    for (&e, &x) in element.iter().zip(xi.iter()) {
+        let e = e as usize;
+        if e >= n_el {
+            return Err(InternalError::new_err(format!("fields_at: element {e} out of range")));
+        }
+        let g = ElementGeometry {
+            x_start: geometry[[e, 0]],
+            length: geometry[[e, 1]],
+            h_a: geometry[[e, 2]],
+            h_b: geometry[[e, 3]],
+        };
+        let (ni, nj) = (node(elements[[e, 0]])?, node(elements[[e, 1]])?);
+        out.extend(element_fields(
+            &transform,
+            &g,
+            [&ni, &nj],
+            [bubbles[[e, 0]], bubbles[[e, 1]]],
+            x,
+        ));
+    }
+    array2(py, out, xi.len(), N_FIELDS)
+}
+
 fn array2<'py>(py: Python<'py>, flat: Vec<f64>, rows: usize, cols: usize) -> PyResult<Bound<'py, PyAny>> {
     Ok(PyArray1::from_vec(py, flat).reshape([rows, cols])?.into_any())
 }
@@ -271,14 +370,15 @@ fn results_dict<'py>(py: Python<'py>, r: &Results) -> PyResult<Bound<'py, PyDict
         .steps
         .iter()
         .flat_map(|s| {
-            s.connectors.iter().flat_map(|c| {
+            s.connectors.iter().flat_map(|r| {
+                let c = &r.state;
                 [
                     c.x,
                     c.slip,
                     c.gap,
                     c.shear,
                     c.normal,
-                    c.element as f64,
+                    r.element as f64,
                     c.shear_status as u8 as f64,
                     c.uplift_status as u8 as f64,
                 ]
@@ -343,9 +443,46 @@ fn results_dict<'py>(py: Python<'py>, r: &Results) -> PyResult<Bound<'py, PyDict
     )?;
     let events = PyList::empty(py);
     for e in r.events() {
-        events.append((e.step, e.load_factor, e.what))?;
+        let item = PyDict::new(py);
+        item.set_item("step", e.step)?;
+        item.set_item("load_factor", e.load_factor)?;
+        item.set_item("kind", e.kind.name())?;
+        item.set_item("layer", e.kind.layer())?;
+        item.set_item("x", e.x)?;
+        item.set_item("what", e.what())?;
+        events.append(item)?;
     }
     d.set_item("events", events)?;
+    let bubbles: Vec<f64> = r
+        .steps
+        .iter()
+        .flat_map(|s| s.bubbles.iter().flatten().copied())
+        .collect();
+    d.set_item("bubbles", array3(py, bubbles, ns, r.elements.len(), 2)?)?;
+    let geometry: Vec<f64> = r
+        .geometry
+        .iter()
+        .flat_map(|g| [g.x_start, g.length, g.h_a, g.h_b])
+        .collect();
+    d.set_item("element_geometry", array2(py, geometry, r.geometry.len(), 4)?)?;
+    let (kinematics, distance) = match r.transform {
+        Transform::Linear => ("linear", r.h[0] + r.h[1]),
+        Transform::Corotational { d } => ("corotational", d),
+    };
+    d.set_item("kinematics", kinematics)?;
+    d.set_item("layer_distance", distance)?;
+    d.set_item("h", (r.h[0], r.h[1]))?;
+    d.set_item("connector_strength", (r.connector_strength[0], r.connector_strength[1]))?;
+    let derived = PyList::empty(py);
+    for v in &r.derived {
+        let item = PyDict::new(py);
+        item.set_item("field", v.field)?;
+        item.set_item("value", v.value)?;
+        item.set_item("unit", v.unit)?;
+        item.set_item("source", &v.source)?;
+        derived.append(item)?;
+    }
+    d.set_item("derived", derived)?;
     Ok(d)
 }
 
@@ -396,6 +533,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(check, m)?)?;
     m.add_function(wrap_pyfunction!(run, m)?)?;
     m.add_function(wrap_pyfunction!(position_tolerance, m)?)?;
+    m.add_function(wrap_pyfunction!(columns, m)?)?;
+    m.add_function(wrap_pyfunction!(fields_at, m)?)?;
     m.add_function(wrap_pyfunction!(stud_kim, m)?)?;
     m.add_function(wrap_pyfunction!(stud_ec4, m)?)?;
     m.add_function(wrap_pyfunction!(stud_aashto, m)?)?;

@@ -177,7 +177,9 @@ class _Evaluator:
             return self._at(self.deflection, float(o.arg or 0), self.load)
         if o.kind == "event_load":
             text = str(o.arg).lower()
-            lam = next((e["load_factor"] for e in r.events if text in e["what"].lower()), None)
+            lam = next(
+                (e["load_factor"] for e in r.events if text == e["kind"] or text in e["what"].lower()), None
+            )
             return None if lam is None or self.load is None else self.pref * lam
         raise AssertionError(f"unhandled output {o.kind}")  # pragma: no cover
 

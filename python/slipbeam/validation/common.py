@@ -72,14 +72,6 @@ def load_at(r: Results, x: float, w: np.ndarray) -> np.ndarray:
     return np.interp(w, dw, p)
 
 
-def step_at_load(r: Results, load: float) -> int:
-    """The first converged step whose load factor reaches ``load``."""
-    hits = np.nonzero(r.load_factor >= load)[0]
-    if hits.size == 0:
-        raise ValueError(f"the path never reaches {load:g}")
-    return int(hits[0])
-
-
 def nodal_penetration(r: Results) -> float:
     """Largest penetration at the contact points over all steps [mm] (what the augmented
     Lagrangian enforces); 0 without contact."""

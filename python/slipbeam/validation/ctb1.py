@@ -78,7 +78,7 @@ def peak_step(r: Any) -> int:
 
 def connectors_elastic_until(r: Any) -> float:
     """Deflection under the load [mm] before the first connector yields (in shear or uplift)."""
-    hits = [e["load_factor"] for e in r.events if e["what"].startswith("connectors yield")]
+    hits = [e["load_factor"] for e in r.events if e["layer"] == "interface"]
     w, lam = load_deflection(r, LOAD_X)
     return float(np.interp(min(hits), lam, w)) if hits else float(w[-1])
 

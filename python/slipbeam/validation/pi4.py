@@ -90,9 +90,9 @@ def compute() -> Pi4:
     return Pi4(db, reference, db_fine, free2, coupled, at_load)
 
 
-def first_event(r: Any, what: str) -> float:
-    """Load factor of the first event whose text starts with ``what`` (inf if none)."""
-    hits = [e["load_factor"] for e in r.events if e["what"].startswith(what)]
+def first_event(r: Any, kind: str) -> float:
+    """Load factor of the first event whose kind starts with ``kind`` (inf if none)."""
+    hits = [e["load_factor"] for e in r.events if e["kind"].startswith(kind)]
     return min(hits) if hits else float("inf")
 
 
@@ -100,7 +100,7 @@ def elastic_limit(p: Pi4) -> float:
     """Deflection [mm] of the reference at its first nonlinearity (cracking, yielding of steel,
     bars or connectors, whichever comes first)."""
     r = p.reference.results
-    events = ("concrete cracks", "steel yields", "connectors yield", "reinforcement yields")
+    events = ("concrete_cracks", "steel_yields", "connectors_yield", "reinforcement_yields")
     load = min(first_event(r, w) for w in events)
     w, lam = load_deflection(r, MID)
     return float(np.interp(load, lam, w))
@@ -110,7 +110,7 @@ def yield_deflection(p: Pi4) -> float:
     """Deflection [mm] of the reference when the steel first yields."""
     r = p.reference.results
     w, lam = load_deflection(r, MID)
-    return float(np.interp(first_event(r, "steel yields"), lam, w))
+    return float(np.interp(first_event(r, "steel_yields"), lam, w))
 
 
 def connectors_elastic_until(p: Pi4) -> float:
@@ -118,7 +118,7 @@ def connectors_elastic_until(p: Pi4) -> float:
     out = np.inf
     for r in (p.db[12].results, p.coupled.results):
         w, lam = load_deflection(r, MID)
-        out = min(out, float(np.interp(first_event(r, "connectors yield"), lam, w)))
+        out = min(out, float(np.interp(first_event(r, "connectors_yield"), lam, w)))
     return out
 
 

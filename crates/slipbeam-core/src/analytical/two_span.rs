@@ -84,12 +84,7 @@ impl TwoSpanUniform {
         -(df0 + r * df1) / self.beam.k
     }
 
-    /// Steel axial force F(x) [N] for the current R.
-    pub fn steel_force(&self, x: f64) -> f64 {
-        let (f0, f1) = self.force_parts(x);
-        f0 + self.end_reaction * f1
-    }
-
+    /// The steel axial force F(x) = f₀(x) + R f₁(x) [N] for the end reaction R, as (f₀, f₁).
     fn force_parts(&self, x: f64) -> (f64, f64) {
         let (l, a, c, q) = (self.beam.length, self.beam.alpha(), self.beam.c(), self.q);
         let f0 = c * (-q * x * x / 2.0 - q / (a * a))

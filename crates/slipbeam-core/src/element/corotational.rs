@@ -37,6 +37,13 @@ pub struct Frame {
     a2: [f64; 2],
 }
 
+impl Frame {
+    /// (cos α, sin α) of the chord angle α: the frame's axis e₁ in global axes.
+    pub fn chord_direction(&self) -> (f64, f64) {
+        (self.c, self.s)
+    }
+}
+
 /// Wraps an angle to (−π, π].
 fn wrap(a: f64) -> f64 {
     a.sin().atan2(a.cos())

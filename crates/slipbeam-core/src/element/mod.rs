@@ -8,6 +8,7 @@
 
 mod condense;
 pub mod corotational;
+pub mod fields;
 pub mod quadrature;
 pub mod shape;
 mod transform;
@@ -73,10 +74,6 @@ pub struct ConnectorOutput {
 pub struct ElementOutput<'a> {
     /// Local displacements (12 nodal, then the bubbles ũ_a, ũ_b; zero without bubbles).
     pub local: [f64; ALL],
-    /// Slip at nodes i and j [mm].
-    pub nodal_slip: [f64; 2],
-    /// Gap at nodes i and j [mm].
-    pub nodal_gap: [f64; 2],
     /// Bubble DOFs [ũ_a, ũ_b] [mm] (zero for linear axial interpolation).
     pub bubbles: [f64; 2],
     /// Integration-point states.

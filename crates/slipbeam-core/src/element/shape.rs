@@ -134,13 +134,6 @@ impl GapRows {
     }
 }
 
-/// Slip at node `node` (0 = i, 1 = j) from the element's local nodal displacements `d`:
-/// s = u_b − u_a + h_a θ_a + h_b θ_b, the slip row of B at ξ = 0 or 1, where the bubbles vanish.
-pub fn nodal_slip(d: &[f64; NODAL], node: usize, h_a: f64, h_b: f64) -> f64 {
-    let o = 6 * node;
-    d[o + UB] - d[o + UA] + h_a * d[o + TA] + h_b * d[o + TB]
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -11,7 +11,7 @@
 
 use super::condense::{bubble_correction, condense_bubbles};
 use super::quadrature::Quadrature;
-use super::shape::{fill_b, nodal_slip, BMatrix, ALL, NODAL, STRAINS, TA, UA, UB, VA, VB};
+use super::shape::{fill_b, BMatrix, ALL, NODAL, STRAINS};
 use super::{ConnectorOutput, ElementOutput, InterfaceTerms, Mat12, Transform, Vec12};
 use crate::connector::Connector;
 use crate::section::Section;
@@ -328,25 +328,12 @@ impl TwoLayerElement {
     }
 
     /// What the element reports at the converged displacements `p` (using the trial state of
-    /// the last [`Self::evaluate`] at `p`): its local displacements with the bubbles, the slip
-    /// and gap at its nodes, the point states, its connectors and its sections.
-    ///
-    /// Nodal slip: [`nodal_slip`] on the local displacements (co-rotational: in the element
-    /// frame, exact at any rotation). Nodal gap: [`Transform::gap_of`] on the global nodal
-    /// values (the measure is frame-invariant, so both elements at a node agree).
+    /// the last [`Self::evaluate`] at `p`): its local displacements with the bubbles, the point
+    /// states, its connectors and its sections. The fields between the nodes (slip and gap at
+    /// the nodes too) come from [`super::fields::fields_at`].
     pub fn output(&self, p: &Vec12) -> ElementOutput<'_> {
-        let local = self.local_q(p);
-        let d: &[f64; NODAL] = local[..NODAL].try_into().expect("12 nodal DOFs");
-        let g = self.geom;
-        let gap = |o: usize| {
-            self.transform
-                .gap_of(p[o + UB] - p[o + UA], p[o + VB] - p[o + VA], p[o + TA])
-                .g
-        };
         ElementOutput {
-            local,
-            nodal_slip: [nodal_slip(d, 0, g.h_a, g.h_b), nodal_slip(d, 1, g.h_a, g.h_b)],
-            nodal_gap: [gap(0), gap(6)],
+            local: self.local_q(p),
             bubbles: self.bubble,
             points: self.point_states(p),
             connectors: self
@@ -358,7 +345,7 @@ impl TwoLayerElement {
                     let [shear, normal] = c.force();
                     let (shear_status, uplift_status) = c.status();
                     ConnectorOutput {
-                        x: g.x_start + cp.xi * g.length,
+                        x: self.geom.x_start + cp.xi * self.geom.length,
                         slip,
                         gap,
                         shear,

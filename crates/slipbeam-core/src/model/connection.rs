@@ -31,15 +31,7 @@ impl Layout {
     /// Builds the layout of a validated connection on a beam of length `length`; with
     /// `tension_only` (contact enforced) the uplift laws act only in separation.
     pub fn new(spec: &ConnectionSpec, length: f64, tension_only: bool) -> Self {
-        let factor = match &spec.studs {
-            Some(StudsSpec {
-                per_row,
-                spacing: Some(e),
-                placement: Placement::Smeared,
-                ..
-            }) => *per_row as f64 / e,
-            _ => 1.0,
-        };
+        let factor = smearing(spec);
         let connector = match (spec.model, &spec.shear, &spec.uplift) {
             (ConnectorModel::Coupled, ShearLawSpec::ElasticPlastic(sh), UpliftLawSpec::TensionPlastic(up)) => {
                 Connector::coupled(CircularInteraction {
@@ -102,6 +94,37 @@ impl Layout {
             }
         }
     }
+}
+
+/// The factor from per-stud to connector values: per_row / spacing [1/mm] for studs smeared
+/// along the beam, 1 otherwise (the laws are then per unit length, or per stud when discrete).
+fn smearing(spec: &ConnectionSpec) -> f64 {
+    match &spec.studs {
+        Some(StudsSpec {
+            per_row,
+            spacing: Some(e),
+            placement: Placement::Smeared,
+            ..
+        }) => *per_row as f64 / e,
+        _ => 1.0,
+    }
+}
+
+/// The shear and uplift strengths [D_u, V_u] of a resolved connection in the units of its
+/// connectors (N/mm smeared, N per stud discrete): D_u of an elastic–plastic, hardening or
+/// Ollgaard law (its yield or asymptotic force), the largest force of a multilinear backbone, V_u
+/// of a tension-plastic uplift law; `None` for a linear law.
+pub fn strengths(spec: &ConnectionSpec) -> [Option<f64>; 2] {
+    let f = smearing(spec);
+    let shear = match &spec.shear {
+        ShearLawSpec::Multilinear(s) => s.points.iter().map(|p| p[1].abs()).reduce(f64::max),
+        other => other.du(),
+    };
+    let uplift = match &spec.uplift {
+        UpliftLawSpec::TensionPlastic(t) => t.vu,
+        UpliftLawSpec::Linear(_) => None,
+    };
+    [shear.map(|v| v * f), uplift.map(|v| v * f)]
 }
 
 /// Row positions of a stud layout (uniform from `first` every `spacing`, or explicit).

@@ -14,7 +14,7 @@ mod validate_connection;
 mod validate_section;
 
 use crate::element::quadrature::Quadrature;
-use crate::element::Transform;
+use crate::element::{ElementGeometry, Transform};
 use crate::error::ModelError;
 use crate::section::Section;
 use crate::spec::{
@@ -22,6 +22,7 @@ use crate::spec::{
     ShearLawSpec, UpliftLawSpec,
 };
 pub use mesh::Mesh;
+pub use studs::Derived;
 /// Positions closer than this are the same point on a beam of the given length [mm]: the
 /// tolerance of every check that a position lies on the beam, and of every later lookup.
 pub use validate::tol as position_tolerance;
@@ -63,6 +64,11 @@ pub struct Model {
     pub contact: Option<ContactSettings>,
     /// Values derived from the input (e.g. stud strengths), one sentence each.
     pub notes: Vec<String>,
+    /// The same derived values as records.
+    pub derived: Vec<Derived>,
+    /// Shear and uplift strengths of the connection in the units of its connectors
+    /// ([`connection::strengths`]).
+    pub connector_strength: [Option<f64>; 2],
 }
 
 /// Contact settings of a model.
@@ -84,7 +90,7 @@ impl Model {
     /// Validates `spec` and builds the model; all field problems are reported together, then a
     /// mechanism check runs on the supports.
     pub fn from_spec(spec: &ModelSpec) -> Result<Self, ModelError> {
-        let (resolved, notes, mut issues) = studs::resolve(spec);
+        let (resolved, derived_values, mut issues) = studs::resolve(spec);
         let spec = &resolved;
         // a strength that could not be derived is already reported at the stud geometry
         let derived = ["connection.shear.du", "connection.uplift.vu"];
@@ -115,6 +121,7 @@ impl Model {
         }
         let length: f64 = spec.beam.spans.iter().sum();
         let layout = connection::Layout::new(&spec.connection, length, spec.contact.is_some());
+        let connector_strength = connection::strengths(&spec.connection);
         let coupling = layout.coupling(length);
         let layout_kv = layout.clone();
         let unknown = |path: &str| ModelError::Invalid {
@@ -150,7 +157,9 @@ impl Model {
                 max_updates: c.max_updates,
                 points: c.points,
             }),
-            notes,
+            notes: derived_values.iter().map(ToString::to_string).collect(),
+            derived: derived_values,
+            connector_strength,
         };
         let mut issues: Vec<crate::error::Issue> = fine_mesh.into_iter().collect();
         match limits::available_memory() {
@@ -187,6 +196,22 @@ impl Model {
         nodes * (size_of::<NodeResult>() + size_of::<ContactResult>() + dofs::PER_NODE * size_of::<f64>())
             + points * (size_of::<PointResult>() + fibre_bytes * (fibres(&self.section_a) + fibres(&self.section_b)))
             + connectors * size_of::<ConnectorResult>()
+            + self.mesh.elements.len() * size_of::<[f64; 2]>()
+    }
+
+    /// Geometry of every element: length, position of node i, h_a, h_b [mm].
+    pub fn element_geometry(&self) -> Vec<ElementGeometry> {
+        let nodes = &self.mesh.nodes;
+        self.mesh
+            .elements
+            .iter()
+            .map(|&[i, j]| ElementGeometry {
+                length: nodes[j] - nodes[i],
+                x_start: nodes[i],
+                h_a: self.h_a,
+                h_b: self.h_b,
+            })
+            .collect()
     }
 
     /// Total length [mm].

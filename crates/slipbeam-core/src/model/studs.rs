@@ -13,9 +13,32 @@ use crate::analytical::studs;
 use crate::error::Issue;
 use crate::spec::{ConcreteEc2Spec, MaterialSpec, ModelSpec, SectionSpec, StudShearFormula, StudSpec, UpliftLawSpec};
 
-/// The model with the derived strengths filled in, a note per derived value, and the problems
+/// A value derived from the input: `field` = `value` `unit` from `source`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Derived {
+    /// Path of the field it fills in (`connection.shear.du`, `connection.uplift.vu`).
+    pub field: &'static str,
+    /// The value.
+    pub value: f64,
+    /// Its unit (`N per stud`).
+    pub unit: &'static str,
+    /// The formula and its inputs.
+    pub source: String,
+}
+
+impl std::fmt::Display for Derived {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{} = {:.0} {} from {}",
+            self.field, self.value, self.unit, self.source
+        )
+    }
+}
+
+/// The model with the derived strengths filled in, a record per derived value, and the problems
 /// found (field path and message).
-pub fn resolve(spec: &ModelSpec) -> (ModelSpec, Vec<String>, Vec<Issue>) {
+pub fn resolve(spec: &ModelSpec) -> (ModelSpec, Vec<Derived>, Vec<Issue>) {
     let mut out = spec.clone();
     let (mut notes, mut issues) = (Vec::new(), Vec::new());
     let stud = spec.connection.studs.as_ref().and_then(|s| s.stud);
@@ -80,7 +103,12 @@ pub fn resolve(spec: &ModelSpec) -> (ModelSpec, Vec<String>, Vec<Issue>) {
     if need_du {
         match shear_strength(&stud, fc, slab_e) {
             Ok((du, how)) => {
-                notes.push(format!("connection.shear.du = {du:.0} N per stud from {how}"));
+                notes.push(Derived {
+                    field: "connection.shear.du",
+                    value: du,
+                    unit: "N per stud",
+                    source: how,
+                });
                 if let Some(slot) = out.connection.shear.du_mut() {
                     *slot = Some(du);
                 }
@@ -96,11 +124,15 @@ pub fn resolve(spec: &ModelSpec) -> (ModelSpec, Vec<String>, Vec<Issue>) {
             )),
             Some(dh) => match studs::aci_pullout(stud.d, dh, fc, stud.psi) {
                 Ok(vu) => {
-                    notes.push(format!(
-                        "connection.uplift.vu = {vu:.0} N per stud from the ACI 318 pull-out strength ψ 8 A_brg f_c \
-                         (d = {} mm, d_h = {dh} mm, f_c = {fc} MPa, ψ = {})",
-                        stud.d, stud.psi
-                    ));
+                    notes.push(Derived {
+                        field: "connection.uplift.vu",
+                        value: vu,
+                        unit: "N per stud",
+                        source: format!(
+                            "the ACI 318 pull-out strength ψ 8 A_brg f_c (d = {} mm, d_h = {dh} mm, f_c = {fc} MPa, ψ = {})",
+                            stud.d, stud.psi
+                        ),
+                    });
                     if let UpliftLawSpec::TensionPlastic(t) = &mut out.connection.uplift {
                         t.vu = Some(vu);
                     }

@@ -44,18 +44,7 @@ impl Structure {
     /// Builds the elements of `model` with the given kinematics.
     pub fn new(model: &Model, transform: Transform) -> Result<Self, LinearError> {
         let quad = Arc::new(model.quadrature.clone());
-        let nodes = &model.mesh.nodes;
-        let geoms: Vec<ElementGeometry> = model
-            .mesh
-            .elements
-            .iter()
-            .map(|&[i, j]| ElementGeometry {
-                length: nodes[j] - nodes[i],
-                x_start: nodes[i],
-                h_a: model.h_a,
-                h_b: model.h_b,
-            })
-            .collect();
+        let geoms = model.element_geometry();
         let elements = geoms
             .iter()
             .enumerate()
@@ -99,7 +88,7 @@ impl Structure {
             elements,
             contact,
             connectivity,
-            node_x: nodes.clone(),
+            node_x: model.mesh.nodes.clone(),
             eq,
             transform,
             moment_weight: 1.0 / mean_length,
