@@ -6,9 +6,9 @@
 //! Tolerances: A, first moment, I of IPE200/400 0.1 %; all catalogue rows A 0.5 %, I 1 %;
 //! M_pl 1 %; tangent 1e-6 relative.
 
-use slipbeam_core::material::{Bilinear, ConcreteEc2, UniaxialLaw};
+use slipbeam_core::material::{Bilinear, ConcreteEc2, Increment, UniaxialLaw};
 use slipbeam_core::section::builders::{catalogue, catalogue_names, i_section, rectangle};
-use slipbeam_core::section::{Fiber, FiberSection, Section};
+use slipbeam_core::section::{Fiber, FiberSection, Imposed, Section};
 
 fn props(f: &[Fiber]) -> (f64, f64, f64, f64) {
     let a: f64 = f.iter().map(|f| f.area).sum();
@@ -80,7 +80,7 @@ fn fully_plastic_moment_is_wpl_fy() {
         });
         let mut s = Section::Fiber(FiberSection::new(rolled(name), vec![law]));
         let kappa_y = 235.0 / 210000.0 / (d.h / 2.0);
-        s.set_trial([0.0, 50.0 * kappa_y]);
+        s.set_trial([0.0, 50.0 * kappa_y], &Imposed::NONE, &Increment::STATIC);
         let [n, m] = s.force();
         assert!(n.abs() < 1e-6 * d.area * 235.0, "{name}: N = {n}");
         assert!(
@@ -89,7 +89,7 @@ fn fully_plastic_moment_is_wpl_fy() {
             d.wply * 235.0
         );
         // elastic range: M = E I κ
-        s.set_trial([0.0, 0.5 * kappa_y]);
+        s.set_trial([0.0, 0.5 * kappa_y], &Imposed::NONE, &Increment::STATIC);
         assert!((s.force()[1] / (210000.0 * d.iy * 0.5 * kappa_y) - 1.0).abs() < 1e-2);
     }
 }
@@ -129,16 +129,16 @@ fn reinforced_slab_tangent_matches_finite_differences() {
         [-2.5e-3, 1.0e-4],
     ];
     for e in path {
-        s.set_trial(e);
+        s.set_trial(e, &Imposed::NONE, &Increment::STATIC);
         let k = s.tangent();
         let kmax = k[0][0].abs().max(k[1][1].abs() * 1e-4);
         for (j, h) in [(0, 1e-9), (1, 1e-11)] {
             let (mut ep, mut em) = (e, e);
             ep[j] += h;
             em[j] -= h;
-            s.set_trial(ep);
+            s.set_trial(ep, &Imposed::NONE, &Increment::STATIC);
             let fp = s.force();
-            s.set_trial(em);
+            s.set_trial(em, &Imposed::NONE, &Increment::STATIC);
             let fm = s.force();
             for i in 0..2 {
                 let fd = (fp[i] - fm[i]) / (2.0 * h);
@@ -150,11 +150,11 @@ fn reinforced_slab_tangent_matches_finite_differences() {
                 );
             }
         }
-        s.set_trial(e);
+        s.set_trial(e, &Imposed::NONE, &Increment::STATIC);
         let before = s.clone();
-        s.set_trial([e[0] * 3.0, -e[1]]);
+        s.set_trial([e[0] * 3.0, -e[1]], &Imposed::NONE, &Increment::STATIC);
         s.revert();
-        s.set_trial(e);
+        s.set_trial(e, &Imposed::NONE, &Increment::STATIC);
         assert_eq!(s, before, "revert must restore the trial state bit for bit");
         s.commit();
     }

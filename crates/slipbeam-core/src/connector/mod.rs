@@ -13,7 +13,7 @@ mod coupled;
 
 pub use coupled::{CircularInteraction, CoupledState};
 
-use crate::material::{Status, UniState, UniaxialLaw};
+use crate::material::{Increment, Status, UniState, UniaxialLaw};
 
 /// 2×2 connector tangent ∂[D, V]/∂[s, g].
 pub type Mat2 = [[f64; 2]; 2];
@@ -73,13 +73,14 @@ impl Connector {
         }
     }
 
-    /// Sets the trial slip [mm] and gap [mm].
-    pub fn set_trial(&mut self, slip: f64, gap: f64) {
+    /// Sets the trial slip [mm] and gap [mm] over the step `inc` (passed to the uniaxial laws;
+    /// the circular interaction is rate-independent).
+    pub fn set_trial(&mut self, slip: f64, gap: f64, inc: &Increment) {
         match self {
             Self::Uncoupled(u) => {
                 u.trial = [
-                    u.shear.trial(&u.committed[0], slip),
-                    u.uplift.trial(&u.committed[1], gap),
+                    u.shear.trial(&u.committed[0], slip, inc),
+                    u.uplift.trial(&u.committed[1], gap, inc),
                 ]
             }
             Self::Coupled { law, committed, trial } => *trial = law.trial(committed, slip, gap),
@@ -171,16 +172,16 @@ mod tests {
     #[test]
     fn coupled_status_names_the_yielding_direction() {
         let mut c = stud();
-        c.set_trial(3.0, 0.2);
+        c.set_trial(3.0, 0.2, &Increment::STATIC);
         assert_eq!(c.status(), (Status::Yielded, Status::Elastic));
         let mut c = stud();
-        c.set_trial(0.1, 6.0);
+        c.set_trial(0.1, 6.0, &Increment::STATIC);
         assert_eq!(c.status(), (Status::Elastic, Status::Yielded));
         let mut c = stud();
-        c.set_trial(0.5, 0.5);
+        c.set_trial(0.5, 0.5, &Increment::STATIC);
         assert_eq!(c.status(), (Status::Elastic, Status::Elastic));
         let mut c = stud();
-        c.set_trial(2.0, 4.0);
+        c.set_trial(2.0, 4.0, &Increment::STATIC);
         assert_eq!(c.status(), (Status::Yielded, Status::Yielded));
     }
 }

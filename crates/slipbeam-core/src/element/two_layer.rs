@@ -356,8 +356,16 @@ impl TwoLayerElement {
         for ip in 0..self.quad.len() {
             fill_b(&mut self.b, self.quad.xi[ip], g.length, g.h_a, g.h_b);
             let e = strains(&self.b, q, ncol);
-            self.sections_a[ip].set_trial([e[0], e[1]]);
-            self.sections_b[ip].set_trial([e[2], e[3]]);
+            self.sections_a[ip].set_trial(
+                [e[0], e[1]],
+                &crate::section::Imposed::NONE,
+                &crate::material::Increment::STATIC,
+            );
+            self.sections_b[ip].set_trial(
+                [e[2], e[3]],
+                &crate::section::Imposed::NONE,
+                &crate::material::Increment::STATIC,
+            );
             let w = self.quad.weight[ip] * g.length;
             let b = &self.b;
             add_block(
@@ -384,7 +392,7 @@ impl TwoLayerElement {
         for cp in self.connectors.iter_mut() {
             fill_b(&mut self.b, cp.xi, g.length, g.h_a, g.h_b);
             let e = strains(&self.b, q, ncol);
-            cp.connector.set_trial(e[4], e[5]);
+            cp.connector.set_trial(e[4], e[5], &crate::material::Increment::STATIC);
             add_block(
                 &self.b,
                 4,

@@ -11,7 +11,7 @@
 //!
 //! Internal variables: v[0] = ε_p, v[1] = α, v[2] = s* − s_y (0 in the virgin state).
 
-use super::UniState;
+use super::{Increment, UniState};
 
 /// The shape of the backbone for ε ≥ 0.
 #[derive(Debug, Clone, PartialEq)]
@@ -102,7 +102,7 @@ impl BackbonePlasticity {
         self.k0
     }
 
-    pub(super) fn trial(&self, c: &UniState, eps: f64) -> UniState {
+    pub(super) fn trial(&self, c: &UniState, eps: f64, _inc: &Increment) -> UniState {
         let (ep, alpha, s_star) = (c.v[0], c.v[1], self.sy + c.v[2]);
         let sig_tr = self.k0 * (eps - ep);
         let (yield_stress, _) = self.curve.eval(s_star);
@@ -141,17 +141,17 @@ mod tests {
     #[test]
     fn trilinear_hand_calculation() {
         let l = BackbonePlasticity::trilinear(210000.0, 240.0, 0.012, 4200.0, 360.0);
-        let s = l.trial(&UniState::default(), 0.02);
+        let s = l.trial(&UniState::default(), 0.02, &Increment::STATIC);
         assert!((s.sig - 273.6).abs() < 1e-9, "{}", s.sig);
         assert!((s.tan - 4200.0).abs() < 1e-9);
-        assert!((l.trial(&UniState::default(), 0.06).sig - 360.0).abs() < 1e-9);
-        let u = l.trial(&s, 0.018);
+        assert!((l.trial(&UniState::default(), 0.06, &Increment::STATIC).sig - 360.0).abs() < 1e-9);
+        let u = l.trial(&s, 0.018, &Increment::STATIC);
         assert!((u.sig + 146.4).abs() < 1e-9, "{}", u.sig);
         // plateau: yielded at 0.005 stays at f_y with zero tangent
-        let p = l.trial(&UniState::default(), 0.005);
+        let p = l.trial(&UniState::default(), 0.005, &Increment::STATIC);
         assert!((p.sig - 240.0).abs() < 1e-9 && p.tan == 0.0);
         // reverse loading far enough yields at the hardened stress −273.6 first
-        let r = l.trial(&s, 0.02 - 547.2 / 210000.0 - 1e-9);
+        let r = l.trial(&s, 0.02 - 547.2 / 210000.0 - 1e-9, &Increment::STATIC);
         assert!((r.sig + 273.6).abs() < 1e-3, "{}", r.sig);
     }
 
@@ -193,7 +193,7 @@ mod tests {
             alpha: 0.4,
             s0: 0.03,
         });
-        let d = l.trial(&UniState::default(), 2.0).sig;
+        let d = l.trial(&UniState::default(), 2.0, &Increment::STATIC).sig;
         let exact = 255.0 * (1.0 - (-0.709_f64 * 2.0).exp()).powf(0.4);
         assert!((d - exact).abs() < 1e-9 && (d - 228.22).abs() < 0.01, "{d}");
     }

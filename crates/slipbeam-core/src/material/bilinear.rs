@@ -8,7 +8,7 @@
 //! Used for structural steel, reinforcement and elastic–plastic connectors (then ε = slip,
 //! σ = shear flow or stud force).
 
-use super::UniState;
+use super::{Increment, UniState};
 
 /// Bilinear law.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -26,7 +26,7 @@ impl Bilinear {
         self.e * self.eh / (self.e - self.eh)
     }
 
-    pub(super) fn trial(&self, c: &UniState, eps: f64) -> UniState {
+    pub(super) fn trial(&self, c: &UniState, eps: f64, _inc: &Increment) -> UniState {
         let h = self.plastic_modulus();
         let ep = c.v[0];
         let sig_tr = self.e * (eps - ep);
@@ -86,13 +86,13 @@ mod tests {
             fy: 400.0,
             eh: 2000.0,
         };
-        let s = law.trial(&UniState::default(), 0.01);
+        let s = law.trial(&UniState::default(), 0.01, &Increment::STATIC);
         assert!((s.sig - 416.0).abs() < 1e-9, "{}", s.sig);
         assert!((s.tan - 2000.0).abs() < 1e-9);
-        let u = law.trial(&s, 0.006);
+        let u = law.trial(&s, 0.006, &Increment::STATIC);
         assert!((u.sig + 384.0).abs() < 1e-9, "{}", u.sig);
         assert_eq!(u.tan, 200000.0);
-        let y = law.trial(&s, 0.005);
+        let y = law.trial(&s, 0.005, &Increment::STATIC);
         assert!(
             (y.sig + 386.0).abs() < 1e-9 && (y.tan - 2000.0).abs() < 1e-9,
             "{}",

@@ -20,7 +20,7 @@
 //! Internal variables: v[0] = ε_min (most compressive strain reached, ≤ 0), v[1] = largest
 //! tensile strain e reached (≥ 0).
 
-use super::{Status, UniState};
+use super::{Increment, Status, UniState};
 
 /// Behaviour after cracking.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -140,7 +140,7 @@ impl ConcreteEc2 {
         }
     }
 
-    pub(super) fn trial(&self, c: &UniState, eps: f64) -> UniState {
+    pub(super) fn trial(&self, c: &UniState, eps: f64, _inc: &Increment) -> UniState {
         let (eps_min, et_max) = (c.v[0], c.v[1]);
         let sig_min = -self.compression(-eps_min).0;
         let eps_pl = eps_min - sig_min / self.e0();
@@ -195,12 +195,16 @@ mod tests {
         assert!((c.eps_c1 - 2.1619e-3).abs() < 1e-6, "{}", c.eps_c1);
         assert!((c.fct - 2.896).abs() < 1e-3, "{}", c.fct);
         assert_eq!(c.eps_cu1, 3.5e-3);
-        let s = c.trial(&UniState::default(), -c.eps_c1);
+        let s = c.trial(&UniState::default(), -c.eps_c1, &Increment::STATIC);
         assert!((s.sig + 38.0).abs() < 1e-9 && s.tan.abs() < 1e-6, "{} {}", s.sig, s.tan);
         // cracking at f_ct, zero beyond 10 ε_cr
-        let t = c.trial(&UniState::default(), c.fct / c.e);
+        let t = c.trial(&UniState::default(), c.fct / c.e, &Increment::STATIC);
         assert!((t.sig - c.fct).abs() < 1e-12);
-        assert_eq!(c.trial(&UniState::default(), 11.0 * c.fct / c.e).sig, 0.0);
+        assert_eq!(
+            c.trial(&UniState::default(), 11.0 * c.fct / c.e, &Increment::STATIC)
+                .sig,
+            0.0
+        );
     }
 
     #[test]
@@ -260,12 +264,14 @@ mod tests {
     #[test]
     fn unloading_rule() {
         let c = ConcreteEc2::from_fcm(35.0);
-        let s = c.trial(&UniState::default(), -0.003);
+        let s = c.trial(&UniState::default(), -0.003, &Increment::STATIC);
         let eps_pl = -0.003 - s.sig / c.e0();
-        let z = c.trial(&s, eps_pl);
+        let z = c.trial(&s, eps_pl, &Increment::STATIC);
         assert!(z.sig.abs() < 1e-12, "{}", z.sig);
         assert!(eps_pl < 0.0);
-        assert!(c.status(&s) == Status::Elastic && c.status(&c.trial(&s, -0.004)) == Status::Crushed);
+        assert!(
+            c.status(&s) == Status::Elastic && c.status(&c.trial(&s, -0.004, &Increment::STATIC)) == Status::Crushed
+        );
     }
 
     /// With ε_cu1 = ε_c1 the stress holds f_cm beyond the peak (no sudden drop to the residual).
@@ -275,7 +281,7 @@ mod tests {
             eps_cu1: ConcreteEc2::from_fcm(30.0).eps_c1,
             ..ConcreteEc2::from_fcm(30.0)
         };
-        let s = c.trial(&UniState::default(), -2.0 * c.eps_c1);
+        let s = c.trial(&UniState::default(), -2.0 * c.eps_c1, &Increment::STATIC);
         assert!((s.sig + c.fcm).abs() < 1e-9 * c.fcm, "{}", s.sig);
     }
 }

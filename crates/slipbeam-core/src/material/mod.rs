@@ -6,6 +6,9 @@
 //! *committed* state, so trial evaluations never accumulate; committing is copying the trial
 //! state, reverting is dropping it. The returned tangent is the consistent dσ/dε of the
 //! algorithm. Tension positive throughout.
+//!
+//! Every trial also receives the [`Increment`] it belongs to (its time step Δt), so that
+//! rate-dependent laws (creep) can share the contract; the rate-independent laws ignore it.
 
 mod backbone;
 mod bilinear;
@@ -16,6 +19,23 @@ pub use backbone::{Backbone, BackbonePlasticity};
 pub use bilinear::Bilinear;
 pub use concrete::{ConcreteEc2, TensionBranch};
 pub use tension_plastic::TensionPlastic;
+
+/// The step a trial state belongs to.
+///
+/// Rate-independent laws (all laws today) ignore it; a rate-dependent law (creep, relaxation)
+/// integrates its history over Δt = `dt` from the committed state. Use [`Increment::STATIC`]
+/// (or `Default`) for a step without time.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Increment {
+    /// Time step Δt [days] from the committed state to the trial state (≥ 0); 0 for a
+    /// rate-independent (static) step.
+    pub dt: f64,
+}
+
+impl Increment {
+    /// A step without time (Δt = 0): what every rate-independent analysis passes.
+    pub const STATIC: Self = Self { dt: 0.0 };
+}
 
 /// History and response of one law at one point.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -77,11 +97,11 @@ impl UniaxialLaw {
 
     /// The virgin state (zero strain) with its initial tangent.
     pub fn initial_state(&self) -> UniState {
-        self.trial(&UniState::default(), 0.0)
+        self.trial(&UniState::default(), 0.0, &Increment::STATIC)
     }
 
-    /// Trial state at strain `eps` from the committed state `c`.
-    pub fn trial(&self, c: &UniState, eps: f64) -> UniState {
+    /// Trial state at strain `eps` from the committed state `c`, over the step `inc`.
+    pub fn trial(&self, c: &UniState, eps: f64, inc: &Increment) -> UniState {
         match self {
             Self::Elastic { e } => UniState {
                 eps,
@@ -89,10 +109,10 @@ impl UniaxialLaw {
                 tan: *e,
                 v: c.v,
             },
-            Self::Bilinear(l) => l.trial(c, eps),
-            Self::Backbone(l) => l.trial(c, eps),
-            Self::Concrete(l) => l.trial(c, eps),
-            Self::TensionPlastic(l) => l.trial(c, eps),
+            Self::Bilinear(l) => l.trial(c, eps, inc),
+            Self::Backbone(l) => l.trial(c, eps, inc),
+            Self::Concrete(l) => l.trial(c, eps, inc),
+            Self::TensionPlastic(l) => l.trial(c, eps, inc),
         }
     }
 
@@ -128,16 +148,17 @@ pub(crate) mod testing {
     //! Shared checks for the laws: tangent by central differences along a strain path, and
     //! commit/revert semantics.
 
-    use super::{UniState, UniaxialLaw};
+    use super::{Increment, UniState, UniaxialLaw};
 
     /// Follows `path` (committing at every point) and, at every point, checks the tangent against
     /// central differences of the trial stress from the same committed state.
     pub fn check_path(law: &UniaxialLaw, path: &[f64], h: f64, tol: f64) {
         let mut c = law.initial_state();
         for &eps in path {
-            let t = law.trial(&c, eps);
-            let sp = law.trial(&c, eps + h).sig;
-            let sm = law.trial(&c, eps - h).sig;
+            let inc = &Increment::STATIC;
+            let t = law.trial(&c, eps, inc);
+            let sp = law.trial(&c, eps + h, inc).sig;
+            let sm = law.trial(&c, eps - h, inc).sig;
             let fd = (sp - sm) / (2.0 * h);
             let scale = law.initial_modulus().abs().max(1e-12);
             assert!(
@@ -147,7 +168,7 @@ pub(crate) mod testing {
                 t.sig
             );
             // trial from the same committed state is repeatable bit for bit
-            assert_eq!(law.trial(&c, eps), t);
+            assert_eq!(law.trial(&c, eps, inc), t);
             c = t;
         }
     }
@@ -158,10 +179,11 @@ pub(crate) mod testing {
         let mut c = law.initial_state();
         for &eps in path {
             let before: UniState = c;
-            let _ = law.trial(&c, eps * 3.0);
-            let _ = law.trial(&c, -eps);
+            let inc = &Increment::STATIC;
+            let _ = law.trial(&c, eps * 3.0, inc);
+            let _ = law.trial(&c, -eps, inc);
             assert_eq!(before, c);
-            c = law.trial(&c, eps);
+            c = law.trial(&c, eps, inc);
         }
     }
 }

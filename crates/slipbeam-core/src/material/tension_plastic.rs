@@ -2,7 +2,7 @@
 //! elastic–perfectly plastic in tension: V = k (g − g_p) ≤ V_u.
 //! Internal variable: v[0] = g_p (plastic gap, ≥ 0).
 
-use super::UniState;
+use super::{Increment, UniState};
 
 /// Tension-plastic spring.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -16,7 +16,7 @@ pub struct TensionPlastic {
 }
 
 impl TensionPlastic {
-    pub(super) fn trial(&self, c: &UniState, g: f64) -> UniState {
+    pub(super) fn trial(&self, c: &UniState, g: f64, _inc: &Increment) -> UniState {
         let gp = c.v[0];
         if g - gp <= 0.0 {
             return UniState {
@@ -67,8 +67,8 @@ mod tests {
             vu: 30.0,
             kc: 100.0,
         };
-        let s = l.trial(&UniState::default(), 0.6);
+        let s = l.trial(&UniState::default(), 0.6, &Increment::STATIC);
         assert_eq!((s.sig, s.v[0]), (30.0, 0.3));
-        assert!((l.trial(&s, 0.5).sig - 20.0).abs() < 1e-12);
+        assert!((l.trial(&s, 0.5, &Increment::STATIC).sig - 20.0).abs() < 1e-12);
     }
 }

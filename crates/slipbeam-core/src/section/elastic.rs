@@ -1,6 +1,7 @@
-//! Linear elastic layer section: N = E·A·ε, M = E·I·κ (E in MPa, A in mm², I in mm⁴).
+//! Linear elastic layer section: N = E·A·(ε − ε₀), M = E·I·(κ − κ₀) (E in MPa, A in mm², I in
+//! mm⁴), with [ε₀, κ₀] the imposed strain field ([`Imposed`]; zero without one).
 
-use super::{Mat2, Vec2};
+use super::{Imposed, Mat2, Vec2};
 
 /// Elastic section with axial rigidity `ea` [N] and flexural rigidity `ei` [N·mm²] about the
 /// reference axis (the centroid, so there is no axial–bending coupling).
@@ -8,6 +9,7 @@ use super::{Mat2, Vec2};
 pub struct ElasticSection {
     ea: f64,
     ei: f64,
+    /// Mechanical generalised strain [ε − ε₀, κ − κ₀] of the trial state.
     trial: Vec2,
     committed: Vec2,
 }
@@ -33,8 +35,8 @@ impl ElasticSection {
         self.ei
     }
 
-    pub(super) fn set_trial(&mut self, e: Vec2) {
-        self.trial = e;
+    pub(super) fn set_trial(&mut self, e: Vec2, imposed: &Imposed) {
+        self.trial = [e[0] - imposed.eps, e[1] - imposed.kappa];
     }
 
     pub(super) fn force(&self) -> Vec2 {

@@ -1,14 +1,18 @@
 //! Fibre section (theory.md §3.1): fibres (y_f, A_f, law) with y_f measured upward from the
 //! layer's reference axis;
 //!
-//! ε_f = ε − y_f κ,  N = Σ σ_f A_f,  M = −Σ σ_f y_f A_f,
-//! k = [[Σ E_t A, −Σ E_t y A], [−Σ E_t y A, Σ E_t y² A]].
+//! ε_f = (ε − ε₀) − y_f (κ − κ₀),  N = Σ σ_f A_f,  M = −Σ σ_f y_f A_f,
+//! k = [[Σ E_t A, −Σ E_t y A], [−Σ E_t y A, Σ E_t y² A]],
+//!
+//! with [ε₀, κ₀] the imposed (stress-free) strain field of [`Imposed`]: the laws see the
+//! mechanical strain, and the fibre states ([`FiberSection::fiber_states`]) hold it. The imposed
+//! field is given, not a function of [ε, κ], so the tangent is unchanged.
 //!
 //! The fibre geometry and the laws are shared (reference-counted) by all integration points;
 //! each point owns the committed and trial history of its fibres.
 
-use super::{Mat2, Vec2};
-use crate::material::{Status, UniState, UniaxialLaw};
+use super::{Imposed, Mat2, Vec2};
+use crate::material::{Increment, Status, UniState, UniaxialLaw};
 use std::sync::Arc;
 
 /// One fibre.
@@ -59,7 +63,7 @@ impl FiberSection {
         &self.laws[self.fibers[i].law]
     }
 
-    /// Trial states of the fibres.
+    /// Trial states of the fibres (their ε is the mechanical strain, total − imposed).
     pub fn fiber_states(&self) -> &[UniState] {
         &self.trial
     }
@@ -82,9 +86,10 @@ impl FiberSection {
         })
     }
 
-    pub(super) fn set_trial(&mut self, e: Vec2) {
+    pub(super) fn set_trial(&mut self, e: Vec2, imposed: &Imposed, inc: &Increment) {
+        let (eps, kappa) = (e[0] - imposed.eps, e[1] - imposed.kappa);
         for ((t, c), f) in self.trial.iter_mut().zip(&self.committed).zip(self.fibers.iter()) {
-            *t = self.laws[f.law].trial(c, e[0] - f.y * e[1]);
+            *t = self.laws[f.law].trial(c, eps - f.y * kappa, inc);
         }
         self.integrate();
     }

@@ -5,6 +5,18 @@
 //! N = ∫σ dA (tension positive), M = −∫yσ dA (sagging positive), so that an elastic layer has
 //! N = EA ε, M = EI κ. One `Section` value lives at each integration point and carries its own
 //! committed/trial state; `commit` and `revert` follow the trial/commit contract of the solver.
+//!
+//! Imposed strains (shrinkage, thermal strain, later creep) are strains the layer undergoes
+//! without stress. [`Imposed`] gives them as a field linear over the depth, ε₀ − y κ₀, with the
+//! kinematics of the total strain (theory.md §1.2): the stress-producing (mechanical) strain of a
+//! fibre at height y is
+//!
+//! ε_f = (ε − ε₀) − y (κ − κ₀),
+//!
+//! so an elastic layer gives N = EA (ε − ε₀), M = EI (κ − κ₀). Signs as for ε and κ: ε₀ > 0 is
+//! an extension (shrinkage is ε₀ < 0), κ₀ > 0 shortens the top fibres (sagging). A layer free
+//! to deform takes ε = ε₀, κ = κ₀ without forces; a restrained one (ε = κ = 0) gets
+//! N = −EA ε₀ (tension under shrinkage) and M = −EI κ₀.
 
 pub mod builders;
 mod elastic;
@@ -13,10 +25,29 @@ mod fiber;
 pub use elastic::ElasticSection;
 pub use fiber::{Fiber, FiberSection};
 
+use crate::material::Increment;
+
 /// 2-vector of generalised section strains or forces.
 pub type Vec2 = [f64; 2];
 /// 2×2 section tangent.
 pub type Mat2 = [[f64; 2]; 2];
+
+/// A strain field imposed on a layer that produces no stress by itself: ε_imp(y) = ε₀ − y κ₀
+/// (y upward from the layer's reference axis). See the module documentation for the signs.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Imposed {
+    /// Uniform imposed strain ε₀ of the reference axis (extension positive; shrinkage ε_cs < 0).
+    pub eps: f64,
+    /// Imposed curvature κ₀ [1/mm] (same sign as κ: positive shortens the top fibres), e.g. for
+    /// a temperature varying linearly over the depth h with T_top − T_bottom = ΔT:
+    /// κ₀ = −α_T ΔT/h (a warmer top extends the top fibres).
+    pub kappa: f64,
+}
+
+impl Imposed {
+    /// No imposed strain.
+    pub const NONE: Self = Self { eps: 0.0, kappa: 0.0 };
+}
 
 /// A cross-section at one integration point.
 #[derive(Debug, Clone, PartialEq)]
@@ -28,12 +59,14 @@ pub enum Section {
 }
 
 impl Section {
-    /// Sets the trial generalised strain [ε, κ] (measured from the undeformed state; path-dependent
-    /// laws measure their increment from the last committed state).
-    pub fn set_trial(&mut self, e: Vec2) {
+    /// Sets the trial generalised strain [ε, κ] (total, measured from the undeformed state;
+    /// path-dependent laws measure their increment from the last committed state) with the strain
+    /// field `imposed` on the layer at the trial state, over the step `inc`. The section responds
+    /// to the mechanical strain e − [ε₀, κ₀].
+    pub fn set_trial(&mut self, e: Vec2, imposed: &Imposed, inc: &Increment) {
         match self {
-            Self::Elastic(s) => s.set_trial(e),
-            Self::Fiber(s) => s.set_trial(e),
+            Self::Elastic(s) => s.set_trial(e, imposed),
+            Self::Fiber(s) => s.set_trial(e, imposed, inc),
         }
     }
 
