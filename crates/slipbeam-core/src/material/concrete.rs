@@ -20,7 +20,7 @@
 //! Internal variables: v[0] = ε_min (most compressive strain reached, ≤ 0), v[1] = largest
 //! tensile strain e reached (≥ 0).
 
-use super::{Increment, Status, UniState};
+use super::{ec2_k, ec2_table_3_1, Increment, Status, UniState};
 
 /// Behaviour after cracking.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -54,34 +54,24 @@ pub struct ConcreteEc2 {
 }
 
 impl ConcreteEc2 {
-    /// EN 1992-1-1 Table 3.1 from f_cm alone: f_ck = f_cm − 8, E_cm = 22 (f_cm/10)^0.3 GPa,
-    /// ε_c1 = 0.7 f_cm^0.31 ‰ ≤ 2.8 ‰, ε_cu1 = 3.5 ‰ (f_ck < 50) else
-    /// 2.8 + 27((98 − f_cm)/100)^4 ‰, f_ctm = 0.30 f_ck^{2/3} (f_ck ≤ 50) else 2.12 ln(1 + f_cm/10).
+    /// EN 1992-1-1 Table 3.1 from f_cm alone ([`ec2_table_3_1`]): E_cm, ε_c1, ε_cu1 and
+    /// f_ct = f_ctm of the table; tension softening to 10 ε_cr, residual 0.2 f_cm.
     pub fn from_fcm(fcm: f64) -> Self {
-        let fck = fcm - 8.0;
-        let fct = if fck <= 50.0 {
-            0.30 * fck.max(0.0).powf(2.0 / 3.0)
-        } else {
-            2.12 * (1.0 + fcm / 10.0).ln()
-        };
-        let eps_cu1 = if fck < 50.0 {
-            3.5e-3
-        } else {
-            (2.8 + 27.0 * ((98.0 - fcm) / 100.0).powi(4)) * 1e-3
-        };
+        let t = ec2_table_3_1(fcm);
         Self {
             fcm,
-            e: 22000.0 * (fcm / 10.0).powf(0.3),
-            eps_c1: (0.7 * fcm.powf(0.31)).min(2.8) * 1e-3,
-            eps_cu1,
-            fct,
+            e: t.e_cm,
+            eps_c1: t.eps_c1,
+            eps_cu1: t.eps_cu1,
+            fct: t.f_ctm,
             tension: TensionBranch::Softening { factor: 10.0 },
             residual: 0.2,
         }
     }
 
-    fn k(&self) -> f64 {
-        1.05 * self.e * self.eps_c1 / self.fcm
+    /// k = 1.05 E_cm ε_c1/f_cm of Eq. 3.14 ([`ec2_k`]) for these (possibly overridden) values.
+    pub fn k(&self) -> f64 {
+        ec2_k(self.e, self.eps_c1, self.fcm)
     }
 
     /// Initial slope of the compression curve E₀ = k f_cm/ε_c1.

@@ -13,11 +13,13 @@
 mod backbone;
 mod bilinear;
 mod concrete;
+mod ec2_table;
 mod tension_plastic;
 
 pub use backbone::{Backbone, BackbonePlasticity};
 pub use bilinear::Bilinear;
 pub use concrete::{ConcreteEc2, TensionBranch};
+pub use ec2_table::{ec2_k, ec2_table_3_1, Ec2Properties};
 pub use tension_plastic::TensionPlastic;
 
 /// The step a trial state belongs to.

@@ -6,11 +6,13 @@
 //! are kept. Units: N per stud (the laws are per stud whenever studs are given).
 //!
 //! Concrete: f_c defaults to the slab's `concrete_ec2` f_cm (mean, as when comparing with tests)
-//! and E_c to its E_cm; without an EC2 slab, f_c must be given and E_c defaults to
-//! 22 000 ((f_c + 8)/10)^0.3 (EC2, for EC4) or 4700 √f_c (ACI 318, for AASHTO).
+//! and E_c to its E_cm (given, or EN 1992-1-1 Table 3.1 at its f_cm); without an EC2 slab, f_c
+//! must be given and E_c defaults to E_cm = 22 000 ((f_c + 8)/10)^0.3 of Table 3.1 at
+//! f_cm = f_c + 8 ([`ec2_table_3_1`], for EC4) or 4700 √f_c (ACI 318, for AASHTO).
 
 use crate::analytical::studs;
 use crate::error::Issue;
+use crate::material::ec2_table_3_1;
 use crate::spec::{ConcreteEc2Spec, MaterialSpec, ModelSpec, SectionSpec, StudShearFormula, StudSpec, UpliftLawSpec};
 
 /// The model with the derived strengths filled in, a note per derived value, and the problems
@@ -76,7 +78,7 @@ pub fn resolve(spec: &ModelSpec) -> (ModelSpec, Vec<String>, Vec<Issue>) {
         }
         return (out, notes, issues);
     };
-    let slab_e = slab.map(|c| c.ecm.unwrap_or_else(|| 22000.0 * (c.fcm / 10.0).powf(0.3)));
+    let slab_e = slab.map(|c| c.ecm.unwrap_or_else(|| ec2_table_3_1(c.fcm).e_cm));
     if need_du {
         match shear_strength(&stud, fc, slab_e) {
             Ok((du, how)) => {
@@ -126,10 +128,7 @@ fn shear_strength(stud: &StudSpec, fc: f64, slab_e: Option<f64>) -> Result<(f64,
                     "missing: EN 1994-1-1 needs the stud height after welding h_sc [mm]",
                 ));
             };
-            let ec = stud
-                .ec
-                .or(slab_e)
-                .unwrap_or_else(|| 22000.0 * ((fc + 8.0) / 10.0).powf(0.3));
+            let ec = stud.ec.or(slab_e).unwrap_or_else(|| ec2_table_3_1(fc + 8.0).e_cm);
             studs::ec4(d, h, fu, fc, ec, stud.gamma_v)
                 .map(|v| {
                     let g = stud.gamma_v;

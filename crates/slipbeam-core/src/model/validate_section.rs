@@ -174,7 +174,7 @@ pub(super) fn check_material(c: &mut Checker, path: &str, m: &MaterialSpec) {
                         format!("must be ≥ eps_c1 = {}, got {}", l.eps_c1, l.eps_cu1),
                     );
                 }
-                let k = 1.05 * l.e * l.eps_c1 / l.fcm;
+                let k = l.k();
                 if k <= 1.0 {
                     c.push(
                         path,
