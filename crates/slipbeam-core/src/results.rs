@@ -5,7 +5,7 @@
 
 use crate::element::{corotational, PointState, Transform};
 use crate::error::SolveError;
-use crate::material::{Status, UniaxialLaw};
+use crate::material::Status;
 use crate::model::dofs::{describe, PER_NODE};
 use crate::model::Model;
 use crate::section::Section;
@@ -265,7 +265,7 @@ fn layout(s: &Section) -> Vec<FiberInfo> {
             .map(|(i, fb)| FiberInfo {
                 y: fb.y,
                 area: fb.area,
-                concrete: matches!(f.law_of(i), UniaxialLaw::Concrete(_)),
+                concrete: f.law_of(i).is_concrete(),
             })
             .collect(),
     }

@@ -129,6 +129,31 @@ impl UniaxialLaw {
         }
     }
 
+    /// Whether the law is a concrete (it has a [`UniaxialLaw::compressive_strength`]): its fibres
+    /// are reported as concrete.
+    pub fn is_concrete(&self) -> bool {
+        self.compressive_strength().is_some()
+    }
+
+    /// The compressive strength of a concrete law, as a magnitude [MPa] (f_cm of the EC2 law), or
+    /// `None` for the other laws.
+    pub fn compressive_strength(&self) -> Option<f64> {
+        match self {
+            Self::Concrete(l) => Some(l.fcm),
+            Self::Elastic { .. } | Self::Bilinear(_) | Self::Backbone(_) | Self::TensionPlastic(_) => None,
+        }
+    }
+
+    /// The secant modulus of a concrete law [MPa] in the sense of E_cm of EN 1992-1-1 §3.1.3(2)
+    /// (from σ = 0 to 0.4 f_c; what EN 1994-1-1 §6.6.3.1 takes for the stud resistance): the
+    /// E_cm parameter of the EC2 law; `None` for the other laws.
+    pub fn secant_modulus(&self) -> Option<f64> {
+        match self {
+            Self::Concrete(l) => Some(l.e),
+            Self::Elastic { .. } | Self::Bilinear(_) | Self::Backbone(_) | Self::TensionPlastic(_) => None,
+        }
+    }
+
     /// What the history `s` amounts to.
     pub fn status(&self, s: &UniState) -> Status {
         match self {

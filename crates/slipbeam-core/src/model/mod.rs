@@ -25,6 +25,7 @@ pub use mesh::Mesh;
 /// Positions closer than this are the same point on a beam of the given length [mm]: the
 /// tolerance of every check that a position lies on the beam, and of every later lookup.
 pub use validate::tol as position_tolerance;
+pub(crate) use validate::Checker;
 
 /// Everything the solver needs.
 #[derive(Debug, Clone)]

@@ -3,29 +3,68 @@
 use crate::material::{Backbone, BackbonePlasticity, Bilinear, ConcreteEc2, TensionBranch, UniaxialLaw};
 use crate::section::builders::{catalogue, i_section, rectangle, IDims};
 use crate::section::{ElasticSection, Fiber, FiberSection, Section};
-use crate::spec::{LayerSpec, MaterialSpec, SectionSpec, TensionSpec};
+use crate::spec::{
+    ConcreteEc2Spec, ElasticMaterialSpec, LayerSpec, MaterialSpec, MultilinearSpec, SectionSpec, SteelBilinearSpec,
+    SteelTrilinearSpec, TensionSpec,
+};
 
-/// The law of a material spec.
+/// The law of a material spec ([`MaterialSpec::law`]).
 pub fn law(m: &MaterialSpec) -> UniaxialLaw {
-    match m {
-        MaterialSpec::Elastic(s) => UniaxialLaw::Elastic { e: s.e },
-        MaterialSpec::SteelBilinear(s) => UniaxialLaw::Bilinear(Bilinear {
-            e: s.e,
-            fy: s.fy,
-            eh: s.eh,
-        }),
-        MaterialSpec::SteelTrilinear(s) => {
-            UniaxialLaw::Backbone(BackbonePlasticity::trilinear(s.e, s.fy, s.eps_sh, s.esh, s.fu))
-        }
-        MaterialSpec::ConcreteEc2(s) => UniaxialLaw::Concrete(concrete(s)),
-        MaterialSpec::Multilinear(s) => UniaxialLaw::Backbone(BackbonePlasticity::new(Backbone::Points(
-            s.points.iter().map(|p| (p[0], p[1])).collect(),
-        ))),
+    m.law()
+}
+
+// The conversions of the material specs into their laws, dispatched by `MaterialSpec::law` (a
+// law whose module owns its spec converts it there).
+
+impl ElasticMaterialSpec {
+    /// σ = E ε.
+    pub fn law(&self) -> UniaxialLaw {
+        UniaxialLaw::Elastic { e: self.e }
+    }
+}
+
+impl SteelBilinearSpec {
+    /// The bilinear law.
+    pub fn law(&self) -> UniaxialLaw {
+        UniaxialLaw::Bilinear(Bilinear {
+            e: self.e,
+            fy: self.fy,
+            eh: self.eh,
+        })
+    }
+}
+
+impl SteelTrilinearSpec {
+    /// The trilinear backbone.
+    pub fn law(&self) -> UniaxialLaw {
+        UniaxialLaw::Backbone(BackbonePlasticity::trilinear(
+            self.e,
+            self.fy,
+            self.eps_sh,
+            self.esh,
+            self.fu,
+        ))
+    }
+}
+
+impl ConcreteEc2Spec {
+    /// The EC2 law ([`concrete`]).
+    pub fn law(&self) -> UniaxialLaw {
+        UniaxialLaw::Concrete(concrete(self))
+    }
+}
+
+impl MultilinearSpec {
+    /// The backbone through the points.
+    pub fn law(&self) -> UniaxialLaw {
+        UniaxialLaw::Backbone(BackbonePlasticity::new(Backbone::Points(
+            self.points.iter().map(|p| (p[0], p[1])).collect(),
+        )))
     }
 }
 
 /// EC2 parameters: from f_cm, then the explicit overrides.
-pub fn concrete(s: &crate::spec::ConcreteEc2Spec) -> ConcreteEc2 {
+pub fn concrete(s: &ConcreteEc2Spec) -> ConcreteEc2 {
     let base = ConcreteEc2::from_fcm(s.fcm);
     ConcreteEc2 {
         e: s.ecm.unwrap_or(base.e),

@@ -5,15 +5,17 @@
 //! law without `vu` gets the ACI 318 pull-out strength ψ 8 A_brg f_c. Values given in the model
 //! are kept. Units: N per stud (the laws are per stud whenever studs are given).
 //!
-//! Concrete: f_c defaults to the slab's `concrete_ec2` f_cm (mean, as when comparing with tests)
-//! and E_c to its E_cm (given, or EN 1992-1-1 Table 3.1 at its f_cm); without an EC2 slab, f_c
+//! Concrete: f_c defaults to the compressive strength of the slab's concrete law
+//! ([`UniaxialLaw::compressive_strength`]: f_cm of `concrete_ec2`, mean, as when comparing with
+//! tests) and E_c to its secant modulus ([`UniaxialLaw::secant_modulus`]: the E_cm of
+//! `concrete_ec2`, given or from EN 1992-1-1 Table 3.1 at its f_cm); without a concrete slab, f_c
 //! must be given and E_c defaults to E_cm = 22 000 ((f_c + 8)/10)^0.3 of Table 3.1 at
 //! f_cm = f_c + 8 ([`ec2_table_3_1`], for EC4) or 4700 √f_c (ACI 318, for AASHTO).
 
 use crate::analytical::studs;
 use crate::error::Issue;
-use crate::material::ec2_table_3_1;
-use crate::spec::{ConcreteEc2Spec, MaterialSpec, ModelSpec, SectionSpec, StudShearFormula, StudSpec, UpliftLawSpec};
+use crate::material::{ec2_table_3_1, UniaxialLaw};
+use crate::spec::{ModelSpec, SectionSpec, StudShearFormula, StudSpec, UpliftLawSpec};
 
 /// The model with the derived strengths filled in, a note per derived value, and the problems
 /// found (field path and message).
@@ -64,21 +66,19 @@ pub fn resolve(spec: &ModelSpec) -> (ModelSpec, Vec<String>, Vec<Issue>) {
         return (out, notes, issues);
     }
     let slab = slab_concrete(&spec.layers.concrete.section);
-    let fc = match (stud.fc, slab) {
-        (Some(fc), _) => Some(fc),
-        (None, Some(c)) => Some(c.fcm),
-        (None, None) => None,
-    };
+    let fc = stud
+        .fc
+        .or_else(|| slab.as_ref().and_then(UniaxialLaw::compressive_strength));
     let Some(fc) = fc else {
         if need_du || need_vu {
             issues.push(Issue::new(
                 "connection.studs.stud.fc",
-                "missing: the slab is not concrete_ec2, so give the concrete strength f_c [MPa]",
+                "missing: the slab has no concrete law (such as concrete_ec2) to take it from, so give the concrete strength f_c [MPa]",
             ));
         }
         return (out, notes, issues);
     };
-    let slab_e = slab.map(|c| c.ecm.unwrap_or_else(|| ec2_table_3_1(c.fcm).e_cm));
+    let slab_e = slab.as_ref().and_then(UniaxialLaw::secant_modulus);
     if need_du {
         match shear_strength(&stud, fc, slab_e) {
             Ok((du, how)) => {
@@ -166,19 +166,13 @@ fn stud_issue(e: studs::StudError) -> Issue {
     Issue::new(format!("connection.studs.stud.{field}"), e.message)
 }
 
-/// The EC2 concrete of the slab, if its section is made of one.
-fn slab_concrete(section: &SectionSpec) -> Option<&ConcreteEc2Spec> {
-    fn ec2(m: &MaterialSpec) -> Option<&ConcreteEc2Spec> {
-        match m {
-            MaterialSpec::ConcreteEc2(c) => Some(c),
-            _ => None,
-        }
-    }
+/// The concrete law of the slab, if its section is made of one ([`crate::spec::MaterialSpec::concrete_law`]).
+fn slab_concrete(section: &SectionSpec) -> Option<UniaxialLaw> {
     match section {
-        SectionSpec::Rectangle(r) => ec2(&r.material),
-        SectionSpec::ISection(i) => ec2(&i.material),
-        SectionSpec::Catalogue(c) => ec2(&c.material),
-        SectionSpec::Fibres(f) => f.fibres.iter().find_map(|f| ec2(&f.material)),
+        SectionSpec::Rectangle(r) => r.material.concrete_law(),
+        SectionSpec::ISection(i) => i.material.concrete_law(),
+        SectionSpec::Catalogue(c) => c.material.concrete_law(),
+        SectionSpec::Fibres(f) => f.fibres.iter().find_map(|f| f.material.concrete_law()),
         SectionSpec::Elastic(_) => None,
     }
 }

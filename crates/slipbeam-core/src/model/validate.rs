@@ -8,24 +8,24 @@ use crate::element::quadrature::MAX_POINTS;
 use crate::error::Issue;
 use crate::spec::{LoadSpec, MeshSpec, ModelSpec, PointLoadSpec, QuadratureRule, SupportSpec, UniformLoadSpec};
 
-/// Collects issues with their paths.
+/// Collects issues with their paths (also used by the material specs: [`crate::spec::MaterialSpec::check`]).
 #[derive(Default)]
-pub(super) struct Checker {
+pub(crate) struct Checker {
     pub issues: Vec<Issue>,
 }
 
 impl Checker {
-    pub(super) fn push(&mut self, path: impl Into<String>, message: impl Into<String>) {
+    pub(crate) fn push(&mut self, path: impl Into<String>, message: impl Into<String>) {
         self.issues.push(Issue::new(path, message));
     }
 
-    pub(super) fn positive(&mut self, path: &str, v: f64, unit: &str) {
+    pub(crate) fn positive(&mut self, path: &str, v: f64, unit: &str) {
         if !(v.is_finite() && v > 0.0) {
             self.push(path, format!("must be a finite number > 0 {unit}, got {}", short(v)));
         }
     }
 
-    pub(super) fn non_negative(&mut self, path: &str, v: f64, unit: &str) {
+    pub(crate) fn non_negative(&mut self, path: &str, v: f64, unit: &str) {
         if !(v.is_finite() && v >= 0.0) {
             self.push(path, format!("must be a finite number ≥ 0 {unit}, got {}", short(v)));
         }
@@ -34,7 +34,7 @@ impl Checker {
     /// A length [mm] that must lie in [min, [`MAX_LENGTH`]]; only finite values are checked here
     /// (non-finite and non-positive ones are reported by [`Checker::positive`] and
     /// [`Checker::non_negative`]), so a value gets one message.
-    pub(super) fn length(&mut self, path: &str, v: f64, min: f64) {
+    pub(crate) fn length(&mut self, path: &str, v: f64, min: f64) {
         if v.is_finite() && v > 0.0 && !(min..=MAX_LENGTH).contains(&v) {
             self.push(
                 path,
@@ -48,7 +48,7 @@ impl Checker {
 
     /// A coordinate [mm] within ±[`MAX_LENGTH`] (finite values; others are reported by
     /// [`Checker::finite`]).
-    pub(super) fn coordinate(&mut self, path: &str, v: f64) {
+    pub(crate) fn coordinate(&mut self, path: &str, v: f64) {
         if v.is_finite() && v.abs() > MAX_LENGTH {
             self.push(
                 path,
@@ -60,20 +60,20 @@ impl Checker {
         }
     }
 
-    pub(super) fn finite(&mut self, path: &str, v: f64) {
+    pub(crate) fn finite(&mut self, path: &str, v: f64) {
         if !v.is_finite() {
             self.push(path, format!("must be a finite number, got {}", short(v)));
         }
     }
 
-    pub(super) fn count(&mut self, path: &str, n: usize, min: usize, max: usize) {
+    pub(crate) fn count(&mut self, path: &str, n: usize, min: usize, max: usize) {
         if n < min || n > max {
             self.push(path, format!("must be between {min} and {max}, got {n}"));
         }
     }
 
     /// A post-yield slope: 0 ≤ v < e.
-    pub(super) fn slope_below(&mut self, path: &str, v: f64, e: f64) {
+    pub(crate) fn slope_below(&mut self, path: &str, v: f64, e: f64) {
         if !(v.is_finite() && v >= 0.0 && v < e) {
             self.push(
                 path,
@@ -83,7 +83,7 @@ impl Checker {
     }
 
     /// Backbone points [x, y]: increasing x > 0, first y > 0, y ≥ 0, later slopes below the first.
-    pub(super) fn backbone(&mut self, path: &str, pts: &[[f64; 2]]) {
+    pub(crate) fn backbone(&mut self, path: &str, pts: &[[f64; 2]]) {
         if pts.is_empty() {
             self.push(path, "must list at least one point [strain, stress]");
             return;
@@ -128,7 +128,7 @@ impl Checker {
         }
     }
 
-    pub(super) fn on_beam(&mut self, path: &str, x: f64, length: f64) {
+    pub(crate) fn on_beam(&mut self, path: &str, x: f64, length: f64) {
         if length.is_nan() {
             return;
         }

@@ -3,7 +3,10 @@
 use super::limits::MIN_LENGTH;
 use super::validate::Checker;
 use crate::section::builders::catalogue;
-use crate::spec::{LayerSpec, MaterialSpec, SectionSpec};
+use crate::spec::{
+    ConcreteEc2Spec, ElasticMaterialSpec, LayerSpec, MaterialSpec, MultilinearSpec, SectionSpec, SteelBilinearSpec,
+    SteelTrilinearSpec,
+};
 
 /// Checks a layer at `path` (e.g. `layers.steel`).
 pub(super) fn check_layer(c: &mut Checker, path: &str, layer: &LayerSpec) {
@@ -104,99 +107,129 @@ pub(super) fn check_layer(c: &mut Checker, path: &str, layer: &LayerSpec) {
     }
 }
 
-/// Checks a fibre material at `path`.
+/// Checks a fibre material at `path` ([`MaterialSpec::check`]).
 pub(super) fn check_material(c: &mut Checker, path: &str, m: &MaterialSpec) {
-    match m {
-        MaterialSpec::Elastic(s) => c.positive(&format!("{path}.E"), s.e, "[MPa]"),
-        MaterialSpec::SteelBilinear(s) => {
-            c.positive(&format!("{path}.E"), s.e, "[MPa]");
-            c.positive(&format!("{path}.fy"), s.fy, "[MPa]");
-            c.slope_below(&format!("{path}.Eh"), s.eh, s.e);
+    m.check(c, path);
+}
+
+// The checks of the material specs, dispatched by `MaterialSpec::check` (a law whose module owns
+// its spec checks it there). Each appends the problems of its fields at `path` to `c`.
+
+impl ElasticMaterialSpec {
+    /// E > 0.
+    pub(crate) fn check(&self, c: &mut Checker, path: &str) {
+        c.positive(&format!("{path}.E"), self.e, "[MPa]");
+    }
+}
+
+impl SteelBilinearSpec {
+    /// E, f_y > 0 and 0 ≤ E_h < E.
+    pub(crate) fn check(&self, c: &mut Checker, path: &str) {
+        let s = self;
+        c.positive(&format!("{path}.E"), s.e, "[MPa]");
+        c.positive(&format!("{path}.fy"), s.fy, "[MPa]");
+        c.slope_below(&format!("{path}.Eh"), s.eh, s.e);
+    }
+}
+
+impl SteelTrilinearSpec {
+    /// E, f_y > 0, 0 ≤ E_sh < E, ε_sh > f_y/E, f_u ≥ f_y.
+    pub(crate) fn check(&self, c: &mut Checker, path: &str) {
+        let s = self;
+        c.positive(&format!("{path}.E"), s.e, "[MPa]");
+        c.positive(&format!("{path}.fy"), s.fy, "[MPa]");
+        c.slope_below(&format!("{path}.Esh"), s.esh, s.e);
+        if s.e > 0.0 && s.eps_sh.is_finite() && s.eps_sh <= s.fy / s.e {
+            c.push(
+                format!("{path}.eps_sh"),
+                format!(
+                    "must exceed the yield strain fy/E = {:.6}, got {}",
+                    s.fy / s.e,
+                    s.eps_sh
+                ),
+            );
         }
-        MaterialSpec::SteelTrilinear(s) => {
-            c.positive(&format!("{path}.E"), s.e, "[MPa]");
-            c.positive(&format!("{path}.fy"), s.fy, "[MPa]");
-            c.slope_below(&format!("{path}.Esh"), s.esh, s.e);
-            if s.e > 0.0 && s.eps_sh.is_finite() && s.eps_sh <= s.fy / s.e {
-                c.push(
-                    format!("{path}.eps_sh"),
-                    format!(
-                        "must exceed the yield strain fy/E = {:.6}, got {}",
-                        s.fy / s.e,
-                        s.eps_sh
-                    ),
-                );
-            }
-            if s.fu < s.fy || s.fu.is_nan() {
-                c.push(
-                    format!("{path}.fu"),
-                    format!("must be ≥ fy = {} MPa, got {}", s.fy, s.fu),
-                );
-            }
+        if s.fu < s.fy || s.fu.is_nan() {
+            c.push(
+                format!("{path}.fu"),
+                format!("must be ≥ fy = {} MPa, got {}", s.fy, s.fu),
+            );
         }
-        MaterialSpec::ConcreteEc2(s) => {
-            c.positive(&format!("{path}.fcm"), s.fcm, "[MPa]");
-            if s.fcm.is_finite() && s.fcm > 200.0 {
+    }
+}
+
+impl ConcreteEc2Spec {
+    /// Each field in its range, then the EC2 curve of the resulting parameters (k > 1, positive
+    /// up to ε_cu1 ≥ ε_c1).
+    pub(crate) fn check(&self, c: &mut Checker, path: &str) {
+        let s = self;
+        c.positive(&format!("{path}.fcm"), s.fcm, "[MPa]");
+        if s.fcm.is_finite() && s.fcm > 200.0 {
+            c.push(
+                format!("{path}.fcm"),
+                format!("must be a mean strength in MPa (up to 200), got {} (in Pa?)", s.fcm),
+            );
+        }
+        if let Some(v) = s.ecm {
+            c.positive(&format!("{path}.Ecm"), v, "[MPa]");
+        }
+        if let Some(v) = s.fct {
+            c.non_negative(&format!("{path}.fct"), v, "[MPa]");
+        }
+        if let Some(v) = s.eps_c1 {
+            c.positive(&format!("{path}.eps_c1"), v, "(a strain magnitude)");
+        }
+        if let Some(v) = s.eps_cu1 {
+            c.positive(&format!("{path}.eps_cu1"), v, "(a strain magnitude)");
+        }
+        if !(s.softening_factor > 1.0 && s.softening_factor.is_finite()) {
+            c.push(
+                format!("{path}.softening_factor"),
+                format!("must be a number > 1, got {}", s.softening_factor),
+            );
+        }
+        if !(0.0..1.0).contains(&s.residual) {
+            c.push(
+                format!("{path}.residual"),
+                format!("must lie in [0, 1), got {}", s.residual),
+            );
+        }
+        if s.fcm > 0.0 && s.fcm.is_finite() && c.issues.is_empty() {
+            let l = super::sections::concrete(s);
+            if l.eps_cu1 < l.eps_c1 {
                 c.push(
-                    format!("{path}.fcm"),
-                    format!("must be a mean strength in MPa (up to 200), got {} (in Pa?)", s.fcm),
+                    format!("{path}.eps_cu1"),
+                    format!("must be ≥ eps_c1 = {}, got {}", l.eps_c1, l.eps_cu1),
                 );
             }
-            if let Some(v) = s.ecm {
-                c.positive(&format!("{path}.Ecm"), v, "[MPa]");
-            }
-            if let Some(v) = s.fct {
-                c.non_negative(&format!("{path}.fct"), v, "[MPa]");
-            }
-            if let Some(v) = s.eps_c1 {
-                c.positive(&format!("{path}.eps_c1"), v, "(a strain magnitude)");
-            }
-            if let Some(v) = s.eps_cu1 {
-                c.positive(&format!("{path}.eps_cu1"), v, "(a strain magnitude)");
-            }
-            if !(s.softening_factor > 1.0 && s.softening_factor.is_finite()) {
+            let k = l.k();
+            if k <= 1.0 {
                 c.push(
-                    format!("{path}.softening_factor"),
-                    format!("must be a number > 1, got {}", s.softening_factor),
+                    path,
+                    format!("1.05 Ecm eps_c1 / fcm must exceed 1 for the EC2 curve, got {k:.3}"),
                 );
-            }
-            if !(0.0..1.0).contains(&s.residual) {
-                c.push(
-                    format!("{path}.residual"),
-                    format!("must lie in [0, 1), got {}", s.residual),
-                );
-            }
-            if s.fcm > 0.0 && s.fcm.is_finite() && c.issues.is_empty() {
-                let l = super::sections::concrete(s);
-                if l.eps_cu1 < l.eps_c1 {
+            } else {
+                // σ/f_cm = (kη − η²)/(1 + (k − 2)η) is positive for 0 < η < k (and, if k < 2,
+                // η < 1/(2 − k), where the denominator vanishes): ε_cu1 must lie before that
+                let zero = if k < 2.0 { k.min(1.0 / (2.0 - k)) } else { k } * l.eps_c1;
+                if l.eps_cu1 >= zero {
                     c.push(
                         format!("{path}.eps_cu1"),
-                        format!("must be ≥ eps_c1 = {}, got {}", l.eps_c1, l.eps_cu1),
-                    );
-                }
-                let k = l.k();
-                if k <= 1.0 {
-                    c.push(
-                        path,
-                        format!("1.05 Ecm eps_c1 / fcm must exceed 1 for the EC2 curve, got {k:.3}"),
-                    );
-                } else {
-                    // σ/f_cm = (kη − η²)/(1 + (k − 2)η) is positive for 0 < η < k (and, if k < 2,
-                    // η < 1/(2 − k), where the denominator vanishes): ε_cu1 must lie before that
-                    let zero = if k < 2.0 { k.min(1.0 / (2.0 - k)) } else { k } * l.eps_c1;
-                    if l.eps_cu1 >= zero {
-                        c.push(
-                            format!("{path}.eps_cu1"),
-                            format!(
-                                "the EC2 curve with these values falls to zero stress at a strain of {zero:.5}, \
+                        format!(
+                            "the EC2 curve with these values falls to zero stress at a strain of {zero:.5}, \
                                  before eps_cu1 = {}: lower eps_cu1 or raise Ecm",
-                                l.eps_cu1
-                            ),
-                        );
-                    }
+                            l.eps_cu1
+                        ),
+                    );
                 }
             }
         }
-        MaterialSpec::Multilinear(s) => c.backbone(&format!("{path}.points"), &s.points),
+    }
+}
+
+impl MultilinearSpec {
+    /// The backbone points ([`Checker::backbone`]).
+    pub(crate) fn check(&self, c: &mut Checker, path: &str) {
+        c.backbone(&format!("{path}.points"), &self.points);
     }
 }

@@ -89,12 +89,13 @@ pub struct StudSpec {
     /// Ultimate tensile strength of the stud steel f_u [MPa].
     pub fu: f64,
     /// Concrete compressive strength [MPa], used as f_ck (EC4) and f'_c (AASHTO, ACI); default
-    /// the slab's `concrete_ec2` f_cm (mean values, as when comparing with tests; give f_ck for
-    /// design).
+    /// the compressive strength of the slab's concrete law (f_cm of `concrete_ec2`: mean values,
+    /// as when comparing with tests; give f_ck for design).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fc: Option<f64>,
-    /// Concrete modulus [MPa]; default the slab's `concrete_ec2` E_cm, else 22 000 ((f_c + 8)/10)^0.3
-    /// (EC2) for `ec4` and 4700 √f_c (ACI 318) for `aashto`.
+    /// Concrete modulus [MPa]; default the secant modulus E_cm of the slab's concrete law (that of
+    /// `concrete_ec2`), else 22 000 ((f_c + 8)/10)^0.3 (EC2) for `ec4` and 4700 √f_c (ACI 318) for
+    /// `aashto`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub ec: Option<f64>,
     /// Shear strength formula: `ec4` (default), `kim` or `aashto`.

@@ -1,6 +1,14 @@
 //! Uniaxial material laws of fibres (stress [MPa] against strain), and their parameters.
+//!
+//! [`MaterialSpec`] is the one list of the fibre materials: it dispatches the conversion of each
+//! variant's spec into its [`UniaxialLaw`] ([`MaterialSpec::law`]), its validation
+//! ([`MaterialSpec::check`]) and the concrete query of the stud derivation
+//! ([`MaterialSpec::concrete_law`]) to the variant's own spec type. A new law adds its variant,
+//! its tag and its arms here; its spec, checks and conversion live with the law.
 
 use super::tagged::tagged_enum;
+use crate::material::UniaxialLaw;
+use crate::model::Checker;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -29,6 +37,41 @@ tagged_enum!(MaterialSpec {
     "concrete_ec2" => ConcreteEc2(ConcreteEc2Spec),
     "multilinear" => Multilinear(MultilinearSpec),
 });
+
+impl MaterialSpec {
+    /// The uniaxial law of the material (of a validated spec: [`MaterialSpec::check`]).
+    pub fn law(&self) -> UniaxialLaw {
+        match self {
+            Self::Elastic(s) => s.law(),
+            Self::SteelBilinear(s) => s.law(),
+            Self::SteelTrilinear(s) => s.law(),
+            Self::ConcreteEc2(s) => s.law(),
+            Self::Multilinear(s) => s.law(),
+        }
+    }
+
+    /// Appends the problems of the material's fields at `path` (e.g.
+    /// `layers.concrete.section.material`) to `c`, each naming its field and the expected range.
+    pub(crate) fn check(&self, c: &mut Checker, path: &str) {
+        match self {
+            Self::Elastic(s) => s.check(c, path),
+            Self::SteelBilinear(s) => s.check(c, path),
+            Self::SteelTrilinear(s) => s.check(c, path),
+            Self::ConcreteEc2(s) => s.check(c, path),
+            Self::Multilinear(s) => s.check(c, path),
+        }
+    }
+
+    /// The law of a concrete material ([`UniaxialLaw::is_concrete`]), or `None` for the others.
+    /// It is built from the parameters as given, before validation (a concrete law's conversion
+    /// only evaluates formulas), for the stud derivation's f_c and E_cm of the slab.
+    pub fn concrete_law(&self) -> Option<UniaxialLaw> {
+        match self {
+            Self::ConcreteEc2(s) => Some(s.law()),
+            Self::Elastic(_) | Self::SteelBilinear(_) | Self::SteelTrilinear(_) | Self::Multilinear(_) => None,
+        }
+    }
+}
 
 /// Elastic material.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
