@@ -19,6 +19,10 @@
 //!
 //! Internal variables: v[0] = ε_min (most compressive strain reached, ≤ 0), v[1] = largest
 //! tensile strain e reached (≥ 0).
+//!
+//! The unloading/reloading rules and the tension branch are shared by the concrete laws
+//! ([`hysteresis`] with a [`ConcreteTension`]): another concrete law gives its compression
+//! envelope, its unloading modulus E₀ and its tension parameters.
 
 use super::{ec2_k, ec2_table_3_1, Increment, Status, UniState};
 
@@ -106,17 +110,49 @@ impl ConcreteEc2 {
         }
     }
 
-    fn cracking_strain(&self) -> f64 {
+    /// The tension branch: E_cm up to f_ct, then the post-cracking behaviour.
+    fn tension_branch(&self) -> ConcreteTension {
+        ConcreteTension {
+            e: self.e,
+            fct: self.fct,
+            branch: self.tension,
+        }
+    }
+
+    pub(super) fn trial(&self, c: &UniState, eps: f64, _inc: &Increment) -> UniState {
+        hysteresis(c, eps, |x| self.compression(x), self.e0(), &self.tension_branch())
+    }
+
+    pub(super) fn status(&self, s: &UniState) -> Status {
+        concrete_status(s, self.eps_cu1, self.tension_branch().cracking_strain())
+    }
+}
+
+/// The tension side of a concrete law: linear with modulus `e` up to the tensile strength `fct`,
+/// then `branch`; strains measured from ε_pl (module documentation).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct ConcreteTension {
+    /// Modulus up to cracking [MPa] (E_cm for EC2).
+    pub e: f64,
+    /// Tensile strength f_ct [MPa] (≥ 0).
+    pub fct: f64,
+    /// Behaviour after cracking.
+    pub branch: TensionBranch,
+}
+
+impl ConcreteTension {
+    /// ε_cr = f_ct/E.
+    pub fn cracking_strain(&self) -> f64 {
         self.fct / self.e
     }
 
     /// Tension envelope: (σ, dσ/de) for e ≥ 0 measured from ε_pl.
-    fn tension(&self, e: f64) -> (f64, f64) {
+    fn envelope(&self, e: f64) -> (f64, f64) {
         let ecr = self.cracking_strain();
         if e <= ecr {
             return (self.e * e, self.e);
         }
-        match self.tension {
+        match self.branch {
             TensionBranch::None => (0.0, 0.0),
             TensionBranch::Softening { factor } => {
                 let etu = factor * ecr;
@@ -129,44 +165,58 @@ impl ConcreteEc2 {
             }
         }
     }
+}
 
-    pub(super) fn trial(&self, c: &UniState, eps: f64, _inc: &Increment) -> UniState {
-        let (eps_min, et_max) = (c.v[0], c.v[1]);
-        let sig_min = -self.compression(-eps_min).0;
-        let eps_pl = eps_min - sig_min / self.e0();
-        let state = |sig: f64, tan: f64, v0: f64, v1: f64| UniState {
-            eps,
-            sig,
-            tan,
-            v: [v0, v1, c.v[2]],
-        };
-        if eps <= eps_min {
-            let (p, dp) = self.compression(-eps);
-            return state(-p, dp, eps, et_max);
-        }
-        if eps <= eps_pl {
-            return state(self.e0() * (eps - eps_pl), self.e0(), eps_min, et_max);
-        }
-        let e = eps - eps_pl;
-        if e >= et_max || et_max <= self.cracking_strain() {
-            if e >= et_max {
-                let (s, ds) = self.tension(e);
-                return state(s, ds, eps_min, e);
-            }
-            return state(self.e * e, self.e, eps_min, et_max);
-        }
-        let secant = self.tension(et_max).0 / et_max;
-        state(secant * e, secant, eps_min, et_max)
+/// The trial state of a concrete law at strain `eps` from the committed state `c`, with the
+/// unloading/reloading rules of the module documentation: `compression(c)` is the compression
+/// envelope (p, dp/dc) for c = −ε ≥ 0 (p ≥ 0 a stress magnitude), `e0` the modulus of unloading
+/// and reloading from it (so ε_pl = ε_min − σ(ε_min)/E₀; E₀ ≥ the envelope's secant keeps
+/// ε_pl ≤ 0), `tension` the tension side. Internal variables v[0] = ε_min, v[1] = largest tensile
+/// strain from ε_pl; v[2] is carried over.
+pub(super) fn hysteresis(
+    c: &UniState,
+    eps: f64,
+    compression: impl Fn(f64) -> (f64, f64),
+    e0: f64,
+    tension: &ConcreteTension,
+) -> UniState {
+    let (eps_min, et_max) = (c.v[0], c.v[1]);
+    let sig_min = -compression(-eps_min).0;
+    let eps_pl = eps_min - sig_min / e0;
+    let state = |sig: f64, tan: f64, v0: f64, v1: f64| UniState {
+        eps,
+        sig,
+        tan,
+        v: [v0, v1, c.v[2]],
+    };
+    if eps <= eps_min {
+        let (p, dp) = compression(-eps);
+        return state(-p, dp, eps, et_max);
     }
-
-    pub(super) fn status(&self, s: &UniState) -> Status {
-        if -s.v[0] > self.eps_cu1 {
-            Status::Crushed
-        } else if s.v[1] > self.cracking_strain() {
-            Status::Cracked
-        } else {
-            Status::Elastic
+    if eps <= eps_pl {
+        return state(e0 * (eps - eps_pl), e0, eps_min, et_max);
+    }
+    let e = eps - eps_pl;
+    if e >= et_max || et_max <= tension.cracking_strain() {
+        if e >= et_max {
+            let (s, ds) = tension.envelope(e);
+            return state(s, ds, eps_min, e);
         }
+        return state(tension.e * e, tension.e, eps_min, et_max);
+    }
+    let secant = tension.envelope(et_max).0 / et_max;
+    state(secant * e, secant, eps_min, et_max)
+}
+
+/// Status of a concrete history: crushed once the most compressive strain passes `eps_cu`
+/// (a magnitude), cracked once the tensile strain from ε_pl passes `cracking_strain`.
+pub(super) fn concrete_status(s: &UniState, eps_cu: f64, cracking_strain: f64) -> Status {
+    if -s.v[0] > eps_cu {
+        Status::Crushed
+    } else if s.v[1] > cracking_strain {
+        Status::Cracked
+    } else {
+        Status::Elastic
     }
 }
 
