@@ -14,12 +14,14 @@ mod backbone;
 mod bilinear;
 mod concrete;
 mod ec2_table;
+mod popovics;
 mod tension_plastic;
 
 pub use backbone::{Backbone, BackbonePlasticity};
 pub use bilinear::Bilinear;
 pub use concrete::{ConcreteEc2, TensionBranch};
 pub use ec2_table::{ec2_k, ec2_table_3_1, Ec2Properties};
+pub use popovics::{Popovics, PopovicsSpec};
 pub use tension_plastic::TensionPlastic;
 
 /// The step a trial state belongs to.
@@ -81,6 +83,8 @@ pub enum UniaxialLaw {
     Backbone(BackbonePlasticity),
     /// EN 1992-1-1 §3.1.5 concrete with tension softening.
     Concrete(ConcreteEc2),
+    /// Popovics (1973) concrete with the unloading and tension rules of the EC2 law.
+    Popovics(Popovics),
     /// Linear in compression, elastic–perfectly plastic in tension (uplift of studs).
     TensionPlastic(TensionPlastic),
 }
@@ -93,6 +97,7 @@ impl UniaxialLaw {
             Self::Bilinear(_) => "bilinear (elastic–plastic) steel",
             Self::Backbone(_) => "backbone (trilinear or multilinear)",
             Self::Concrete(_) => "EC2 concrete",
+            Self::Popovics(_) => "Popovics (1973) concrete",
             Self::TensionPlastic(_) => "tension-plastic",
         }
     }
@@ -114,6 +119,7 @@ impl UniaxialLaw {
             Self::Bilinear(l) => l.trial(c, eps, inc),
             Self::Backbone(l) => l.trial(c, eps, inc),
             Self::Concrete(l) => l.trial(c, eps, inc),
+            Self::Popovics(l) => l.trial(c, eps, inc),
             Self::TensionPlastic(l) => l.trial(c, eps, inc),
         }
     }
@@ -125,6 +131,7 @@ impl UniaxialLaw {
             Self::Bilinear(l) => l.e,
             Self::Backbone(l) => l.initial_stiffness(),
             Self::Concrete(l) => l.e,
+            Self::Popovics(l) => l.ec,
             Self::TensionPlastic(l) => l.k,
         }
     }
@@ -135,21 +142,24 @@ impl UniaxialLaw {
         self.compressive_strength().is_some()
     }
 
-    /// The compressive strength of a concrete law, as a magnitude [MPa] (f_cm of the EC2 law), or
+    /// The compressive strength of a concrete law, as a magnitude [MPa] (f_cm of the EC2 law, f_c of
+    /// the Popovics law), or
     /// `None` for the other laws.
     pub fn compressive_strength(&self) -> Option<f64> {
         match self {
             Self::Concrete(l) => Some(l.fcm),
+            Self::Popovics(l) => Some(l.fc),
             Self::Elastic { .. } | Self::Bilinear(_) | Self::Backbone(_) | Self::TensionPlastic(_) => None,
         }
     }
 
     /// The secant modulus of a concrete law [MPa] in the sense of E_cm of EN 1992-1-1 §3.1.3(2)
     /// (from σ = 0 to 0.4 f_c; what EN 1994-1-1 §6.6.3.1 takes for the stud resistance): the
-    /// E_cm parameter of the EC2 law; `None` for the other laws.
+    /// E_cm parameter of the EC2 law, the secant of the Popovics curve; `None` for the other laws.
     pub fn secant_modulus(&self) -> Option<f64> {
         match self {
             Self::Concrete(l) => Some(l.e),
+            Self::Popovics(l) => Some(l.secant_modulus()),
             Self::Elastic { .. } | Self::Bilinear(_) | Self::Backbone(_) | Self::TensionPlastic(_) => None,
         }
     }
@@ -166,6 +176,7 @@ impl UniaxialLaw {
                 }
             }
             Self::Concrete(l) => l.status(s),
+            Self::Popovics(l) => l.status(s),
         }
     }
 }

@@ -7,7 +7,7 @@
 //! its tag and its arms here; its spec, checks and conversion live with the law.
 
 use super::tagged::tagged_enum;
-use crate::material::UniaxialLaw;
+use crate::material::{PopovicsSpec, UniaxialLaw};
 use crate::model::Checker;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -25,6 +25,10 @@ pub enum MaterialSpec {
     SteelTrilinear(SteelTrilinearSpec),
     /// EN 1992-1-1 §3.1.5 concrete; unspecified parameters follow from f_cm (EC2 Table 3.1).
     ConcreteEc2(ConcreteEc2Spec),
+    /// Popovics (1973) concrete: σ = f_c x n/(n − 1 + x^n), x = |ε|/ε_c, n = E_c/(E_c − f_c/ε_c),
+    /// with the unloading and tension rules of `concrete_ec2`; unspecified parameters follow from
+    /// f_c (EC2 Table 3.1 at f_cm = f_c).
+    ConcretePopovics(PopovicsSpec),
     /// Backbone through user points (ε, σ), symmetric; the first point sets the modulus;
     /// isotropic hardening; constant beyond the last point.
     Multilinear(MultilinearSpec),
@@ -35,6 +39,7 @@ tagged_enum!(MaterialSpec {
     "steel_bilinear" => SteelBilinear(SteelBilinearSpec),
     "steel_trilinear" => SteelTrilinear(SteelTrilinearSpec),
     "concrete_ec2" => ConcreteEc2(ConcreteEc2Spec),
+    "concrete_popovics" => ConcretePopovics(PopovicsSpec),
     "multilinear" => Multilinear(MultilinearSpec),
 });
 
@@ -46,6 +51,7 @@ impl MaterialSpec {
             Self::SteelBilinear(s) => s.law(),
             Self::SteelTrilinear(s) => s.law(),
             Self::ConcreteEc2(s) => s.law(),
+            Self::ConcretePopovics(s) => s.law(),
             Self::Multilinear(s) => s.law(),
         }
     }
@@ -58,6 +64,7 @@ impl MaterialSpec {
             Self::SteelBilinear(s) => s.check(c, path),
             Self::SteelTrilinear(s) => s.check(c, path),
             Self::ConcreteEc2(s) => s.check(c, path),
+            Self::ConcretePopovics(s) => s.check(c, path),
             Self::Multilinear(s) => s.check(c, path),
         }
     }
@@ -68,6 +75,7 @@ impl MaterialSpec {
     pub fn concrete_law(&self) -> Option<UniaxialLaw> {
         match self {
             Self::ConcreteEc2(s) => Some(s.law()),
+            Self::ConcretePopovics(s) => Some(s.law()),
             Self::Elastic(_) | Self::SteelBilinear(_) | Self::SteelTrilinear(_) | Self::Multilinear(_) => None,
         }
     }
