@@ -11,7 +11,7 @@ use crate::element::fields::{fields_at, N_FIELDS};
 use crate::element::shape::{TA, TB, UA, UB, VA, VB};
 use crate::element::{ConnectorOutput, ElementGeometry, PointState, Transform, Vec12};
 use crate::error::SolveError;
-use crate::material::{Status, UniaxialLaw};
+use crate::material::Status;
 use crate::model::dofs::{describe, PER_NODE};
 use crate::model::{Derived, Model};
 use crate::section::Section;
@@ -294,7 +294,7 @@ fn layout(s: &Section) -> Vec<FiberInfo> {
             .map(|(i, fb)| FiberInfo {
                 y: fb.y,
                 area: fb.area,
-                concrete: matches!(f.law_of(i), UniaxialLaw::Concrete(_)),
+                concrete: f.law_of(i).is_concrete(),
             })
             .collect(),
     }

@@ -19,8 +19,12 @@
 //!
 //! Internal variables: v[0] = ε_min (most compressive strain reached, ≤ 0), v[1] = largest
 //! tensile strain e reached (≥ 0).
+//!
+//! The unloading/reloading rules and the tension branch are shared by the concrete laws
+//! ([`hysteresis`] with a [`ConcreteTension`]): another concrete law gives its compression
+//! envelope, its unloading modulus E₀ and its tension parameters.
 
-use super::{Status, UniState};
+use super::{ec2_k, ec2_table_3_1, Increment, Status, UniState};
 
 /// Behaviour after cracking.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -54,34 +58,24 @@ pub struct ConcreteEc2 {
 }
 
 impl ConcreteEc2 {
-    /// EN 1992-1-1 Table 3.1 from f_cm alone: f_ck = f_cm − 8, E_cm = 22 (f_cm/10)^0.3 GPa,
-    /// ε_c1 = 0.7 f_cm^0.31 ‰ ≤ 2.8 ‰, ε_cu1 = 3.5 ‰ (f_ck < 50) else
-    /// 2.8 + 27((98 − f_cm)/100)^4 ‰, f_ctm = 0.30 f_ck^{2/3} (f_ck ≤ 50) else 2.12 ln(1 + f_cm/10).
+    /// EN 1992-1-1 Table 3.1 from f_cm alone ([`ec2_table_3_1`]): E_cm, ε_c1, ε_cu1 and
+    /// f_ct = f_ctm of the table; tension softening to 10 ε_cr, residual 0.2 f_cm.
     pub fn from_fcm(fcm: f64) -> Self {
-        let fck = fcm - 8.0;
-        let fct = if fck <= 50.0 {
-            0.30 * fck.max(0.0).powf(2.0 / 3.0)
-        } else {
-            2.12 * (1.0 + fcm / 10.0).ln()
-        };
-        let eps_cu1 = if fck < 50.0 {
-            3.5e-3
-        } else {
-            (2.8 + 27.0 * ((98.0 - fcm) / 100.0).powi(4)) * 1e-3
-        };
+        let t = ec2_table_3_1(fcm);
         Self {
             fcm,
-            e: 22000.0 * (fcm / 10.0).powf(0.3),
-            eps_c1: (0.7 * fcm.powf(0.31)).min(2.8) * 1e-3,
-            eps_cu1,
-            fct,
+            e: t.e_cm,
+            eps_c1: t.eps_c1,
+            eps_cu1: t.eps_cu1,
+            fct: t.f_ctm,
             tension: TensionBranch::Softening { factor: 10.0 },
             residual: 0.2,
         }
     }
 
-    fn k(&self) -> f64 {
-        1.05 * self.e * self.eps_c1 / self.fcm
+    /// k = 1.05 E_cm ε_c1/f_cm of Eq. 3.14 ([`ec2_k`]) for these (possibly overridden) values.
+    pub fn k(&self) -> f64 {
+        ec2_k(self.e, self.eps_c1, self.fcm)
     }
 
     /// Initial slope of the compression curve E₀ = k f_cm/ε_c1.
@@ -116,17 +110,49 @@ impl ConcreteEc2 {
         }
     }
 
-    fn cracking_strain(&self) -> f64 {
+    /// The tension branch: E_cm up to f_ct, then the post-cracking behaviour.
+    fn tension_branch(&self) -> ConcreteTension {
+        ConcreteTension {
+            e: self.e,
+            fct: self.fct,
+            branch: self.tension,
+        }
+    }
+
+    pub(super) fn trial(&self, c: &UniState, eps: f64, _inc: &Increment) -> UniState {
+        hysteresis(c, eps, |x| self.compression(x), self.e0(), &self.tension_branch())
+    }
+
+    pub(super) fn status(&self, s: &UniState) -> Status {
+        concrete_status(s, self.eps_cu1, self.tension_branch().cracking_strain())
+    }
+}
+
+/// The tension side of a concrete law: linear with modulus `e` up to the tensile strength `fct`,
+/// then `branch`; strains measured from ε_pl (module documentation).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct ConcreteTension {
+    /// Modulus up to cracking [MPa] (E_cm for EC2).
+    pub e: f64,
+    /// Tensile strength f_ct [MPa] (≥ 0).
+    pub fct: f64,
+    /// Behaviour after cracking.
+    pub branch: TensionBranch,
+}
+
+impl ConcreteTension {
+    /// ε_cr = f_ct/E.
+    pub fn cracking_strain(&self) -> f64 {
         self.fct / self.e
     }
 
     /// Tension envelope: (σ, dσ/de) for e ≥ 0 measured from ε_pl.
-    fn tension(&self, e: f64) -> (f64, f64) {
+    fn envelope(&self, e: f64) -> (f64, f64) {
         let ecr = self.cracking_strain();
         if e <= ecr {
             return (self.e * e, self.e);
         }
-        match self.tension {
+        match self.branch {
             TensionBranch::None => (0.0, 0.0),
             TensionBranch::Softening { factor } => {
                 let etu = factor * ecr;
@@ -139,44 +165,58 @@ impl ConcreteEc2 {
             }
         }
     }
+}
 
-    pub(super) fn trial(&self, c: &UniState, eps: f64) -> UniState {
-        let (eps_min, et_max) = (c.v[0], c.v[1]);
-        let sig_min = -self.compression(-eps_min).0;
-        let eps_pl = eps_min - sig_min / self.e0();
-        let state = |sig: f64, tan: f64, v0: f64, v1: f64| UniState {
-            eps,
-            sig,
-            tan,
-            v: [v0, v1, c.v[2]],
-        };
-        if eps <= eps_min {
-            let (p, dp) = self.compression(-eps);
-            return state(-p, dp, eps, et_max);
-        }
-        if eps <= eps_pl {
-            return state(self.e0() * (eps - eps_pl), self.e0(), eps_min, et_max);
-        }
-        let e = eps - eps_pl;
-        if e >= et_max || et_max <= self.cracking_strain() {
-            if e >= et_max {
-                let (s, ds) = self.tension(e);
-                return state(s, ds, eps_min, e);
-            }
-            return state(self.e * e, self.e, eps_min, et_max);
-        }
-        let secant = self.tension(et_max).0 / et_max;
-        state(secant * e, secant, eps_min, et_max)
+/// The trial state of a concrete law at strain `eps` from the committed state `c`, with the
+/// unloading/reloading rules of the module documentation: `compression(c)` is the compression
+/// envelope (p, dp/dc) for c = −ε ≥ 0 (p ≥ 0 a stress magnitude), `e0` the modulus of unloading
+/// and reloading from it (so ε_pl = ε_min − σ(ε_min)/E₀; E₀ ≥ the envelope's secant keeps
+/// ε_pl ≤ 0), `tension` the tension side. Internal variables v[0] = ε_min, v[1] = largest tensile
+/// strain from ε_pl; v[2] is carried over.
+pub(super) fn hysteresis(
+    c: &UniState,
+    eps: f64,
+    compression: impl Fn(f64) -> (f64, f64),
+    e0: f64,
+    tension: &ConcreteTension,
+) -> UniState {
+    let (eps_min, et_max) = (c.v[0], c.v[1]);
+    let sig_min = -compression(-eps_min).0;
+    let eps_pl = eps_min - sig_min / e0;
+    let state = |sig: f64, tan: f64, v0: f64, v1: f64| UniState {
+        eps,
+        sig,
+        tan,
+        v: [v0, v1, c.v[2]],
+    };
+    if eps <= eps_min {
+        let (p, dp) = compression(-eps);
+        return state(-p, dp, eps, et_max);
     }
-
-    pub(super) fn status(&self, s: &UniState) -> Status {
-        if -s.v[0] > self.eps_cu1 {
-            Status::Crushed
-        } else if s.v[1] > self.cracking_strain() {
-            Status::Cracked
-        } else {
-            Status::Elastic
+    if eps <= eps_pl {
+        return state(e0 * (eps - eps_pl), e0, eps_min, et_max);
+    }
+    let e = eps - eps_pl;
+    if e >= et_max || et_max <= tension.cracking_strain() {
+        if e >= et_max {
+            let (s, ds) = tension.envelope(e);
+            return state(s, ds, eps_min, e);
         }
+        return state(tension.e * e, tension.e, eps_min, et_max);
+    }
+    let secant = tension.envelope(et_max).0 / et_max;
+    state(secant * e, secant, eps_min, et_max)
+}
+
+/// Status of a concrete history: crushed once the most compressive strain passes `eps_cu`
+/// (a magnitude), cracked once the tensile strain from ε_pl passes `cracking_strain`.
+pub(super) fn concrete_status(s: &UniState, eps_cu: f64, cracking_strain: f64) -> Status {
+    if -s.v[0] > eps_cu {
+        Status::Crushed
+    } else if s.v[1] > cracking_strain {
+        Status::Cracked
+    } else {
+        Status::Elastic
     }
 }
 
@@ -195,12 +235,16 @@ mod tests {
         assert!((c.eps_c1 - 2.1619e-3).abs() < 1e-6, "{}", c.eps_c1);
         assert!((c.fct - 2.896).abs() < 1e-3, "{}", c.fct);
         assert_eq!(c.eps_cu1, 3.5e-3);
-        let s = c.trial(&UniState::default(), -c.eps_c1);
+        let s = c.trial(&UniState::default(), -c.eps_c1, &Increment::STATIC);
         assert!((s.sig + 38.0).abs() < 1e-9 && s.tan.abs() < 1e-6, "{} {}", s.sig, s.tan);
         // cracking at f_ct, zero beyond 10 ε_cr
-        let t = c.trial(&UniState::default(), c.fct / c.e);
+        let t = c.trial(&UniState::default(), c.fct / c.e, &Increment::STATIC);
         assert!((t.sig - c.fct).abs() < 1e-12);
-        assert_eq!(c.trial(&UniState::default(), 11.0 * c.fct / c.e).sig, 0.0);
+        assert_eq!(
+            c.trial(&UniState::default(), 11.0 * c.fct / c.e, &Increment::STATIC)
+                .sig,
+            0.0
+        );
     }
 
     #[test]
@@ -260,12 +304,14 @@ mod tests {
     #[test]
     fn unloading_rule() {
         let c = ConcreteEc2::from_fcm(35.0);
-        let s = c.trial(&UniState::default(), -0.003);
+        let s = c.trial(&UniState::default(), -0.003, &Increment::STATIC);
         let eps_pl = -0.003 - s.sig / c.e0();
-        let z = c.trial(&s, eps_pl);
+        let z = c.trial(&s, eps_pl, &Increment::STATIC);
         assert!(z.sig.abs() < 1e-12, "{}", z.sig);
         assert!(eps_pl < 0.0);
-        assert!(c.status(&s) == Status::Elastic && c.status(&c.trial(&s, -0.004)) == Status::Crushed);
+        assert!(
+            c.status(&s) == Status::Elastic && c.status(&c.trial(&s, -0.004, &Increment::STATIC)) == Status::Crushed
+        );
     }
 
     /// With ε_cu1 = ε_c1 the stress holds f_cm beyond the peak (no sudden drop to the residual).
@@ -275,7 +321,7 @@ mod tests {
             eps_cu1: ConcreteEc2::from_fcm(30.0).eps_c1,
             ..ConcreteEc2::from_fcm(30.0)
         };
-        let s = c.trial(&UniState::default(), -2.0 * c.eps_c1);
+        let s = c.trial(&UniState::default(), -2.0 * c.eps_c1, &Increment::STATIC);
         assert!((s.sig + c.fcm).abs() < 1e-9 * c.fcm, "{}", s.sig);
     }
 }

@@ -6,16 +6,40 @@
 //! *committed* state, so trial evaluations never accumulate; committing is copying the trial
 //! state, reverting is dropping it. The returned tangent is the consistent dσ/dε of the
 //! algorithm. Tension positive throughout.
+//!
+//! Every trial also receives the [`Increment`] it belongs to (its time step Δt), so that
+//! rate-dependent laws (creep) can share the contract; the rate-independent laws ignore it.
 
 mod backbone;
 mod bilinear;
 mod concrete;
+mod ec2_table;
+mod popovics;
 mod tension_plastic;
 
 pub use backbone::{Backbone, BackbonePlasticity};
 pub use bilinear::Bilinear;
 pub use concrete::{ConcreteEc2, TensionBranch};
+pub use ec2_table::{ec2_k, ec2_table_3_1, Ec2Properties};
+pub use popovics::{Popovics, PopovicsSpec};
 pub use tension_plastic::TensionPlastic;
+
+/// The step a trial state belongs to.
+///
+/// Rate-independent laws (all laws today) ignore it; a rate-dependent law (creep, relaxation)
+/// integrates its history over Δt = `dt` from the committed state. Use [`Increment::STATIC`]
+/// (or `Default`) for a step without time.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Increment {
+    /// Time step Δt [days] from the committed state to the trial state (≥ 0); 0 for a
+    /// rate-independent (static) step.
+    pub dt: f64,
+}
+
+impl Increment {
+    /// A step without time (Δt = 0): what every rate-independent analysis passes.
+    pub const STATIC: Self = Self { dt: 0.0 };
+}
 
 /// History and response of one law at one point.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -59,6 +83,8 @@ pub enum UniaxialLaw {
     Backbone(BackbonePlasticity),
     /// EN 1992-1-1 §3.1.5 concrete with tension softening.
     Concrete(ConcreteEc2),
+    /// Popovics (1973) concrete with the unloading and tension rules of the EC2 law.
+    Popovics(Popovics),
     /// Linear in compression, elastic–perfectly plastic in tension (uplift of studs).
     TensionPlastic(TensionPlastic),
 }
@@ -71,17 +97,18 @@ impl UniaxialLaw {
             Self::Bilinear(_) => "bilinear (elastic–plastic) steel",
             Self::Backbone(_) => "backbone (trilinear or multilinear)",
             Self::Concrete(_) => "EC2 concrete",
+            Self::Popovics(_) => "Popovics (1973) concrete",
             Self::TensionPlastic(_) => "tension-plastic",
         }
     }
 
     /// The virgin state (zero strain) with its initial tangent.
     pub fn initial_state(&self) -> UniState {
-        self.trial(&UniState::default(), 0.0)
+        self.trial(&UniState::default(), 0.0, &Increment::STATIC)
     }
 
-    /// Trial state at strain `eps` from the committed state `c`.
-    pub fn trial(&self, c: &UniState, eps: f64) -> UniState {
+    /// Trial state at strain `eps` from the committed state `c`, over the step `inc`.
+    pub fn trial(&self, c: &UniState, eps: f64, inc: &Increment) -> UniState {
         match self {
             Self::Elastic { e } => UniState {
                 eps,
@@ -89,10 +116,11 @@ impl UniaxialLaw {
                 tan: *e,
                 v: c.v,
             },
-            Self::Bilinear(l) => l.trial(c, eps),
-            Self::Backbone(l) => l.trial(c, eps),
-            Self::Concrete(l) => l.trial(c, eps),
-            Self::TensionPlastic(l) => l.trial(c, eps),
+            Self::Bilinear(l) => l.trial(c, eps, inc),
+            Self::Backbone(l) => l.trial(c, eps, inc),
+            Self::Concrete(l) => l.trial(c, eps, inc),
+            Self::Popovics(l) => l.trial(c, eps, inc),
+            Self::TensionPlastic(l) => l.trial(c, eps, inc),
         }
     }
 
@@ -103,7 +131,36 @@ impl UniaxialLaw {
             Self::Bilinear(l) => l.e,
             Self::Backbone(l) => l.initial_stiffness(),
             Self::Concrete(l) => l.e,
+            Self::Popovics(l) => l.ec,
             Self::TensionPlastic(l) => l.k,
+        }
+    }
+
+    /// Whether the law is a concrete (it has a [`UniaxialLaw::compressive_strength`]): its fibres
+    /// are reported as concrete.
+    pub fn is_concrete(&self) -> bool {
+        self.compressive_strength().is_some()
+    }
+
+    /// The compressive strength of a concrete law, as a magnitude [MPa] (f_cm of the EC2 law, f_c of
+    /// the Popovics law), or
+    /// `None` for the other laws.
+    pub fn compressive_strength(&self) -> Option<f64> {
+        match self {
+            Self::Concrete(l) => Some(l.fcm),
+            Self::Popovics(l) => Some(l.fc),
+            Self::Elastic { .. } | Self::Bilinear(_) | Self::Backbone(_) | Self::TensionPlastic(_) => None,
+        }
+    }
+
+    /// The secant modulus of a concrete law [MPa] in the sense of E_cm of EN 1992-1-1 §3.1.3(2)
+    /// (from σ = 0 to 0.4 f_c; what EN 1994-1-1 §6.6.3.1 takes for the stud resistance): the
+    /// E_cm parameter of the EC2 law, the secant of the Popovics curve; `None` for the other laws.
+    pub fn secant_modulus(&self) -> Option<f64> {
+        match self {
+            Self::Concrete(l) => Some(l.e),
+            Self::Popovics(l) => Some(l.secant_modulus()),
+            Self::Elastic { .. } | Self::Bilinear(_) | Self::Backbone(_) | Self::TensionPlastic(_) => None,
         }
     }
 
@@ -119,6 +176,7 @@ impl UniaxialLaw {
                 }
             }
             Self::Concrete(l) => l.status(s),
+            Self::Popovics(l) => l.status(s),
         }
     }
 }
@@ -128,16 +186,17 @@ pub(crate) mod testing {
     //! Shared checks for the laws: tangent by central differences along a strain path, and
     //! commit/revert semantics.
 
-    use super::{UniState, UniaxialLaw};
+    use super::{Increment, UniState, UniaxialLaw};
 
     /// Follows `path` (committing at every point) and, at every point, checks the tangent against
     /// central differences of the trial stress from the same committed state.
     pub fn check_path(law: &UniaxialLaw, path: &[f64], h: f64, tol: f64) {
         let mut c = law.initial_state();
         for &eps in path {
-            let t = law.trial(&c, eps);
-            let sp = law.trial(&c, eps + h).sig;
-            let sm = law.trial(&c, eps - h).sig;
+            let inc = &Increment::STATIC;
+            let t = law.trial(&c, eps, inc);
+            let sp = law.trial(&c, eps + h, inc).sig;
+            let sm = law.trial(&c, eps - h, inc).sig;
             let fd = (sp - sm) / (2.0 * h);
             let scale = law.initial_modulus().abs().max(1e-12);
             assert!(
@@ -147,7 +206,7 @@ pub(crate) mod testing {
                 t.sig
             );
             // trial from the same committed state is repeatable bit for bit
-            assert_eq!(law.trial(&c, eps), t);
+            assert_eq!(law.trial(&c, eps, inc), t);
             c = t;
         }
     }
@@ -158,10 +217,11 @@ pub(crate) mod testing {
         let mut c = law.initial_state();
         for &eps in path {
             let before: UniState = c;
-            let _ = law.trial(&c, eps * 3.0);
-            let _ = law.trial(&c, -eps);
+            let inc = &Increment::STATIC;
+            let _ = law.trial(&c, eps * 3.0, inc);
+            let _ = law.trial(&c, -eps, inc);
             assert_eq!(before, c);
-            c = law.trial(&c, eps);
+            c = law.trial(&c, eps, inc);
         }
     }
 }

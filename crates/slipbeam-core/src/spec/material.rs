@@ -1,6 +1,14 @@
 //! Uniaxial material laws of fibres (stress [MPa] against strain), and their parameters.
+//!
+//! [`MaterialSpec`] is the one list of the fibre materials: it dispatches the conversion of each
+//! variant's spec into its [`UniaxialLaw`] ([`MaterialSpec::law`]), its validation
+//! ([`MaterialSpec::check`]) and the concrete query of the stud derivation
+//! ([`MaterialSpec::concrete_law`]) to the variant's own spec type. A new law adds its variant,
+//! its tag and its arms here; its spec, checks and conversion live with the law.
 
 use super::tagged::tagged_enum;
+use crate::material::{PopovicsSpec, UniaxialLaw};
+use crate::model::Checker;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -17,6 +25,10 @@ pub enum MaterialSpec {
     SteelTrilinear(SteelTrilinearSpec),
     /// EN 1992-1-1 §3.1.5 concrete; unspecified parameters follow from f_cm (EC2 Table 3.1).
     ConcreteEc2(ConcreteEc2Spec),
+    /// Popovics (1973) concrete: σ = f_c x n/(n − 1 + x^n), x = |ε|/ε_c, n = E_c/(E_c − f_c/ε_c),
+    /// with the unloading and tension rules of `concrete_ec2`; unspecified parameters follow from
+    /// f_c (EC2 Table 3.1 at f_cm = f_c).
+    ConcretePopovics(PopovicsSpec),
     /// Backbone through user points (ε, σ), symmetric; the first point sets the modulus;
     /// isotropic hardening; constant beyond the last point.
     Multilinear(MultilinearSpec),
@@ -27,8 +39,47 @@ tagged_enum!(MaterialSpec {
     "steel_bilinear" => SteelBilinear(SteelBilinearSpec),
     "steel_trilinear" => SteelTrilinear(SteelTrilinearSpec),
     "concrete_ec2" => ConcreteEc2(ConcreteEc2Spec),
+    "concrete_popovics" => ConcretePopovics(PopovicsSpec),
     "multilinear" => Multilinear(MultilinearSpec),
 });
+
+impl MaterialSpec {
+    /// The uniaxial law of the material (of a validated spec: [`MaterialSpec::check`]).
+    pub fn law(&self) -> UniaxialLaw {
+        match self {
+            Self::Elastic(s) => s.law(),
+            Self::SteelBilinear(s) => s.law(),
+            Self::SteelTrilinear(s) => s.law(),
+            Self::ConcreteEc2(s) => s.law(),
+            Self::ConcretePopovics(s) => s.law(),
+            Self::Multilinear(s) => s.law(),
+        }
+    }
+
+    /// Appends the problems of the material's fields at `path` (e.g.
+    /// `layers.concrete.section.material`) to `c`, each naming its field and the expected range.
+    pub(crate) fn check(&self, c: &mut Checker, path: &str) {
+        match self {
+            Self::Elastic(s) => s.check(c, path),
+            Self::SteelBilinear(s) => s.check(c, path),
+            Self::SteelTrilinear(s) => s.check(c, path),
+            Self::ConcreteEc2(s) => s.check(c, path),
+            Self::ConcretePopovics(s) => s.check(c, path),
+            Self::Multilinear(s) => s.check(c, path),
+        }
+    }
+
+    /// The law of a concrete material ([`UniaxialLaw::is_concrete`]), or `None` for the others.
+    /// It is built from the parameters as given, before validation (a concrete law's conversion
+    /// only evaluates formulas), for the stud derivation's f_c and E_cm of the slab.
+    pub fn concrete_law(&self) -> Option<UniaxialLaw> {
+        match self {
+            Self::ConcreteEc2(s) => Some(s.law()),
+            Self::ConcretePopovics(s) => Some(s.law()),
+            Self::Elastic(_) | Self::SteelBilinear(_) | Self::SteelTrilinear(_) | Self::Multilinear(_) => None,
+        }
+    }
+}
 
 /// Elastic material.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
