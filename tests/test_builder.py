@@ -24,6 +24,7 @@ from slipbeam.builder import (
     BuilderTypeError,
     catalogue,
     concrete_ec2,
+    concrete_popovics,
     elastic,
     elastic_plastic,
     elastic_section,
@@ -390,7 +391,8 @@ def _kitchen_sinks() -> list[Beam]:
     )
     b = newmark()
     b.steel(HEB(300, material=multilinear([[0.0017, 355.0], [0.1, 400.0]])))
-    b.slab(fibres([fibre(-25.0, 4e4, elastic(30e3)), fibre(25.0, 4e4, elastic(30e3))]), h=50.0)
+    popovics = concrete_popovics(30, Ec=30e3, eps_c=0.0022, eps_cu=0.0035)
+    b.slab(fibres([fibre(-25.0, 4e4, popovics), fibre(25.0, 4e4, elastic(30e3))]), h=50.0)
     b.connect(shear=ollgaard(100e3, beta=0.709, alpha=0.4, s0=0.03), uplift=linear(1e6))
     b.arc_length(
         initial_load_factor=0.05,

@@ -112,6 +112,16 @@ pub enum SolveError {
         /// Where / why.
         detail: String,
     },
+    /// An element failed in its state determination (its internal bubble DOFs).
+    #[error("step {step}: element {element} failed: {error}")]
+    ElementFailed {
+        /// 1-based step number.
+        step: usize,
+        /// 1-based element number.
+        element: usize,
+        /// What failed.
+        error: crate::element::ElementError,
+    },
     /// The arc-length constraint has no real root (the arc does not cut the equilibrium path).
     #[error("step {step}: the arc-length equation has no real root at iteration {iteration}")]
     NoArcRoot {

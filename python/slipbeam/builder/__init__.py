@@ -46,7 +46,14 @@ from slipbeam.builder.connection import (
     stud_rows,
     tension_plastic,
 )
-from slipbeam.builder.materials import concrete_ec2, elastic, multilinear, steel_bilinear, steel_trilinear
+from slipbeam.builder.materials import (
+    concrete_ec2,
+    concrete_popovics,
+    elastic,
+    multilinear,
+    steel_bilinear,
+    steel_trilinear,
+)
 from slipbeam.builder.sections import (
     HEA,
     HEB,
@@ -70,6 +77,7 @@ __all__ = [
     "BuilderTypeError",
     "catalogue",
     "concrete_ec2",
+    "concrete_popovics",
     "elastic",
     "elastic_plastic",
     "elastic_section",

@@ -124,6 +124,50 @@ def concrete_ec2(
     return t.add("softening_factor", softening_factor, _num).add("residual", residual, _num).spec
 
 
+def concrete_popovics(
+    fc: float,
+    *,
+    Ec: float | None = None,
+    eps_c: float | None = None,
+    eps_cu: float | None = None,
+    fct: float | None = None,
+    tension: Literal["softening", "none"] | None = None,
+    softening_factor: float | None = None,
+) -> Spec:
+    """Popovics (1973) concrete ``{type = "concrete_popovics"}``:
+    σ = f_c (ε/ε_c) n / (n − 1 + (ε/ε_c)ⁿ), n = E_c / (E_c − f_c/ε_c), in compression; the
+    unloading rules and the tension branch of ``concrete_ec2``.
+
+    Parameters left out follow from ``fc`` in the core (EN 1992-1-1 Table 3.1 at f_cm = f_c).
+
+    Parameters
+    ----------
+    fc : float
+        Peak compressive strength [MPa] (positive).
+    Ec : float, optional
+        Initial tangent modulus [MPa]; default 1.05 E_cm; must exceed fc / eps_c.
+    eps_c : float, optional
+        Strain at the peak stress (magnitude) [-]; default ε_c1.
+    eps_cu : float, optional
+        Strain magnitude beyond which a fibre is reported as crushed [-]; default ε_cu1.
+    fct : float, optional
+        Tensile strength [MPa]; default f_ctm.
+    tension : {"softening", "none"}, optional
+        Tension branch; model-file default ``"softening"``.
+    softening_factor : float, optional
+        Tension softening to ``softening_factor`` × the cracking strain; default 10.
+
+    Examples
+    --------
+    >>> concrete_popovics(40, Ec=30000)
+    {'type': 'concrete_popovics', 'fc': 40.0, 'Ec': 30000.0}
+    """
+    t = _Table("concrete_popovics", call=True, kind="concrete_popovics").need("fc", fc, _num)
+    t.add("Ec", Ec, _num).add("eps_c", eps_c, _num).add("eps_cu", eps_cu, _num)
+    t.add("fct", fct, _num).add("tension", tension, _str)
+    return t.add("softening_factor", softening_factor, _num).spec
+
+
 def multilinear(points: Sequence[Sequence[float]]) -> Spec:
     """Multilinear law ``{type = "multilinear", points}``: a fibre material or a shear law.
 

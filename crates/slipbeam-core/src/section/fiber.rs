@@ -78,14 +78,6 @@ impl FiberSection {
             .unwrap_or(Status::Elastic)
     }
 
-    /// Elastic properties Σ E A, Σ E y A, Σ E y² A at the virgin state.
-    pub fn initial_rigidities(&self) -> [f64; 3] {
-        self.fibers.iter().fold([0.0; 3], |acc, f| {
-            let ea = self.laws[f.law].initial_modulus() * f.area;
-            [acc[0] + ea, acc[1] + ea * f.y, acc[2] + ea * f.y * f.y]
-        })
-    }
-
     pub(super) fn set_trial(&mut self, e: Vec2, imposed: &Imposed, inc: &Increment) {
         let (eps, kappa) = (e[0] - imposed.eps, e[1] - imposed.kappa);
         for ((t, c), f) in self.trial.iter_mut().zip(&self.committed).zip(self.fibers.iter()) {

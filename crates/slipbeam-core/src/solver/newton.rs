@@ -154,10 +154,12 @@ pub fn solve_increment(
     let mut previous_norm = f64::INFINITY;
     let mut it = 0;
     loop {
-        st.assemble(u, &mut ws.f_int, true).map_err(|e| SolveError::Singular {
-            step,
-            detail: format!("element {} failed: {}", e.element + 1, e.error),
-        })?;
+        st.assemble(u, &mut ws.f_int, true)
+            .map_err(|e| SolveError::ElementFailed {
+                step,
+                element: e.element + 1,
+                error: e.error,
+            })?;
         let (norm, reference) = residual(st, ws, f_ref, *lambda);
         if !norm.is_finite() {
             return Err(SolveError::NonFinite {
