@@ -261,7 +261,7 @@ STOPPED = {
     ),
     "singular_bubble": (
         lambda: singular_spec("default"),
-        ["the tangent stiffness is singular", "element 4", "after halving the increment down to"],
+        ["element 4 failed", "bubble", "after halving the increment down to"],
     ),
     "cuts_exhausted": (
         cuts_spec,

@@ -116,7 +116,13 @@ def test_while_writing(tmp_path, previous, sig):
 
 def test_sigkill_while_writing_then_the_next_run_cleans_up(tmp_path, previous):
     p = start(tmp_path, ROOT / "examples" / "pi4.toml", "--force")
-    wait_for(p, lambda: temporary_folders(tmp_path) != [], "writing started")
+    # writing has started once the temporary folder holds its marker (killed between the folder's
+    # creation and the marker, the folder is empty and the next run removes it: outdir._recover)
+    wait_for(
+        p,
+        lambda: any((tmp_path / n / outdir.MARKER).exists() for n in temporary_folders(tmp_path)),
+        "writing started",
+    )
     p.kill()
     p.communicate(timeout=60)
     assert p.returncode == -signal.SIGKILL

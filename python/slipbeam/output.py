@@ -99,18 +99,7 @@ def _write_csv(r: Results, folder: Path) -> None:
         "points": ["step", "load_factor", "element", "x", *POINT_FIELDS],
         "reactions": ["step", "load_factor", "x", "layer", "dof", "value"],
         "steps": ["step", "load_factor", "iterations", "cuts", "uzawa", "max_penetration", "residual"],
-        "connectors": [
-            "step",
-            "load_factor",
-            "x",
-            "slip",
-            "gap",
-            "shear",
-            "normal",
-            "element",
-            "shear_status",
-            "uplift_status",
-        ],
+        "connectors": ["step", "load_factor", *CONNECTOR_FIELDS, "shear_status", "uplift_status"],
     }
     has_contact = r.n_steps > 0 and len(r.contact_values("x", 0)) > 0
     if has_contact:

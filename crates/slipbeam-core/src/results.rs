@@ -12,8 +12,8 @@ use crate::element::shape::{TA, TB, UA, UB, VA, VB};
 use crate::element::{ConnectorOutput, ElementGeometry, PointState, Transform, Vec12};
 use crate::error::SolveError;
 use crate::material::Status;
-use crate::model::dofs::{describe, PER_NODE};
-use crate::model::{Derived, Model};
+use crate::model::dofs::PER_NODE;
+use crate::model::studs::Derived;
 use crate::section::Section;
 use crate::solver::{StepReport, Structure};
 use crate::spec::{DofName, LayerName};
@@ -284,7 +284,8 @@ impl StepResult {
     }
 }
 
-fn layout(s: &Section) -> Vec<FiberInfo> {
+/// The fibre layout of a section prototype (empty for an elastic section).
+pub fn fiber_layout(s: &Section) -> Vec<FiberInfo> {
     match s {
         Section::Elastic(_) => Vec::new(),
         Section::Fiber(f) => f
@@ -436,41 +437,6 @@ pub struct Results {
 }
 
 impl Results {
-    /// Empty results for `model`.
-    pub fn new(model: &Model) -> Self {
-        let restraints = model
-            .restrained
-            .iter()
-            .map(|&d| {
-                let (node, layer, dof) = describe(d);
-                Restraint {
-                    node,
-                    x: model.mesh.nodes[node],
-                    layer,
-                    dof,
-                }
-            })
-            .collect();
-        Self {
-            title: model.title.clone(),
-            node_x: model.mesh.nodes.clone(),
-            elements: model.mesh.elements.clone(),
-            restraints,
-            steps: Vec::new(),
-            stopped: None,
-            ended: String::new(),
-            fibers_a: layout(&model.section_a),
-            fibers_b: layout(&model.section_b),
-            points_per_element: model.quadrature.len(),
-            notes: model.notes.clone(),
-            geometry: model.element_geometry(),
-            transform: model.transform,
-            h: [model.h_a, model.h_b],
-            connector_strength: model.connector_strength,
-            derived: model.derived.clone(),
-        }
-    }
-
     /// First occurrences along the path: steel yielding, concrete cracking and crushing,
     /// reinforcement yielding, connectors yielding in shear or in uplift; with the step, the load
     /// factor and the position.

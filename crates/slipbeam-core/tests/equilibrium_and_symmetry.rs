@@ -9,7 +9,7 @@ mod common;
 use common::*;
 use slipbeam_core::element::Transform;
 use slipbeam_core::model::Model;
-use slipbeam_core::solver::Structure;
+use slipbeam_core::solver::internals::Structure;
 use slipbeam_core::spec::{DofName, LayerName, ModelSpec};
 use std::collections::HashMap;
 

@@ -172,7 +172,7 @@ fn failed_increments_are_cut_and_the_analysis_continues() {
 #[test]
 fn revert_restores_the_committed_state_exactly() {
     use slipbeam_core::element::Transform;
-    use slipbeam_core::solver::Structure;
+    use slipbeam_core::solver::internals::Structure;
     let steel = r#"{ type = "catalogue", name = "IPE400", material = { type = "steel_bilinear", E = 210000.0, fy = 240.0, Eh = 1050.0 } }"#;
     let slab = r#"section = { type = "rectangle", width = 800.0, depth = 100.0, material = { type = "concrete_ec2", fcm = 38.0 } }"#;
     let conn =

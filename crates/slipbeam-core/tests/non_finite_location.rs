@@ -5,7 +5,7 @@
 mod common;
 
 use slipbeam_core::element::Transform;
-use slipbeam_core::solver::Structure;
+use slipbeam_core::solver::internals::Structure;
 use slipbeam_core::spec::ModelSpec;
 use slipbeam_core::Model;
 

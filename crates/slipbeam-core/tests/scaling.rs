@@ -7,7 +7,7 @@ mod common;
 use common::{newmark_toml, Load};
 use slipbeam_core::element::Transform;
 use slipbeam_core::model::limits::MAX_ELEMENTS_PER_SPAN;
-use slipbeam_core::solver::Structure;
+use slipbeam_core::solver::internals::Structure;
 use slipbeam_core::spec::ModelSpec;
 use slipbeam_core::Model;
 

@@ -8,7 +8,7 @@
 //! The strengths are those of the resolved spec ([`super::studs::resolve`]); validation has
 //! rejected missing ones before a layout is built.
 
-use super::validate::tol;
+use super::checker::tol;
 use crate::connector::{CircularInteraction, Connector};
 use crate::material::{Backbone, BackbonePlasticity, Bilinear, TensionPlastic, UniaxialLaw};
 use crate::spec::{ConnectionSpec, ConnectorModel, Placement, ShearLawSpec, StudsSpec, UpliftLawSpec};

@@ -6,7 +6,7 @@
 //!   to their lengths (at least one each; largest-remainder rounding), uniform within a piece;
 //! * `element_length = h`: each piece gets ceil(length / h) equal elements.
 
-use super::validate::tol;
+use super::checker::tol;
 use crate::spec::{LoadSpec, MeshSpec, ModelSpec, PointLoadSpec, UniformLoadSpec};
 
 /// Default number of elements per span.

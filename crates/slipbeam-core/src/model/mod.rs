@@ -1,5 +1,6 @@
 //! A validated, meshed model ready to solve, built from a [`ModelSpec`].
 
+mod checker;
 pub mod connection;
 pub mod dofs;
 pub mod limits;
@@ -21,12 +22,12 @@ use crate::spec::{
     AnalysisSpec, AxialInterpolation, ContactMethod, ContactPoints, Kinematics, MaterialSpec, ModelSpec, SectionSpec,
     ShearLawSpec, UpliftLawSpec,
 };
-pub use mesh::Mesh;
-pub use studs::Derived;
 /// Positions closer than this are the same point on a beam of the given length [mm]: the
 /// tolerance of every check that a position lies on the beam, and of every later lookup.
-pub use validate::tol as position_tolerance;
-pub(crate) use validate::Checker;
+pub use checker::tol as position_tolerance;
+pub(crate) use checker::Checker;
+pub use mesh::Mesh;
+pub use studs::Derived;
 
 /// Everything the solver needs.
 #[derive(Debug, Clone)]
@@ -241,7 +242,7 @@ fn fine_mesh_issue(spec: &ModelSpec) -> Option<crate::error::Issue> {
             "{given} gives {n} elements on beam.spans[{i}] ({span} mm), more than the {max} per span that double \
              precision resolves (the condition number of the stiffness grows as (span / element length)⁴): \
              use at most {max} elements per span, at least {} mm long",
-            validate::short((span / max as f64 * 1e4).round() / 1e4)
+            checker::short((span / max as f64 * 1e4).round() / 1e4)
         ),
     ))
 }

@@ -1,7 +1,7 @@
 //! Validation of the analysis settings.
 
+use super::checker::{short, Checker};
 use super::limits::MAX_STEPS;
-use super::validate::{short, Checker};
 use crate::spec::{AnalysisSpec, NewtonSpec};
 
 /// Checks `analysis` on a beam of `length` (NaN when the beam itself is invalid).

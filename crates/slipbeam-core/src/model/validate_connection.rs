@@ -1,7 +1,7 @@
 //! Validation of the connection: laws and stud layout.
 
+use super::checker::Checker;
 use super::limits::MAX_STUDS;
-use super::validate::Checker;
 use crate::spec::{ConnectionSpec, ConnectorModel, Placement, ShearLawSpec, UpliftLawSpec};
 
 /// Checks `connection` on a beam of `length` (NaN when the beam itself is invalid).

@@ -1,7 +1,7 @@
 //! Validation of layer sections and fibre materials.
 
+use super::checker::Checker;
 use super::limits::MIN_LENGTH;
-use super::validate::Checker;
 use crate::section::builders::catalogue;
 use crate::spec::{
     ConcreteEc2Spec, ElasticMaterialSpec, LayerSpec, MaterialSpec, MultilinearSpec, SectionSpec, SteelBilinearSpec,

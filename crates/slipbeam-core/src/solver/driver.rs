@@ -23,8 +23,9 @@ use super::control::{At, Ended, PathControl};
 use super::newton::{NewtonSettings, Start, StepReport, Workspace};
 use super::uzawa;
 use crate::error::SolveError;
+use crate::model::dofs::describe;
 use crate::model::Model;
-use crate::results::{Results, StepResult};
+use crate::results::{fiber_layout, Restraint, Results, StepResult};
 
 /// Where a running analysis is, handed to the observer of [`analyse_observed`] after every
 /// stored increment, and after every failed attempt at one (before it is cut), so that a
@@ -180,7 +181,7 @@ pub fn analyse_observed(model: &Model, observer: &mut dyn FnMut(&Progress) -> Fl
 /// Runs `stages` one after the other on `model` (whose own analysis and constant loads are not
 /// used: see [`Stage::of_model`] for those).
 pub fn analyse_stages(model: &Model, mut stages: Vec<Stage>, observer: &mut dyn FnMut(&Progress) -> Flow) -> Results {
-    let mut results = Results::new(model);
+    let mut results = empty_results(model);
     let mut st = match Structure::new(model, model.transform) {
         Ok(st) => st,
         Err(e) => {
@@ -219,6 +220,41 @@ pub fn analyse_stages(model: &Model, mut stages: Vec<Stage>, observer: &mut dyn 
         Err(e) => results.fail(e),
     }
     results
+}
+
+/// The results of `model` before its first step: what they carry of the model.
+fn empty_results(model: &Model) -> Results {
+    let restraints = model
+        .restrained
+        .iter()
+        .map(|&d| {
+            let (node, layer, dof) = describe(d);
+            Restraint {
+                node,
+                x: model.mesh.nodes[node],
+                layer,
+                dof,
+            }
+        })
+        .collect();
+    Results {
+        title: model.title.clone(),
+        node_x: model.mesh.nodes.clone(),
+        elements: model.mesh.elements.clone(),
+        restraints,
+        steps: Vec::new(),
+        stopped: None,
+        ended: String::new(),
+        fibers_a: fiber_layout(&model.section_a),
+        fibers_b: fiber_layout(&model.section_b),
+        points_per_element: model.quadrature.len(),
+        notes: model.notes.clone(),
+        geometry: model.element_geometry(),
+        transform: model.transform,
+        h: [model.h_a, model.h_b],
+        connector_strength: model.connector_strength,
+        derived: model.derived.clone(),
+    }
 }
 
 /// State of a running analysis.
@@ -386,7 +422,7 @@ impl Run {
         if let Some(l) = lambda {
             self.lambda = l;
         }
-        let start = Start { u: u0, lambda: lambda0 };
+        let start = Start { u: u0 };
         uzawa::solve(
             st,
             &mut self.ws,

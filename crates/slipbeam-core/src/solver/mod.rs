@@ -1,14 +1,28 @@
 //! Assembly, the global linear system, Newton–Raphson, the path controls and the driver that
 //! runs an analysis as a list of stages.
 
-pub mod assembly;
+//!
+//! The public API is what runs an analysis and what a stage is made of (`analyse*`, `Stage`,
+//! `control`, `NewtonSettings`, `Progress`, `Flow`, `StepReport`); assembly, the linear system,
+//! Newton, the Uzawa loop and the diagnostics are crate-private. [`internals`] re-exports the
+//! assembled structure for the integration tests only (not part of the API).
+
+mod assembly;
 pub mod control;
 mod diagnostics;
 mod driver;
-pub mod linear_system;
-pub mod newton;
+mod linear_system;
+mod newton;
 mod uzawa;
 
-pub use assembly::Structure;
+pub(crate) use assembly::Structure;
 pub use driver::{analyse, analyse_observed, analyse_stages, Flow, Progress, Stage, StageKind};
 pub use newton::{NewtonSettings, StepReport};
+
+/// For the integration tests: the assembled structure (elements, contact, DOF maps). Not part of
+/// the public API; it may change without notice.
+#[doc(hidden)]
+pub mod internals {
+    pub use super::assembly::{ElementFailure, Structure};
+    pub use super::linear_system::LinearError;
+}

@@ -128,8 +128,6 @@ impl Workspace {
 pub struct Start<'a> {
     /// Displacements (global DOFs).
     pub u: &'a [f64],
-    /// Load factor.
-    pub lambda: f64,
 }
 
 /// Solves one increment in place: `u`, `lambda` enter as the start of the iteration (for load

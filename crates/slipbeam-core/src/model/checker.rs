@@ -1,0 +1,154 @@
+//! The collector of field problems ([`Checker`]: every issue with its path and the range checks
+//! shared by all fields), the number format of messages ([`short`]) and the position tolerance
+//! ([`tol`]), used by the field checks of `validate*.rs`, the material specs and the mesh.
+
+use super::limits::MAX_LENGTH;
+use crate::error::Issue;
+
+/// Collects issues with their paths (also used by the material specs: [`crate::spec::MaterialSpec::check`]).
+#[derive(Default)]
+pub(crate) struct Checker {
+    pub issues: Vec<Issue>,
+}
+
+impl Checker {
+    pub(crate) fn push(&mut self, path: impl Into<String>, message: impl Into<String>) {
+        self.issues.push(Issue::new(path, message));
+    }
+
+    pub(crate) fn positive(&mut self, path: &str, v: f64, unit: &str) {
+        if !(v.is_finite() && v > 0.0) {
+            self.push(path, format!("must be a finite number > 0 {unit}, got {}", short(v)));
+        }
+    }
+
+    pub(crate) fn non_negative(&mut self, path: &str, v: f64, unit: &str) {
+        if !(v.is_finite() && v >= 0.0) {
+            self.push(path, format!("must be a finite number ≥ 0 {unit}, got {}", short(v)));
+        }
+    }
+
+    /// A length [mm] that must lie in [min, [`MAX_LENGTH`]]; only finite values are checked here
+    /// (non-finite and non-positive ones are reported by [`Checker::positive`] and
+    /// [`Checker::non_negative`]), so a value gets one message.
+    pub(crate) fn length(&mut self, path: &str, v: f64, min: f64) {
+        if v.is_finite() && v > 0.0 && !(min..=MAX_LENGTH).contains(&v) {
+            self.push(
+                path,
+                format!(
+                    "must be a length between {min} and {MAX_LENGTH:e} mm (10 km; lengths are in mm), got {}",
+                    short(v)
+                ),
+            );
+        }
+    }
+
+    /// A coordinate [mm] within ±[`MAX_LENGTH`] (finite values; others are reported by
+    /// [`Checker::finite`]).
+    pub(crate) fn coordinate(&mut self, path: &str, v: f64) {
+        if v.is_finite() && v.abs() > MAX_LENGTH {
+            self.push(
+                path,
+                format!(
+                    "must lie within ±{MAX_LENGTH:e} mm (10 km; lengths are in mm), got {}",
+                    short(v)
+                ),
+            );
+        }
+    }
+
+    pub(crate) fn finite(&mut self, path: &str, v: f64) {
+        if !v.is_finite() {
+            self.push(path, format!("must be a finite number, got {}", short(v)));
+        }
+    }
+
+    pub(crate) fn count(&mut self, path: &str, n: usize, min: usize, max: usize) {
+        if n < min || n > max {
+            self.push(path, format!("must be between {min} and {max}, got {n}"));
+        }
+    }
+
+    /// A post-yield slope: 0 ≤ v < e.
+    pub(crate) fn slope_below(&mut self, path: &str, v: f64, e: f64) {
+        if !(v.is_finite() && v >= 0.0 && v < e) {
+            self.push(
+                path,
+                format!("must satisfy 0 ≤ slope < the elastic modulus {e}, got {v}"),
+            );
+        }
+    }
+
+    /// Backbone points [x, y]: increasing x > 0, first y > 0, y ≥ 0, later slopes below the first.
+    pub(crate) fn backbone(&mut self, path: &str, pts: &[[f64; 2]]) {
+        if pts.is_empty() {
+            self.push(path, "must list at least one point [strain, stress]");
+            return;
+        }
+        if !(pts[0][0] > 0.0 && pts[0][1] > 0.0) {
+            self.push(
+                format!("{path}[0]"),
+                format!("the first point must have x > 0 and y > 0, got {:?}", pts[0]),
+            );
+            return;
+        }
+        let k0 = pts[0][1] / pts[0][0];
+        if !(k0.is_finite() && k0 < 1e12) {
+            self.push(
+                format!("{path}[0]"),
+                format!(
+                    "the initial slope y/x = {k0:e} is not a stiffness the program can use (below 1e12), got {:?}",
+                    pts[0]
+                ),
+            );
+            return;
+        }
+        for i in 1..pts.len() {
+            let (a, b) = (pts[i - 1], pts[i]);
+            if b[0] <= a[0] || b[0].is_nan() {
+                self.push(
+                    format!("{path}[{i}]"),
+                    format!("x must increase: {} after {}", b[0], a[0]),
+                );
+                return;
+            }
+            if !(b[1] >= 0.0 && b[1].is_finite()) {
+                self.push(format!("{path}[{i}]"), format!("y must be ≥ 0, got {}", b[1]));
+            }
+            let slope = (b[1] - a[1]) / (b[0] - a[0]);
+            if slope >= k0 {
+                self.push(
+                    format!("{path}[{i}]"),
+                    format!("slope {slope:.4} must be below the initial slope {k0:.4}"),
+                );
+            }
+        }
+    }
+
+    pub(crate) fn on_beam(&mut self, path: &str, x: f64, length: f64) {
+        if length.is_nan() {
+            return;
+        }
+        if !x.is_finite() || x < -tol(length) || x > length + tol(length) {
+            self.push(
+                path,
+                format!("must lie on the beam (0 ≤ x ≤ {} mm), got {}", short(length), short(x)),
+            );
+        }
+    }
+}
+
+/// A number for a message: as given within 1e-3 ≤ |v| < 1e7, else in exponent form (1e308 would
+/// print 309 digits, 5e-324 330); NaN and infinities as Rust prints them.
+pub(crate) fn short(v: f64) -> String {
+    if v == 0.0 || (1e-3..1e7).contains(&v.abs()) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}
+
+/// Positions closer than this are the same point [mm].
+pub fn tol(length: f64) -> f64 {
+    1e-9 * length.abs().max(1.0)
+}
