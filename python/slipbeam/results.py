@@ -62,8 +62,7 @@ class Results:
         Why the analysis stopped early, or None if it reached its target.
     spec : dict or None
         The normalised model spec the results come from (set by :meth:`Model.run`; None for
-        results built from the core's output alone). :meth:`control_point`,
-        :meth:`control_point` uses it.
+        results built from the core's output alone). :meth:`control_point` uses it.
     events : list of dict
         First occurrences along the path, in order: ``step``, ``load_factor``, ``kind``
         (``steel_yields``, ``reinforcement_yields``, ``concrete_cracks``, ``concrete_crushes``,
@@ -384,9 +383,11 @@ class Results:
         (``slipbeam_core::element::fields``): linear plus bubble axial displacements, cubic
         Hermite deflections, θ = dv/dx, the slip row of B and the gap measure of the
         kinematics; under co-rotational kinematics the displacements and rotations are global
-        (the local fields carried by the element's current frame) and slip and gap are measured
-        in the frame, as the element measures them. They reproduce the nodal values and the
-        integration-point slip and gap of the element.
+        (the local fields carried by the element's current frame), the slip is measured in the
+        element frame and the gap on the steel section's normal (the rotation-consistent gap
+        the contact enforces; the integration-point ``gap`` is the chord-normal one the
+        connectors see). They reproduce the nodal values and the element's slip and gap at its
+        integration points.
 
         Integration-point fields (``eps_a, kappa_a, eps_b, kappa_b, N_a, M_a, N_b, M_b, D,
         V``) are interpolated **linearly between the integration points of the element**
