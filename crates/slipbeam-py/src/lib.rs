@@ -486,6 +486,30 @@ fn results_dict<'py>(py: Python<'py>, r: &Results) -> PyResult<Bound<'py, PyDict
     Ok(d)
 }
 
+/// EN 1992-1-1 Table 3.1 from the mean compressive strength f_cm [MPa]: f_cm, f_ck, E_cm, f_ctm
+/// [MPa], ε_c1, ε_cu1 [-] (the core's one copy, `material::ec2_table_3_1`).
+#[pyfunction]
+fn ec2_table_3_1(py: Python<'_>, fcm: f64) -> PyResult<Bound<'_, PyDict>> {
+    if !(fcm.is_finite() && fcm > 0.0) {
+        return Err(ModelError::new_err(format!(
+            "fcm must be a finite number > 0 MPa, got {fcm}"
+        )));
+    }
+    let t = slipbeam_core::material::ec2_table_3_1(fcm);
+    let d = PyDict::new(py);
+    for (k, v) in [
+        ("fcm", t.f_cm),
+        ("fck", t.f_ck),
+        ("Ecm", t.e_cm),
+        ("fctm", t.f_ctm),
+        ("eps_c1", t.eps_c1),
+        ("eps_cu1", t.eps_cu1),
+    ] {
+        d.set_item(k, v)?;
+    }
+    Ok(d)
+}
+
 fn stud(r: Result<f64, slipbeam_core::analytical::studs::StudError>) -> PyResult<f64> {
     r.map_err(|e| ModelError::new_err(e.to_string()))
 }
@@ -535,6 +559,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(position_tolerance, m)?)?;
     m.add_function(wrap_pyfunction!(columns, m)?)?;
     m.add_function(wrap_pyfunction!(fields_at, m)?)?;
+    m.add_function(wrap_pyfunction!(ec2_table_3_1, m)?)?;
     m.add_function(wrap_pyfunction!(stud_kim, m)?)?;
     m.add_function(wrap_pyfunction!(stud_ec4, m)?)?;
     m.add_function(wrap_pyfunction!(stud_aashto, m)?)?;

@@ -117,7 +117,7 @@ from typing import Any
 
 import numpy as np
 
-from slipbeam import studs
+from slipbeam import _core, studs
 from slipbeam.model import Model
 from slipbeam.results import Results
 from slipbeam.validation.common import Figure, Section
@@ -656,7 +656,7 @@ def non_softening_spec(
     concrete ductility the tests' maximum loads imply."""
     model = spec(beam, replace(rule, target_mm=target_mm))
     concrete = model["layers"]["concrete"]["section"]["material"]
-    eps_c1 = min(0.7 * concrete["fcm"] ** 0.31, 2.8) * 1e-3
+    eps_c1 = _core.ec2_table_3_1(concrete["fcm"])["eps_c1"]  # the core's EC2 Table 3.1
     concrete["eps_c1"] = eps_c1
     concrete["eps_cu1"] = eps_c1
     model["analysis"]["newton"] = {}
