@@ -156,6 +156,23 @@ def test_polynomial_fields_are_interpolated_exactly(newmark_spec, rule):
     assert np.allclose(r.value_at("M_a", ends), 5e6 - 1.5e3 * ends, rtol=1e-12)
 
 
+@pytest.mark.parametrize(
+    ("element", "xi", "message"),
+    [
+        ([-1], [0.5], "element = -1 is not an element index"),
+        ([1e9], [0.5], "is not an element index"),
+        ([0.5], [0.5], "element = 0.5 is not an element index"),
+        ([float("nan")], [0.5], "element = nan is not an element index"),
+        ([0], [1.5], "xi = 1.5 is outside the element"),
+        ([0], [float("nan")], "xi = nan is outside the element"),
+        ([0, 1], [0.5], "differ in length"),
+    ],
+)
+def test_fields_at_refuses_what_is_not_a_point_of_an_element(newmark, element, xi, message):
+    with pytest.raises(ValueError, match=message):
+        newmark.fields_at(element, xi)
+
+
 def test_value_at_shapes_and_errors(newmark):
     assert isinstance(newmark.value_at("v_a", 1000.0), float)
     grid = np.linspace(0, 5000, 12).reshape(3, 4)

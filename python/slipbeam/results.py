@@ -452,9 +452,26 @@ class Results:
     def fields_at(self, element: np.ndarray, xi: np.ndarray, step: int = -1) -> np.ndarray:
         """The nodal fields (columns :data:`NODE_FIELDS`) at natural coordinates ``xi`` ∈ [0, 1]
         of elements ``element`` (0-based), by the core's element interpolation; shape
-        (len(xi), 8)."""
+        (len(xi), 8).
+
+        Raises
+        ------
+        ValueError
+            If an element is not an index of :attr:`elements` (0 ≤ e < n_elements, whole), or ξ
+            is not a finite number in [0, 1], or the two have different lengths.
+        """
         s = self._step(step)
         e = np.asarray(element, dtype=float).reshape(-1)
+        xs = np.asarray(xi, dtype=float).reshape(-1)
+        n_el = len(self.elements)
+        bad_e = ~np.isfinite(e) | (e < 0) | (e >= n_el) | (e != np.round(e))
+        if bad_e.any():
+            raise ValueError(f"element = {e[bad_e][0]:g} is not an element index (0 to {n_el - 1})")
+        bad_xi = ~np.isfinite(xs) | (xs < 0.0) | (xs > 1.0)
+        if bad_xi.any():
+            raise ValueError(f"xi = {xs[bad_xi][0]:g} is outside the element: give 0 ≤ xi ≤ 1")
+        if len(e) != len(xs):
+            raise ValueError(f"element and xi differ in length ({len(e)} and {len(xs)})")
         return _core.fields_at(
             self._raw["kinematics"],
             float(self._raw["layer_distance"]),
@@ -463,7 +480,7 @@ class Results:
             self._raw["nodes"][s],
             self._raw["bubbles"][s],
             e,
-            np.asarray(xi, dtype=float).reshape(-1),
+            xs,
         )
 
     def _point_field(self, field: str, s: int, e: np.ndarray, xi: np.ndarray) -> np.ndarray:
