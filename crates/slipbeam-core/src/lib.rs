@@ -37,6 +37,7 @@
 //! ```
 
 pub mod analytical;
+pub(crate) mod check;
 pub mod connector;
 pub mod constraint;
 pub mod element;

@@ -8,6 +8,7 @@
 //! Units: mm, rad, N, N·mm, N/mm.
 
 use crate::element::fields::{fields_at, N_FIELDS};
+use crate::element::shape::{DofName, LayerName};
 use crate::element::shape::{TA, TB, UA, UB, VA, VB};
 use crate::element::{ConnectorOutput, ElementGeometry, PointState, Transform, Vec12};
 use crate::error::SolveError;
@@ -16,7 +17,6 @@ use crate::model::dofs::PER_NODE;
 use crate::model::studs::Derived;
 use crate::section::Section;
 use crate::solver::{StepReport, Structure};
-use crate::spec::{DofName, LayerName};
 
 /// Names of the integration-point values: the generalised strains
 /// ([`PointState::strain`]), then the stresses ([`PointState::force`]).

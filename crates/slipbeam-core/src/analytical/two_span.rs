@@ -17,7 +17,7 @@
 
 use super::newmark::{cosh_over_cosh, sinh_over_cosh, CompositeBeam};
 use crate::element::quadrature::Quadrature;
-use crate::spec::QuadratureRule;
+use crate::element::quadrature::QuadratureRule;
 
 /// Sub-intervals of the composite quadrature.
 const PANELS: usize = 200;

@@ -15,8 +15,45 @@
 use crate::element::quadrature::Quadrature;
 use crate::element::shape::{GapRows, ALL};
 use crate::element::{ElementGeometry, InterfaceTerms, Transform};
-use crate::model::ContactSettings;
-use crate::spec::{ContactMethod, ContactPoints};
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+/// Contact settings of a model (`contact` of the model file, with the penalty resolved).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactSettings {
+    /// Enforcement.
+    pub method: ContactMethod,
+    /// Penalty [N/mm²].
+    pub penalty: f64,
+    /// Penetration tolerance [mm].
+    pub tolerance: f64,
+    /// Uzawa updates per increment.
+    pub max_updates: usize,
+    /// Where.
+    pub points: ContactPoints,
+}
+
+/// Enforcement.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum ContactMethod {
+    /// Augmented Lagrangian with Uzawa multiplier updates.
+    #[default]
+    AugmentedLagrangian,
+    /// Pure penalty (penetration = force / p).
+    Penalty,
+}
+
+/// Where contact is enforced.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum ContactPoints {
+    /// At the element ends (weight L/2 each).
+    #[default]
+    Nodes,
+    /// At the integration points (weight w·L).
+    IntegrationPoints,
+}
 
 /// A non-penetration contact point.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -17,6 +17,8 @@ mod two_layer;
 use crate::material::Status;
 use crate::section::Section;
 pub use condense::condense_bubbles;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
 use shape::ALL;
 pub use transform::{Frame, Gap, Transform};
 pub use two_layer::{ConnectorPoint, ElementError, ElementGeometry, PointState, TwoLayerElement};
@@ -25,6 +27,19 @@ pub use two_layer::{ConnectorPoint, ElementError, ElementGeometry, PointState, T
 pub type Vec12 = [f64; shape::NODAL];
 /// Element nodal stiffness (12×12).
 pub type Mat12 = [[f64; shape::NODAL]; shape::NODAL];
+
+/// Axial interpolation of each layer.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum AxialInterpolation {
+    /// Linear u (the paper's displacement-based element, 12 DOFs). Subject to slip locking
+    /// with stiff connections.
+    Linear,
+    /// Quadratic u through one internal bubble DOF per layer, condensed inside the element
+    /// (locking-free; theory.md §1.5).
+    #[default]
+    Quadratic,
+}
 
 /// Terms that a constraint on the interface adds to an element's local force and tangent, over
 /// the 14 local DOFs `q` (with the bubbles, so that they enter the condensation; `ncol` = 12

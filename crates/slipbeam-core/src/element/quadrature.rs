@@ -6,7 +6,19 @@
 //! Nodes are computed by Newton's method on the Legendre polynomials (three-term recurrence),
 //! to machine precision, once per model.
 
-use crate::spec::QuadratureRule;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+/// Quadrature families.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum QuadratureRule {
+    /// Gauss–Legendre (interior points).
+    GaussLegendre,
+    /// Gauss–Lobatto (includes the element ends, where moments peak).
+    #[default]
+    GaussLobatto,
+}
 
 /// Largest number of points supported by either rule.
 pub const MAX_POINTS: usize = 10;
@@ -21,8 +33,25 @@ pub struct Quadrature {
 }
 
 impl Quadrature {
-    /// The rule `rule` with `n` points. `n` must lie in the supported range
-    /// (checked by model validation: 1–10 Legendre, 2–10 Lobatto).
+    /// Checks the `element.integration` field (1–[`MAX_POINTS`] Gauss–Legendre points,
+    /// 2–[`MAX_POINTS`] Gauss–Lobatto) and builds the rule when it is valid; the problem is in `c`.
+    pub(crate) fn checked(c: &mut crate::check::Checker, rule: QuadratureRule, n: usize) -> Option<Self> {
+        let (min, name) = match rule {
+            QuadratureRule::GaussLegendre => (1, "gauss_legendre"),
+            QuadratureRule::GaussLobatto => (2, "gauss_lobatto"),
+        };
+        if n < min || n > MAX_POINTS {
+            c.push(
+                "element.integration.points",
+                format!("must be between {min} and {MAX_POINTS} for {name}, got {n}"),
+            );
+            return None;
+        }
+        Some(Self::new(rule, n))
+    }
+
+    /// The rule `rule` with `n` points. `n` must lie in the supported range (checked by
+    /// [`Quadrature::checked`]: 1–10 Legendre, 2–10 Lobatto).
     pub fn new(rule: QuadratureRule, n: usize) -> Self {
         let (x, w) = match rule {
             QuadratureRule::GaussLegendre => gauss_legendre(n),

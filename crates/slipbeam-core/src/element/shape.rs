@@ -11,6 +11,9 @@
 //! s = u_b − u_a + h_a θ_a + h_b θ_b (slip) and g = v_b − v_a (gap).
 //! Axial fields: u = (1−ξ)uⁱ + ξuʲ [+ 4ξ(1−ξ)ũ]; transverse: cubic Hermite.
 
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
 /// Number of nodal DOFs of the element.
 pub const NODAL: usize = 12;
 /// Nodal plus internal (bubble) DOFs.
@@ -35,6 +38,30 @@ pub const UA: usize = 3;
 pub const VA: usize = 4;
 /// See [`UB`].
 pub const TA: usize = 5;
+
+/// A nodal DOF of one layer.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum DofName {
+    /// Axial displacement [mm].
+    U,
+    /// Transverse displacement (upward) [mm].
+    V,
+    /// Rotation (counter-clockwise) [rad].
+    Theta,
+}
+
+/// One layer.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum LayerName {
+    /// Layer a, bottom.
+    #[serde(alias = "a")]
+    Steel,
+    /// Layer b, top (the slab).
+    #[serde(alias = "b", alias = "slab")]
+    Concrete,
+}
 
 /// B(ξ): rows e = B·q over the 14 element DOFs.
 pub type BMatrix = [[f64; ALL]; STRAINS];

@@ -12,10 +12,10 @@
 use super::condense::{bubble_correction, condense_bubbles};
 use super::quadrature::Quadrature;
 use super::shape::{fill_b, BMatrix, ALL, NODAL, STRAINS};
+use super::AxialInterpolation;
 use super::{ConnectorOutput, ElementOutput, InterfaceTerms, Mat12, Transform, Vec12};
 use crate::connector::Connector;
 use crate::section::Section;
-use crate::spec::AxialInterpolation;
 use std::sync::Arc;
 
 /// Maximum inner iterations of the bubble condensation.

@@ -25,6 +25,29 @@
 //! envelope, its unloading modulus E₀ and its tension parameters.
 
 use super::{ec2_k, ec2_table_3_1, Increment, Status, UniState};
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+/// Concrete in tension after cracking.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum TensionSpec {
+    /// Linear softening to zero at `softening_factor` × the cracking strain.
+    #[default]
+    Softening,
+    /// No tensile stress at all.
+    None,
+}
+
+impl TensionSpec {
+    /// The branch of the law, softening to zero at `factor` × the cracking strain.
+    pub fn branch(self, factor: f64) -> TensionBranch {
+        match self {
+            Self::Softening => TensionBranch::Softening { factor },
+            Self::None => TensionBranch::None,
+        }
+    }
+}
 
 /// Behaviour after cracking.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -19,7 +19,7 @@ mod tension_plastic;
 
 pub use backbone::{Backbone, BackbonePlasticity};
 pub use bilinear::Bilinear;
-pub use concrete::{ConcreteEc2, TensionBranch};
+pub use concrete::{ConcreteEc2, TensionBranch, TensionSpec};
 pub use ec2_table::{ec2_k, ec2_table_3_1, Ec2Properties};
 pub use popovics::{Popovics, PopovicsSpec};
 pub use tension_plastic::TensionPlastic;

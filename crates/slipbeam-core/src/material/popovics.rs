@@ -31,9 +31,8 @@
 //! strain from ε_pl).
 
 use super::concrete::{concrete_status, hysteresis, ConcreteTension};
-use super::{ec2_table_3_1, Increment, Status, TensionBranch, UniState, UniaxialLaw};
-use crate::model::Checker;
-use crate::spec::TensionSpec;
+use super::{ec2_table_3_1, Increment, Status, TensionBranch, TensionSpec, UniState, UniaxialLaw};
+use crate::check::Checker;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -166,12 +165,7 @@ impl PopovicsSpec {
         Popovics {
             fct: self.fct.unwrap_or(t.f_ctm),
             eps_cu: self.eps_cu.unwrap_or(t.eps_cu1.max(eps_c)),
-            tension: match self.tension {
-                TensionSpec::Softening => TensionBranch::Softening {
-                    factor: self.softening_factor,
-                },
-                TensionSpec::None => TensionBranch::None,
-            },
+            tension: self.tension.branch(self.softening_factor),
             ..Popovics::new(self.fc, ec, eps_c)
         }
     }

@@ -5,10 +5,11 @@
 //!   per_row / spacing (forces and stiffnesses, not slips).
 //! * Discrete: one connector per stud row at its position, weighted by the number of studs.
 //!
-//! The strengths are those of the resolved spec ([`super::studs::resolve`]); validation has
-//! rejected missing ones before a layout is built.
+//! The strengths are those of the resolved spec ([`super::studs::resolve`]); [`Layout::build`]
+//! checks the connection (laws, stud layout) and builds the layout only when it is valid.
 
-use super::checker::tol;
+use super::limits::MAX_STUDS;
+use crate::check::{tol, Checker};
 use crate::connector::{CircularInteraction, Connector};
 use crate::material::{Backbone, BackbonePlasticity, Bilinear, TensionPlastic, UniaxialLaw};
 use crate::spec::{ConnectionSpec, ConnectorModel, Placement, ShearLawSpec, StudsSpec, UpliftLawSpec};
@@ -28,6 +29,14 @@ pub enum Layout {
 }
 
 impl Layout {
+    /// Checks the connection on a beam of `length` (NaN when the beam itself is invalid) and,
+    /// when it and the beam are valid, builds its layout; the problems are in `c`.
+    pub(super) fn build(c: &mut Checker, spec: &ConnectionSpec, length: f64, tension_only: bool) -> Option<Self> {
+        let before = c.issues.len();
+        check(c, spec, length);
+        (c.issues.len() == before && length.is_finite()).then(|| Self::new(spec, length, tension_only))
+    }
+
     /// Builds the layout of a validated connection on a beam of length `length`; with
     /// `tension_only` (contact enforced) the uplift laws act only in separation.
     pub fn new(spec: &ConnectionSpec, length: f64, tension_only: bool) -> Self {
@@ -185,5 +194,106 @@ pub fn uplift_law(spec: &UpliftLawSpec, f: f64, tension_only: bool) -> UniaxialL
             vu: s.vu.unwrap_or(f64::NAN) * f,
             kc: if tension_only { 0.0 } else { s.k * f },
         }),
+    }
+}
+
+/// Checks `connection` on a beam of `length` (NaN when the beam itself is invalid).
+fn check(c: &mut Checker, spec: &ConnectionSpec, length: f64) {
+    let unit = if spec.studs.is_some() {
+        "(per stud)"
+    } else {
+        "(per unit length)"
+    };
+    match &spec.shear {
+        ShearLawSpec::Linear(s) => c.non_negative("connection.shear.k", s.k, unit),
+        ShearLawSpec::ElasticPlastic(s) => {
+            c.positive("connection.shear.k", s.k, unit);
+            c.positive("connection.shear.du", s.du.unwrap_or(f64::NAN), unit);
+        }
+        ShearLawSpec::Hardening(s) => {
+            c.positive("connection.shear.k", s.k, unit);
+            c.positive("connection.shear.du", s.du.unwrap_or(f64::NAN), unit);
+            c.slope_below("connection.shear.kh", s.kh, s.k);
+        }
+        ShearLawSpec::Ollgaard(s) => {
+            c.positive("connection.shear.du", s.du.unwrap_or(f64::NAN), unit);
+            c.positive("connection.shear.beta", s.beta, "[1/mm]");
+            if !(s.alpha > 0.0 && s.alpha <= 1.0) {
+                c.push("connection.shear.alpha", format!("must lie in (0, 1], got {}", s.alpha));
+            }
+            c.positive("connection.shear.s0", s.s0, "[mm]");
+        }
+        ShearLawSpec::Multilinear(s) => c.backbone("connection.shear.points", &s.points),
+    }
+    match &spec.uplift {
+        UpliftLawSpec::Linear(s) => c.non_negative("connection.uplift.k", s.k, unit),
+        UpliftLawSpec::TensionPlastic(s) => {
+            c.positive("connection.uplift.k", s.k, unit);
+            c.positive("connection.uplift.vu", s.vu.unwrap_or(f64::NAN), unit);
+        }
+    }
+    if spec.model == ConnectorModel::Coupled {
+        if !matches!(spec.shear, ShearLawSpec::ElasticPlastic(_)) {
+            c.push(
+                "connection.shear",
+                "the coupled model needs type = \"elastic_plastic\" (k, du)",
+            );
+        }
+        if !matches!(spec.uplift, UpliftLawSpec::TensionPlastic(_)) {
+            c.push(
+                "connection.uplift",
+                "the coupled model needs type = \"tension_plastic\" (k, vu)",
+            );
+        }
+    }
+    if let Some(h) = spec.hardening {
+        if spec.model != ConnectorModel::Coupled {
+            c.push("connection.hardening", "only used with model = \"coupled\"");
+        }
+        if !(h.r0 > 0.0 && h.r0 <= 1.0) {
+            c.push("connection.hardening.r0", format!("must lie in (0, 1], got {}", h.r0));
+        }
+        c.non_negative("connection.hardening.hr", h.hr, "(per unit of γ)");
+    }
+    let Some(studs) = &spec.studs else { return };
+    c.count("connection.studs.per_row", studs.per_row, 1, 1000);
+    match (&studs.spacing, &studs.positions) {
+        (Some(_), Some(_)) => c.push("connection.studs", "give either `spacing` or `positions`, not both"),
+        (None, None) => c.push(
+            "connection.studs",
+            "missing `spacing` (uniform rows) or `positions` (a list of x [mm])",
+        ),
+        (Some(e), None) => {
+            c.positive("connection.studs.spacing", *e, "[mm]");
+            if e.is_finite() && *e > 0.0 && length / e > MAX_STUDS as f64 {
+                c.push(
+                    "connection.studs.spacing",
+                    format!("gives more than {MAX_STUDS} stud rows"),
+                );
+            }
+            if let Some(f) = studs.first {
+                c.on_beam("connection.studs.first", f, length);
+            }
+        }
+        (None, Some(p)) => {
+            if studs.placement == Placement::Smeared {
+                c.push(
+                    "connection.studs.positions",
+                    "explicit positions need placement = \"discrete\" (smeared studs use a uniform spacing)",
+                );
+            }
+            if p.is_empty() || p.len() > MAX_STUDS {
+                c.push(
+                    "connection.studs.positions",
+                    format!("must list between 1 and {MAX_STUDS} positions"),
+                );
+            }
+            for (i, &x) in p.iter().enumerate() {
+                c.on_beam(&format!("connection.studs.positions[{i}]"), x, length);
+            }
+        }
+    }
+    if studs.first.is_some() && studs.positions.is_some() {
+        c.push("connection.studs.first", "only used with `spacing`");
     }
 }

@@ -1,7 +1,7 @@
 //! Global DOF numbering: 6 per node, in the element's order (layer b: u, v, θ; layer a: u, v, θ).
 
+use crate::element::shape::{DofName, LayerName};
 use crate::element::shape::{TA, TB, UA, UB, VA, VB};
-use crate::spec::{DofName, LayerName};
 
 /// DOFs per node.
 pub const PER_NODE: usize = 6;

@@ -12,10 +12,7 @@ pub const MAX_ELEMENTS: usize = 200_000;
 pub const MAX_ELEMENTS_PER_SPAN: usize = 5_000;
 /// Shortest length of a span or a section dimension [mm] (1 µm).
 pub const MIN_LENGTH: f64 = 1e-3;
-/// Longest length of a span, of the whole beam, of a section dimension or lever arm h [mm]
-/// (10 km). Beyond it positions merge (they are matched to 1e-9 of the beam length, so supports
-/// 5 m apart are one point on a 1e20 mm beam) and the rigid-body check loses its lever arms h/L.
-pub const MAX_LENGTH: f64 = 1e7;
+pub use crate::check::MAX_LENGTH;
 /// Shortest span, as a fraction of the beam length (at least 1 mm): positions are matched to
 /// 1e-9 of the length, so a span must be many times longer than that.
 pub const MIN_SPAN_FRACTION: f64 = 1e-6;

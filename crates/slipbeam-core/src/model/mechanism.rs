@@ -15,7 +15,7 @@
 //! spurious zero-energy modes: EA, EI > 0 in both layers).
 
 use super::dofs::describe;
-use crate::spec::{DofName, LayerName};
+use crate::element::shape::{DofName, LayerName};
 
 /// Relative tolerance of the rank test.
 const RANK_TOL: f64 = 1e-9;

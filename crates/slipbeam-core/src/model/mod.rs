@@ -1,31 +1,28 @@
 //! A validated, meshed model ready to solve, built from a [`ModelSpec`].
 
-mod checker;
+pub mod analysis;
+mod beam;
 pub mod connection;
+mod contact;
 pub mod dofs;
 pub mod limits;
-mod loads;
+pub mod loads;
 pub mod mechanism;
 pub mod mesh;
 pub mod sections;
 pub mod studs;
-mod validate;
-mod validate_analysis;
-mod validate_connection;
-mod validate_section;
+pub mod supports;
 
-use crate::element::quadrature::Quadrature;
-use crate::element::{ElementGeometry, Transform};
-use crate::error::ModelError;
-use crate::section::Section;
-use crate::spec::{
-    AnalysisSpec, AxialInterpolation, ContactMethod, ContactPoints, Kinematics, MaterialSpec, ModelSpec, SectionSpec,
-    ShearLawSpec, UpliftLawSpec,
-};
 /// Positions closer than this are the same point on a beam of the given length [mm]: the
 /// tolerance of every check that a position lies on the beam, and of every later lookup.
-pub use checker::tol as position_tolerance;
-pub(crate) use checker::Checker;
+pub use crate::check::tol as position_tolerance;
+use crate::check::Checker;
+pub use crate::constraint::contact::ContactSettings;
+use crate::element::quadrature::Quadrature;
+use crate::element::{ElementGeometry, Transform};
+use crate::error::{Issue, ModelError};
+use crate::section::Section;
+use crate::spec::{AxialInterpolation, Kinematics, MaterialSpec, ModelSpec, SectionSpec, ShearLawSpec, UpliftLawSpec};
 pub use mesh::Mesh;
 pub use studs::Derived;
 
@@ -59,7 +56,7 @@ pub struct Model {
     /// Integration rule.
     pub quadrature: Quadrature,
     /// Solution procedure.
-    pub analysis: AnalysisSpec,
+    pub analysis: analysis::Analysis,
     /// Element kinematics.
     pub transform: Transform,
     /// Non-penetration contact, with the penalty resolved.
@@ -73,66 +70,66 @@ pub struct Model {
     pub connector_strength: [Option<f64>; 2],
 }
 
-/// Contact settings of a model.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ContactSettings {
-    /// Enforcement.
-    pub method: ContactMethod,
-    /// Penalty [N/mm²].
-    pub penalty: f64,
-    /// Penetration tolerance [mm].
-    pub tolerance: f64,
-    /// Uzawa updates per increment.
-    pub max_updates: usize,
-    /// Where.
-    pub points: ContactPoints,
-}
-
 impl Model {
-    /// Validates `spec` and builds the model; all field problems are reported together, then a
-    /// mechanism check runs on the supports.
+    /// Checks `spec` and builds the model in one pass: every part is checked where it is
+    /// converted (`beam`, `sections`, `connection`, `supports`, `loads`, `mesh`, the integration
+    /// rule, `analysis`, `contact`), and all field problems are reported together; then the mesh
+    /// is built and a mechanism check runs on the supports.
     pub fn from_spec(spec: &ModelSpec) -> Result<Self, ModelError> {
-        let (resolved, derived_values, mut issues) = studs::resolve(spec);
+        let (resolved, derived_values, stud_issues) = studs::resolve(spec);
         let spec = &resolved;
+        let mut c = Checker::default();
+        // positions can only be checked on a valid beam line (NaN otherwise)
+        let length = beam::length(&mut c, &spec.beam.spans);
+        let steel = sections::layer(&mut c, "layers.steel", &spec.layers.steel);
+        let concrete = sections::layer(&mut c, "layers.concrete", &spec.layers.concrete);
+        let layout = connection::Layout::build(&mut c, &spec.connection, length, spec.contact.is_some());
+        let supports = supports::build(&mut c, &spec.supports, length);
+        let loads = loads::build(&mut c, &spec.loads, length);
+        let raw_length: f64 = spec.beam.spans.iter().sum();
+        let density = mesh::density(&mut c, &spec.mesh, spec.beam.spans.len(), raw_length);
+        let mut keys: Vec<f64> = supports.iter().map(|s| s.x).collect();
+        keys.extend(loads.iter().flat_map(loads::Load::key_points));
+        keys.extend(analysis::positions(&spec.analysis));
+        if c.issues.is_empty() && stud_issues.is_empty() {
+            // the exact count needs valid positions; it bounds the mesh before it is allocated
+            mesh::check_size(&mut c, &spec.beam.spans, &keys, density);
+        }
+        let integration = spec.element.integration;
+        let quadrature = Quadrature::checked(&mut c, integration.rule, integration.points);
+        let analysis = analysis::build(&mut c, &spec.analysis, length);
+        let contact = contact::build(&mut c, spec.contact.as_ref(), layout.as_ref(), length);
         // a strength that could not be derived is already reported at the stud geometry
         let derived = ["connection.shear.du", "connection.uplift.vu"];
-        let underived = !issues.is_empty();
+        let underived = !stud_issues.is_empty();
+        let mut issues = stud_issues;
         issues.extend(
-            validate::check(spec)
+            c.issues
                 .into_iter()
                 .filter(|i| !(underived && derived.contains(&i.path.as_str()) && i.message.contains("NaN"))),
         );
-        if !issues.is_empty() {
+        let (Some((section_a, h_a)), Some((section_b, h_b)), Some(layout), Some(quadrature), Some(analysis), true) =
+            (steel, concrete, layout, quadrature, analysis, issues.is_empty())
+        else {
             return Err(ModelError::Invalid { issues });
-        }
+        };
         // reported with the memory limit below, once the model is built (both need the mesh size)
-        let fine_mesh = fine_mesh_issue(spec);
-        let mesh = mesh::build(spec);
-        let restrained = restrained_dofs(spec, &mesh);
-        for d in spec.analysis.dofs() {
+        let fine_mesh = mesh::fine_mesh_issue(&spec.beam.spans, &keys, density);
+        let mesh = mesh::build(&spec.beam.spans, &keys, density);
+        let restrained = supports::restrained(&supports, &mesh);
+        for d in analysis.dofs() {
             let node = mesh.node_at(d.x).unwrap_or(0);
             if restrained.binary_search(&dofs::index(node, d.layer, d.dof)).is_ok() {
                 let what = format!("{:?} of the {:?} layer at x = {} mm", d.dof, d.layer, d.x).to_lowercase();
                 return Err(ModelError::Invalid {
-                    issues: vec![crate::error::Issue::new(
+                    issues: vec![Issue::new(
                         "analysis.control",
                         format!("the controlled DOF is restrained by a support ({what}): control a free DOF, e.g. the deflection under the load"),
                     )],
                 });
             }
         }
-        let length: f64 = spec.beam.spans.iter().sum();
-        let layout = connection::Layout::new(&spec.connection, length, spec.contact.is_some());
-        let connector_strength = connection::strengths(&spec.connection);
         let coupling = layout.coupling(length);
-        let layout_kv = layout.clone();
-        let unknown = |path: &str| ModelError::Invalid {
-            issues: vec![crate::error::Issue::new(path, "unknown catalogue section")],
-        };
-        let (section_a, h_a) =
-            sections::section(&spec.layers.steel).ok_or_else(|| unknown("layers.steel.section.name"))?;
-        let (section_b, h_b) =
-            sections::section(&spec.layers.concrete).ok_or_else(|| unknown("layers.concrete.section.name"))?;
         if let Some(message) = mechanism::find(&restrained, &mesh.nodes, h_a, h_b, coupling, length) {
             return Err(ModelError::Mechanism { message });
         }
@@ -144,39 +141,39 @@ impl Model {
             section_a,
             section_b,
             connection: layout,
-            load: loads::load_vector(&spec.loads, &mesh, false),
-            constant_load: loads::load_vector(&spec.loads, &mesh, true),
+            load: loads::load_vector(&loads, &mesh, false),
+            constant_load: loads::load_vector(&loads, &mesh, true),
             mesh,
             restrained,
             axial: spec.element.axial,
-            quadrature: Quadrature::new(spec.element.integration.rule, spec.element.integration.points),
-            analysis: spec.analysis.clone(),
+            quadrature,
+            analysis,
             transform: transform(spec, h_a + h_b),
-            contact: spec.contact.map(|c| ContactSettings {
-                method: c.method,
-                penalty: c.penalty.unwrap_or_else(|| default_penalty(&layout_kv, length)),
-                tolerance: c.tolerance,
-                max_updates: c.max_updates,
-                points: c.points,
-            }),
+            contact,
             notes: derived_values.iter().map(ToString::to_string).collect(),
             derived: derived_values,
-            connector_strength,
+            connector_strength: connection::strengths(&spec.connection),
         };
-        let mut issues: Vec<crate::error::Issue> = fine_mesh.into_iter().collect();
+        let mut issues: Vec<Issue> = fine_mesh.into_iter().collect();
         match limits::available_memory() {
             Ok(available) => {
                 let (steps, bytes) = (model.analysis.stored_steps(), model.result_bytes_per_step());
                 if let Some(message) = limits::result_memory_issue(steps, bytes, available) {
-                    issues.push(crate::error::Issue::new(model.analysis.steps_path(), message));
+                    issues.push(Issue::new(model.analysis.steps_path(), message));
                 }
             }
-            Err(message) => issues.push(crate::error::Issue::new(limits::MEMORY_LIMIT_VAR, message)),
+            Err(message) => issues.push(Issue::new(limits::MEMORY_LIMIT_VAR, message)),
         }
         if !issues.is_empty() {
             return Err(ModelError::Invalid { issues });
         }
         Ok(model)
+    }
+
+    /// The global index of the DOF `d` (the mesh has a node at its position: every DOF an
+    /// analysis names is a key point of the mesh).
+    pub fn dof_index(&self, d: &analysis::DofAt) -> usize {
+        dofs::index(self.mesh.node_at(d.x).unwrap_or(0), d.layer, d.dof)
     }
 
     /// Bytes of one stored converged step (nodes, integration points, connectors, contact points,
@@ -227,26 +224,6 @@ impl Model {
     }
 }
 
-/// The first span with more than [`limits::MAX_ELEMENTS_PER_SPAN`] elements, reported at the mesh
-/// field: beyond that the assembled stiffness (condition number ∝ (span / element length)⁴)
-/// cannot be solved to the tolerances in double precision.
-fn fine_mesh_issue(spec: &ModelSpec) -> Option<crate::error::Issue> {
-    let max = limits::MAX_ELEMENTS_PER_SPAN;
-    let counts = mesh::span_counts(spec);
-    let (i, &n) = counts.iter().enumerate().find(|(_, &n)| n > max)?;
-    let span = spec.beam.spans[i];
-    let (path, given) = validate::mesh_field(&spec.mesh);
-    Some(crate::error::Issue::new(
-        path,
-        format!(
-            "{given} gives {n} elements on beam.spans[{i}] ({span} mm), more than the {max} per span that double \
-             precision resolves (the condition number of the stiffness grows as (span / element length)⁴): \
-             use at most {max} elements per span, at least {} mm long",
-            checker::short((span / max as f64 * 1e4).round() / 1e4)
-        ),
-    ))
-}
-
 /// Linear for `linear`, and for `auto` when every section and connector law is linear elastic;
 /// co-rotational otherwise.
 fn transform(spec: &ModelSpec, d: f64) -> Transform {
@@ -269,36 +246,4 @@ fn transform(spec: &ModelSpec, d: f64) -> Transform {
         Kinematics::Auto if all_linear => Transform::Linear,
         Kinematics::Auto => Transform::Corotational { d },
     }
-}
-
-/// 100 × the uplift stiffness per unit length (studs: per stud × rows / length), at least 1e4 N/mm²
-/// (theory.md §6.4: 10–100 × k_v, or 1e4–1e5 N/mm² for such beams).
-fn default_penalty(layout: &connection::Layout, length: f64) -> f64 {
-    let kv = match layout {
-        connection::Layout::Smeared(c) => c.initial_stiffness().1,
-        connection::Layout::Discrete { rows, connector } => {
-            connector.initial_stiffness().1 * rows.iter().map(|r| r.1).sum::<f64>() / length
-        }
-    };
-    (100.0 * kv).max(1e4)
-}
-
-fn restrained_dofs(spec: &ModelSpec, mesh: &Mesh) -> Vec<usize> {
-    let mut out = Vec::new();
-    for s in &spec.supports {
-        let Some(node) = mesh.node_at(s.x) else {
-            continue;
-        };
-        let list = match (&s.preset, &s.restrain) {
-            (Some(p), _) => p.dofs().to_vec(),
-            (None, Some(l)) => l.clone(),
-            (None, None) => Vec::new(),
-        };
-        for &layer in s.layer.layers() {
-            out.extend(list.iter().map(|&d| dofs::index(node, layer, d)));
-        }
-    }
-    out.sort_unstable();
-    out.dedup();
-    out
 }

@@ -1,22 +1,191 @@
-//! Building sections and laws from their specs (after validation).
+//! Sections of the layers and the laws of their fibres, each field checked where it is converted,
+//! in one pass ([`layer`]).
 
-use crate::material::{Backbone, BackbonePlasticity, Bilinear, ConcreteEc2, TensionBranch, UniaxialLaw};
+use super::limits::MIN_LENGTH;
+use crate::check::Checker;
+use crate::material::{Backbone, BackbonePlasticity, Bilinear, ConcreteEc2, UniaxialLaw};
 use crate::section::builders::{catalogue, i_section, rectangle, IDims};
 use crate::section::{ElasticSection, Fiber, FiberSection, Section};
 use crate::spec::{
     ConcreteEc2Spec, ElasticMaterialSpec, LayerSpec, MaterialSpec, MultilinearSpec, SectionSpec, SteelBilinearSpec,
-    SteelTrilinearSpec, TensionSpec,
+    SteelTrilinearSpec,
 };
 
-/// The law of a material spec ([`MaterialSpec::law`]).
-pub fn law(m: &MaterialSpec) -> UniaxialLaw {
-    m.law()
+/// Checks the layer at `path` (e.g. `layers.steel`) and converts it: its section and interface
+/// distance h (given, or half the depth for the builders). `None` when a field is wrong (the
+/// problems are in `c`).
+pub(super) fn layer(c: &mut Checker, path: &str, layer: &LayerSpec) -> Option<(Section, f64)> {
+    let before = c.issues.len();
+    match layer.h {
+        Some(h) => {
+            c.non_negative(&format!("{path}.h"), h, "[mm]");
+            c.length(&format!("{path}.h"), h, 0.0);
+        }
+        None if matches!(layer.section, SectionSpec::Elastic(_) | SectionSpec::Fibres(_)) => c.push(
+            format!("{path}.h"),
+            "missing: the distance from the layer's reference axis to the interface [mm] is required for this section",
+        ),
+        None => {}
+    }
+    let p = format!("{path}.section");
+    let built = match &layer.section {
+        SectionSpec::Elastic(s) => {
+            c.positive(&format!("{p}.E"), s.e, "[MPa]");
+            c.positive(&format!("{p}.A"), s.a, "[mm²]");
+            c.positive(&format!("{p}.I"), s.i, "[mm⁴]");
+            Some((
+                Section::Elastic(ElasticSection::new(s.e, s.a, s.i)),
+                layer.h.unwrap_or(0.0),
+            ))
+        }
+        SectionSpec::Rectangle(s) => {
+            c.positive(&format!("{p}.width"), s.width, "[mm]");
+            c.positive(&format!("{p}.depth"), s.depth, "[mm]");
+            c.length(&format!("{p}.width"), s.width, MIN_LENGTH);
+            c.length(&format!("{p}.depth"), s.depth, MIN_LENGTH);
+            c.count(&format!("{p}.layers"), s.layers, 1, 1000);
+            let mut laws = vec![material(c, &format!("{p}.material"), &s.material)];
+            let mut bars = Vec::new();
+            for (i, bar) in s.rebars.iter().enumerate() {
+                let bp = format!("{p}.rebars[{i}]");
+                c.positive(&format!("{bp}.area"), bar.area, "[mm²]");
+                if !(bar.from_top > 0.0 && bar.from_top < s.depth) {
+                    c.push(
+                        format!("{bp}.from_top"),
+                        format!(
+                            "must lie inside the section (0 < from_top < depth = {} mm), got {}",
+                            s.depth, bar.from_top
+                        ),
+                    );
+                }
+                laws.push(material(c, &format!("{bp}.material"), &bar.material));
+                bars.push(Fiber {
+                    y: s.depth / 2.0 - bar.from_top,
+                    area: bar.area,
+                    law: i + 1,
+                });
+            }
+            let laws: Option<Vec<UniaxialLaw>> = laws.into_iter().collect();
+            (c.issues.len() == before).then(|| {
+                let mut fibers = rectangle(s.width, s.depth, s.layers, 0);
+                fibers.extend(bars);
+                let section = Section::Fiber(FiberSection::new(fibers, laws.unwrap_or_default()));
+                (section, layer.h.unwrap_or(s.depth / 2.0))
+            })
+        }
+        SectionSpec::ISection(s) => {
+            for (name, v) in [("h", s.h), ("b", s.b), ("tw", s.tw), ("tf", s.tf)] {
+                c.positive(&format!("{p}.{name}"), v, "[mm]");
+                c.length(&format!("{p}.{name}"), v, MIN_LENGTH);
+            }
+            c.non_negative(&format!("{p}.r"), s.r, "[mm]");
+            c.length(&format!("{p}.r"), s.r, 0.0);
+            if 2.0 * s.tf >= s.h {
+                c.push(
+                    format!("{p}.tf"),
+                    format!("two flanges (2 × {}) must be thinner than h = {}", s.tf, s.h),
+                );
+            }
+            if s.tw >= s.b {
+                c.push(
+                    format!("{p}.tw"),
+                    format!("the web must be thinner than the flange width b = {}", s.b),
+                );
+            }
+            if s.r > 0.0 && (2.0 * s.r > s.b - s.tw || 2.0 * (s.tf + s.r) > s.h) {
+                c.push(
+                    format!("{p}.r"),
+                    format!("the root radius {} does not fit between web and flanges", s.r),
+                );
+            }
+            c.count(&format!("{p}.flange_layers"), s.flange_layers, 1, 100);
+            c.count(&format!("{p}.web_layers"), s.web_layers, 1, 500);
+            let law = material(c, &format!("{p}.material"), &s.material);
+            law.filter(|_| c.issues.len() == before).map(|law| {
+                let dims = IDims {
+                    h: s.h,
+                    b: s.b,
+                    tw: s.tw,
+                    tf: s.tf,
+                    r: s.r,
+                };
+                let f = i_section(dims, s.flange_layers, s.web_layers, 0);
+                (
+                    Section::Fiber(FiberSection::new(f, vec![law])),
+                    layer.h.unwrap_or(s.h / 2.0),
+                )
+            })
+        }
+        SectionSpec::Catalogue(s) => {
+            let found = catalogue(&s.name);
+            if found.is_none() {
+                c.push(
+                    format!("{p}.name"),
+                    format!(
+                        "unknown section {:?}: expected IPE 80–600 or HEA/HEB/HEM 100–600, e.g. \"IPE400\"",
+                        s.name
+                    ),
+                );
+            }
+            c.count(&format!("{p}.flange_layers"), s.flange_layers, 1, 100);
+            c.count(&format!("{p}.web_layers"), s.web_layers, 1, 500);
+            let law = material(c, &format!("{p}.material"), &s.material);
+            found.zip(law).filter(|_| c.issues.len() == before).map(|(d, law)| {
+                let f = i_section(d.dims(), s.flange_layers, s.web_layers, 0);
+                (
+                    Section::Fiber(FiberSection::new(f, vec![law])),
+                    layer.h.unwrap_or(d.h / 2.0),
+                )
+            })
+        }
+        SectionSpec::Fibres(s) => {
+            if s.fibres.is_empty() {
+                c.push(format!("{p}.fibres"), "must list at least one fibre");
+            }
+            let mut laws = Vec::new();
+            for (i, f) in s.fibres.iter().enumerate() {
+                c.finite(&format!("{p}.fibres[{i}].y"), f.y);
+                c.coordinate(&format!("{p}.fibres[{i}].y"), f.y);
+                c.positive(&format!("{p}.fibres[{i}].area"), f.area, "[mm²]");
+                laws.push(material(c, &format!("{p}.fibres[{i}].material"), &f.material));
+            }
+            let laws: Option<Vec<UniaxialLaw>> = laws.into_iter().collect();
+            laws.filter(|_| c.issues.len() == before).map(|laws| {
+                let fibers = s
+                    .fibres
+                    .iter()
+                    .enumerate()
+                    .map(|(k, f)| Fiber {
+                        y: f.y,
+                        area: f.area,
+                        law: k,
+                    })
+                    .collect();
+                (Section::Fiber(FiberSection::new(fibers, laws)), layer.h.unwrap_or(0.0))
+            })
+        }
+    };
+    built.filter(|_| c.issues.len() == before)
 }
 
-// The conversions of the material specs into their laws, dispatched by `MaterialSpec::law` (a
-// law whose module owns its spec converts it there).
+/// Checks the fibre material at `path` ([`MaterialSpec::check`]) and converts it into its law
+/// ([`MaterialSpec::law`]); `None` when a field is wrong.
+fn material(c: &mut Checker, path: &str, m: &MaterialSpec) -> Option<UniaxialLaw> {
+    let before = c.issues.len();
+    m.check(c, path);
+    (c.issues.len() == before).then(|| m.law())
+}
+
+// The checks and conversions of the material specs, dispatched by `MaterialSpec::check` and
+// `MaterialSpec::law` (a law whose module owns its spec checks and converts it there). Each check
+// appends the problems of its fields at `path` to `c`; each conversion is of a checked spec.
 
 impl ElasticMaterialSpec {
+    /// E > 0.
+    pub(crate) fn check(&self, c: &mut Checker, path: &str) {
+        c.positive(&format!("{path}.E"), self.e, "[MPa]");
+    }
+
     /// σ = E ε.
     pub fn law(&self) -> UniaxialLaw {
         UniaxialLaw::Elastic { e: self.e }
@@ -24,6 +193,14 @@ impl ElasticMaterialSpec {
 }
 
 impl SteelBilinearSpec {
+    /// E, f_y > 0 and 0 ≤ E_h < E.
+    pub(crate) fn check(&self, c: &mut Checker, path: &str) {
+        let s = self;
+        c.positive(&format!("{path}.E"), s.e, "[MPa]");
+        c.positive(&format!("{path}.fy"), s.fy, "[MPa]");
+        c.slope_below(&format!("{path}.Eh"), s.eh, s.e);
+    }
+
     /// The bilinear law.
     pub fn law(&self) -> UniaxialLaw {
         UniaxialLaw::Bilinear(Bilinear {
@@ -35,6 +212,30 @@ impl SteelBilinearSpec {
 }
 
 impl SteelTrilinearSpec {
+    /// E, f_y > 0, 0 ≤ E_sh < E, ε_sh > f_y/E, f_u ≥ f_y.
+    pub(crate) fn check(&self, c: &mut Checker, path: &str) {
+        let s = self;
+        c.positive(&format!("{path}.E"), s.e, "[MPa]");
+        c.positive(&format!("{path}.fy"), s.fy, "[MPa]");
+        c.slope_below(&format!("{path}.Esh"), s.esh, s.e);
+        if s.e > 0.0 && s.eps_sh.is_finite() && s.eps_sh <= s.fy / s.e {
+            c.push(
+                format!("{path}.eps_sh"),
+                format!(
+                    "must exceed the yield strain fy/E = {:.6}, got {}",
+                    s.fy / s.e,
+                    s.eps_sh
+                ),
+            );
+        }
+        if s.fu < s.fy || s.fu.is_nan() {
+            c.push(
+                format!("{path}.fu"),
+                format!("must be ≥ fy = {} MPa, got {}", s.fy, s.fu),
+            );
+        }
+    }
+
     /// The trilinear backbone.
     pub fn law(&self) -> UniaxialLaw {
         UniaxialLaw::Backbone(BackbonePlasticity::trilinear(
@@ -48,6 +249,73 @@ impl SteelTrilinearSpec {
 }
 
 impl ConcreteEc2Spec {
+    /// Each field in its range, then the EC2 curve of the resulting parameters (k > 1, positive
+    /// up to ε_cu1 ≥ ε_c1).
+    pub(crate) fn check(&self, c: &mut Checker, path: &str) {
+        let s = self;
+        c.positive(&format!("{path}.fcm"), s.fcm, "[MPa]");
+        if s.fcm.is_finite() && s.fcm > 200.0 {
+            c.push(
+                format!("{path}.fcm"),
+                format!("must be a mean strength in MPa (up to 200), got {} (in Pa?)", s.fcm),
+            );
+        }
+        if let Some(v) = s.ecm {
+            c.positive(&format!("{path}.Ecm"), v, "[MPa]");
+        }
+        if let Some(v) = s.fct {
+            c.non_negative(&format!("{path}.fct"), v, "[MPa]");
+        }
+        if let Some(v) = s.eps_c1 {
+            c.positive(&format!("{path}.eps_c1"), v, "(a strain magnitude)");
+        }
+        if let Some(v) = s.eps_cu1 {
+            c.positive(&format!("{path}.eps_cu1"), v, "(a strain magnitude)");
+        }
+        if !(s.softening_factor > 1.0 && s.softening_factor.is_finite()) {
+            c.push(
+                format!("{path}.softening_factor"),
+                format!("must be a number > 1, got {}", s.softening_factor),
+            );
+        }
+        if !(0.0..1.0).contains(&s.residual) {
+            c.push(
+                format!("{path}.residual"),
+                format!("must lie in [0, 1), got {}", s.residual),
+            );
+        }
+        if s.fcm > 0.0 && s.fcm.is_finite() && c.issues.is_empty() {
+            let l = concrete(s);
+            if l.eps_cu1 < l.eps_c1 {
+                c.push(
+                    format!("{path}.eps_cu1"),
+                    format!("must be ≥ eps_c1 = {}, got {}", l.eps_c1, l.eps_cu1),
+                );
+            }
+            let k = l.k();
+            if k <= 1.0 {
+                c.push(
+                    path,
+                    format!("1.05 Ecm eps_c1 / fcm must exceed 1 for the EC2 curve, got {k:.3}"),
+                );
+            } else {
+                // σ/f_cm = (kη − η²)/(1 + (k − 2)η) is positive for 0 < η < k (and, if k < 2,
+                // η < 1/(2 − k), where the denominator vanishes): ε_cu1 must lie before that
+                let zero = if k < 2.0 { k.min(1.0 / (2.0 - k)) } else { k } * l.eps_c1;
+                if l.eps_cu1 >= zero {
+                    c.push(
+                        format!("{path}.eps_cu1"),
+                        format!(
+                            "the EC2 curve with these values falls to zero stress at a strain of {zero:.5}, \
+                                 before eps_cu1 = {}: lower eps_cu1 or raise Ecm",
+                            l.eps_cu1
+                        ),
+                    );
+                }
+            }
+        }
+    }
+
     /// The EC2 law ([`concrete`]).
     pub fn law(&self) -> UniaxialLaw {
         UniaxialLaw::Concrete(concrete(self))
@@ -55,6 +323,11 @@ impl ConcreteEc2Spec {
 }
 
 impl MultilinearSpec {
+    /// The backbone points ([`Checker::backbone`]).
+    pub(crate) fn check(&self, c: &mut Checker, path: &str) {
+        c.backbone(&format!("{path}.points"), &self.points);
+    }
+
     /// The backbone through the points.
     pub fn law(&self) -> UniaxialLaw {
         UniaxialLaw::Backbone(BackbonePlasticity::new(Backbone::Points(
@@ -71,76 +344,8 @@ pub fn concrete(s: &ConcreteEc2Spec) -> ConcreteEc2 {
         fct: s.fct.unwrap_or(base.fct),
         eps_c1: s.eps_c1.unwrap_or(base.eps_c1),
         eps_cu1: s.eps_cu1.unwrap_or(base.eps_cu1),
-        tension: match s.tension {
-            TensionSpec::Softening => TensionBranch::Softening {
-                factor: s.softening_factor,
-            },
-            TensionSpec::None => TensionBranch::None,
-        },
+        tension: s.tension.branch(s.softening_factor),
         residual: s.residual,
         ..base
     }
-}
-
-/// The section of a layer and its interface distance h (given, or half the depth for builders);
-/// `None` only for a catalogue name that does not exist (rejected by validation first).
-pub fn section(layer: &LayerSpec) -> Option<(Section, f64)> {
-    Some(match &layer.section {
-        SectionSpec::Elastic(s) => (
-            Section::Elastic(ElasticSection::new(s.e, s.a, s.i)),
-            layer.h.unwrap_or(0.0),
-        ),
-        SectionSpec::Rectangle(s) => {
-            let mut fibers = rectangle(s.width, s.depth, s.layers, 0);
-            let mut laws = vec![law(&s.material)];
-            for (k, bar) in s.rebars.iter().enumerate() {
-                fibers.push(Fiber {
-                    y: s.depth / 2.0 - bar.from_top,
-                    area: bar.area,
-                    law: k + 1,
-                });
-                laws.push(law(&bar.material));
-            }
-            (
-                Section::Fiber(FiberSection::new(fibers, laws)),
-                layer.h.unwrap_or(s.depth / 2.0),
-            )
-        }
-        SectionSpec::ISection(s) => {
-            let dims = IDims {
-                h: s.h,
-                b: s.b,
-                tw: s.tw,
-                tf: s.tf,
-                r: s.r,
-            };
-            let f = i_section(dims, s.flange_layers, s.web_layers, 0);
-            (
-                Section::Fiber(FiberSection::new(f, vec![law(&s.material)])),
-                layer.h.unwrap_or(s.h / 2.0),
-            )
-        }
-        SectionSpec::Catalogue(s) => {
-            let d = catalogue(&s.name)?;
-            let f = i_section(d.dims(), s.flange_layers, s.web_layers, 0);
-            (
-                Section::Fiber(FiberSection::new(f, vec![law(&s.material)])),
-                layer.h.unwrap_or(d.h / 2.0),
-            )
-        }
-        SectionSpec::Fibres(s) => {
-            let fibers = s
-                .fibres
-                .iter()
-                .enumerate()
-                .map(|(k, f)| Fiber {
-                    y: f.y,
-                    area: f.area,
-                    law: k,
-                })
-                .collect();
-            let laws = s.fibres.iter().map(|f| law(&f.material)).collect();
-            (Section::Fiber(FiberSection::new(fibers, laws)), layer.h.unwrap_or(0.0))
-        }
-    })
 }

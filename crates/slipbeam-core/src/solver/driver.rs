@@ -84,7 +84,7 @@ pub struct Stage {
 impl Stage {
     /// The stages of `model`: its constant loads (if any), then its analysis.
     pub fn of_model(model: &Model) -> Vec<Self> {
-        let ns = model.analysis.newton();
+        let ns = model.analysis.newton;
         let newton = NewtonSettings {
             max_iterations: ns.max_iterations,
             tolerance: ns.tolerance,
@@ -103,7 +103,7 @@ impl Stage {
         }
         stages.push(Self {
             kind: StageKind::Loading,
-            control: PathControl::from_spec(model, &model.analysis),
+            control: PathControl::of_model(model),
             load: model.load.clone(),
             newton,
             max_cuts: ns.max_cuts,

@@ -2,6 +2,7 @@
 
 use super::tagged::tagged_enum;
 use super::{DofName, LayerName};
+pub use crate::model::analysis::SnapBack;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -122,17 +123,6 @@ pub struct DisplacementControlSpec {
     pub newton: NewtonSpec,
 }
 
-/// What a displacement-controlled analysis does at a snap-back of its controlled DOF.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
-#[serde(rename_all = "snake_case")]
-pub enum SnapBack {
-    /// Bridge it by indirect displacement control of the softening hinge, then resume.
-    #[default]
-    Bridge,
-    /// End the analysis with the failure (the converged steps are kept).
-    Stop,
-}
-
 /// Arc-length settings.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
@@ -167,33 +157,6 @@ impl AnalysisSpec {
             Self::LoadControl(s) => &s.newton,
             Self::DisplacementControl(s) => &s.newton,
             Self::ArcLength(s) => &s.newton,
-        }
-    }
-
-    /// Converged steps the analysis stores at most: `steps` (a step cut into smaller increments
-    /// still stores one result per converged increment, so cutting can add some), or `max_steps`.
-    pub fn stored_steps(&self) -> usize {
-        match self {
-            Self::LoadControl(s) => s.steps,
-            Self::DisplacementControl(s) => s.steps,
-            Self::ArcLength(s) => s.max_steps,
-        }
-    }
-
-    /// Field path of the step count, for messages.
-    pub fn steps_path(&self) -> &'static str {
-        match self {
-            Self::ArcLength(_) => "analysis.max_steps",
-            _ => "analysis.steps",
-        }
-    }
-
-    /// DOFs that need a node (control or monitored DOFs).
-    pub fn dofs(&self) -> Vec<DofSpec> {
-        match self {
-            Self::LoadControl(_) => vec![],
-            Self::DisplacementControl(s) => vec![s.control],
-            Self::ArcLength(s) => s.control.into_iter().collect(),
         }
     }
 }

@@ -1,5 +1,6 @@
 //! Non-penetration of the layers (theory.md §6).
 
+use crate::constraint::contact::{ContactMethod, ContactPoints};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -23,28 +24,6 @@ pub struct ContactSpec {
     /// Contact points: `nodes` (node-to-node, the paper's choice) or `integration_points`.
     #[serde(default)]
     pub points: ContactPoints,
-}
-
-/// Enforcement.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
-#[serde(rename_all = "snake_case")]
-pub enum ContactMethod {
-    /// Augmented Lagrangian with Uzawa multiplier updates.
-    #[default]
-    AugmentedLagrangian,
-    /// Pure penalty (penetration = force / p).
-    Penalty,
-}
-
-/// Where contact is enforced.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
-#[serde(rename_all = "snake_case")]
-pub enum ContactPoints {
-    /// At the element ends (weight L/2 each).
-    #[default]
-    Nodes,
-    /// At the integration points (weight w·L).
-    IntegrationPoints,
 }
 
 fn tolerance() -> f64 {

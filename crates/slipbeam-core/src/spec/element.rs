@@ -1,5 +1,7 @@
 //! Element formulation options.
 
+use crate::element::quadrature::QuadratureRule;
+use crate::element::AxialInterpolation;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -13,19 +15,6 @@ pub struct ElementSpec {
     /// Integration along the element.
     #[serde(default)]
     pub integration: IntegrationSpec,
-}
-
-/// Axial interpolation of each layer.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
-#[serde(rename_all = "snake_case")]
-pub enum AxialInterpolation {
-    /// Linear u (the paper's displacement-based element, 12 DOFs). Subject to slip locking
-    /// with stiff connections.
-    Linear,
-    /// Quadratic u through one internal bubble DOF per layer, condensed inside the element
-    /// (locking-free; theory.md §1.5).
-    #[default]
-    Quadratic,
 }
 
 /// Integration rule along the element.
@@ -52,15 +41,4 @@ impl Default for IntegrationSpec {
 
 fn default_points() -> usize {
     5
-}
-
-/// Quadrature families.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
-#[serde(rename_all = "snake_case")]
-pub enum QuadratureRule {
-    /// Gauss–Legendre (interior points).
-    GaussLegendre,
-    /// Gauss–Lobatto (includes the element ends, where moments peak).
-    #[default]
-    GaussLobatto,
 }

@@ -7,8 +7,8 @@
 //! its tag and its arms here; its spec, checks and conversion live with the law.
 
 use super::tagged::tagged_enum;
-use crate::material::{PopovicsSpec, UniaxialLaw};
-use crate::model::Checker;
+use crate::check::Checker;
+use crate::material::{PopovicsSpec, TensionSpec, UniaxialLaw};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -149,17 +149,6 @@ pub struct ConcreteEc2Spec {
     /// Residual compressive stress after crushing, fraction of f_cm (default 0.2).
     #[serde(default = "residual")]
     pub residual: f64,
-}
-
-/// Concrete in tension after cracking.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
-#[serde(rename_all = "snake_case")]
-pub enum TensionSpec {
-    /// Linear softening to zero at `softening_factor` × the cracking strain.
-    #[default]
-    Softening,
-    /// No tensile stress at all.
-    None,
 }
 
 /// Multilinear backbone.

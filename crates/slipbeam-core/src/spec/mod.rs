@@ -16,6 +16,11 @@ mod precheck;
 mod support;
 pub(crate) mod tagged;
 
+pub use crate::constraint::contact::{ContactMethod, ContactPoints};
+pub use crate::element::quadrature::QuadratureRule;
+pub use crate::element::shape::{DofName, LayerName};
+pub use crate::element::AxialInterpolation;
+pub use crate::material::TensionSpec;
 pub use analysis::{
     AnalysisSpec, ArcLengthSpec, DisplacementControlSpec, DofSpec, LoadControlSpec, NewtonSpec, SnapBack,
 };
@@ -24,8 +29,8 @@ pub use connection::{
     OllgaardSpec, Placement, PointsSpec, ShearLawSpec, StudShearFormula, StudSpec, StudsSpec, TensionPlasticSpec,
     UpliftLawSpec,
 };
-pub use contact::{ContactMethod, ContactPoints, ContactSpec};
-pub use element::{AxialInterpolation, ElementSpec, IntegrationSpec, QuadratureRule};
+pub use contact::ContactSpec;
+pub use element::{ElementSpec, IntegrationSpec};
 pub use layer::{
     CatalogueSpec, ElasticSectionSpec, FibreSpec, FibresSpec, ISectionSpec, LayerSpec, LayersSpec, RebarSpec,
     RectangleSpec, SectionSpec,
@@ -33,10 +38,9 @@ pub use layer::{
 pub use load::{LoadSpec, PointLoadSpec, UniformLoadSpec};
 pub use material::{
     ConcreteEc2Spec, ElasticMaterialSpec, MaterialSpec, MultilinearSpec, SteelBilinearSpec, SteelTrilinearSpec,
-    TensionSpec,
 };
 pub use mesh::MeshSpec;
-pub use support::{DofName, LayerName, LayerSelection, SupportPreset, SupportSpec};
+pub use support::{LayerSelection, SupportPreset, SupportSpec};
 
 use crate::error::{Issue, ModelError};
 use schemars::JsonSchema;

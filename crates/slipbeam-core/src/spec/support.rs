@@ -1,5 +1,6 @@
 //! Supports.
 
+use crate::element::shape::{DofName, LayerName};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -42,30 +43,6 @@ impl SupportPreset {
             Self::Fixed => &[DofName::U, DofName::V, DofName::Theta],
         }
     }
-}
-
-/// A nodal DOF of one layer.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, JsonSchema)]
-#[serde(rename_all = "snake_case")]
-pub enum DofName {
-    /// Axial displacement [mm].
-    U,
-    /// Transverse displacement (upward) [mm].
-    V,
-    /// Rotation (counter-clockwise) [rad].
-    Theta,
-}
-
-/// One layer.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, JsonSchema)]
-#[serde(rename_all = "snake_case")]
-pub enum LayerName {
-    /// Layer a, bottom.
-    #[serde(alias = "a")]
-    Steel,
-    /// Layer b, top (the slab).
-    #[serde(alias = "b", alias = "slab")]
-    Concrete,
 }
 
 /// One layer or both.

@@ -7,7 +7,6 @@ use super::{At, Ended};
 use crate::error::SolveError;
 use crate::solver::assembly::Structure;
 use crate::solver::newton::Constraint;
-use crate::spec::ArcLengthSpec;
 
 /// Arc-length control.
 #[derive(Debug, Clone, PartialEq)]
@@ -23,14 +22,22 @@ pub struct ArcLength {
 }
 
 impl ArcLength {
-    /// From its spec, with the global index of the controlled DOF (if any).
-    pub fn new(s: &ArcLengthSpec, control: Option<usize>) -> Self {
+    /// First increment at λ = `initial_load_factor`, at most `max_steps` increments, Δl adapted
+    /// to `desired_iterations`; ends at `target_load_factor` or when the global DOF reaches its
+    /// target (`target_displacement`).
+    pub fn new(
+        initial_load_factor: f64,
+        max_steps: usize,
+        desired_iterations: usize,
+        target_load_factor: Option<f64>,
+        target_displacement: Option<(usize, f64)>,
+    ) -> Self {
         Self {
-            initial_load_factor: s.initial_load_factor,
-            desired_iterations: s.desired_iterations,
-            max_steps: s.max_steps,
-            target_load_factor: s.target_load_factor,
-            target_displacement: control.zip(s.target_displacement),
+            initial_load_factor,
+            desired_iterations,
+            max_steps,
+            target_load_factor,
+            target_displacement,
             dl: 0.0,
         }
     }

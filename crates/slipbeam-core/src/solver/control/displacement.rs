@@ -7,9 +7,9 @@ use super::arc_length::adapt;
 use super::snap_back::{Bridge, BRIDGE_DESIRED_ITERATIONS};
 use super::{clamp_to_target, At, Ended};
 use crate::error::SolveError;
+use crate::model::analysis::SnapBack;
 use crate::solver::assembly::Structure;
 use crate::solver::newton::Constraint;
-use crate::spec::SnapBack;
 
 /// Displacement control.
 #[derive(Debug, Clone, PartialEq)]

@@ -8,8 +8,9 @@
 //! | [`DisplacementControl`] | u_c = u_c,0 + Δu_c; at a snap-back the [`Bridge`] of [`snap_back`] | the bridge | u_c reaches its target |
 //! | [`ArcLength`] | ‖Δu‖ = Δl (cylindrical) | Δl, adapted to the iterations | a target, or `max_steps` |
 //!
-//! Adding a control: a module with its state and the five methods below, one variant here, and
-//! its spec (`spec/analysis.rs`) with its conversion in [`PathControl::from_spec`].
+//! Adding a control: a module with its state and the five methods below, one variant here, its
+//! spec (`spec/analysis.rs`), its model settings with their checks (`model/analysis.rs`) and the
+//! conversion of those in [`PathControl::of_model`].
 
 mod arc_length;
 mod displacement;
@@ -24,9 +25,8 @@ pub use snap_back::{Bridge, BRIDGE_MAX_INCREMENTS};
 use super::assembly::Structure;
 use super::newton::Constraint;
 use crate::error::SolveError;
-use crate::model::dofs::index;
+use crate::model::analysis::Control;
 use crate::model::Model;
-use crate::spec::{AnalysisSpec, DofSpec};
 
 /// The committed state an increment starts from, as a path control sees it.
 #[derive(Debug, Clone, Copy)]
@@ -68,20 +68,36 @@ pub enum PathControl {
 }
 
 impl PathControl {
-    /// The control of an analysis spec on `model` (the control DOFs located on its mesh).
-    pub fn from_spec(model: &Model, spec: &AnalysisSpec) -> Self {
-        match spec {
-            AnalysisSpec::LoadControl(s) => Self::Load(LoadControl::new(s.target, s.steps)),
-            AnalysisSpec::DisplacementControl(s) => Self::Displacement(DisplacementControl::new(
-                dof_of(model, &s.control),
-                s.target,
-                s.steps,
-                s.newton.max_cuts,
-                s.snap_back,
+    /// The control of the analysis of `model` (its DOFs located on the mesh).
+    pub fn of_model(model: &Model) -> Self {
+        let max_cuts = model.analysis.newton.max_cuts;
+        match model.analysis.control {
+            Control::Load { target, steps } => Self::Load(LoadControl::new(target, steps)),
+            Control::Displacement {
+                dof,
+                target,
+                steps,
+                snap_back,
+            } => Self::Displacement(DisplacementControl::new(
+                model.dof_index(&dof),
+                target,
+                steps,
+                max_cuts,
+                snap_back,
             )),
-            AnalysisSpec::ArcLength(s) => {
-                Self::ArcLength(ArcLength::new(s, s.control.as_ref().map(|c| dof_of(model, c))))
-            }
+            Control::ArcLength {
+                initial_load_factor,
+                max_steps,
+                desired_iterations,
+                target_load_factor,
+                target_displacement,
+            } => Self::ArcLength(ArcLength::new(
+                initial_load_factor,
+                max_steps,
+                desired_iterations,
+                target_load_factor,
+                target_displacement.map(|(d, t)| (model.dof_index(&d), t)),
+            )),
         }
     }
 
@@ -183,10 +199,4 @@ fn clamp_to_target(next: f64, target: f64, nominal: f64) -> f64 {
     } else {
         next
     }
-}
-
-/// Global index of a DOF given by position (the mesh has a node there).
-fn dof_of(model: &Model, d: &DofSpec) -> usize {
-    let node = model.mesh.node_at(d.x).unwrap_or(0);
-    index(node, d.layer, d.dof)
 }

@@ -1,11 +1,17 @@
 //! The collector of field problems ([`Checker`]: every issue with its path and the range checks
 //! shared by all fields), the number format of messages ([`short`]) and the position tolerance
-//! ([`tol`]), used by the field checks of `validate*.rs`, the material specs and the mesh.
+//! ([`tol`]). A base module like `error.rs`: every floor that checks its input fields while it
+//! converts them (the model builders, the laws' specs) uses it, and it uses nothing but
+//! [`crate::error::Issue`].
 
-use super::limits::MAX_LENGTH;
 use crate::error::Issue;
 
-/// Collects issues with their paths (also used by the material specs: [`crate::spec::MaterialSpec::check`]).
+/// Longest length of a span, of the whole beam, of a section dimension or lever arm h [mm]
+/// (10 km). Beyond it positions merge (they are matched to 1e-9 of the beam length, so supports
+/// 5 m apart are one point on a 1e20 mm beam) and the rigid-body check loses its lever arms h/L.
+pub const MAX_LENGTH: f64 = 1e7;
+
+/// Collects issues with their paths.
 #[derive(Default)]
 pub(crate) struct Checker {
     pub issues: Vec<Issue>,
