@@ -1,17 +1,18 @@
 """The paper's CTB1 findings (§3.2), asserted on the computed results of the validation study
-(partly reconstructed inputs, `shared/data/ctb1.md`). References: the paper's statements.
+``studies/ctb1.toml`` (partly reconstructed inputs, `shared/data/ctb1.md`). References: the
+paper's statements.
 
 With these inputs the first peak (crushing of the slab at the load) comes while the studs have
 only begun to yield, so the coupled model's larger slip shows clearly only beyond it (at 70 mm)."""
 
 import pytest
 
-from slipbeam.validation import ctb1
+from slipbeam.validation import runner
 
 
 @pytest.fixture(scope="module")
 def found():
-    return ctb1.findings(ctb1.compute())
+    return runner.findings("ctb1")
 
 
 def test_coupled_and_uncoupled_agree_while_the_connection_is_elastic(found):
@@ -27,7 +28,7 @@ def test_coupled_model_slips_more(found):
 
 
 def test_ultimate_is_a_peak_of_the_path(found):
-    for m in ctb1.MODELS:
+    for m in ("uncoupled", "coupled"):
         assert found["ultimate_N"][m] > 100e3
         assert found["deflection_at_ultimate_mm"][m] > 10.0
 

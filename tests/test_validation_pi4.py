@@ -1,6 +1,7 @@
 """The paper's PI4 findings (§3.1), asserted on the computed results of the validation study
-(reconstructed inputs, `shared/data/pi4.md`). References: the paper's statements; the converged
-reference is the locking-free element with 48 elements, itself checked against 48 DB elements.
+``studies/pi4.toml`` (reconstructed inputs, `shared/data/pi4.md`). References: the paper's
+statements; the converged reference is the locking-free element with 48 elements, itself checked
+against 48 DB elements.
 
 Where the reconstructed inputs make the paper's qualitative claim quantitatively different, the
 bound here is the measured one and the report says so: the 2-element DB mesh is 2.8 % stiffer in
@@ -14,12 +15,15 @@ import pytest
 from conftest import newmark_dict
 
 import slipbeam
-from slipbeam.validation import pi4
+from slipbeam.validation import runner
+
+#: The paper's DB meshes, and 16 elements beyond them.
+MESHES = (2, 4, 8, 12, 16)
 
 
 @pytest.fixture(scope="module")
 def found():
-    return pi4.findings(pi4.compute())
+    return runner.findings("pi4")
 
 
 def test_all_meshes_agree_in_the_elastic_range(found):
@@ -68,7 +72,7 @@ def test_coarse_db_mesh_is_too_stiff_beyond_yield(found):
 
 
 def test_db_mesh_converges_to_the_reference(found):
-    diff = [found["max_difference"][n] for n in pi4.MESHES]
+    diff = [found["max_difference"][n] for n in MESHES]
     assert diff == sorted(diff, reverse=True), diff
     assert found["max_difference"][12] <= 0.025
     assert found["max_difference"][16] <= 0.02

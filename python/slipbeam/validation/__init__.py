@@ -1,8 +1,10 @@
 """Validation studies: the paper's examples (PI4, CTB1) and the Chapman & Balakrishnan (1964)
 beams, run by ``slipbeam validate``, which writes the report ``docs/validation.md``.
 
-Each study module has ``compute()`` (runs the analyses), ``findings(...)`` (the measured numbers
-the tests assert on) and ``section(...)`` (the report text, figures and tables).
+Each study is a data file ``studies/<name>.toml`` (the runs, the published references with their
+sources, the values compared and the report text; format: ``docs/validation-studies.md``) read
+by the one runner :mod:`slipbeam.validation.runner`; :mod:`slipbeam.validation.chapman` holds the
+computations of the Chapman study that cannot be data.
 """
 
 from __future__ import annotations
@@ -15,13 +17,9 @@ from slipbeam.validation.common import Section
 
 def sections(progress: Callable[[str], None] = lambda _: None) -> list[Section]:
     """Runs every study and returns its report sections (about half a minute)."""
-    from slipbeam.validation import chapman, ctb1, pi4
+    from slipbeam.validation import runner
 
-    out = []
-    for name, module in (("PI4", pi4), ("CTB1", ctb1), ("Chapman & Balakrishnan A1–A6", chapman)):
-        progress(f"running {name}")
-        out.append(module.section(module.compute()))
-    return out
+    return runner.sections(progress)
 
 
 def validate(

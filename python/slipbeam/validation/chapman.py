@@ -1,103 +1,26 @@
-"""Chapman & Balakrishnan (1964): the six simply supported composite beams A1–A6.
+"""Chapman & Balakrishnan (1964): the six simply supported composite beams A1–A6, the
+computations of the study ``studies/chapman.toml`` that cannot be data.
 
 Each beam is modelled from the published data in ``data/chapman1964.json`` by **one uniform
-rule**: the same material laws, the same stud law and the same mesh and path control for all six
-beams; the only per-beam values are the measured ones of the json (f_c, f_y of the flange, E_c,
-E_s, the stud pair spacing, the slab reinforcement). Units: N, mm, MPa (the json keeps the original
-in, kip, ksi, long tons and tsi; they are converted here).
+rule** (:class:`Rule`, :func:`spec`): the same material laws, the same stud law and the same mesh
+and path control for all six beams; the only per-beam values are the measured ones of the json
+(f_c, f_y of the flange, E_c, E_s, the stud pair spacing, the slab reinforcement). The rule and
+every assumption it makes are written out in the study file (the report's text). Units: N, mm,
+MPa (the json keeps the original in, kip, ksi, long tons and tsi; they are converted here).
 
-The tests
----------
-Span 216 in (5486.4 mm) between the supports, overall length 240 in; slab 48 × 6 in on a
-12 × 6 in British Standard Beam; 3/4 in × 4 in headed studs welded in pairs; one central load
-through a 9 × 7.5 in plate. Measured: mid-span deflection at W = 5 and 20 tons, the maximum load,
-the slab end slip at the maximum load and the load at which end slip was first recorded.
+Measured (:func:`measured`): mid-span deflection at W = 5 and 20 tons, the maximum load, the slab
+end slip at the maximum load and the load at which end slip was first recorded. Predicted
+(:func:`readings` of a run): the same, read on the model's path; :func:`compare_row` sets them
+side by side. :func:`rigid_plastic_load` checks the model's peaks by hand (EN 1994-1-1 stress
+blocks), :func:`non_softening_spec` and :func:`ductility` are the concrete-ductility probe.
 
-The rule (data = taken from the json; **[assumed]** = a value the data leave open)
-----------------------------------------------------------------------------------
-Geometry and loading
-
-* One beam line of 240 in with a pin and a roller on the steel 12 in from each end (so the studs
-  beyond the supports act). **[assumed]**: the supports are symmetric about mid-span (the json gives
-  the span and the overall length only).
-* The load is a uniform load on the slab over 9 in centred at mid-span (the thesis spread the jack
-  load over the 9 in plate length), 1 N in total, so the load factor is the jack load in N.
-* Self-weight as constant (dead) loads over the whole length, applied before the jack load: the
-  slab at **[assumed]** 24 kN/m³ (4.46 N/mm) and the steel at 77 kN/m³ over the modelled
-  section (0.62 N/mm). Its mid-span moment (≈ 19 kN·m) is that of a central load of ≈ 14 kN
-  (1.4 t) that the jack did not have to supply. **[assumed]**: the composite beam carried it
-  (propped construction; the plastic capacity does not depend on it), and the deflection and
-  slip readings were zeroed under it, so the predicted ones are measured from the dead-load
-  state.
-
-Steel beam
-
-* Idealised I of the json: d = 12, b_f = 6, t_f = 0.66, t_w = 0.42 in, no root fillets (r = 0),
-  E = E_s of the json. **[assumed]**: the flange f_y of the json for the whole section (the web
-  yield stress was not reported); ``steel_trilinear`` with a yield plateau to ε_sh = 10 ε_y, strain
-  hardening E_sh = E/50 up to f_u = 28 tsi (432 MPa, the minimum tensile strength of BS 15 mild
-  steel). The idealised section has A = 12.40 in², 4 % less than the nominal 12.94 in² of the
-  44 lb/ft 12 × 6 in BSB.
-
-Slab
-
-* 48 × 6 in rectangle, 20 fibre layers, EN 1992-1-1 §3.1.5 concrete (``concrete_ec2``) with
-  f_cm = f_c and E_cm = E_c of the json; ε_c1, ε_cu1 = 3.5 ‰ and f_ctm from EN 1992-1-1 Table 3.1,
-  linear tension softening to 10 ε_cr, residual 0.2 f_cm after crushing (program defaults).
-  **[assumed]**: f_c of the json is a cylinder strength (the digitisation calls it f'_c); the cube
-  interpretation (f_cyl ≈ 0.8 f_cube) is a sensitivity of :func:`sensitivity`.
-* Reinforcement: the json's bar diameter and spacing, top and bottom, smeared over the 48 in width
-  (area = width / spacing × bar area). **[assumed]**: bar centres 1.25 in from each face; mild
-  steel bars, bilinear, f_y = 250 MPa, E = 200 GPa, E_h = 0.01 E.
-
-Shear connection
-
-* Pairs (2 per row) at the json's pair spacing, smeared along the whole 240 in (this reproduces
-  the json's stud numbers within 1.1 %).
-* Shear: Ollgaard et al. (1971), D = D_u (1 − e^{−β s})^α with the defaults β = 0.709 /mm,
-  α = 0.4, linear start to s_0 = 0.03 mm (calibrated on 3/4 in studs, as here);
-  D_u = the mean push-out ultimate of the json (PA1–PA3: 12.5 tons = 124.5 kN per stud).
-  **[assumed]**: the push-out strength applies unchanged to every beam (the push-out concrete
-  strength is not given, so no scaling by √(f_c E_c)); no chemical bond (the tests did not prevent
-  it; it stiffens the tests' elastic response).
-* Uplift: tension only (``[contact]``: augmented Lagrangian non-penetration at the nodes),
-  ``tension_plastic`` with **[assumed]** k_v = 50 kN/mm per stud and V_u = the ACI 318 pull-out
-  strength 1.4 · 8 A_brg f_c with an **[assumed]** head diameter of 1.25 in.
-
-Element, mesh, path
-
-* Two-layer element with the locking-free quadratic axial field, 5 Gauss–Lobatto points,
-  co-rotational kinematics (the program's ``auto``); target element length 100 mm (the 9 in load
-  length in two elements). The mesh study of :func:`mesh_study` shows the peak load converged
-  within 1.5 % (100 against 25 mm elements).
-* Displacement control of the mid-span slab deflection in 0.5 mm increments to 200 mm, stopping
-  when the load has fallen 10 % below its peak. The predicted ultimate is the peak load of the
-  path.
-
-Reported quantities
--------------------
 **[assumed]** for the comparison of the first end slip: the test's dial gauges resolved 1e-4 in
 (0.0025 mm), so the predicted "first end slip" load is where the end slip exceeds that.
-
 Deflections are of the steel at mid-span (under the load), interpolated on the rising branch at
 the loads of 5 and 20 tons. The end slip is the slip at the slab end (x = 0, 12 in outside the
-support, where the test measured it), also given at the support. The element is Euler–Bernoulli
-in both layers: the steel's shear deformation, about 10 % of the 5 t deflection in the thesis's
-full-interaction calculation (75 of 711 × 10⁻⁴ in for A1), is not in the model.
-
-What the rule gives (``python -m slipbeam.validation.chapman`` prints the numbers)
----------------------------------------------------------------------------------
-The deflections at 5 and 20 tons agree within about 10 %. The ultimate loads are
-**under-predicted** by 14–35 %: the model's peak comes when the slab crushes at mid-span (top
-fibre ≈ 3 ‰, deflection 21–30 mm), before the steel strain-hardens, so f_u, E_sh and ε_sh do not
-matter. :func:`rigid_plastic_load` checks the peaks by hand (EN 1994-1-1 stress blocks, the
-self-weight deducted): they are 0.91–1.02 times the rigid-plastic jack load P_pl, while the tests
-reached 1.19–1.45 P_pl. :func:`ductility_study` reruns the beams with a concrete that never
-softens: A1–A4 reach their test loads only at top-fibre strains of 0.7–1.7 %, far beyond
-unconfined concrete, and A5, A6 not at all by 120 mm (they have the fewest studs: connection
-degrees 1.42 and 1.01). A softening law more ductile
-than EN 1992-1-1's localises in one element (the slab kinks and lifts off the steel next to the
-load) and gives mesh-dependent peaks, so no such law is part of the rule.
+support, where the test measured it), also given at the support. The element is
+Euler–Bernoulli in both layers: the steel's shear deformation, about 10 % of the 5 t deflection
+in the thesis's full-interaction calculation (75 of 711 × 10⁻⁴ in for A1), is not in the model.
 
 Run ``python -m slipbeam.validation.chapman`` for the table; ``--mesh`` adds the mesh study and
 ``--sensitivity`` the sensitivity of the ultimate load to the open assumptions.
@@ -109,7 +32,6 @@ import argparse
 import json
 import math
 import re
-import time
 from dataclasses import asdict, dataclass, replace
 from functools import cache
 from importlib import resources
@@ -118,9 +40,7 @@ from typing import Any
 import numpy as np
 
 from slipbeam import _core, studs
-from slipbeam.model import Model
-from slipbeam.results import Results
-from slipbeam.validation.common import Figure, Section
+from slipbeam.validation.common import Run, run
 
 #: The six beams.
 BEAMS = ("A1", "A2", "A3", "A4", "A5", "A6")
@@ -464,15 +384,8 @@ def _rising_interp(load: np.ndarray, value: np.ndarray, target: float) -> float:
     return float(np.interp(target, lam, value[: k + 1]))
 
 
-def predict(beam: str, rule: Rule = RULE) -> dict[str, Any]:
-    """Runs the model of one beam and returns its predictions in SI.
-
-    Parameters
-    ----------
-    beam : str
-        ``"A1"`` … ``"A6"``.
-    rule : Rule
-        The modelling rule (default :data:`RULE`).
+def readings(rn: Run, rule: Rule = RULE) -> dict[str, Any]:
+    """The predictions of a finished run of one beam (the model of :func:`spec` with ``rule``) in SI.
 
     Returns
     -------
@@ -491,11 +404,7 @@ def predict(beam: str, rule: Rule = RULE) -> dict[str, Any]:
     """
     g = geometry()
     mid = g["mid"]
-    t0 = time.perf_counter()
-    r: Results = Model.from_dict(spec(beam, rule)).run()
-    seconds = time.perf_counter() - t0
-    if r.n_steps == 0:
-        raise RuntimeError(f"{beam}: no converged step: {r.stopped}")
+    r = rn.results
     w = np.array([r.deflection(mid, s, layer="steel") for s in range(r.n_steps)])
     i_sup = int(np.argmin(np.abs(r.x - rule.support_offset_in * INCH)))
     slip = np.array([r.node_values("slip", s) for s in range(r.n_steps)])
@@ -528,12 +437,17 @@ def predict(beam: str, rule: Rule = RULE) -> dict[str, Any]:
         "stopped": r.stopped,
         "ended": r.ended,
         "steps": r.n_steps,
-        "seconds": seconds,
+        "seconds": rn.seconds,
         "notes": list(r.notes),
     }
 
 
-def _pct(pred: float | None, meas: float | None) -> float:
+def predict(beam: str, rule: Rule = RULE) -> dict[str, Any]:
+    """Runs the model of one beam by ``rule`` and returns its :func:`readings`."""
+    return readings(run(beam, spec(beam, rule), must_complete=False), rule)
+
+
+def pct(pred: float | None, meas: float | None) -> float:
     if pred is None or meas is None or not math.isfinite(pred) or meas == 0.0:
         return math.nan
     return 100.0 * (pred - meas) / meas
@@ -542,13 +456,14 @@ def _pct(pred: float | None, meas: float | None) -> float:
 def compare(rule: Rule = RULE, beams: tuple[str, ...] = BEAMS) -> list[dict[str, Any]]:
     """Predicted against measured for every beam: one dict per beam with ``beam``,
     ``predicted`` (:func:`predict`), ``measured`` (:func:`measured`) and ``error_ultimate`` [%]."""
-    rows = []
-    for b in beams:
-        p, m = predict(b, rule), measured(b)
-        rows.append(
-            {"beam": b, "predicted": p, "measured": m, "error_ultimate": _pct(p["ultimate"], m["ultimate"])}
-        )
-    return rows
+    return [compare_row(b, run(b, spec(b, rule), must_complete=False), rule) for b in beams]
+
+
+def compare_row(beam: str, rn: Run, rule: Rule = RULE) -> dict[str, Any]:
+    """Predicted (:func:`readings` of ``rn``, the run of ``beam`` by ``rule``) against measured
+    (:func:`measured`): ``beam``, ``predicted``, ``measured`` and ``error_ultimate`` [%]."""
+    p, m = readings(rn, rule), measured(beam)
+    return {"beam": beam, "predicted": p, "measured": m, "error_ultimate": pct(p["ultimate"], m["ultimate"])}
 
 
 def mean_absolute_error(rows: list[dict[str, Any]]) -> float:
@@ -641,15 +556,7 @@ def rigid_plastic_load(beam: str, rule: Rule = RULE) -> dict[str, float]:
     }
 
 
-#: Top-fibre strains of the concrete-ductility study (:func:`ductility_study`).
-DUCTILITY_STRAINS = (3.5e-3, 5e-3, 7e-3, 10e-3)
-#: Deflection to which the ductility study runs [mm].
-DUCTILITY_TARGET_MM = 120.0
-
-
-def non_softening_spec(
-    beam: str, rule: Rule = RULE, target_mm: float = DUCTILITY_TARGET_MM
-) -> dict[str, Any]:
+def non_softening_spec(beam: str, target_mm: float, rule: Rule = RULE) -> dict[str, Any]:
     """:func:`spec` with a slab concrete that never softens: the EN 1992-1-1 curve up to f_cm at
     ε_c1 = 0.7 f_cm^0.31 ‰ (≤ 2.8 ‰, Table 3.1), then constant (ε_cu1 = ε_c1), and the path to
     ``target_mm`` without the load-drop stop. Not a rule of the validation: a probe of how much
@@ -663,43 +570,37 @@ def non_softening_spec(
     return model
 
 
-def ductility_study(
-    beams: tuple[str, ...] = BEAMS, strains: tuple[float, ...] = DUCTILITY_STRAINS
-) -> dict[str, dict[str, Any]]:
+def ductility(beam: str, rn: Run, strains: list[float]) -> dict[str, Any]:
     """Load [N] and mid-span deflection [mm] when the most compressed concrete fibre of the slab
-    first reaches each of ``strains`` (magnitudes), with the non-softening concrete of
-    :func:`non_softening_spec`; None where the path to 120 mm never reaches it.
+    first reaches each of ``strains`` (magnitudes) on ``rn``, the run of :func:`non_softening_spec`
+    of ``beam``; None where the path never reaches it.
 
-    Per beam: ``loads``, ``deflections`` (one per strain), ``test_load_at`` (the deflection [mm]
-    and top-fibre strain where the path first reaches the test's maximum load, or None),
-    ``end_load`` [N] (at 120 mm), ``completed`` and ``stopped``."""
-    out: dict[str, dict[str, Any]] = {}
-    for b in beams:
-        model = non_softening_spec(b)
-        r = Model.from_dict(model).run()
-        mask = r.fiber_layout("concrete")["concrete"]
-        top = np.array([-r.fiber_values("concrete", "strain", s)[:, mask].min() for s in range(r.n_steps)])
-        mid = model["analysis"]["control"]["x"]
-        # deflections from the dead-load state (step 1) when there is self-weight
-        w0 = r.deflection(mid, 0, layer="steel") if RULE.self_weight else 0.0
-        row: dict[str, Any] = {"completed": r.completed, "stopped": r.stopped, "loads": [], "deflections": []}
-        for eps in strains:
-            hit = np.nonzero(top >= eps)[0]
-            row["loads"].append(float(r.load_factor[hit[0]]) if hit.size else None)
-            w = float(r.deflection(mid, int(hit[0]), layer="steel")) - w0 if hit.size else None
-            row["deflections"].append(w)
-        reach = np.nonzero(r.load_factor >= measured(b)["ultimate"])[0]
-        row["test_load_at"] = (
-            {
-                "deflection": float(r.deflection(mid, int(reach[0]), layer="steel")) - w0,
-                "strain": float(top[reach[0]]),
-            }
-            if reach.size
-            else None
-        )
-        row["end_load"] = float(r.load_factor[-1])
-        out[b] = row
-    return out
+    Returns ``loads``, ``deflections`` (one per strain), ``test_load_at`` (the deflection [mm] and
+    top-fibre strain where the path first reaches the test's maximum load, or None), ``end_load``
+    [N] (at the end of the path), ``completed`` and ``stopped``."""
+    r = rn.results
+    mask = r.fiber_layout("concrete")["concrete"]
+    top = np.array([-r.fiber_values("concrete", "strain", s)[:, mask].min() for s in range(r.n_steps)])
+    mid = rn.spec["analysis"]["control"]["x"]
+    # deflections from the dead-load state (step 1) when there is self-weight
+    w0 = r.deflection(mid, 0, layer="steel") if RULE.self_weight else 0.0
+    row: dict[str, Any] = {"completed": r.completed, "stopped": r.stopped, "loads": [], "deflections": []}
+    for eps in strains:
+        hit = np.nonzero(top >= eps)[0]
+        row["loads"].append(float(r.load_factor[hit[0]]) if hit.size else None)
+        w = float(r.deflection(mid, int(hit[0]), layer="steel")) - w0 if hit.size else None
+        row["deflections"].append(w)
+    reach = np.nonzero(r.load_factor >= measured(beam)["ultimate"])[0]
+    row["test_load_at"] = (
+        {
+            "deflection": float(r.deflection(mid, int(reach[0]), layer="steel")) - w0,
+            "strain": float(top[reach[0]]),
+        }
+        if reach.size
+        else None
+    )
+    row["end_load"] = float(r.load_factor[-1])
+    return row
 
 
 #: One-at-a-time variations of the open assumptions: (label, changes to :data:`RULE`).
@@ -732,7 +633,7 @@ def sensitivity(beams: tuple[str, ...] = BEAMS) -> list[tuple[str, list[float]]]
     out = []
     for label, changes in VARIATIONS:
         rule = replace(RULE, **changes)
-        out.append((label, [_pct(predict(b, rule)["ultimate"], base[b]) for b in beams]))
+        out.append((label, [pct(predict(b, rule)["ultimate"], base[b]) for b in beams]))
     return out
 
 
@@ -755,9 +656,9 @@ def table(rows: list[dict[str, Any]]) -> str:
             f"{row['beam']:4} | {p['ultimate'] / 1e3:8.1f} {m['ultimate'] / 1e3:6.1f} "
             f"{row['error_ultimate']:+6.1f} | "
             f"{_fmt(p['deflection_5t'], '8.2f')} {m['deflection_5t']:5.2f} "
-            f"{_fmt(_pct(p['deflection_5t'], m['deflection_5t']), '+5.1f')} | "
+            f"{_fmt(pct(p['deflection_5t'], m['deflection_5t']), '+5.1f')} | "
             f"{_fmt(p['deflection_20t'], '9.2f')} {m['deflection_20t']:5.2f} "
-            f"{_fmt(_pct(p['deflection_20t'], m['deflection_20t']), '+5.1f')} | "
+            f"{_fmt(pct(p['deflection_20t'], m['deflection_20t']), '+5.1f')} | "
             f"{p['end_slip_ultimate']:8.3f} {p['support_slip_ultimate']:8.3f} "
             f"{m['end_slip_ultimate']:6.3f} | "
             f"{_fmt(None if p['first_end_slip_load'] is None else p['first_end_slip_load'] / 1e3, '8.1f')} "
@@ -775,274 +676,6 @@ def table(rows: list[dict[str, Any]]) -> str:
                 f"{p['steps']} steps: {p['stopped']}"
             )
     return "\n".join(lines)
-
-
-@dataclass
-class Study:
-    """The whole Chapman study: :func:`compare` rows, the rigid-plastic loads by hand
-    (:func:`rigid_plastic_load`) and the concrete-ductility probe (:func:`ductility_study`)."""
-
-    rows: list[dict[str, Any]]
-    plastic: dict[str, dict[str, float]]
-    ductility: dict[str, dict[str, Any]]
-
-
-def compute() -> Study:
-    """Runs the six beams by the rule (:func:`compare`, a few seconds) and the ductility probe
-    (about half a minute)."""
-    return Study(compare(), {b: rigid_plastic_load(b) for b in BEAMS}, ductility_study())
-
-
-def _plastic_table(study: Study) -> str:
-    head = (
-        "| beam | P_pl by hand [kN] | connection degree η | test / P_pl | model peak / P_pl |\n"
-        "|---|---|---|---|---|\n"
-    )
-    lines = []
-    for r in study.rows:
-        pl = study.plastic[r["beam"]]
-        lines.append(
-            f"| {r['beam']} | {pl['load'] / 1e3:.1f} | {pl['eta']:.2f} | "
-            f"{r['measured']['ultimate'] / pl['load']:.2f} | {r['predicted']['ultimate'] / pl['load']:.2f} |"
-        )
-    return head + "\n".join(lines) + "\n"
-
-
-def _ductility_table(study: Study) -> str:
-    strains = " | ".join(f"ε = {1e3 * e:g} ‰" for e in DUCTILITY_STRAINS)
-    head = (
-        f"| beam | {strains} | test load reached at w [mm], top strain [‰] | load at "
-        f"{DUCTILITY_TARGET_MM:.0f} mm [kN] |\n|---|" + "---|" * (len(DUCTILITY_STRAINS) + 2) + "\n"
-    )
-    lines = []
-    for r in study.rows:
-        d = study.ductility[r["beam"]]
-        test = r["measured"]["ultimate"]
-        cells = [
-            "not reached" if p is None else f"{p / 1e3:.0f} kN ({_pct(p, test):+.0f} %), w = {w:.0f} mm"
-            for p, w in zip(d["loads"], d["deflections"], strict=True)
-        ]
-        at = d["test_load_at"]
-        reach = (
-            f"not reached by {DUCTILITY_TARGET_MM:.0f} mm"
-            if at is None
-            else f"{at['deflection']:.0f} mm, {1e3 * at['strain']:.1f} ‰"
-        )
-        lines.append(f"| {r['beam']} | " + " | ".join(cells) + f" | {reach} | {d['end_load'] / 1e3:.0f} |")
-    return head + "\n".join(lines) + "\n"
-
-
-def section(study: Study) -> Section:
-    """The report section: predicted against measured for A1–A6, the rigid-plastic check, the
-    concrete-ductility probe and the rule's assumptions."""
-    rows = study.rows
-    mae = mean_absolute_error(rows)
-
-    def draw_curves(ax: Any) -> None:
-        for k, row in enumerate(rows):
-            p, m = row["predicted"], row["measured"]
-            colour = f"C{k}"
-            ax.plot(p["deflection"], p["load"] / 1e3, color=colour, label=f"{row['beam']} model")
-            ax.axhline(m["ultimate"] / 1e3, color=colour, ls=":", lw=0.8)
-            ax.plot(
-                [m["deflection_5t"], m["deflection_20t"]],
-                [LOAD_5T / 1e3, LOAD_20T / 1e3],
-                "o",
-                color=colour,
-                ms=4,
-            )
-        ax.set_xlabel("mid-span deflection of the steel [mm]")
-        ax.set_ylabel("central load W [kN]")
-        ax.legend(ncol=2, fontsize=8)
-
-    def draw_ultimate(ax: Any) -> None:
-        x = np.arange(len(rows))
-        ax.bar(x - 0.2, [r["measured"]["ultimate"] / 1e3 for r in rows], 0.4, label="test")
-        ax.bar(x + 0.2, [r["predicted"]["ultimate"] / 1e3 for r in rows], 0.4, label="model (peak)")
-        ax.set_xticks(x, [r["beam"] for r in rows])
-        ax.set_xlabel("beam")
-        ax.set_ylabel("ultimate load [kN]")
-        ax.legend()
-
-    lines = []
-    for row in rows:
-        p, m = row["predicted"], row["measured"]
-        lines.append(
-            "| "
-            + " | ".join(
-                [
-                    row["beam"],
-                    f"{p['ultimate'] / 1e3:.1f}",
-                    f"{m['ultimate'] / 1e3:.1f}",
-                    f"{row['error_ultimate']:+.1f}",
-                    f"{p['deflection_5t']:.2f} / {m['deflection_5t']:.2f}",
-                    f"{_pct(p['deflection_5t'], m['deflection_5t']):+.1f}",
-                    f"{p['deflection_20t']:.2f} / {m['deflection_20t']:.2f}",
-                    f"{_pct(p['deflection_20t'], m['deflection_20t']):+.1f}",
-                    f"{p['end_slip_ultimate']:.3f} / {m['end_slip_ultimate']:.3f}",
-                    f"{p['deflection_at_peak']:.1f}",
-                    f"{p['max_penetration']:.4f}",
-                ]
-            )
-            + " |"
-        )
-    within = [r["beam"] for r in rows if abs(r["error_ultimate"]) <= 15.0]
-    errors = [abs(r["error_ultimate"]) for r in rows]
-    err_lo, err_hi = min(errors), max(errors)
-    low = "under-predicted" if all(r["error_ultimate"] < 0 for r in rows) else "off"
-    stopped = [r["predicted"] for r in rows if r["predicted"]["stopped"]]
-    ended = (
-        f"{len(stopped)} of the runs end with a Newton failure "
-        f"{100 * min(p['drop_after_peak'] for p in stopped):.1f}–"
-        f"{100 * max(p['drop_after_peak'] for p in stopped):.1f} % below their peak (a snap-back: arc "
-        "length shows the load falling back)"
-        if stopped
-        else "Every run passes its peak"
-    )
-    plastic = [study.plastic[r["beam"]]["load"] for r in rows]
-    to_test = [r["measured"]["ultimate"] / p for r, p in zip(rows, plastic, strict=True)]
-    to_model = [r["predicted"]["ultimate"] / p for r, p in zip(rows, plastic, strict=True)]
-    pl_lo, pl_hi = min(plastic) / 1e3, max(plastic) / 1e3
-    test_lo, test_hi, mod_lo, mod_hi = min(to_test), max(to_test), min(to_model), max(to_model)
-    plastic_table, ductility_table = _plastic_table(study), _ductility_table(study)
-    target, g_span = DUCTILITY_TARGET_MM, geometry()["span"]
-    never = [b for b, d in study.ductility.items() if d["test_load_at"] is None]
-    outside_text = ", ".join(r["beam"] for r in rows if abs(r["error_ultimate"]) > 15.0) or "any beam"
-    needed = [d["test_load_at"]["strain"] for d in study.ductility.values() if d["test_load_at"] is not None]
-    ductility_text = (
-        f"Even without softening, {', '.join(never)} never reach the test load by "
-        f"{DUCTILITY_TARGET_MM:.0f} mm (L/{g_span / DUCTILITY_TARGET_MM:.0f})"
-        if never
-        else "Without softening every beam reaches its test load"
-    ) + (
-        f"; the others reach it only at top-fibre strains of {1e3 * min(needed):.1f}–"
-        f"{1e3 * max(needed):.1f} ‰, {min(needed) / 3.5e-3:.1f}–{max(needed) / 3.5e-3:.1f} times ε_cu1."
-        if needed
-        else "."
-    )
-    doc = __doc__ or ""
-    rule = doc[doc.index("The rule (data") : doc.index("Reported quantities")].strip()
-    rule = "\n".join(line for line in rule.splitlines()[2:])
-    header_md = (
-        "| beam | ultimate model [kN] | test [kN] | error [%] | w at 5 t model / test [mm] | error [%] "
-        "| w at 20 t model / test [mm] | error [%] | end slip at ultimate model / test [mm] "
-        "| model deflection at its peak [mm] | max penetration [mm] |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|\n"
-    )
-    body = (
-        "Six simply supported beams (span 5486 mm, slab 1219 × 152 mm on a 12 × 6 in British Standard Beam,\n"
-        "3/4 in studs in pairs, central load), from the published data\n"
-        "(`python/slipbeam/validation/data/chapman1964.json`: Chapman & Balakrishnan 1964, Balakrishnan\n"
-        "1963) by one uniform rule with no per-beam tuning.\n\n" + header_md
-    )
-    body += (
-        "\n".join(lines)
-        + f"""
-
-Mean absolute error of the ultimate load: **{mae:.1f} %**; within 15 % of the test:
-{", ".join(within) if within else "none"} of A1–A6.
-
-{{fig:chapman_curves}}
-
-{{fig:chapman_ultimate}}
-
-**What limits the agreement.** The service deflections agree within 10 % (the model has no shear
-deformation of the steel, about a tenth of the 5 t deflection by the thesis). The ultimate loads
-are {low} by {err_lo:.0f}–{err_hi:.0f} %: in the model the slab crushes at mid-span (EN 1992-1-1 law,
-ε_cu1 = 3.5 ‰) before the steel strain-hardens, so f_u, E_sh and ε_sh hardly matter and the peak is
-the rigid-plastic load of the section. The hand check below (EN 1994-1-1 stress blocks, 0.85 f_c,
-flange f_y over the whole idealised I, the bars at f_y, the self-weight's moment deducted;
-independent of the program) gives jack loads P_pl = {pl_lo:.0f}–{pl_hi:.0f} kN: the model's peaks
-are {mod_lo:.2f}–{mod_hi:.2f} P_pl (below 1 where slip and the crushing limit cut the plastic
-redistribution), while the tests reached {test_lo:.2f}–{test_hi:.2f} P_pl.
-
-{plastic_table}
-To reach the tests' loads the slab concrete must hold its strength far beyond 3.5 ‰. The probe
-below reruns every beam with a concrete that never softens (the EN 1992-1-1 curve to f_cm at ε_c1,
-then constant; not a rule of the validation) to {target:.0f} mm and reads the load when the most
-compressed concrete fibre first reaches each strain:
-
-{ductility_table}
-{ductility_text} Confinement by the loading plate and the wide slab, strain hardening of the
-steel and stud strengths above the push-out values can explain such reserves, but the data give
-none of them, so the rule keeps the standard laws: with them the 15 % bound is not met by
-{outside_text}, and no uniform, documented assumption short of tuning closes the gap. A more ductile
-softening law is not a fix either: the crushing localises in one element and the peak becomes
-mesh-dependent. The self-weight (modelled) takes about 14 kN of the jack load's capacity; without
-it the errors would be about 3 % smaller (the sensitivity study). Not modelled: chemical bond
-(the tests slipped later than the model) and root fillets (+4 % steel area).
-{ended}; the ultimate is the largest load of the converged path.
-
-The rule and its assumptions, the same for all six beams (marked **[assumed]** where the data
-leave a value open):
-
-{rule}
-"""
-    )
-    figures = [
-        Figure(
-            "chapman_curves",
-            "Chapman & Balakrishnan A1–A6: model load–deflection paths (lines), measured deflections at "
-            "5 and 20 t (dots) and measured ultimate loads (dotted lines).",
-            draw_curves,
-        ),
-        Figure(
-            "chapman_ultimate",
-            "Chapman & Balakrishnan A1–A6: measured ultimate load and the model's peak load.",
-            draw_ultimate,
-        ),
-    ]
-    table_rows = [
-        [
-            r["beam"],
-            r["predicted"]["ultimate"],
-            r["measured"]["ultimate"],
-            r["error_ultimate"],
-            r["predicted"]["deflection_5t"],
-            r["measured"]["deflection_5t"],
-            r["predicted"]["deflection_20t"],
-            r["measured"]["deflection_20t"],
-            r["predicted"]["end_slip_ultimate"],
-            r["measured"]["end_slip_ultimate"],
-        ]
-        for r in rows
-    ]
-    header = [
-        "beam",
-        "ultimate_model_N",
-        "ultimate_test_N",
-        "error_pct",
-        "w5t_model_mm",
-        "w5t_test_mm",
-        "w20t_model_mm",
-        "w20t_test_mm",
-        "end_slip_model_mm",
-        "end_slip_test_mm",
-    ]
-    numbers = {
-        "mean_absolute_error_pct": mae,
-        "rigid_plastic_by_hand": study.plastic,
-        "non_softening_concrete_probe": {
-            "strains": list(DUCTILITY_STRAINS),
-            "target_mm": DUCTILITY_TARGET_MM,
-            "beams": study.ductility,
-        },
-        "beams": {
-            r["beam"]: {k: v for k, v in r["predicted"].items() if k not in ("load", "deflection")}
-            | {
-                "measured": r["measured"],
-                "error_ultimate_pct": r["error_ultimate"],
-            }
-            for r in rows
-        },
-    }
-    return Section(
-        "Chapman & Balakrishnan (1964) beams A1–A6",
-        body,
-        figures,
-        {"chapman": (header, table_rows)},
-        numbers,
-    )
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -1064,7 +697,7 @@ def main(argv: list[str] | None = None) -> None:
         )
         for b, loads in mesh_study(lengths).items():
             ref = loads[-1]
-            print(f"{b}: " + "  ".join(f"{p / 1e3:7.1f} ({_pct(p, ref):+.1f}%)" for p in loads))
+            print(f"{b}: " + "  ".join(f"{p / 1e3:7.1f} ({pct(p, ref):+.1f}%)" for p in loads))
     if args.sensitivity:
         print("\nsensitivity of the ultimate load [% change against the rule]")
         print(f"{'variation':42} " + " ".join(f"{b:>6}" for b in BEAMS))

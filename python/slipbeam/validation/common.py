@@ -37,11 +37,12 @@ def variant(spec: dict[str, Any], **changes: Any) -> dict[str, Any]:
 
 @dataclass
 class Run:
-    """A finished analysis with its wall time."""
+    """A finished analysis with its wall time [s] and the model it ran (``spec``)."""
 
     label: str
     results: Results
     seconds: float
+    spec: dict[str, Any] = field(default_factory=dict)
 
     @property
     def iterations(self) -> int:
@@ -49,14 +50,15 @@ class Run:
         return int(self.results.iterations.sum())
 
 
-def run(label: str, spec: dict[str, Any]) -> Run:
-    """Runs ``spec``; raises if it stops before its target (a validation run must finish)."""
+def run(label: str, spec: dict[str, Any], must_complete: bool = True) -> Run:
+    """Runs ``spec``; raises ``RuntimeError`` if it stops before its target (with
+    ``must_complete``, a validation run must finish) or has no converged step at all."""
     t0 = time.perf_counter()
     r = Model.from_dict(spec).run()
     seconds = time.perf_counter() - t0
-    if not r.completed:
+    if (must_complete and not r.completed) or r.n_steps == 0:
         raise RuntimeError(f"{label}: the analysis stopped early: {r.stopped}")
-    return Run(label, r, seconds)
+    return Run(label, r, seconds, spec)
 
 
 def load_deflection(r: Results, x: float) -> tuple[np.ndarray, np.ndarray]:
@@ -81,26 +83,6 @@ def nodal_penetration(r: Results) -> float:
         if g.size:
             worst = max(worst, float(-g.min()))
     return worst
-
-
-def penetration_table(found: dict[str, Any]) -> str:
-    """Markdown table of the largest penetration per run, at the contact points and sampled along
-    the beam, from a findings dict with ``nodal_penetration_mm`` and ``sampled_penetration_mm``."""
-    rows = [
-        f"| {label} | {pen:.2e} | {found['sampled_penetration_mm'][label]:.2e} |"
-        for label, pen in found["nodal_penetration_mm"].items()
-    ]
-    head = "| run | at the contact points [mm] | sampled along the beam [mm] |\n|---|---|---|\n"
-    return head + "\n".join(rows) + "\n"
-
-
-def curves_table(runs: list[Run], x: float) -> tuple[list[str], list[list[Any]]]:
-    """CSV header and rows of the load–deflection paths of ``runs`` under ``x``."""
-    rows: list[list[Any]] = []
-    for rn in runs:
-        w, lam = load_deflection(rn.results, x)
-        rows += [[rn.label, float(a), float(b)] for a, b in zip(w, lam, strict=True)]
-    return ["run", "deflection_mm", "load_N"], rows
 
 
 @dataclass

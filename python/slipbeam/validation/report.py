@@ -47,11 +47,12 @@ def _draw(fig_spec: Any, path: Path) -> None:
     plt.close(fig)
 
 
-def _jsonable(x: Any) -> Any:
+def jsonable(x: Any) -> Any:
+    """``x`` as JSON can take it: keys as text, tuples as lists, ∞ as null."""
     if isinstance(x, dict):
-        return {str(k): _jsonable(v) for k, v in x.items()}
+        return {str(k): jsonable(v) for k, v in x.items()}
     if isinstance(x, list | tuple):
-        return [_jsonable(v) for v in x]
+        return [jsonable(v) for v in x]
     if isinstance(x, float) and x == float("inf"):
         return None
     return x
@@ -112,7 +113,7 @@ def write(sections: list[Section], outdir: str | Path, version: str, force: bool
                     w = csv.writer(fh)
                     w.writerow(header)
                     w.writerows(rows)
-            numbers[s.title] = _jsonable(s.numbers)
+            numbers[s.title] = jsonable(s.numbers)
         (tmp / "numbers.json").write_text(json.dumps(numbers, indent=1) + "\n", encoding="utf-8")
     md = target / "validation.md"
     fd, name = tempfile.mkstemp(prefix=".validation.md.", dir=target)
