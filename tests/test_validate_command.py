@@ -1,29 +1,43 @@
 """`slipbeam validate` end to end: runs every study and writes the report with its figures and
-numbers (the CI run of the whole validation)."""
+numbers (the CI run of the whole validation). It runs in a folder outside the repository, so the
+study files and the models they name come from the package (importlib.resources), as from a
+wheel."""
 
 import json
+import os
 import subprocess
 import sys
+from pathlib import Path
+
+import slipbeam
 
 
 def test_validate_writes_the_report(tmp_path):
+    env = {**os.environ, "PYTHONPATH": str(Path(slipbeam.__file__).resolve().parents[1])}
     out = subprocess.run(
-        [sys.executable, "-m", "slipbeam.cli", "validate", "-o", str(tmp_path)],
+        [sys.executable, "-m", "slipbeam.cli", "validate", "-o", "report"],
         capture_output=True,
         text=True,
         check=False,
+        cwd=tmp_path,
+        env=env,
     )
+    report = tmp_path / "report"
     assert out.returncode == 0, out.stderr
-    text = (tmp_path / "validation.md").read_text()
-    figures = sorted(p.name for p in (tmp_path / "validation").glob("*.png"))
+    text = (report / "validation.md").read_text()
+    figures = sorted(p.name for p in (report / "validation").glob("*.png"))
     assert len(figures) >= 9
     for name in figures:
         assert f"](validation/{name})" in text
-        assert (tmp_path / "validation" / name).stat().st_size > 10_000
+        assert (report / "validation" / name).stat().st_size > 10_000
     assert "reconstructed" in text
     chapman = text[text.index("## Chapman") :]
     assert "Mean absolute error of the ultimate load: **" in chapman
     assert "| beam | P_pl by hand [kN] |" in chapman  # the rigid-plastic check by hand
-    numbers = json.loads((tmp_path / "validation" / "numbers.json").read_text())
-    assert len(numbers) == 3
-    assert not list(tmp_path.glob(".validation*"))  # no temporary files left
+    numbers = json.loads((report / "validation" / "numbers.json").read_text())
+    assert list(numbers) == [
+        "PI4: simply supported beam (paper §3.1)",
+        "CTB1: two-span continuous beam (paper §3.2)",
+        "Chapman & Balakrishnan (1964) beams A1–A6",
+    ]
+    assert not list(report.glob(".validation*"))  # no temporary files left

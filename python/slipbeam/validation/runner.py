@@ -7,7 +7,7 @@ files and the model files they name), so ``slipbeam validate`` works from a whee
 checks every field and expression before anything runs and raises :class:`StudyError` naming the
 file and the field; an expression that fails while the study runs is reported the same way.
 ``python -m slipbeam.validation.runner STUDY.toml`` runs a study file from anywhere (while
-writing one) and prints its numbers as JSON.
+writing one; or ``... runner ctb1``, a packaged study) and prints its numbers as JSON.
 """
 
 from __future__ import annotations
@@ -225,6 +225,12 @@ def _each(text: str, where: str) -> None:
     _expr(f"[0 for {text}]", f"{where}: each")
 
 
+def _fields(obj: dict[str, Any], keys: tuple[str, ...], where: str) -> None:
+    for k in keys:
+        if k in obj:
+            _templates(obj[k], f"{where}: {k}")
+
+
 def _templates(value: Any, where: str) -> None:
     if isinstance(value, str):
         _expr(value, where, template=True)
@@ -280,7 +286,7 @@ def parse(text: str, source: str, name: str = "study") -> Study:
                 raise StudyError(f"{where}: each: a group of runs loops over one name ('n in MESHES')")
         else:
             single.add(run["id"])
-        _templates({k: run[k] for k in ("label", "args", "set") if k in run}, where)
+        _fields(run, ("label", "args", "set"), where)
     for key, value in doc.get("values", {}).items():
         where = f"{source}: values.{key}"
         define(key, where)
@@ -291,8 +297,8 @@ def parse(text: str, source: str, name: str = "study") -> Study:
         if "each" in value:
             _each(value["each"], where)
         if "when" in value:
-            _expr(value["when"], f"{where}.when")
-        _templates({k: value[k] for k in ("text", "otherwise") if k in value}, where)
+            _expr(value["when"], f"{where}: when")
+        _fields(value, ("text", "otherwise"), where)
     for key in doc["numbers"]:
         if key not in seen:
             raise StudyError(f"{source}: numbers: {key!r} is not a value, constant or reference of the study")
@@ -300,7 +306,7 @@ def parse(text: str, source: str, name: str = "study") -> Study:
         where = f"{source}: figures[{i}]"
         _check(fig, where, _FIGURE)
         if "xticks" in fig:
-            _expr(fig["xticks"], f"{where}.xticks")
+            _expr(fig["xticks"], f"{where}: xticks")
         for j, s in enumerate(fig["series"]):
             w = f"{where}.series[{j}]"
             _check(s, w, _SERIES)
@@ -312,14 +318,14 @@ def parse(text: str, source: str, name: str = "study") -> Study:
                 _each(s["each"], w)
             for k in ("x", "y"):
                 if k in s:
-                    _expr(s[k], f"{w}.{k}")
-            _templates({k: s[k] for k in ("label", "style") if k in s}, w)
-        _templates(fig["caption"], f"{where}.caption")
+                    _expr(s[k], f"{w}: {k}")
+            _fields(s, ("label", "style"), w)
+        _fields(fig, ("caption",), where)
     for i, table in enumerate(doc.get("csv", [])):
         _check(table, f"{source}: csv[{i}]", _CSV)
-        _expr(table["rows"], f"{source}: csv[{i}].rows")
+        _expr(table["rows"], f"{source}: csv[{i}]: rows")
     _check(doc["report"], f"{source}: report", {"text": (str, True)})
-    _templates(doc["report"]["text"], f"{source}: report.text")
+    _fields(doc["report"], ("text",), f"{source}: report")
     return Study(name, source, doc)
 
 
@@ -446,12 +452,12 @@ class Evaluation:
     def section(self) -> Section:
         """The report section: the rendered report text, the figures, CSV tables and numbers."""
         d = self.study.doc
-        with self._at("report.text"):
+        with self._at("report: text"):
             body = expr.render(d["report"]["text"], self.ns)
         figures = [self._figure(i, f) for i, f in enumerate(d.get("figures", []))]
         tables = {}
         for i, t in enumerate(d.get("csv", [])):
-            with self._at(f"csv[{i}].rows"):
+            with self._at(f"csv[{i}]: rows"):
                 tables[t["name"]] = (t["header"], expr.evaluate(t["rows"], self.ns))
         return Section(self.study.title, body, figures, tables, self.numbers())
 
@@ -477,14 +483,16 @@ def sections(progress: Callable[[str], None] = lambda _: None) -> list[Section]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m slipbeam.validation.runner FILE.toml``: checks and runs a study file and
-    prints its numbers as JSON; a wrong field is reported in one line (exit status 2)."""
+    """``python -m slipbeam.validation.runner STUDY``: checks and runs a study (a file, or the
+    name of a packaged one: ``ctb1``) and prints its numbers as JSON; a wrong field is reported
+    in one line (exit status 2)."""
     args = sys.argv[1:] if argv is None else argv
     if len(args) != 1:
-        print("usage: python -m slipbeam.validation.runner STUDY.toml", file=sys.stderr)
+        print("usage: python -m slipbeam.validation.runner STUDY.toml|NAME", file=sys.stderr)
         return 2
     try:
-        numbers = Evaluation(load_file(args[0])).run().numbers()
+        study = load_file(args[0]) if args[0].endswith(".toml") else load(args[0])
+        numbers = Evaluation(study).run().numbers()
     except StudyError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
