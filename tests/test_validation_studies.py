@@ -88,6 +88,7 @@ def test_every_packaged_study_is_read_and_checked():
         ('name = "pi4_load_deflection"', "name = 3", "csv[0]: name: expected str, got int"),
         ("{{ mesh_rows }}", "{{ mesh_rows[0 }}", "report: text: 'mesh_rows[0': not an expression"),
         ("[[references]]\nname", "[python]\nx = 'os:system'\n\n[[references]]\nname", "python.x: expected"),
+        ('name = "pi4_coupled"', 'name = "pi4_mesh"', "figures[1]: name: 'pi4_mesh' is used twice"),
         ("title = ", "title = [", "studies/pi4.toml: not valid TOML"),
     ],
 )

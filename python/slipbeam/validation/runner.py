@@ -16,7 +16,7 @@ import copy
 import importlib
 import json
 import sys
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
 from importlib import resources
@@ -42,7 +42,7 @@ class StudyError(ValueError):
     message names the file and the field)."""
 
 
-def _event_load(rn: Run, kinds: list[str] = [], layer: str | None = None) -> float:  # noqa: B006
+def _event_load(rn: Run, kinds: Sequence[str] = (), layer: str | None = None) -> float:
     hits = [
         e["load_factor"]
         for e in rn.results.events
@@ -302,9 +302,13 @@ def parse(text: str, source: str, name: str = "study") -> Study:
     for key in doc["numbers"]:
         if key not in seen:
             raise StudyError(f"{source}: numbers: {key!r} is not a value, constant or reference of the study")
+    files: set[str] = set()
     for i, fig in enumerate(doc.get("figures", [])):
         where = f"{source}: figures[{i}]"
         _check(fig, where, _FIGURE)
+        if fig["name"] in files:
+            raise StudyError(f"{where}: name: {fig['name']!r} is used twice")
+        files.add(fig["name"])
         if "xticks" in fig:
             _expr(fig["xticks"], f"{where}: xticks")
         for j, s in enumerate(fig["series"]):
@@ -323,6 +327,9 @@ def parse(text: str, source: str, name: str = "study") -> Study:
         _fields(fig, ("caption",), where)
     for i, table in enumerate(doc.get("csv", [])):
         _check(table, f"{source}: csv[{i}]", _CSV)
+        if table["name"] in files:
+            raise StudyError(f"{source}: csv[{i}]: name: {table['name']!r} is used twice")
+        files.add(table["name"])
         _expr(table["rows"], f"{source}: csv[{i}]: rows")
     _check(doc["report"], f"{source}: report", {"text": (str, True)})
     _fields(doc["report"], ("text",), f"{source}: report")
