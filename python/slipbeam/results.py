@@ -778,8 +778,8 @@ class Results:
                 lines.append(
                     f"warning: the layers penetrate by up to {d['max_penetration_mm']:.3g} mm between the "
                     f"contact points (tolerance {d['penetration_tolerance_mm']:g} mm; sampled at 21 points "
-                    "per element): non-penetration is not met there; refine the mesh or set "
-                    'contact.points = "integration_points"'
+                    "per element): non-penetration is not met there; refine the mesh, or use "
+                    'contact.points = "adaptive" (the default)'
                 )
         lines += [f"{e['what']} first at load factor {e['load_factor']:.6g}" for e in self.events]
         lines.append(f"ended: {self.ended}" if self.completed else f"status: stopped early: {self.stopped}")

@@ -24,8 +24,7 @@ pub const POINT_FIELDS: [&str; 12] = [
     "eps_a", "kappa_a", "eps_b", "kappa_b", "slip", "gap", "N_a", "M_a", "N_b", "M_b", "D", "V",
 ];
 
-/// Intervals along each element at which the penetration between contact points is sampled.
-pub const PENETRATION_SAMPLES: usize = 20;
+pub use crate::constraint::contact::PENETRATION_SAMPLES;
 
 /// A restrained DOF.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -203,9 +202,10 @@ pub struct StepResult {
 
 impl StepResult {
     /// Captures the converged state from what the elements and the contact report (no
-    /// kinematics here: [`crate::element::ElementOutput`]).
+    /// kinematics here: [`crate::element::ElementOutput`]); the contact keeps the deepest
+    /// penetration sampled between its points ([`crate::constraint::Contact::sampled_min_gap`]).
     pub fn capture(
-        st: &Structure,
+        st: &mut Structure,
         load_factor: f64,
         newton: StepReport,
         u: &[f64],
@@ -230,6 +230,7 @@ impl StepResult {
         let (mut fibers_a, mut fibers_b) = (FiberField::default(), FiberField::default());
         let (mut contact, mut max_penetration) = (Vec::new(), 0.0_f64);
         let n_el = st.elements.len();
+        let transform = *st.transform();
         for (e, el) in st.elements.iter().enumerate() {
             let p = st.element_displacements(e, u);
             let out = el.output(&p);
@@ -238,7 +239,7 @@ impl StepResult {
             // node i of every element, and node j of the last one
             for (xi, node) in [(0.0, i), (1.0, j)] {
                 if xi == 0.0 || e + 1 == n_el {
-                    let [.., slip, gap] = fields_at(st.transform(), g, &p, out.bubbles, xi);
+                    let [.., slip, gap] = fields_at(&transform, g, &p, out.bubbles, xi);
                     (nodes[node].slip, nodes[node].gap) = (slip, gap);
                 }
             }
@@ -254,9 +255,7 @@ impl StepResult {
                 });
                 max_penetration = max_penetration.max(-c.gap);
             }
-            let sampled = st
-                .contact
-                .sampled_min_gap(e, st.transform(), g.length, &out.local, PENETRATION_SAMPLES);
+            let sampled = st.contact.sampled_min_gap(e, &transform, g.length, &out.local);
             max_penetration = max_penetration.max(-sampled);
             connectors.extend(
                 out.connectors

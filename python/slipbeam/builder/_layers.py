@@ -154,7 +154,7 @@ class _Layers:
         penalty: float | None = None,
         tolerance: float | None = None,
         max_updates: int | None = None,
-        points: Literal["nodes", "integration_points"] | None = None,
+        points: Literal["adaptive", "nodes", "integration_points"] | None = None,
     ) -> None:
         """Non-penetration of the layers: ``contact`` (none unless this is called).
 
@@ -171,8 +171,10 @@ class _Layers:
             Largest penetration accepted [mm]; model-file default 1e-3.
         max_updates : int, optional
             Uzawa updates per increment before it is cut; model-file default 25.
-        points : {"nodes", "integration_points"}, optional
-            Where g ≥ 0 is enforced; model-file default ``"nodes"``.
+        points : {"adaptive", "nodes", "integration_points"}, optional
+            Where g ≥ 0 is enforced; model-file default ``"adaptive"`` (the nodes, and every
+            sample point of the elements where the gap sampled between them penetrates by more
+            than the tolerance, the analysis being run again).
 
         Examples
         --------

@@ -11,6 +11,14 @@
 //!
 //! State: the committed multiplier λ and the trial one of the current Uzawa iteration; commit
 //! copies the trial into the committed, revert the other way.
+//!
+//! Between its points the gap of every element is sampled at each stored step
+//! ([`Contact::sampled_min_gap`], [`PENETRATION_SAMPLES`] + 1 equidistant points) and the
+//! deepest penetration of each element over the analysis is kept. With `points = "adaptive"` (the
+//! default, augmented Lagrangian) an analysis starts with the node points; the elements where
+//! that depth exceeded the tolerance ([`Contact::to_refine`]) get a point at every sample in the
+//! next run ([`Contact::refine`], tributary lengths by the trapezoidal rule), so that there the
+//! sampled gap is the enforced one. The driver repeats the run from the start with them.
 
 use crate::element::quadrature::Quadrature;
 use crate::element::shape::{GapRows, ALL};
@@ -48,8 +56,12 @@ pub enum ContactMethod {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum ContactPoints {
-    /// At the element ends (weight L/2 each).
+    /// At the element ends; in every element where the gap sampled between them penetrates by
+    /// more than the tolerance, at its [`PENETRATION_SAMPLES`] + 1 sample points, the analysis
+    /// then being run again (see the module doc); as `Nodes` with a pure penalty.
     #[default]
+    Adaptive,
+    /// At the element ends (weight L/2 each).
     Nodes,
     /// At the integration points (weight w·L).
     IntegrationPoints,
@@ -161,7 +173,14 @@ pub enum UzawaStatus {
 pub struct Contact {
     elements: Vec<ElementContact>,
     settings: Option<ContactSettings>,
+    /// Deepest penetration sampled between the points of every element over the stored steps
+    /// [mm] (0 when none).
+    deepest: Vec<f64>,
 }
+
+/// Intervals along each element at which the gap between contact points is sampled (for the
+/// reported penetration and the adaptive points).
+pub const PENETRATION_SAMPLES: usize = 20;
 
 impl Contact {
     /// The contact points of the elements with geometries `geoms`: at their ends (weight L/2
@@ -174,7 +193,7 @@ impl Contact {
                     return ElementContact::default();
                 };
                 let points = match c.points {
-                    ContactPoints::Nodes => vec![
+                    ContactPoints::Nodes | ContactPoints::Adaptive => vec![
                         ContactPoint::new(0.0, g.length / 2.0, c.penalty),
                         ContactPoint::new(1.0, g.length / 2.0, c.penalty),
                     ],
@@ -188,7 +207,11 @@ impl Contact {
                 ElementContact { points }
             })
             .collect();
-        Self { elements, settings }
+        Self {
+            deepest: vec![0.0; geoms.len()],
+            elements,
+            settings,
+        }
     }
 
     /// The settings, `None` without contact.
@@ -274,15 +297,65 @@ impl Contact {
         }
     }
 
-    /// Smallest gap along element `e` [mm], sampled at `n` + 1 equidistant points with its local
-    /// displacements `q` (with the bubbles); +∞ without contact points there.
-    pub fn sampled_min_gap(&self, e: usize, transform: &Transform, length: f64, q: &[f64; ALL], n: usize) -> f64 {
+    /// Smallest gap along element `e` [mm], sampled at [`PENETRATION_SAMPLES`] + 1 equidistant
+    /// points with its local displacements `q` (with the bubbles), at a stored step; +∞ without
+    /// contact points there. Keeps the deepest penetration of the element ([`Self::to_refine`]).
+    pub fn sampled_min_gap(&mut self, e: usize, transform: &Transform, length: f64, q: &[f64; ALL]) -> f64 {
         if self.elements[e].points.is_empty() {
             return f64::INFINITY;
         }
-        (0..=n).fold(f64::INFINITY, |m, k| {
+        let n = PENETRATION_SAMPLES;
+        let gap = (0..=n).fold(f64::INFINITY, |m, k| {
             let rows = GapRows::new(k as f64 / n as f64, length);
             m.min(transform.gap(&rows, q, ALL).g)
-        })
+        });
+        self.deepest[e] = self.deepest[e].max(-gap);
+        gap
+    }
+
+    /// With adaptive points (and the augmented Lagrangian): the elements, not refined yet, whose
+    /// gap sampled between the points penetrated by more than the tolerance at a stored step,
+    /// and their neighbours (the contact zone spreads to them once it is enforced: refining them
+    /// at once saves a run), in increasing order.
+    /// Empty for the other choices of points and with a pure penalty (whose penetration at the
+    /// points is force / p, not within a tolerance).
+    pub fn to_refine(&self) -> Vec<usize> {
+        let adaptive =
+            |c: &ContactSettings| c.points == ContactPoints::Adaptive && c.method == ContactMethod::AugmentedLagrangian;
+        let Some(c) = self.settings.filter(adaptive) else {
+            return Vec::new();
+        };
+        let n = self.elements.len();
+        let mut out: Vec<usize> = (0..n)
+            .filter(|&e| self.deepest[e] > c.tolerance)
+            .flat_map(|e| [e.saturating_sub(1), e, (e + 1).min(n - 1)])
+            .filter(|&e| self.elements[e].points.len() <= 2)
+            .collect();
+        out.sort_unstable();
+        out.dedup();
+        out
+    }
+
+    /// Deepest penetration sampled between the points over the stored steps [mm], and the
+    /// element where it is.
+    pub fn deepest(&self) -> (f64, usize) {
+        self.deepest
+            .iter()
+            .enumerate()
+            .fold((0.0, 0), |best, (e, &d)| if d > best.0 { (d, e) } else { best })
+    }
+
+    /// Puts the contact points of element `e` of `length` [mm] at its [`PENETRATION_SAMPLES`] + 1
+    /// sample points, ξ = k / n, with the tributary lengths of the trapezoidal rule (L / 2n at
+    /// the ends, L / n between) and no force yet; before the analysis starts.
+    pub fn refine(&mut self, e: usize, length: f64) {
+        let Some(c) = self.settings else { return };
+        let n = PENETRATION_SAMPLES;
+        self.elements[e].points = (0..=n)
+            .map(|k| {
+                let w = if k == 0 || k == n { 0.5 } else { 1.0 };
+                ContactPoint::new(k as f64 / n as f64, w * length / n as f64, c.penalty)
+            })
+            .collect();
     }
 }

@@ -25,7 +25,7 @@ use super::uzawa;
 use crate::error::SolveError;
 use crate::model::dofs::describe;
 use crate::model::Model;
-use crate::results::{fiber_layout, Restraint, Results, StepResult};
+use crate::results::{fiber_layout, Restraint, Results, StepResult, PENETRATION_SAMPLES};
 
 /// Where a running analysis is, handed to the observer of [`analyse_observed`] after every
 /// stored increment, and after every failed attempt at one (before it is cut), so that a
@@ -180,7 +180,75 @@ pub fn analyse_observed(model: &Model, observer: &mut dyn FnMut(&Progress) -> Fl
 
 /// Runs `stages` one after the other on `model` (whose own analysis and constant loads are not
 /// used: see [`Stage::of_model`] for those).
-pub fn analyse_stages(model: &Model, mut stages: Vec<Stage>, observer: &mut dyn FnMut(&Progress) -> Flow) -> Results {
+///
+/// With adaptive contact points (`contact.points = "adaptive"`, the default) the run is repeated
+/// from the start, at most [`MAX_CONTACT_REPEATS`] times, while the gap sampled between the
+/// contact points of some element penetrated by more than the tolerance at a stored step: each
+/// repetition enforces contact at every sample point of those elements
+/// ([`crate::constraint::Contact::to_refine`]). The results are those of the last run, with a
+/// note on the elements refined; an interrupted run is not repeated.
+pub fn analyse_stages(model: &Model, stages: Vec<Stage>, observer: &mut dyn FnMut(&Progress) -> Flow) -> Results {
+    let mut refined: Vec<usize> = Vec::new();
+    let mut runs = 1;
+    loop {
+        let (mut results, st) = analyse_once(model, stages.clone(), &refined, observer);
+        let Some(st) = st else { return results };
+        let interrupted = matches!(results.stopped, Some(SolveError::Interrupted { .. }));
+        let more = st.contact.to_refine();
+        if interrupted || more.is_empty() || runs > MAX_CONTACT_REPEATS {
+            if !refined.is_empty() {
+                results
+                    .notes
+                    .push(contact_note(model, &refined, runs, st.contact.deepest()));
+            }
+            return results;
+        }
+        refined.extend(more);
+        refined.sort_unstable();
+        runs += 1;
+    }
+}
+
+/// Repetitions of a run with refined contact elements, at most ([`analyse_stages`]).
+pub const MAX_CONTACT_REPEATS: usize = 3;
+
+/// The note on the contact elements refined by the repetitions of a run, with the deepest
+/// penetration left between the points (`depth` [mm] in element `e`).
+fn contact_note(model: &Model, refined: &[usize], runs: usize, (depth, e): (f64, usize)) -> String {
+    let short = crate::check::short;
+    let tolerance = model.contact.map_or(0.0, |c| c.tolerance);
+    let geometry = model.element_geometry();
+    let outcome = if depth > tolerance {
+        let g = &geometry[e];
+        format!(
+            "the sampled gap still penetrates by {depth:.3e} mm in element {e} (x = {}–{} mm), more than the \
+             tolerance {tolerance} mm: refine the mesh there",
+            short(g.x_start),
+            short(g.x_start + g.length)
+        )
+    } else {
+        format!("the sampled gap now penetrates by at most {depth:.3e} mm")
+    };
+    let span: Vec<String> = refined.iter().map(|&e| e.to_string()).collect();
+    format!(
+        "contact: the gap sampled between the nodes penetrated by more than the tolerance in {} element{} ({}): \
+         there contact is enforced at all {} sample points; the analysis was run {runs} times and these are the \
+         results of the last run; {outcome}",
+        refined.len(),
+        if refined.len() == 1 { "" } else { "s" },
+        span.join(", "),
+        PENETRATION_SAMPLES + 1,
+    )
+}
+
+/// One run of `stages` from the unloaded state, with contact at every sample point of the
+/// elements `refined`; the structure at its end (none when it could not be assembled).
+fn analyse_once(
+    model: &Model,
+    mut stages: Vec<Stage>,
+    refined: &[usize],
+    observer: &mut dyn FnMut(&Progress) -> Flow,
+) -> (Results, Option<Structure>) {
     let mut results = empty_results(model);
     let mut st = match Structure::new(model, model.transform) {
         Ok(st) => st,
@@ -189,9 +257,12 @@ pub fn analyse_stages(model: &Model, mut stages: Vec<Stage>, observer: &mut dyn 
                 step: 0,
                 detail: format!("{e:?}"),
             });
-            return results;
+            return (results, None);
         }
     };
+    for &e in refined {
+        st.contact.refine(e, results.geometry[e].length);
+    }
     let n = model.n_dofs();
     let mut run = Run {
         ws: Workspace::new(n, st.n_equations()),
@@ -219,7 +290,7 @@ pub fn analyse_stages(model: &Model, mut stages: Vec<Stage>, observer: &mut dyn 
         Ok(ended) => results.ended = ended.reason,
         Err(e) => results.fail(e),
     }
-    results
+    (results, Some(st))
 }
 
 /// The results of `model` before its first step: what they carry of the model.
@@ -436,7 +507,7 @@ impl Run {
     }
 
     /// Stores the converged state: external load λ F + F_held.
-    fn store(&self, st: &Structure, model: &Model, report: StepReport, load: &[f64], results: &mut Results) {
+    fn store(&self, st: &mut Structure, model: &Model, report: StepReport, load: &[f64], results: &mut Results) {
         let f_ext: Vec<f64> = load
             .iter()
             .zip(self.ws.fixed_load())
@@ -466,7 +537,7 @@ impl Run {
     fn store_constant_loads(
         &self,
         model: &Model,
-        st: &Structure,
+        st: &mut Structure,
         results: &mut Results,
         total: StepReport,
         increments: usize,

@@ -21,7 +21,10 @@ pub struct ContactSpec {
     /// Largest number of Uzawa updates per increment (default 25).
     #[serde(default = "updates")]
     pub max_updates: usize,
-    /// Contact points: `nodes` (node-to-node, the paper's choice) or `integration_points`.
+    /// Contact points: `adaptive` (the default: the nodes, and where the gap sampled between
+    /// them penetrates by more than `tolerance`, every sample point of those elements and their
+    /// neighbours, the analysis being run again), `nodes` (node-to-node, the paper's choice) or
+    /// `integration_points`.
     #[serde(default)]
     pub points: ContactPoints,
 }
