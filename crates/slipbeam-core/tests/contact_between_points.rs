@@ -44,7 +44,10 @@ fn adaptive_points_keep_the_sampled_gap_within_the_tolerance() {
             "step {i}: sampled penetration {} mm",
             s.max_penetration
         );
-        assert!(s.contact.iter().all(|c| c.force >= 0.0), "step {i}: a pulling contact force");
+        assert!(
+            s.contact.iter().all(|c| c.force >= 0.0),
+            "step {i}: a pulling contact force"
+        );
     }
     let note = r
         .notes
@@ -59,8 +62,15 @@ fn adaptive_points_keep_the_sampled_gap_within_the_tolerance() {
     for (e, g) in r.geometry.iter().enumerate() {
         let points: Vec<_> = last.contact.iter().filter(|c| c.element == e).collect();
         let total: f64 = points.iter().map(|c| c.weight).sum();
-        assert!((total - g.length).abs() <= 1e-12 * g.length, "element {e}: Σw = {total}");
-        assert!(points.len() == 2 || points.len() == 21, "element {e}: {} points", points.len());
+        assert!(
+            (total - g.length).abs() <= 1e-12 * g.length,
+            "element {e}: Σw = {total}"
+        );
+        assert!(
+            points.len() == 2 || points.len() == 21,
+            "element {e}: {} points",
+            points.len()
+        );
         if points.len() == 21 {
             refined += 1;
             for (k, c) in points.iter().enumerate() {
@@ -88,7 +98,10 @@ fn adaptive_points_change_nothing_where_node_contact_suffices() {
     };
     let (nodes, adaptive) = (shallow(Some("nodes")), shallow(None));
     let deepest = nodes.steps.iter().map(|s| s.max_penetration).fold(0.0, f64::max);
-    assert!(deepest <= TOLERANCE, "the shallow case penetrates {deepest} mm between nodes");
+    assert!(
+        deepest <= TOLERANCE,
+        "the shallow case penetrates {deepest} mm between nodes"
+    );
     assert_eq!(nodes.steps, adaptive.steps);
     assert_eq!(nodes.notes, adaptive.notes);
 }

@@ -18,6 +18,7 @@ pub mod supports;
 pub use crate::check::tol as position_tolerance;
 use crate::check::Checker;
 pub use crate::constraint::contact::ContactSettings;
+use crate::constraint::contact::{ContactPoints, PENETRATION_SAMPLES};
 use crate::element::quadrature::Quadrature;
 use crate::element::{ElementGeometry, Transform};
 use crate::error::{Issue, ModelError};
@@ -177,7 +178,8 @@ impl Model {
     }
 
     /// Bytes of one stored converged step (nodes, integration points, connectors, contact points,
-    /// fibres and reactions), for the memory limit ([`limits::result_memory_issue`]).
+    /// fibres and reactions; at most: adaptive contact points counted as if every element were
+    /// refined), for the memory limit ([`limits::result_memory_issue`]).
     pub fn result_bytes_per_step(&self) -> usize {
         use crate::results::{ConnectorResult, ContactResult, NodeResult, PointResult};
         use std::mem::size_of;
@@ -191,8 +193,17 @@ impl Model {
             connection::Layout::Smeared(_) => points,
             connection::Layout::Discrete { rows, .. } => rows.len(),
         };
+        // contact points: two per element at the nodes, one per integration point, and with
+        // adaptive points at most PENETRATION_SAMPLES + 1 in every element
+        let elements = self.mesh.elements.len();
+        let contact = self.contact.map_or(0, |c| match c.points {
+            ContactPoints::Nodes => 2 * elements,
+            ContactPoints::IntegrationPoints => points,
+            ContactPoints::Adaptive => (PENETRATION_SAMPLES + 1) * elements,
+        });
         let nodes = self.mesh.nodes.len();
-        nodes * (size_of::<NodeResult>() + size_of::<ContactResult>() + dofs::PER_NODE * size_of::<f64>())
+        nodes * (size_of::<NodeResult>() + dofs::PER_NODE * size_of::<f64>())
+            + contact * size_of::<ContactResult>()
             + points * (size_of::<PointResult>() + fibre_bytes * (fibres(&self.section_a) + fibres(&self.section_b)))
             + connectors * size_of::<ConnectorResult>()
             + self.mesh.elements.len() * size_of::<[f64; 2]>()
