@@ -92,8 +92,9 @@ impl Model {
         let mut keys: Vec<f64> = supports.iter().map(|s| s.x).collect();
         keys.extend(loads.iter().flat_map(loads::Load::key_points));
         keys.extend(analysis::positions(&spec.analysis));
-        if c.issues.is_empty() && stud_issues.is_empty() {
-            // the exact count needs valid positions; it bounds the mesh before it is allocated
+        if c.issues.is_empty() {
+            // the exact count needs valid positions (the stud geometry does not matter for it);
+            // it bounds the mesh before it is allocated
             mesh::check_size(&mut c, &spec.beam.spans, &keys, density);
         }
         let integration = spec.element.integration;
