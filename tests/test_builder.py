@@ -97,7 +97,7 @@ def pi4() -> Beam:
     beam.mesh(elements_per_span=12)
     beam.element(axial="linear", rule="gauss_lobatto", points=5)
     beam.displacement_control(x=2500.0, layer="concrete", dof="v", target=-50.0, steps=100)
-    beam.contact(tolerance=1.0e-3)
+    beam.contact(tolerance=1.0e-3, points="nodes")
     return beam
 
 
