@@ -80,3 +80,33 @@ def test_without_the_bridge_the_run_stops_at_the_snap_back(bridged, request):
     assert "did not converge" in str(stopped.stopped)
     assert stopped.n_steps == first
     np.testing.assert_array_equal(stopped.load_factor, bridged.load_factor[:first])
+
+
+def test_bridged_steps_are_marked_and_only_they(bridged):
+    """``Results.bridge`` is True exactly at the steps of the bridges the notes report, and the
+    summary says so."""
+    marked = set(np.flatnonzero(bridged.bridge).tolist())
+    noted = {s for first, last in bridges(bridged) for s in range(first, last + 1)}
+    assert marked and marked == noted
+    assert bridged.summary_dict()["bridge_steps"] == sorted(marked)
+    assert "snap-back:" in bridged.summary()
+    assert bridged.to_dataframe("steps")["bridge"].sum() == len(marked)
+
+
+def test_the_displacement_controlled_response_drops_vertically(bridged):
+    """What a test under displacement control records: the deflection never falls back
+    (the definition of that control), the loads are those of the path where it grows, and at
+    the snap-back the load drops at constant deflection."""
+    w, p = bridged.controlled_response()
+    assert np.all(np.diff(w) >= 0.0)
+    assert w[-1] == pytest.approx(50.0)
+    path_w = -bridged.history_at("v_b", 2500.0)
+    path_p = bridged.total_load()
+    drops = [k for k in range(len(w) - 1) if w[k + 1] == w[k]]
+    assert drops, "no vertical drop at the snap-back"
+    for k in drops:
+        assert p[k + 1] < p[k]
+    others = [k for k in range(len(w)) if k - 1 not in drops]
+    for k in others:
+        j = int(np.argmin(np.abs(path_w - w[k])))
+        assert path_w[j] == w[k] and path_p[j] == pytest.approx(p[k], rel=1e-12)

@@ -98,7 +98,16 @@ def _write_csv(r: Results, folder: Path) -> None:
         "nodes": ["step", "load_factor", "x", *NODE_FIELDS],
         "points": ["step", "load_factor", "element", "x", *POINT_FIELDS],
         "reactions": ["step", "load_factor", "x", "layer", "dof", "value"],
-        "steps": ["step", "load_factor", "iterations", "cuts", "uzawa", "max_penetration", "residual"],
+        "steps": [
+            "step",
+            "load_factor",
+            "iterations",
+            "cuts",
+            "uzawa",
+            "max_penetration",
+            "residual",
+            "bridge",
+        ],
         "connectors": ["step", "load_factor", *CONNECTOR_FIELDS, "shear_status", "uplift_status"],
     }
     has_contact = r.n_steps > 0 and len(r.contact_values("x", 0)) > 0
@@ -129,7 +138,7 @@ def _write_csv(r: Results, folder: Path) -> None:
             )
             newton = [int(r.iterations[s]), int(r.cuts[s]), int(r.uzawa[s])]
             writers["steps"].writerow(
-                [step, lam, *newton, float(r.max_penetration[s]), float(r.residuals[s][-1])]
+                [step, lam, *newton, float(r.max_penetration[s]), float(r.residuals[s][-1]), int(r.bridge[s])]
             )
             if has_contact:
                 cx, cg, cf = (r.contact_values(f, s).tolist() for f in ("x", "gap", "force"))
@@ -169,6 +178,7 @@ def _write_results_json(r: Results, path: Path) -> None:
             step = {
                 "step": s + 1,
                 "load_factor": float(r.load_factor[s]),
+                "bridge": bool(r.bridge[s]),
                 "iterations": int(r.iterations[s]),
                 "residuals": r.residuals[s].tolist(),
                 "nodes": {f: r.node_values(f, s).tolist() for f in NODE_FIELDS},

@@ -35,7 +35,16 @@ CONTACT_FIELDS: tuple[str, ...] = tuple(_COLUMNS["contact"])
 #: Status codes of fibres and connectors.
 STATUS_NAMES = ("elastic", "cracked", "yielded", "crushed")
 #: Columns of the per-step table (``history(field, "steps")``, ``to_dataframe("steps")``).
-STEP_FIELDS = ("load_factor", "total_load", "iterations", "cuts", "uzawa", "max_penetration", "residual")
+STEP_FIELDS = (
+    "load_factor",
+    "total_load",
+    "iterations",
+    "cuts",
+    "uzawa",
+    "max_penetration",
+    "residual",
+    "bridge",
+)
 #: Where each nodal and integration-point field lives: ``steel`` (a), ``concrete`` (b) or
 #: ``interface`` (slip, gap, connector forces).
 FIELD_LAYER = {
@@ -99,6 +108,10 @@ class Results:
         self.ended: str = raw["ended"]
         #: Largest penetration of every step [mm] (contact points and 21 samples per element).
         self.max_penetration: np.ndarray = raw["max_penetration"]
+        #: True for the steps taken by a snap-back bridge (indirect control of the softening
+        #: hinge, not the displacement control asked for): equilibrium states on the snap-back
+        #: branch, where the controlled deflection may fall back (:meth:`controlled_response`).
+        self.bridge: np.ndarray = raw["bridge"].astype(bool)
         #: Uzawa multiplier updates of every step.
         self.uzawa: np.ndarray = raw["uzawa"].astype(int)
         self.cuts: np.ndarray = raw["cuts"].astype(int)
@@ -349,6 +362,7 @@ class Results:
             "uzawa": lambda: self.uzawa.copy(),
             "max_penetration": lambda: self.max_penetration.copy(),
             "residual": lambda: np.array([float(r[-1]) if len(r) else np.nan for r in self.residuals]),
+            "bridge": lambda: self.bridge.astype(float),
         }
         if field not in columns:
             raise KeyError(f"unknown step field {field!r}: expected one of {', '.join(STEP_FIELDS)}")
@@ -536,6 +550,33 @@ class Results:
         peak = int(np.argmax(self.load_factor))
         return float(self.x[int(np.argmax(np.abs(self.node_values("v_a", peak))))]), "steel"
 
+    def controlled_response(self) -> tuple[np.ndarray, np.ndarray]:
+        """(deflection [mm], total load [N]) that a test under displacement control of the
+        :meth:`control_point` records: the path where the deflection (downward) grows, and at
+        a snap-back, where the path falls back, a vertical drop at the largest deflection
+        reached to the load at which the path passes that deflection again (linear between the
+        two steps around it). Steps that never pass it again (the run ends on the snap-back)
+        contribute nothing. The full path is :meth:`total_load` against the deflection."""
+        xc, layer = self.control_point()
+        field = "v_a" if layer == "steel" else "v_b"
+        w = np.array([-self.value_at(field, xc, s) for s in range(self.n_steps)])
+        p = self.total_load()
+        out_w: list[float] = []
+        out_p: list[float] = []
+        reached, back = -np.inf, False
+        for k in range(self.n_steps):
+            if w[k] > reached:
+                if back:
+                    t = (reached - w[k - 1]) / (w[k] - w[k - 1])
+                    out_w.append(float(reached))
+                    out_p.append(float(p[k - 1] + t * (p[k] - p[k - 1])))
+                out_w.append(float(w[k]))
+                out_p.append(float(p[k]))
+                reached, back = w[k], False
+            else:
+                back = True
+        return np.array(out_w), np.array(out_p)
+
     def layer_offsets(self) -> tuple[float, float]:
         """(h_a, h_b) [mm]: distances of the steel and slab reference axes from the interface, as
         the core resolved them from the model."""
@@ -566,7 +607,8 @@ class Results:
         ``control_layer``: :meth:`control_point`), ``max_abs_slip_all_steps_mm``,
         ``max_uplift_mm`` (largest positive nodal gap; 0 if none) with ``max_uplift_x_mm`` and
         ``max_uplift_step`` (None if none), ``max_nodal_penetration_mm`` (largest negative nodal gap, as a
-        positive depth; 0 if none), ``max_penetration_mm`` (the core's largest penetration,
+        positive depth; 0 if none), ``bridge_steps`` (0-based steps taken by a snap-back bridge:
+        :attr:`bridge`), ``max_penetration_mm`` (the core's largest penetration,
         contact points and 21 samples per element; 0 without contact); with contact
         ``penetration_tolerance_mm`` and ``penetration_within_tolerance`` (False where the layers
         penetrate between the contact points by more than the tolerance: the summary text then
@@ -626,6 +668,7 @@ class Results:
             max_uplift_x_mm=float(self.x[up[1]]) if lifted else None,
             max_uplift_step=int(up[0]) if lifted else None,
             max_nodal_penetration_mm=max(0.0, float(-gaps.min())),
+            bridge_steps=[int(k) for k in np.flatnonzero(self.bridge)],
             first_yield=self.first_event("yield"),
             first_nonlinearity=first_any,
         )
@@ -781,6 +824,18 @@ class Results:
                     "per element): non-penetration is not met there; refine the mesh, or use "
                     'contact.points = "adaptive" (the default)'
                 )
+        if d["bridge_steps"]:
+            w, p = self.controlled_response()
+            drops = [
+                f"from {p[k] / 1e3:.4g} to {p[k + 1] / 1e3:.4g} kN at {w[k]:.4g} mm"
+                for k in range(len(w) - 1)
+                if w[k + 1] == w[k]
+            ]
+            lines.append(
+                f"snap-back: {len(d['bridge_steps'])} steps taken by the bridge (Results.bridge, "
+                "steps.csv 'bridge'), on the snap-back branch, not under displacement control"
+                + (f"; a displacement-controlled test drops {'; '.join(drops)}" if drops else "")
+            )
         lines += [f"{e['what']} first at load factor {e['load_factor']:.6g}" for e in self.events]
         lines.append(f"ended: {self.ended}" if self.completed else f"status: stopped early: {self.stopped}")
         return "\n".join(lines)

@@ -177,6 +177,10 @@ pub struct FiberInfo {
 pub struct StepResult {
     /// Load factor λ.
     pub load_factor: f64,
+    /// Taken by the snap-back bridge (indirect control of the softening hinge), not by the
+    /// path control of the analysis: a converged equilibrium state on the snap-back branch,
+    /// where the controlled DOF may fall back ([`crate::solver::control::Bridge`]).
+    pub bridge: bool,
     /// Newton report.
     pub newton: StepReport,
     /// Per node.
@@ -269,6 +273,7 @@ impl StepResult {
         let reactions = restrained.iter().map(|&d| f_int[d] - f_ext[d]).collect();
         Self {
             load_factor,
+            bridge: false,
             newton,
             nodes,
             points,

@@ -246,6 +246,25 @@ fn displacement_control_bridges_a_local_snap_back() {
         w[n..].windows(2).any(|p| p[1] < p[0]),
         "the deflection never fell back: no snap-back was bridged"
     );
+    // the bridged steps are marked, and only they: none before the snap-back, and every step
+    // whose deflection fell back (which no displacement-controlled increment can give) is one
+    assert!(
+        bridged.steps[..n].iter().all(|s| !s.bridge),
+        "a step before the snap-back is marked"
+    );
+    assert!(bridged.steps.iter().any(|s| s.bridge), "no bridged step is marked");
+    for k in 1..w.len() {
+        if w[k] < w[k - 1] {
+            assert!(
+                bridged.steps[k].bridge,
+                "step {k} fell back but is not marked as bridged"
+            );
+        }
+    }
+    assert!(
+        !bridged.steps.last().expect("steps").bridge,
+        "the run ends under displacement control"
+    );
     for (k, s) in bridged.steps.iter().enumerate() {
         let vertical = vertical_reaction(&bridged, k);
         assert!(

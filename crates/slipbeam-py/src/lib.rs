@@ -438,6 +438,10 @@ fn results_dict<'py>(py: Python<'py>, r: &Results) -> PyResult<Bound<'py, PyDict
         PyArray1::from_vec(py, r.steps.iter().map(|s| s.max_penetration).collect()),
     )?;
     d.set_item(
+        "bridge",
+        PyArray1::from_vec(py, r.steps.iter().map(|s| s.bridge).collect()),
+    )?;
+    d.set_item(
         "uzawa",
         PyArray1::from_vec(py, r.steps.iter().map(|s| s.newton.uzawa as f64).collect()),
     )?;

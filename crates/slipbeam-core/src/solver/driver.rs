@@ -390,6 +390,10 @@ impl Run {
                         StageKind::Loading => {
                             report.cuts = cut.cuts;
                             self.store(st, model, report.clone(), &stage.load, results);
+                            // before `accepted`, which ends a bridge once it has passed
+                            if let Some(stored) = results.steps.last_mut() {
+                                stored.bridge = stage.control.bridging();
+                            }
                         }
                         StageKind::ConstantLoads => {
                             total.iterations += report.iterations;

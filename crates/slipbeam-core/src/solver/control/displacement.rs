@@ -40,6 +40,11 @@ impl DisplacementControl {
         }
     }
 
+    /// Whether the increments are taken by a snap-back bridge.
+    pub(super) fn bridging(&self) -> bool {
+        self.bridge.is_some()
+    }
+
     pub(super) fn constraint<'a>(&self, at: &At<'a>, size: f64) -> Constraint<'a> {
         match &self.bridge {
             Some(b) => b.constraint(at),

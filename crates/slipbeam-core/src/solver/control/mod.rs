@@ -167,6 +167,15 @@ impl PathControl {
         }
     }
 
+    /// Whether the next (or just accepted) increment is taken by a snap-back bridge rather than
+    /// by the control itself (the steps are marked: [`crate::results::StepResult::bridge`]).
+    pub fn bridging(&self) -> bool {
+        match self {
+            Self::Displacement(c) => c.bridging(),
+            Self::Load(_) | Self::ArcLength(_) => false,
+        }
+    }
+
     /// How far along the stage, 0 to 1 (arc length: stored steps over `max_steps`).
     pub fn fraction(&self, at: &At<'_>) -> f64 {
         let f = match self {
