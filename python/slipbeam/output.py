@@ -32,7 +32,7 @@ from typing import Any
 import numpy as np
 
 from slipbeam import outdir as _outdir
-from slipbeam.results import CONNECTOR_FIELDS, NODE_FIELDS, POINT_FIELDS, STATUS_NAMES, Results
+from slipbeam.results import CONNECTOR_FIELDS, NODE_FIELDS, POINT_FIELDS, STATUS_NAMES, STEP_FIELDS, Results
 
 #: Bytes written per byte of stored results (``Model.check()["result_bytes"]``), CSV and JSON
 #: together: measured 5.66 for PI4 (fibre sections, 100 steps), 3.9 for Newmark's elastic beam;
@@ -98,16 +98,8 @@ def _write_csv(r: Results, folder: Path) -> None:
         "nodes": ["step", "load_factor", "x", *NODE_FIELDS],
         "points": ["step", "load_factor", "element", "x", *POINT_FIELDS],
         "reactions": ["step", "load_factor", "x", "layer", "dof", "value"],
-        "steps": [
-            "step",
-            "load_factor",
-            "iterations",
-            "cuts",
-            "uzawa",
-            "max_penetration",
-            "residual",
-            "bridge",
-        ],
+        # the per-step columns of Results but the total load (the reactions table has it)
+        "steps": ["step", *(f for f in STEP_FIELDS if f != "total_load")],
         "connectors": ["step", "load_factor", *CONNECTOR_FIELDS, "shear_status", "uplift_status"],
     }
     has_contact = r.n_steps > 0 and len(r.contact_values("x", 0)) > 0
