@@ -350,7 +350,7 @@ def spec(beam: str, rule: Rule = RULE) -> dict[str, Any]:
         },
     }
     if rule.contact:
-        model["contact"] = {"method": "augmented_lagrangian", "tolerance": 1e-3}
+        model["contact"] = {"method": "augmented_lagrangian", "tolerance": 1e-3, "points": "nodes"}
     return model
 
 
