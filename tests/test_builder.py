@@ -85,7 +85,7 @@ def pi4() -> Beam:
     beam.steel(IPE(400), steel_bilinear(E=210000.0, fy=240.0, Eh=1050.0))
     beam.slab(
         rectangle(800.0, 100.0, layers=20),
-        concrete_ec2(35.0, Ecm=32000.0, fct=2.7, tension="softening", softening_factor=10.0),
+        concrete_ec2(35.0, Ecm=32000.0, fct=2.7, tension="softening", regularisation="none"),
         rebars=[rebar(628.0, 25.0, bar), rebar(628.0, 75.0, bar)],
     )
     beam.connect(
@@ -353,7 +353,12 @@ def _kitchen_sinks() -> list[Beam]:
         h=200.0,
     )
     a.slab(
-        rectangle(800, 100, layers=20, material=concrete_ec2(30, eps_c1=0.002, eps_cu1=0.0035, residual=0.2))
+        rectangle(
+            800,
+            100,
+            layers=20,
+            material=concrete_ec2(30, eps_c1=0.002, eps_cu1=0.0035, residual=0.2, Gf=0.13, Gfc=48.0),
+        )
     )
     a.connect(
         shear=hardening(100e3, kh=1e3, du=100e3),
@@ -391,7 +396,9 @@ def _kitchen_sinks() -> list[Beam]:
     )
     b = newmark()
     b.steel(HEB(300, material=multilinear([[0.0017, 355.0], [0.1, 400.0]])))
-    popovics = concrete_popovics(30, Ec=30e3, eps_c=0.0022, eps_cu=0.0035)
+    popovics = concrete_popovics(
+        30, Ec=30e3, eps_c=0.0022, eps_cu=0.0035, regularisation="none", softening_factor=8.0
+    )
     b.slab(fibres([fibre(-25.0, 4e4, popovics), fibre(25.0, 4e4, elastic(30e3))]), h=50.0)
     b.connect(shear=ollgaard(100e3, beta=0.709, alpha=0.4, s0=0.03), uplift=linear(1e6))
     b.arc_length(

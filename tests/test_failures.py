@@ -192,7 +192,8 @@ def nan_spec() -> dict:
 
 def peak_spec(analysis: dict) -> dict:
     """Simply supported 4 m beam: IPE200 of EPP steel, 600 × 100 EC2 slab, EPP connection, 1 N
-    at mid-span; its peak load is about 159 kN."""
+    at mid-span; its peak load is about 159 kN (the slab crushes: the EC2 law unregularised, so
+    that the peak is sharp whatever the mesh)."""
     return {
         "title": "EPP composite beam",
         "beam": {"spans": [4000.0]},
@@ -212,7 +213,7 @@ def peak_spec(analysis: dict) -> dict:
                     "width": 600.0,
                     "depth": 100.0,
                     "layers": 8,
-                    "material": {"type": "concrete_ec2", "fcm": 30.0},
+                    "material": {"type": "concrete_ec2", "fcm": 30.0, "regularisation": "none"},
                 }
             },
         },

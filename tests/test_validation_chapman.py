@@ -1,11 +1,12 @@
 """Chapman & Balakrishnan (1964) A1–A6 from the published data by one rule: the service
-deflections against the measured ones (tests: mid-span deflection at 5 and 20 tons), the peak
-against the rigid-plastic load by hand (EN 1994-1-1 stress blocks), and the mean absolute error
-of the ultimate load reported.
+deflections against the measured ones (tests: mid-span deflection at 5 and 20 tons), the largest
+load against the rigid-plastic mechanism by hand (EN 1994-1-1 stress blocks), and the mean
+absolute error of the ultimate load reported.
 
-Not asserted here: the issue's bound of 15 % on every ultimate load, which this rule does not meet
-(it under-predicts by 14–35 %; docs/validation.md shows why: the tests exceeded the rigid-plastic
-load by 19–45 %)."""
+Not asserted here: the issue's bounds on the ultimate loads (every one within 15 %, mean ≤ 10 %),
+which this rule does not meet. With the crack-band concrete (the default) the slab no longer
+crushes before the rule's 200 mm target, so the "ultimate" load is the hardened beam's load at
+200 mm: +22 % and +25 % for A1 and A2, within 13 % for the others (docs/validation.md)."""
 
 import math
 from dataclasses import replace
@@ -34,13 +35,20 @@ def test_every_beam_reaches_a_peak_and_the_error_is_reported(rows):
     assert f"{chapman.mean_absolute_error(rows):.1f} %" in chapman.table(rows)
 
 
-def test_peak_is_the_rigid_plastic_load(rows):
-    """With EN 1992-1-1 crushing the peak is the rigid-plastic mechanism load, less what slip and
-    the crushing limit take away: a gross error of the section, the connection or the statics
-    would leave this band."""
+def test_largest_load_lies_between_the_plastic_mechanisms_at_fy_and_fu(rows):
+    """The regularised slab does not crush before the target, so the beam forms the rigid-plastic
+    mechanism (steel at f_y, slab block 0.85 f_c, the rule's connection) less what slip takes
+    away, and hardens beyond it; it cannot exceed the same mechanism with every steel fibre at the
+    rule's f_u, the slab at f_c and full connection. A gross error of the section, the connection
+    or the statics would leave this band."""
+    full = replace(chapman.RULE, du_n=1e12)  # studs that never limit the slab force
     for r in rows:
-        ratio = r["predicted"]["ultimate"] / chapman.rigid_plastic_load(r["beam"])["load"]
-        assert 0.85 <= ratio <= 1.05, (r["beam"], ratio)
+        p = r["predicted"]["ultimate"]
+        lower = chapman.rigid_plastic_load(r["beam"])["load"]
+        upper = chapman.rigid_plastic_load(r["beam"], full, steel_stress=chapman.RULE.fu_mpa, block=1.0)[
+            "load"
+        ]
+        assert 0.95 * lower <= p <= upper, (r["beam"], p, lower, upper)
 
 
 def test_rigid_plastic_load_by_hand():

@@ -174,7 +174,10 @@ fn revert_restores_the_committed_state_exactly() {
     use slipbeam_core::element::Transform;
     use slipbeam_core::solver::internals::Structure;
     let steel = r#"{ type = "catalogue", name = "IPE400", material = { type = "steel_bilinear", E = 210000.0, fy = 240.0, Eh = 1050.0 } }"#;
-    let slab = r#"section = { type = "rectangle", width = 800.0, depth = 100.0, material = { type = "concrete_ec2", fcm = 38.0 } }"#;
+    // the displacement field below is arbitrary, not an equilibrium: with the long regularised
+    // softening branches of the crack band the bubble's internal Newton does not converge at it,
+    // so the slab keeps the law's own (short) softening here
+    let slab = r#"section = { type = "rectangle", width = 800.0, depth = 100.0, material = { type = "concrete_ec2", fcm = 38.0, regularisation = "none" } }"#;
     let conn =
         "shear = { type = \"ollgaard\", du = 255.0 }\nuplift = { type = \"tension_plastic\", k = 125.0, vu = 300.0 }";
     let spec = ModelSpec::from_toml(&beam(steel, slab, conn, &disp_control(-40.0, 20))).expect("valid");

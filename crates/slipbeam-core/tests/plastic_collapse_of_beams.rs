@@ -104,9 +104,16 @@ fn fully_connected_composite_beam_reaches_the_ec4_plastic_moment() {
         60,
     );
     let m_fe = peak(&r) * L / 4.0;
-    let m_pl = section().plastic_moment();
+    // the regularised concrete holds f_cm over the strains of the hinge (its softening is
+    // spread over G_fc/L_p), so the model's rigid-plastic block is f_cm over the compressed
+    // depth, not EC4's 0.85 f_c: the EC4 formula with 0.85 f_c = f_cm
+    let m_pl = CompositeSection {
+        fc: 38.0 / 0.85,
+        ..section()
+    }
+    .plastic_moment();
     println!(
-        "full connection: M_FE = {:.1} kNm, EC4 M_pl = {:.1} kNm ({:+.2} %), ended: {}",
+        "full connection: M_FE = {:.1} kNm, M_pl (block f_cm) = {:.1} kNm ({:+.2} %), ended: {}",
         m_fe / 1e6,
         m_pl / 1e6,
         100.0 * (m_fe / m_pl - 1.0),

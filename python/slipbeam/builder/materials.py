@@ -86,6 +86,9 @@ def concrete_ec2(
     eps_c1: float | None = None,
     eps_cu1: float | None = None,
     tension: Literal["softening", "none"] | None = None,
+    regularisation: Literal["crack_band", "none"] | None = None,
+    Gf: float | None = None,
+    Gfc: float | None = None,
     softening_factor: float | None = None,
     residual: float | None = None,
 ) -> Spec:
@@ -105,8 +108,17 @@ def concrete_ec2(
         Strain at the peak stress and ultimate strain [-]; defaults from ``fcm``.
     tension : {"softening", "none"}, optional
         Tension branch; model-file default ``"softening"``.
+    regularisation : {"crack_band", "none"}, optional
+        Softening after the peak; model-file default ``"crack_band"``: the softening of each
+        integration point dissipates ``Gf`` (tension) and ``Gfc`` (compression) over the
+        length the point stands for (``docs/model-file.md``); ``"none"``: the law's own
+        branches, whatever the mesh.
+    Gf, Gfc : float, optional
+        Fracture energies in tension and compression [N/mm] (crack band only); defaults
+        73 f_c^0.18 N/m (fib Model Code 2010) and 8.8 √f_c N/mm (Nakamura & Higai 2001).
     softening_factor : float, optional
-        Tension softening to ``softening_factor`` × the cracking strain; default 10.
+        Without regularisation: tension softening to ``softening_factor`` × the cracking
+        strain; default 10.
     residual : float, optional
         Residual compressive stress beyond ε_cu1, as a fraction of f_cm; model-file default
         0.2 (``docs/formulation.md``).
@@ -121,6 +133,7 @@ def concrete_ec2(
     t = _Table("concrete_ec2", call=True, kind="concrete_ec2").need("fcm", fcm, _num)
     t.add("Ecm", Ecm, _num).add("fct", fct, _num).add("eps_c1", eps_c1, _num)
     t.add("eps_cu1", eps_cu1, _num).add("tension", tension, _str)
+    t.add("regularisation", regularisation, _str).add("Gf", Gf, _num).add("Gfc", Gfc, _num)
     return t.add("softening_factor", softening_factor, _num).add("residual", residual, _num).spec
 
 
@@ -132,6 +145,9 @@ def concrete_popovics(
     eps_cu: float | None = None,
     fct: float | None = None,
     tension: Literal["softening", "none"] | None = None,
+    regularisation: Literal["crack_band", "none"] | None = None,
+    Gf: float | None = None,
+    Gfc: float | None = None,
     softening_factor: float | None = None,
 ) -> Spec:
     """Popovics (1973) concrete ``{type = "concrete_popovics"}``:
@@ -154,8 +170,17 @@ def concrete_popovics(
         Tensile strength [MPa]; default f_ctm.
     tension : {"softening", "none"}, optional
         Tension branch; model-file default ``"softening"``.
+    regularisation : {"crack_band", "none"}, optional
+        Softening after the peak; model-file default ``"crack_band"``: the softening of each
+        integration point dissipates ``Gf`` (tension) and ``Gfc`` (compression) over the
+        length the point stands for (``docs/model-file.md``); ``"none"``: the law's own
+        branches, whatever the mesh.
+    Gf, Gfc : float, optional
+        Fracture energies in tension and compression [N/mm] (crack band only); defaults
+        73 f_c^0.18 N/m (fib Model Code 2010) and 8.8 √f_c N/mm (Nakamura & Higai 2001).
     softening_factor : float, optional
-        Tension softening to ``softening_factor`` × the cracking strain; default 10.
+        Without regularisation: tension softening to ``softening_factor`` × the cracking
+        strain; default 10.
 
     Examples
     --------
@@ -165,6 +190,7 @@ def concrete_popovics(
     t = _Table("concrete_popovics", call=True, kind="concrete_popovics").need("fc", fc, _num)
     t.add("Ec", Ec, _num).add("eps_c", eps_c, _num).add("eps_cu", eps_cu, _num)
     t.add("fct", fct, _num).add("tension", tension, _str)
+    t.add("regularisation", regularisation, _str).add("Gf", Gf, _num).add("Gfc", Gfc, _num)
     return t.add("softening_factor", softening_factor, _num).spec
 
 

@@ -478,7 +478,9 @@ def mesh_study(
     return {b: [predict(b, replace(RULE, element_length_mm=h))["ultimate"] for h in lengths] for b in beams}
 
 
-def rigid_plastic_load(beam: str, rule: Rule = RULE) -> dict[str, float]:
+def rigid_plastic_load(
+    beam: str, rule: Rule = RULE, steel_stress: float | None = None, block: float = 0.85
+) -> dict[str, float]:
     """The central load of the rigid-plastic mechanism at mid-span, by hand (EN 1994-1-1
     §6.2.1.2 stress blocks), an independent check on the model's peak.
 
@@ -493,6 +495,10 @@ def rigid_plastic_load(beam: str, rule: Rule = RULE) -> dict[str, float]:
     P_pl = 4 (M − q L²/8 + q a²/2) / L, with L the span between the supports (216 in); without
     it, P_pl = 4 M / L.
 
+    ``steel_stress`` [MPa] replaces the measured f_y of the steel I (e.g. the rule's f_u, for the
+    mechanism with the steel fully hardened), ``block`` the 0.85 of the concrete block (1.0: the
+    slab at f_c).
+
     Returns
     -------
     dict
@@ -503,7 +509,7 @@ def rigid_plastic_load(beam: str, rule: Rule = RULE) -> dict[str, float]:
     g = geometry()
     m = materials(beam, rule)
     hc, d, bf, tf, tw = g["slab_depth"], g["d"], g["bf"], g["tf"], g["tw"]
-    fc, fy = 0.85 * m["fc"], m["fy"]
+    fc, fy = block * m["fc"], m["fy"] if steel_stress is None else steel_stress
     area = rebar_layer_area(beam) if rule.include_rebar else 0.0
     cover = rule.bar_cover_in * INCH
     bars = [(cover, area), (hc - cover, area)]

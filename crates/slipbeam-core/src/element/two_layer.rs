@@ -91,7 +91,8 @@ pub struct TwoLayerElement {
 }
 
 impl TwoLayerElement {
-    /// New element; the section prototypes are copied to every integration point.
+    /// New element; the section prototypes are copied to every integration point, each sized
+    /// for the length w·L it stands for ([`Section::at_length`]: regularised concrete).
     pub fn new(
         geom: ElementGeometry,
         axial: AxialInterpolation,
@@ -101,14 +102,15 @@ impl TwoLayerElement {
         section_b: &Section,
         connectors: Vec<ConnectorPoint>,
     ) -> Self {
-        let n = quad.len();
+        let at = |s: &Section| -> Vec<Section> { quad.weight.iter().map(|w| s.at_length(w * geom.length).0).collect() };
+        let (sections_a, sections_b) = (at(section_a), at(section_b));
         Self {
             geom,
             axial,
             transform,
             quad,
-            sections_a: vec![section_a.clone(); n],
-            sections_b: vec![section_b.clone(); n],
+            sections_a,
+            sections_b,
             connectors,
             bubble: [0.0; 2],
             bubble_committed: [0.0; 2],

@@ -1,8 +1,13 @@
-//! Concrete: EN 1992-1-1 §3.1.5 (Eq. 3.14) in compression with a regularised branch beyond
-//! ε_cu1, linear in tension to f_ct followed by linear softening (tension stiffening) or nothing.
-//! Compression negative.
+//! Concrete: EN 1992-1-1 §3.1.5 (Eq. 3.14) in compression, linear in tension to f_ct followed
+//! by linear softening or nothing. Compression negative.
 //!
-//! Envelope in compression (c = −ε > 0, η = c/ε_c1, k = 1.05 E_cm ε_c1/f_cm):
+//! After the peak the law softens in one of two ways:
+//! * crack band ([`super::crack_band`], the default of the model file): a line from the peak
+//!   (ε_c1, f_cm) to the residual r·f_cm and a tension line, both sized by the fracture energies
+//!   and the length of the point ([`ConcreteEc2::at_length`]);
+//! * unregularised: the envelopes below, whatever the mesh.
+//!
+//! Unregularised envelope in compression (c = −ε > 0, η = c/ε_c1, k = 1.05 E_cm ε_c1/f_cm):
 //! p(c) = f_cm (kη − η²)/(1 + (k − 2)η) for c ≤ ε_cu1; beyond, the line continuing with the slope
 //! at ε_cu1 down to a residual r·f_cm, then constant (if ε_cu1 = ε_c1, where the slope is zero,
 //! the peak stress is held).
@@ -24,6 +29,7 @@
 //! ([`hysteresis`] with a [`ConcreteTension`]): another concrete law gives its compression
 //! envelope, its unloading modulus E₀ and its tension parameters.
 
+use super::crack_band::{softening_line, CrackBand, Limited, SofteningLaw};
 use super::{ec2_k, ec2_table_3_1, Increment, Status, UniState};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -78,6 +84,12 @@ pub struct ConcreteEc2 {
     pub tension: TensionBranch,
     /// Residual compressive stress after crushing, as a fraction of f_cm (0 ≤ r < 1).
     pub residual: f64,
+    /// Crack-band regularisation (`None`: the unregularised envelopes).
+    pub crack_band: Option<CrackBand>,
+    /// ε_r of the regularised compression line at this point ([`ConcreteEc2::at_length`]);
+    /// `None` until the law is placed at a point (and always without a crack band), when the
+    /// unregularised envelope applies.
+    pub softening_end: Option<f64>,
 }
 
 impl ConcreteEc2 {
@@ -93,7 +105,31 @@ impl ConcreteEc2 {
             fct: t.f_ctm,
             tension: TensionBranch::Softening { factor: 10.0 },
             residual: 0.2,
+            crack_band: None,
+            softening_end: None,
         }
+    }
+
+    /// The law at a point that stands for a length `lp` [mm] of the beam: with a crack band,
+    /// the compression line and the tension softening that dissipate G_fc/L_p and G_F/L_p
+    /// ([`super::crack_band`]), and which of them had to be limited; unchanged without one.
+    pub fn at_length(&self, lp: f64) -> (Self, Limited) {
+        let Some(cb) = self.crack_band else {
+            return (*self, Limited::default());
+        };
+        let law = SofteningLaw {
+            eps_p: self.eps_c1,
+            fc: self.fcm,
+            residual: self.residual,
+            e0: self.e0(),
+            fct: self.fct,
+            e: self.e,
+        };
+        regularised(&cb, &law, lp, self.tension, |end, tension| Self {
+            softening_end: Some(end),
+            tension,
+            ..*self
+        })
     }
 
     /// k = 1.05 E_cm ε_c1/f_cm of Eq. 3.14 ([`ec2_k`]) for these (possibly overridden) values.
@@ -108,6 +144,9 @@ impl ConcreteEc2 {
 
     /// Compressive envelope: (p, dp/dc) for c = −ε ≥ 0.
     fn compression(&self, c: f64) -> (f64, f64) {
+        if let (Some(end), true) = (self.softening_end, c > self.eps_c1) {
+            return softening_line(c, self.eps_c1, self.fcm, self.residual, end);
+        }
         let k = self.k();
         let curve = |c: f64| {
             let eta = c / self.eps_c1;
@@ -149,6 +188,28 @@ impl ConcreteEc2 {
     pub(super) fn status(&self, s: &UniState) -> Status {
         concrete_status(s, self.eps_cu1, self.tension_branch().cracking_strain())
     }
+}
+
+/// A regularised law at a point of length `lp`: the branches of `cb` for `law`, with the tension
+/// softening replaced only where the law softens in tension; `make(ε_r, tension)` builds it.
+pub(super) fn regularised<L>(
+    cb: &CrackBand,
+    law: &SofteningLaw,
+    lp: f64,
+    tension: TensionBranch,
+    make: impl FnOnce(f64, TensionBranch) -> L,
+) -> (L, Limited) {
+    let (p, mut limited) = cb.at(law, lp);
+    let tension = match tension {
+        TensionBranch::Softening { .. } => TensionBranch::Softening {
+            factor: p.tension_factor,
+        },
+        TensionBranch::None => {
+            limited.tension = false;
+            TensionBranch::None
+        }
+    };
+    (make(p.compression_end, tension), limited)
 }
 
 /// The tension side of a concrete law: linear with modulus `e` up to the tensile strength `fct`,
@@ -245,7 +306,7 @@ pub(super) fn concrete_status(s: &UniState, eps_cu: f64, cracking_strain: f64) -
 
 #[cfg(test)]
 mod tests {
-    use super::super::testing::{check_path, check_revert};
+    use super::super::testing::{check_path, check_revert, work};
     use super::super::UniaxialLaw;
     use super::*;
 
@@ -346,5 +407,107 @@ mod tests {
         };
         let s = c.trial(&UniState::default(), -2.0 * c.eps_c1, &Increment::STATIC);
         assert!((s.sig + c.fcm).abs() < 1e-9 * c.fcm, "{}", s.sig);
+    }
+
+    /// The EC2 law with the default crack band of f_cm = 38 (G_F = 0.1405, G_fc = 54.25 N/mm).
+    fn regularised(lp: f64) -> ConcreteEc2 {
+        let fcm = 38.0;
+        ConcreteEc2 {
+            crack_band: Some(CrackBand {
+                gf: CrackBand::mc2010_gf(fcm),
+                gfc: CrackBand::nakamura_higai_gfc(fcm),
+            }),
+            ..ConcreteEc2::from_fcm(fcm)
+        }
+        .at_length(lp)
+        .0
+    }
+
+    /// The energy dissipated by the regularised law, integrated from its computed stress–strain
+    /// curve, is G/L_p: in compression from the peak to the residual (loading to ε_r and
+    /// unloading to zero stress, less the same at the peak), in tension the whole area to ε_tu.
+    #[test]
+    fn regularised_branches_dissipate_the_fracture_energy_over_the_point_length() {
+        for lp in [25.0, 100.0, 400.0] {
+            let l = regularised(lp);
+            let cb = l.crack_band.expect("regularised");
+            let er = l.softening_end.expect("placed at a point");
+            let law = UniaxialLaw::Concrete(l);
+            let dissipated = |to: f64| {
+                let (w1, s) = work(&law, UniState::default(), -to, 200_000);
+                let eps_pl = s.eps - s.sig / l.e0();
+                let (w2, z) = work(&law, s, eps_pl, 10);
+                assert!(z.sig.abs() < 1e-9, "{}", z.sig);
+                w1 + w2
+            };
+            let g = dissipated(er) - dissipated(l.eps_c1);
+            assert!(
+                (g * lp / cb.gfc - 1.0).abs() < 1e-6,
+                "lp {lp}: {} vs {}",
+                g * lp,
+                cb.gfc
+            );
+            let TensionBranch::Softening { factor } = l.tension else {
+                panic!("softening expected")
+            };
+            let etu = factor * l.fct / l.e;
+            let (w, s) = work(&law, UniState::default(), etu, 200_000);
+            assert!(
+                s.sig.abs() < 1e-9 && (w * lp / cb.gf - 1.0).abs() < 1e-6,
+                "lp {lp}: {w}"
+            );
+            // the residual is held beyond ε_r
+            let r = l.trial(&UniState::default(), -1.5 * er, &Increment::STATIC);
+            assert!((r.sig + l.residual * l.fcm).abs() < 1e-12 && r.tan == 0.0);
+        }
+    }
+
+    /// Finite-difference tangents on every branch of the regularised law: the curve, the
+    /// softening line, the residual, unloading and reloading, cracking, the tension line and
+    /// the secant, and the limited branches of a point too long for its energies.
+    #[test]
+    fn regularised_tangents_match_finite_differences() {
+        for lp in [50.0, 300.0, 5000.0] {
+            let l = regularised(lp);
+            let er = l.softening_end.expect("placed at a point");
+            let ecr = l.fct / l.e;
+            let path = [
+                -0.001,
+                -0.002,
+                -0.5 * (l.eps_c1 + er),
+                -0.3 * (l.eps_c1 + er),
+                -0.6 * (l.eps_c1 + er),
+                -er - 0.001,
+                -er,
+                -0.4 * er,
+                -1.2 * er,
+            ];
+            let law = UniaxialLaw::Concrete(l);
+            check_path(&law, &path, 1e-10, 1e-5);
+            check_revert(&law, &path);
+            let t = [
+                0.5 * ecr,
+                1.2 * ecr,
+                1.6 * ecr,
+                0.7 * ecr,
+                1.9 * ecr,
+                40.0 * ecr,
+                -0.001,
+            ];
+            check_path(&law, &t, 1e-11, 1e-5);
+        }
+        // 5 m points are too long for both energies: the branches are as steep as unloading
+        let (l, lim) = regularised(1.0).at_length(5000.0);
+        assert!(lim.compression && lim.tension);
+        assert!((l.softening_end.expect("placed") - l.eps_c1 - 0.8 * l.fcm / l.e0()).abs() < 1e-15);
+    }
+
+    /// Without a crack band the law does not depend on the point's length (the unregularised
+    /// option is the law of before, bit for bit).
+    #[test]
+    fn unregularised_law_ignores_the_length() {
+        let c = ConcreteEc2::from_fcm(30.0);
+        assert_eq!(c.at_length(10.0).0, c);
+        assert!(UniaxialLaw::Concrete(c).at_length(10.0).is_none());
     }
 }

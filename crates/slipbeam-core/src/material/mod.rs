@@ -13,6 +13,7 @@
 mod backbone;
 mod bilinear;
 mod concrete;
+pub mod crack_band;
 mod ec2_table;
 mod popovics;
 mod tension_plastic;
@@ -20,6 +21,7 @@ mod tension_plastic;
 pub use backbone::{Backbone, BackbonePlasticity};
 pub use bilinear::Bilinear;
 pub use concrete::{ConcreteEc2, TensionBranch, TensionSpec};
+pub use crack_band::{CrackBand, Limited, RegularisationSpec};
 pub use ec2_table::{ec2_k, ec2_table_3_1, Ec2Properties};
 pub use popovics::{Popovics, PopovicsSpec};
 pub use tension_plastic::TensionPlastic;
@@ -124,6 +126,23 @@ impl UniaxialLaw {
         }
     }
 
+    /// The law at an integration point that stands for a length `lp` = w·L [mm] of the beam:
+    /// a regularised concrete law sized for that length ([`crack_band`]) with the branches that
+    /// had to be limited, or `None` when the law does not depend on the length.
+    pub fn at_length(&self, lp: f64) -> Option<(Self, Limited)> {
+        match self {
+            Self::Concrete(l) if l.crack_band.is_some() => {
+                let (l, lim) = l.at_length(lp);
+                Some((Self::Concrete(l), lim))
+            }
+            Self::Popovics(l) if l.crack_band.is_some() => {
+                let (l, lim) = l.at_length(lp);
+                Some((Self::Popovics(l), lim))
+            }
+            _ => None,
+        }
+    }
+
     /// Initial modulus (tangent at the virgin state).
     pub fn initial_modulus(&self) -> f64 {
         match self {
@@ -209,6 +228,19 @@ pub(crate) mod testing {
             assert_eq!(law.trial(&c, eps, inc), t);
             c = t;
         }
+    }
+
+    /// Work ∫σ dε along the straight strain path from the committed state `c` to `to` in `n`
+    /// trapezoids (committing at every point), with the end state.
+    pub fn work(law: &UniaxialLaw, c: UniState, to: f64, n: usize) -> (f64, UniState) {
+        let (mut w, mut s) = (0.0, c);
+        let from = c.eps;
+        for i in 1..=n {
+            let t = law.trial(&s, from + (to - from) * i as f64 / n as f64, &Increment::STATIC);
+            w += 0.5 * (s.sig + t.sig) * (t.eps - s.eps);
+            s = t;
+        }
+        (w, s)
     }
 
     /// A state is only changed by committing: evaluating trials and discarding them leaves the

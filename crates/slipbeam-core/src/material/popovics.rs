@@ -22,6 +22,11 @@
 //! nothing); once cracked, secant to ε_pl. Status: cracked beyond ε_cr = f_ct/E_c, crushed beyond
 //! ε_cu (reporting only: the curve itself goes on).
 //!
+//! With a crack band ([`super::crack_band`], the default of the model file) the curve is kept
+//! up to the peak and followed by a line to zero stress, and the tension line ends at
+//! ε_tu = 2 G_F/(f_ct L_p): both sized by the fracture energies over the point's length L_p
+//! ([`Popovics::at_length`]).
+//!
 //! Parameters left out follow from EN 1992-1-1 Table 3.1 ([`super::ec2_table_3_1`]) at
 //! f_cm = f_c: E_c = 1.05 E_cm (the tangent modulus of EN 1992-1-1 §3.1.4(2), also the initial
 //! slope of the EC2 curve), ε_c = ε_c1, ε_cu = ε_cu1 (but not below ε_c), f_ct = f_ctm. Units:
@@ -30,7 +35,8 @@
 //! Internal variables: those of the shared rules (v[0] = ε_min ≤ 0, v[1] = largest tensile
 //! strain from ε_pl).
 
-use super::concrete::{concrete_status, hysteresis, ConcreteTension};
+use super::concrete::{concrete_status, hysteresis, regularised, ConcreteTension};
+use super::crack_band::{self, softening_line, CrackBand, Limited, RegularisationSpec, SofteningLaw};
 use super::{ec2_table_3_1, Increment, Status, TensionBranch, TensionSpec, UniState, UniaxialLaw};
 use crate::check::Checker;
 use schemars::JsonSchema;
@@ -51,6 +57,11 @@ pub struct Popovics {
     pub fct: f64,
     /// Post-cracking behaviour.
     pub tension: TensionBranch,
+    /// Crack-band regularisation (`None`: the curve itself after the peak).
+    pub crack_band: Option<CrackBand>,
+    /// ε_r of the regularised compression line (to zero stress) at this point
+    /// ([`Popovics::at_length`]); `None` until the law is placed at a point.
+    pub softening_end: Option<f64>,
 }
 
 impl Popovics {
@@ -65,7 +76,32 @@ impl Popovics {
             eps_cu: t.eps_cu1.max(eps_c),
             fct: t.f_ctm,
             tension: TensionBranch::Softening { factor: 10.0 },
+            crack_band: None,
+            softening_end: None,
         }
+    }
+
+    /// The law at a point that stands for a length `lp` [mm]: with a crack band, Popovics' curve
+    /// up to the peak, then a line to zero stress, and the tension softening, that dissipate
+    /// G_fc/L_p and G_F/L_p ([`super::crack_band`], residual 0: the curve has none); unchanged
+    /// without one.
+    pub fn at_length(&self, lp: f64) -> (Self, Limited) {
+        let Some(cb) = self.crack_band else {
+            return (*self, Limited::default());
+        };
+        let law = SofteningLaw {
+            eps_p: self.eps_c,
+            fc: self.fc,
+            residual: 0.0,
+            e0: self.ec,
+            fct: self.fct,
+            e: self.ec,
+        };
+        regularised(&cb, &law, lp, self.tension, |end, tension| Self {
+            softening_end: Some(end),
+            tension,
+            ..*self
+        })
     }
 
     /// Popovics' n = E_c/(E_c − E_sec) with E_sec = f_c/ε_c.
@@ -76,6 +112,9 @@ impl Popovics {
     /// Compressive envelope: (p, dp/dc) for c = −ε ≥ 0. Written so that p(ε_c) = f_c exactly
     /// (x = 1 gives n/den = 1); where x^n overflows (far beyond the peak) p and its slope are 0.
     fn compression(&self, c: f64) -> (f64, f64) {
+        if let (Some(end), true) = (self.softening_end, c > self.eps_c) {
+            return softening_line(c, self.eps_c, self.fc, 0.0, end);
+        }
         let n = self.n();
         let x = c / self.eps_c;
         let t = x.powf(n);
@@ -147,13 +186,22 @@ pub struct PopovicsSpec {
     /// Behaviour after cracking (default: linear softening).
     #[serde(default)]
     pub tension: TensionSpec,
-    /// ε_tu / ε_cr of the softening branch (default 10).
-    #[serde(default = "ten")]
-    pub softening_factor: f64,
-}
-
-fn ten() -> f64 {
-    10.0
+    /// Softening after the peak (default `crack_band`: a line from the peak to zero stress and
+    /// the tension softening, sized by `Gfc` and `Gf` over each integration point's length;
+    /// `none`: Popovics' curve and the tension line to `softening_factor` × the cracking strain).
+    #[serde(default)]
+    pub regularisation: RegularisationSpec,
+    /// Fracture energy in tension G_F [N/mm] (crack band; default 73 f_c^0.18 N/m, fib Model Code
+    /// 2010 Eq. 5.1-9).
+    #[serde(default, rename = "Gf", skip_serializing_if = "Option::is_none")]
+    pub gf: Option<f64>,
+    /// Fracture energy in compression G_fc [N/mm] (crack band; default 8.8 √f_c N/mm, Nakamura &
+    /// Higai 2001).
+    #[serde(default, rename = "Gfc", skip_serializing_if = "Option::is_none")]
+    pub gfc: Option<f64>,
+    /// ε_tu / ε_cr of the tension softening without regularisation (default 10).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub softening_factor: Option<f64>,
 }
 
 impl PopovicsSpec {
@@ -165,7 +213,8 @@ impl PopovicsSpec {
         Popovics {
             fct: self.fct.unwrap_or(t.f_ctm),
             eps_cu: self.eps_cu.unwrap_or(t.eps_cu1.max(eps_c)),
-            tension: self.tension.branch(self.softening_factor),
+            tension: self.tension.branch(self.softening_factor.unwrap_or(10.0)),
+            crack_band: CrackBand::from_spec(self.regularisation, self.gf, self.gfc, self.fc),
             ..Popovics::new(self.fc, ec, eps_c)
         }
     }
@@ -203,12 +252,7 @@ impl PopovicsSpec {
         if let Some(v) = self.fct {
             c.non_negative(&format!("{path}.fct"), v, "[MPa]");
         }
-        if !(self.softening_factor > 1.0 && self.softening_factor.is_finite()) {
-            c.push(
-                format!("{path}.softening_factor"),
-                format!("must be a number > 1, got {}", self.softening_factor),
-            );
-        }
+        crack_band::check_fields(c, path, self.regularisation, self.gf, self.gfc, self.softening_factor);
         if c.issues.len() > before {
             return;
         }
@@ -240,7 +284,7 @@ impl PopovicsSpec {
 
 #[cfg(test)]
 mod tests {
-    use super::super::testing::{check_path, check_revert};
+    use super::super::testing::{check_path, check_revert, work};
     use super::*;
 
     /// Defaults from Table 3.1 at f_c = 38: E_c = 1.05·32 836.6 = 34 478.4 MPa, ε_c = 2.1619 ‰,
@@ -255,7 +299,10 @@ mod tests {
             eps_cu: None,
             fct: None,
             tension: TensionSpec::Softening,
-            softening_factor: 10.0,
+            regularisation: RegularisationSpec::None,
+            gf: None,
+            gfc: None,
+            softening_factor: None,
         };
         let l = spec.popovics();
         assert!((l.ec - 34478.4).abs() < 1.0, "{}", l.ec);
@@ -274,5 +321,38 @@ mod tests {
         ];
         check_path(&law, &path, 1e-9, 1e-5);
         check_revert(&law, &path);
+    }
+
+    /// With a crack band: Popovics' curve to the peak, then the line to zero stress that
+    /// dissipates G_fc/L_p (integrated from the computed curve: loading to ε_r, where the stress
+    /// is zero and nothing is stored, less loading to the peak and unloading at E_c), the
+    /// tension line G_F/L_p; tangents by finite differences on every branch.
+    #[test]
+    fn crack_band_energy_and_tangents() {
+        let cb = CrackBand { gf: 0.12, gfc: 45.0 };
+        for lp in [30.0, 200.0] {
+            let l = Popovics {
+                crack_band: Some(cb),
+                ..Popovics::new(30.0, 30000.0, 2.2e-3)
+            }
+            .at_length(lp)
+            .0;
+            let er = l.softening_end.expect("placed at a point");
+            let law = UniaxialLaw::Popovics(l);
+            let (w_end, z) = work(&law, UniState::default(), -er, 200_000);
+            assert!(z.sig.abs() < 1e-9);
+            let (w_peak, p) = work(&law, UniState::default(), -l.eps_c, 200_000);
+            let (w_back, _) = work(&law, p, p.eps - p.sig / l.ec, 10);
+            let g = w_end - (w_peak + w_back);
+            assert!((g * lp / cb.gfc - 1.0).abs() < 1e-6, "{} vs {}", g * lp, cb.gfc);
+            let TensionBranch::Softening { factor } = l.tension else {
+                panic!("softening expected")
+            };
+            let (w, _) = work(&law, UniState::default(), factor * l.fct / l.ec, 200_000);
+            assert!((w * lp / cb.gf - 1.0).abs() < 1e-6);
+            let path = [-1e-3, -2.5e-3, -0.5 * (l.eps_c + er), -0.2 * er, -1.3 * er, -0.5 * er];
+            check_path(&law, &path, 1e-10, 1e-5);
+            check_revert(&law, &path);
+        }
     }
 }

@@ -3,7 +3,8 @@
 
 use super::limits::MIN_LENGTH;
 use crate::check::Checker;
-use crate::material::{Backbone, BackbonePlasticity, Bilinear, ConcreteEc2, UniaxialLaw};
+use crate::material::crack_band::{self, CrackBand};
+use crate::material::{Backbone, BackbonePlasticity, Bilinear, ConcreteEc2, Limited, UniaxialLaw};
 use crate::section::builders::{catalogue, i_section, rectangle, IDims};
 use crate::section::{ElasticSection, Fiber, FiberSection, Section};
 use crate::spec::{
@@ -272,12 +273,7 @@ impl ConcreteEc2Spec {
         if let Some(v) = s.eps_cu1 {
             c.positive(&format!("{path}.eps_cu1"), v, "(a strain magnitude)");
         }
-        if !(s.softening_factor > 1.0 && s.softening_factor.is_finite()) {
-            c.push(
-                format!("{path}.softening_factor"),
-                format!("must be a number > 1, got {}", s.softening_factor),
-            );
-        }
+        crack_band::check_fields(c, path, s.regularisation, s.gf, s.gfc, s.softening_factor);
         if !(0.0..1.0).contains(&s.residual) {
             c.push(
                 format!("{path}.residual"),
@@ -344,8 +340,43 @@ pub fn concrete(s: &ConcreteEc2Spec) -> ConcreteEc2 {
         fct: s.fct.unwrap_or(base.fct),
         eps_c1: s.eps_c1.unwrap_or(base.eps_c1),
         eps_cu1: s.eps_cu1.unwrap_or(base.eps_cu1),
-        tension: s.tension.branch(s.softening_factor),
+        tension: s.tension.branch(s.softening_factor.unwrap_or(10.0)),
         residual: s.residual,
+        crack_band: CrackBand::from_spec(s.regularisation, s.gf, s.gfc, s.fcm),
         ..base
     }
+}
+
+/// The note on the points where a crack band could not match its fracture energy (the point is
+/// too long for it, [`crate::material::crack_band`]), or `None` when every point matches it (or
+/// no law is regularised). `lengths` are the element lengths [mm], `weights` the quadrature's.
+pub(super) fn crack_band_note(sections: [&Section; 2], lengths: &[f64], weights: &[f64]) -> Option<String> {
+    let (mut count, mut total, mut longest, mut which) = (0usize, 0usize, 0.0f64, Limited::default());
+    for s in sections {
+        for &l in lengths {
+            for &w in weights {
+                let (_, lim) = s.at_length(w * l);
+                total += 1;
+                if lim.compression || lim.tension {
+                    count += 1;
+                    longest = longest.max(w * l);
+                    which.compression |= lim.compression;
+                    which.tension |= lim.tension;
+                }
+            }
+        }
+    }
+    if count == 0 {
+        return None;
+    }
+    let branches = match (which.tension, which.compression) {
+        (true, true) => "tension and compression softening",
+        (true, false) => "tension softening",
+        _ => "compression softening",
+    };
+    Some(format!(
+        "crack band: {count} of the {total} integration points stand for a length (up to {longest:.0} mm) \
+         too long for the fracture energy of their concrete: their {branches} is as steep as unloading and \
+         dissipates more than G/L_p; refine the mesh for the energy to be matched"
+    ))
 }

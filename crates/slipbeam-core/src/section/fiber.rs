@@ -12,7 +12,7 @@
 //! each point owns the committed and trial history of its fibres.
 
 use super::{Imposed, Mat2, Vec2};
-use crate::material::{Increment, Status, UniState, UniaxialLaw};
+use crate::material::{Increment, Limited, Status, UniState, UniaxialLaw};
 use std::sync::Arc;
 
 /// One fibre.
@@ -51,6 +51,33 @@ impl FiberSection {
         };
         s.integrate();
         s
+    }
+
+    /// The section at an integration point that stands for a length `lp` = w·L [mm]: its laws
+    /// sized for that length where they depend on it (regularised concrete,
+    /// [`UniaxialLaw::at_length`]), shared with the prototype where none does; with the branches
+    /// any law had to limit.
+    pub fn at_length(&self, lp: f64) -> (Self, Limited) {
+        let mut limited = Limited::default();
+        let mut changed = false;
+        let laws: Vec<UniaxialLaw> = self
+            .laws
+            .iter()
+            .map(|l| match l.at_length(lp) {
+                Some((law, lim)) => {
+                    changed = true;
+                    limited.compression |= lim.compression;
+                    limited.tension |= lim.tension;
+                    law
+                }
+                None => l.clone(),
+            })
+            .collect();
+        let mut s = self.clone();
+        if changed {
+            s.laws = laws.into();
+        }
+        (s, limited)
     }
 
     /// The fibres.

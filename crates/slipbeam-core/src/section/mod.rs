@@ -25,7 +25,7 @@ mod fiber;
 pub use elastic::ElasticSection;
 pub use fiber::{Fiber, FiberSection};
 
-use crate::material::Increment;
+use crate::material::{Increment, Limited};
 
 /// 2-vector of generalised section strains or forces.
 pub type Vec2 = [f64; 2];
@@ -59,6 +59,19 @@ pub enum Section {
 }
 
 impl Section {
+    /// The section at an integration point that stands for a length `lp` = w·L [mm] of the beam
+    /// ([`FiberSection::at_length`]; an elastic section is the same everywhere), with the
+    /// softening branches that had to be limited there.
+    pub fn at_length(&self, lp: f64) -> (Self, Limited) {
+        match self {
+            Self::Elastic(_) => (self.clone(), Limited::default()),
+            Self::Fiber(s) => {
+                let (s, lim) = s.at_length(lp);
+                (Self::Fiber(s), lim)
+            }
+        }
+    }
+
     /// Sets the trial generalised strain [ε, κ] (total, measured from the undeformed state;
     /// path-dependent laws measure their increment from the last committed state) with the strain
     /// field `imposed` on the layer at the trial state, over the step `inc`. The section responds

@@ -8,7 +8,7 @@
 
 use super::tagged::tagged_enum;
 use crate::check::Checker;
-use crate::material::{PopovicsSpec, TensionSpec, UniaxialLaw};
+use crate::material::{PopovicsSpec, RegularisationSpec, TensionSpec, UniaxialLaw};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -143,12 +143,26 @@ pub struct ConcreteEc2Spec {
     /// Behaviour after cracking (default: linear softening).
     #[serde(default)]
     pub tension: TensionSpec,
-    /// ε_tu / ε_cr of the softening branch (default 10).
-    #[serde(default = "ten")]
-    pub softening_factor: f64,
     /// Residual compressive stress after crushing, fraction of f_cm (default 0.2).
     #[serde(default = "residual")]
     pub residual: f64,
+    /// Softening after the peak (default `crack_band`: a line from the peak (ε_c1, f_cm) to the
+    /// residual and the tension softening, sized by `Gfc` and `Gf` over each integration
+    /// point's length; `none`: the EC2 curve to ε_cu1, its slope there down to the residual, and
+    /// the tension line to `softening_factor` × the cracking strain, whatever the mesh).
+    #[serde(default)]
+    pub regularisation: RegularisationSpec,
+    /// Fracture energy in tension G_F [N/mm] (crack band; default 73 f_cm^0.18 N/m, fib Model Code
+    /// 2010 Eq. 5.1-9).
+    #[serde(default, rename = "Gf", skip_serializing_if = "Option::is_none")]
+    pub gf: Option<f64>,
+    /// Fracture energy in compression G_fc [N/mm], from the peak to the residual (crack band;
+    /// default 8.8 √f_cm N/mm, Nakamura & Higai 2001).
+    #[serde(default, rename = "Gfc", skip_serializing_if = "Option::is_none")]
+    pub gfc: Option<f64>,
+    /// ε_tu / ε_cr of the tension softening without regularisation (default 10).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub softening_factor: Option<f64>,
 }
 
 /// Multilinear backbone.
@@ -159,9 +173,6 @@ pub struct MultilinearSpec {
     pub points: Vec<[f64; 2]>,
 }
 
-fn ten() -> f64 {
-    10.0
-}
 fn residual() -> f64 {
     0.2
 }
