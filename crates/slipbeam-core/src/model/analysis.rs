@@ -53,6 +53,22 @@ pub enum Control {
         /// Stop when this DOF reaches this value [mm or rad].
         target_displacement: Option<(DofAt, f64)>,
     },
+    /// Dissipation-based arc length with a displacement-controlled start
+    /// (`crate::solver::control::dissipation`).
+    Dissipation {
+        /// The DOF of the start and of the target.
+        dof: DofAt,
+        /// Its final value [mm or rad].
+        target: f64,
+        /// Increments of the start.
+        steps: usize,
+        /// Δτ [N·mm].
+        dissipation: f64,
+        /// Desired Newton iterations per increment.
+        desired_iterations: usize,
+        /// Largest number of increments.
+        max_steps: usize,
+    },
 }
 
 /// A DOF by position [mm], layer and name (the mesh has a node there:
@@ -99,14 +115,14 @@ impl Analysis {
     pub fn stored_steps(&self) -> usize {
         match self.control {
             Control::Load { steps, .. } | Control::Displacement { steps, .. } => steps,
-            Control::ArcLength { max_steps, .. } => max_steps,
+            Control::ArcLength { max_steps, .. } | Control::Dissipation { max_steps, .. } => max_steps,
         }
     }
 
     /// Field path of the step count, for messages.
     pub fn steps_path(&self) -> &'static str {
         match self.control {
-            Control::ArcLength { .. } => "analysis.max_steps",
+            Control::ArcLength { .. } | Control::Dissipation { .. } => "analysis.max_steps",
             _ => "analysis.steps",
         }
     }
@@ -115,7 +131,7 @@ impl Analysis {
     pub fn dofs(&self) -> Vec<DofAt> {
         match self.control {
             Control::Load { .. } => vec![],
-            Control::Displacement { dof, .. } => vec![dof],
+            Control::Displacement { dof, .. } | Control::Dissipation { dof, .. } => vec![dof],
             Control::ArcLength {
                 target_displacement, ..
             } => target_displacement.map(|t| t.0).into_iter().collect(),
@@ -187,6 +203,37 @@ pub(super) fn build(c: &mut Checker, a: &AnalysisSpec, length: f64) -> Option<An
                 target_displacement,
             }
         }
+        AnalysisSpec::DissipationControl(s) => {
+            c.count("analysis.steps", s.steps, 1, MAX_STEPS);
+            c.count("analysis.max_steps", s.max_steps, 1, MAX_STEPS);
+            c.count("analysis.desired_iterations", s.desired_iterations, 1, 100);
+            c.on_beam("analysis.control.x", s.control.x, length);
+            if !(s.target.is_finite() && s.target != 0.0) {
+                c.push(
+                    "analysis.target",
+                    format!("must be a finite, non-zero displacement, got {}", short(s.target)),
+                );
+            } else {
+                increment_representable(c, s.target, s.steps);
+            }
+            if !(s.dissipation.is_finite() && s.dissipation > 0.0 && s.dissipation.is_normal()) {
+                c.push(
+                    "analysis.dissipation",
+                    format!(
+                        "must be a positive energy per increment in N·mm (e.g. 1e4), got {}",
+                        short(s.dissipation)
+                    ),
+                );
+            }
+            Control::Dissipation {
+                dof: dof_at(&s.control),
+                target: s.target,
+                steps: s.steps,
+                dissipation: s.dissipation,
+                desired_iterations: s.desired_iterations,
+                max_steps: s.max_steps,
+            }
+        }
     };
     let newton = newton(c, a.newton());
     (c.issues.len() == before).then_some(Analysis { control, newton })
@@ -198,6 +245,7 @@ pub(super) fn positions(a: &AnalysisSpec) -> Vec<f64> {
     match a {
         AnalysisSpec::LoadControl(_) => vec![],
         AnalysisSpec::DisplacementControl(s) => vec![s.control.x],
+        AnalysisSpec::DissipationControl(s) => vec![s.control.x],
         AnalysisSpec::ArcLength(s) => s.control.iter().map(|d| d.x).collect(),
     }
 }

@@ -13,13 +13,18 @@
 //!   the nominal increment; after three consecutive easy increments (≤ 4 iterations) the size
 //!   grows ×1.5 back towards the nominal one. At the smallest size the path control may go on
 //!   another way (the snap-back bridge of displacement control) or the analysis stops.
-//! * **Stopping:** at the target, at `max_steps` (arc length), when λ falls below
-//!   (1 − `stop_at_load_drop`) × its peak in the stage, when an increment cannot be solved even at
-//!   the smallest size, or when the observer says stop: the converged steps are kept in every
-//!   case, and `Results::ended` says why.
+//! * **Path integrity:** a converged increment on which the structure unloads elastically (the
+//!   load factor falls and it dissipates nothing, [`Compliance::unloads_elastically`]) is not
+//!   the response to the loading: it is reverted, never stored, and the path control either goes
+//!   on another way (the dissipation control switches to its dissipation constraint) or ends the
+//!   stage with that reason ([`PathControl::refused`]).
+//! * **Stopping:** at the target, at `max_steps` (arc length, dissipation control), when λ falls
+//!   below (1 − `stop_at_load_drop`) × its peak in the stage, when an increment cannot be solved
+//!   even at the smallest size, at a refused elastic unloading, or when the observer says stop:
+//!   the converged steps are kept in every case, and `Results::ended` says why.
 
 use super::assembly::Structure;
-use super::control::{At, Ended, PathControl};
+use super::control::{At, Compliance, Ended, PathControl};
 use super::newton::{NewtonSettings, Start, StepReport, Workspace};
 use super::uzawa;
 use crate::error::SolveError;
@@ -364,6 +369,14 @@ impl Run {
         (self.lambda, self.previous) = (0.0, Vec::new());
         let mut cut = Cutter::new(stage.max_cuts);
         let mut peak = 0.0_f64;
+        // the elastic compliances that measure the dissipation (none for the constant loads, or
+        // when the tangent of the start is singular: then no step is judged by its dissipation)
+        let compliance = match stage.kind {
+            StageKind::Loading => {
+                Compliance::of_stage(st, &self.u, &stage.load, &self.held, results.steps.len() + 1).ok()
+            }
+            StageKind::ConstantLoads => None,
+        };
         // the constant loads: one stored step for all their increments
         let (mut total, mut increments) = (StepReport::default(), 0_usize);
         loop {
@@ -381,9 +394,26 @@ impl Run {
             let step = results.steps.len() + 1;
             let u0 = self.u.clone();
             let lambda0 = self.lambda;
-            let attempt = self.increment(stage, st, &u0, lambda0, cut.size, step);
+            let attempt = self.increment(stage, st, &u0, lambda0, cut.size, step, compliance);
             match attempt {
                 Ok(mut report) => {
+                    let (refuse, dg) = compliance.map_or((false, 0.0), |c| {
+                        c.unloads_elastically(&stage.load, &self.held, &u0, &self.u, lambda0, self.lambda)
+                    });
+                    if refuse {
+                        // an elastic unloading is not the response: revert, never store
+                        st.revert();
+                        self.u = u0;
+                        self.lambda = lambda0;
+                        let at = self.at(&self.u, self.lambda, results.steps.len());
+                        match stage.control.refused(&at, step, dg, &mut results.notes) {
+                            Ok(()) => {
+                                cut.restart();
+                                continue;
+                            }
+                            Err(ended) => return Ok(ended),
+                        }
+                    }
                     st.commit();
                     increments += 1;
                     match stage.kind {
@@ -409,7 +439,7 @@ impl Run {
                         previous: &self.previous,
                         steps: results.steps.len(),
                     };
-                    if stage.control.accepted(report.iterations, &at, &mut results.notes)? {
+                    if stage.control.accepted(report.iterations, &at, dg, &mut results.notes)? {
                         cut.size = 1.0;
                     }
                     if stage.kind == StageKind::ConstantLoads {
@@ -478,6 +508,7 @@ impl Run {
     }
 
     /// One increment of relative size `size` from (`u0`, `lambda0`), inside the Uzawa loop.
+    #[allow(clippy::too_many_arguments)]
     fn increment(
         &mut self,
         stage: &mut Stage,
@@ -486,6 +517,7 @@ impl Run {
         lambda0: f64,
         size: f64,
         step: usize,
+        compliance: Option<Compliance>,
     ) -> Result<StepReport, SolveError> {
         let at = At {
             u: u0,
@@ -493,7 +525,7 @@ impl Run {
             previous: &self.previous,
             steps: step - 1,
         };
-        let (constraint, lambda) = stage.control.constraint(st, &at, &stage.load, size, step)?;
+        let (constraint, lambda) = stage.control.constraint(st, &at, &stage.load, size, step, compliance)?;
         if let Some(l) = lambda {
             self.lambda = l;
         }

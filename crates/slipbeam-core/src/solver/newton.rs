@@ -11,7 +11,12 @@
 //! * arc length (Crisfield 1981, cylindrical): ‖Δu + δu‖ = Δl, the quadratic
 //!   a₁δλ² + a₂δλ + a₃ = 0 with a₁ = δu_F·δu_F, a₂ = 2δu_F·(Δu + δu_R),
 //!   a₃ = (Δu + δu_R)·(Δu + δu_R) − Δl²; the root whose Δu turns least is taken; the predictor
-//!   δλ = ±Δl/‖δu_F‖ keeps the direction of the previous increment.
+//!   δλ = ±Δl/‖δu_F‖ keeps the direction of the previous increment;
+//! * dissipation (Gutiérrez 2004; Verhoosel, Remmers & Gutiérrez 2009): the energy dissipated in
+//!   the increment, ΔG(Δu, Δλ) of [`super::control::dissipation`], must equal Δτ. The constraint
+//!   g = ΔG − Δτ is linearised about the current iterate, g + g_u·δu + g_λ δλ = 0, so
+//!   δλ = −(g + g_u·δu_R)/(g_u·δu_F + g_λ), with g_u = F_fixed + λ̄ F_ref and
+//!   g_λ = ½ F_ref·Δu − a − c λ (λ̄ = (λ₀ + λ)/2; a, c the elastic compliances of the step).
 //!
 //! Units in norms: moments and rotations are weighted by the mean element length ℓ
 //! (M/ℓ in force norms, θ·ℓ in displacement norms), so one norm measures N and N·mm (mm and rad)
@@ -86,6 +91,16 @@ pub enum Constraint<'a> {
         previous: &'a [f64],
         /// Predictor sign when `previous` is empty.
         sign: f64,
+    },
+    /// The energy dissipated in the increment, ΔG of [`super::control::dissipation`], must
+    /// reach `target` = Δτ [N·mm].
+    Dissipation {
+        /// Δτ [N·mm].
+        target: f64,
+        /// Load factor at the start of the increment, λ₀.
+        lambda0: f64,
+        /// The elastic compliances of the stage (a = F_fixed·u_e, c = F_ref·u_e).
+        compliance: super::control::dissipation::Compliance,
     },
 }
 
@@ -216,7 +231,7 @@ pub fn solve_increment(
                 st.system
                     .solve_in_place(&mut ws.du_f)
                     .map_err(|e| singular(st, step, e))?;
-                load_factor_correction(st, ws, start, u, constraint, it, step)?
+                load_factor_correction(st, ws, start, u, *lambda, f_ref, constraint, it, step)?
             }
         };
         let mut du2 = 0.0;
@@ -273,12 +288,16 @@ fn weighted_distance(st: &Structure, u: &[f64], u0: &[f64]) -> f64 {
         .sqrt()
 }
 
-/// δλ of the displacement or arc-length constraint (ws.r = δu_R, ws.du_f = δu_F).
+/// δλ of the displacement, arc-length or dissipation constraint (ws.r = δu_R, ws.du_f = δu_F)
+/// at the iterate (`u`, `lambda`).
+#[allow(clippy::too_many_arguments)]
 fn load_factor_correction(
     st: &Structure,
     ws: &Workspace,
     start: &Start<'_>,
     u: &[f64],
+    lambda: f64,
+    f_ref: &[f64],
     constraint: Constraint<'_>,
     it: usize,
     step: usize,
@@ -363,6 +382,33 @@ fn load_factor_correction(
             } else {
                 roots[1]
             })
+        }
+        Constraint::Dissipation {
+            target,
+            lambda0,
+            compliance,
+        } => {
+            let g = compliance.dissipated(f_ref, &ws.fixed, start.u, u, lambda0, lambda);
+            let g_lambda = compliance.d_lambda(f_ref, start.u, u, lambda);
+            let (mut gr, mut gf, mut scale) = (0.0, 0.0, 0.0_f64);
+            for d in 0..u.len() {
+                if let Some(q) = st.equation(d) {
+                    let w = compliance.d_u(f_ref, &ws.fixed, lambda0, lambda, d);
+                    gr += w * ws.r[q];
+                    gf += w * ws.du_f[q];
+                    scale = scale.max((w * ws.du_f[q]).abs());
+                }
+            }
+            let denominator = gf + g_lambda;
+            if !denominator.is_finite() || denominator.abs() <= 1e-9 * scale.max(g_lambda.abs()) {
+                return Err(SolveError::Singular {
+                    step,
+                    detail: "the dissipation constraint does not depend on the load factor here (an elastic \
+                             state: nothing dissipates)"
+                        .into(),
+                });
+            }
+            Ok(-(g - target + gr) / denominator)
         }
     }
 }

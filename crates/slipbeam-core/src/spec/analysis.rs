@@ -17,12 +17,17 @@ pub enum AnalysisSpec {
     DisplacementControl(DisplacementControlSpec),
     /// Arc length (Crisfield 1981, cylindrical): passes load and displacement maxima.
     ArcLength(ArcLengthSpec),
+    /// Dissipation-based arc length (Gutiérrez 2004; Verhoosel, Remmers & Gutiérrez 2009):
+    /// displacement control of one DOF until an increment dissipates `dissipation`, then every
+    /// increment dissipates that energy. Follows snap-backs of softening structures.
+    DissipationControl(DissipationControlSpec),
 }
 
 tagged_enum!(AnalysisSpec {
     "load_control" => LoadControl(LoadControlSpec),
     "displacement_control" => DisplacementControl(DisplacementControlSpec),
     "arc_length" => ArcLength(ArcLengthSpec),
+    "dissipation_control" => DissipationControl(DissipationControlSpec),
 });
 
 impl Default for AnalysisSpec {
@@ -150,6 +155,32 @@ pub struct ArcLengthSpec {
     pub newton: NewtonSpec,
 }
 
+/// Dissipation-control settings.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct DissipationControlSpec {
+    /// The DOF of the elastic start, and of the target that ends the analysis.
+    pub control: DofSpec,
+    /// The analysis ends when the DOF reaches this value [mm or rad] (e.g. −50).
+    pub target: f64,
+    /// Increments of `target / steps` of the DOF before dissipation starts (default 100).
+    #[serde(default = "hundred")]
+    pub steps: usize,
+    /// Energy Δτ [N·mm] each increment dissipates once dissipation has started (the switch
+    /// comes after the first displacement increment that dissipates at least this much);
+    /// adapted down to fewer Newton iterations, never above this value.
+    pub dissipation: f64,
+    /// Maximum number of increments in all (default 1000).
+    #[serde(default = "thousand")]
+    pub max_steps: usize,
+    /// Desired Newton iterations per increment; Δτ adapts as Δτ·√(desired/actual) (default 5).
+    #[serde(default = "five")]
+    pub desired_iterations: usize,
+    /// Newton settings.
+    #[serde(default)]
+    pub newton: NewtonSpec,
+}
+
 impl AnalysisSpec {
     /// The Newton settings of any control.
     pub fn newton(&self) -> &NewtonSpec {
@@ -157,6 +188,7 @@ impl AnalysisSpec {
             Self::LoadControl(s) => &s.newton,
             Self::DisplacementControl(s) => &s.newton,
             Self::ArcLength(s) => &s.newton,
+            Self::DissipationControl(s) => &s.newton,
         }
     }
 }
@@ -181,6 +213,9 @@ fn hundred() -> usize {
 }
 fn two_hundred() -> usize {
     200
+}
+fn thousand() -> usize {
+    1000
 }
 fn five() -> usize {
     5

@@ -22,7 +22,8 @@ pub use crate::element::shape::{DofName, LayerName};
 pub use crate::element::AxialInterpolation;
 pub use crate::material::TensionSpec;
 pub use analysis::{
-    AnalysisSpec, ArcLengthSpec, DisplacementControlSpec, DofSpec, LoadControlSpec, NewtonSpec, SnapBack,
+    AnalysisSpec, ArcLengthSpec, DisplacementControlSpec, DissipationControlSpec, DofSpec, LoadControlSpec, NewtonSpec,
+    SnapBack,
 };
 pub use connection::{
     ConnectionSpec, ConnectorModel, ElasticPlasticSpec, HardeningSpec, InteractionHardening, LinearLawSpec,

@@ -97,28 +97,10 @@ pub(super) fn adapt(desired: usize, iterations: usize) -> f64 {
 /// Δl = |Δλ₁| ‖K⁻¹ F_ref‖ (weighted) with the tangent of the committed state `u` (the virgin
 /// tangent, or the one under the loads held from earlier stages).
 fn initial_arc(st: &mut Structure, u: &[f64], f: &[f64], dlambda: f64, step: usize) -> Result<f64, SolveError> {
-    let mut fi = vec![0.0; f.len()];
-    st.assemble(u, &mut fi, true).map_err(|e| SolveError::Singular {
-        step,
-        detail: e.error.to_string(),
-    })?;
-    st.system.factor().map_err(|e| SolveError::Singular {
-        step,
-        detail: format!("{e:?}"),
-    })?;
-    let mut rhs = vec![0.0; st.n_equations()];
-    for (d, &fd) in f.iter().enumerate() {
-        if let Some(q) = st.equation(d) {
-            rhs[q] = fd;
-        }
-    }
-    st.system.solve_in_place(&mut rhs).map_err(|e| SolveError::Singular {
-        step,
-        detail: format!("{e:?}"),
-    })?;
-    st.revert();
+    let ue = super::reference_solution(st, u, f, step)?;
     let norm: f64 = (0..f.len())
-        .filter_map(|d| st.equation(d).map(|q| (rhs[q] / st.norm_weight(d)).powi(2)))
+        .filter(|&d| st.equation(d).is_some())
+        .map(|d| (ue[d] / st.norm_weight(d)).powi(2))
         .sum::<f64>()
         .sqrt();
     Ok(dlambda.abs() * norm)

@@ -7,6 +7,11 @@
 //! | [`LoadControl`] | λ = λ₀ + Δλ (fixed) | — | λ reaches its target |
 //! | [`DisplacementControl`] | u_c = u_c,0 + Δu_c; at a snap-back the [`Bridge`] of [`snap_back`] | the bridge | u_c reaches its target |
 //! | [`ArcLength`] | ‖Δu‖ = Δl (cylindrical) | Δl, adapted to the iterations | a target, or `max_steps` |
+//! | [`DissipationControl`] | u_c = u_c,0 + Δu_c until dissipation starts, then ΔG = Δτ ([`dissipation`]) | the mode, Δτ | u_c reaches its target, or `max_steps` |
+//!
+//! Whatever the control, an increment that unloads elastically (the load factor falls and
+//! nothing dissipates: [`Compliance::unloads_elastically`]) is not stored: the driver reverts it
+//! and asks the control ([`PathControl::refused`]) to go on another way or to end the stage.
 //!
 //! Adding a control: a module with its state and the five methods below, one variant here, its
 //! spec (`spec/analysis.rs`), its model settings with their checks (`model/analysis.rs`) and the
@@ -14,11 +19,13 @@
 
 mod arc_length;
 mod displacement;
+pub mod dissipation;
 mod load;
 pub mod snap_back;
 
 pub use arc_length::ArcLength;
 pub use displacement::DisplacementControl;
+pub use dissipation::{Compliance, DissipationControl};
 pub use load::LoadControl;
 pub use snap_back::{Bridge, BRIDGE_MAX_INCREMENTS};
 
@@ -65,6 +72,8 @@ pub enum PathControl {
     Displacement(DisplacementControl),
     /// Arc length.
     ArcLength(ArcLength),
+    /// Dissipation-based arc length with a displacement-controlled start.
+    Dissipation(DissipationControl),
 }
 
 impl PathControl {
@@ -98,12 +107,27 @@ impl PathControl {
                 target_load_factor,
                 target_displacement.map(|(d, t)| (model.dof_index(&d), t)),
             )),
+            Control::Dissipation {
+                dof,
+                target,
+                steps,
+                dissipation,
+                desired_iterations,
+                max_steps,
+            } => Self::Dissipation(DissipationControl::new(
+                model.dof_index(&dof),
+                target,
+                steps,
+                dissipation,
+                desired_iterations,
+                max_steps,
+            )),
         }
     }
 
     /// The constraint of the next increment of relative size `size` from `at` with reference
-    /// load `f`, and the load factor to set when the constraint fixes it (load control). An
-    /// error is a failed attempt (cut like any other).
+    /// load `f` and the stage's elastic `compliance`, and the load factor to set when the
+    /// constraint fixes it (load control). An error is a failed attempt (cut like any other).
     pub fn constraint<'a>(
         &mut self,
         st: &mut Structure,
@@ -111,17 +135,26 @@ impl PathControl {
         f: &[f64],
         size: f64,
         step: usize,
+        compliance: Option<Compliance>,
     ) -> Result<(Constraint<'a>, Option<f64>), SolveError> {
         match self {
             Self::Load(c) => Ok((Constraint::Load, Some(c.next(at, size)))),
             Self::Displacement(c) => Ok((c.constraint(at, size), None)),
             Self::ArcLength(c) => Ok((c.constraint(st, at, f, step)?, None)),
+            Self::Dissipation(c) => Ok((c.constraint(at, size, compliance, step)?, None)),
         }
     }
 
-    /// After an accepted increment with `iterations` Newton iterations, now at `at`: adapts the
-    /// increment and ends a bridge. Ok(true) when the increments go back to the nominal size.
-    pub fn accepted(&mut self, iterations: usize, at: &At<'_>, notes: &mut Vec<String>) -> Result<bool, SolveError> {
+    /// After an accepted increment with `iterations` Newton iterations that dissipated `dg`
+    /// [N·mm], now at `at`: adapts the increment, ends a bridge, switches to the dissipation
+    /// constraint. Ok(true) when the increments go back to the nominal size.
+    pub fn accepted(
+        &mut self,
+        iterations: usize,
+        at: &At<'_>,
+        dg: f64,
+        notes: &mut Vec<String>,
+    ) -> Result<bool, SolveError> {
         match self {
             Self::Load(_) => Ok(false),
             Self::Displacement(c) => c.accepted(iterations, at, notes),
@@ -129,6 +162,7 @@ impl PathControl {
                 c.accepted(iterations);
                 Ok(false)
             }
+            Self::Dissipation(c) => Ok(c.accepted(iterations, at, dg, notes)),
         }
     }
 
@@ -138,7 +172,38 @@ impl PathControl {
             Self::Load(_) => {}
             Self::Displacement(c) => c.failed(),
             Self::ArcLength(c) => c.failed(),
+            Self::Dissipation(c) => c.failed(),
         }
+    }
+
+    /// A converged increment from `at` (step `step`) unloaded elastically, dissipating `dg`
+    /// [N·mm] ([`Compliance::unloads_elastically`]); it was reverted and is not stored. Ok
+    /// when the control goes on another way (the dissipation control, in its start, switches
+    /// to the dissipation constraint), else why the stage ends here (with a note).
+    pub fn refused(&mut self, at: &At<'_>, step: usize, dg: f64, notes: &mut Vec<String>) -> Result<(), Ended> {
+        let how = match self {
+            Self::Dissipation(c) if !c.dissipating() => {
+                if c.switch(at, "displacement control found only an elastic unloading", notes) {
+                    return Ok(());
+                }
+                "displacement control"
+            }
+            Self::Dissipation(_) => "the dissipation control",
+            Self::Displacement(c) if c.bridging() => "the snap-back bridge (control of the softening hinge's rotation)",
+            Self::Displacement(_) => "displacement control",
+            Self::ArcLength(_) => "the arc length",
+            Self::Load(_) => "load control",
+        };
+        let reason = format!(
+            "step {step}: the equilibrium {how} found next lies on an elastic unloading branch (the load factor \
+             fell from {:.6} while the increment dissipated {dg:.4e} N·mm ≤ 0): it is not the response to the \
+             loading and was not stored; the run ends at step {} (analysis.type = \"dissipation_control\" follows \
+             a snap-back by the energy dissipated)",
+            at.lambda,
+            step - 1
+        );
+        notes.push(reason.clone());
+        Err(Ended { reason, target: false })
     }
 
     /// After an attempt failed at the smallest size with `failure` (step `first_step`): Ok when
@@ -154,6 +219,7 @@ impl PathControl {
     ) -> Result<(), SolveError> {
         match self {
             Self::Displacement(c) => c.exhausted(st, failure, at, first_step, notes),
+            Self::Dissipation(c) => c.exhausted(failure, at, notes),
             Self::Load(_) | Self::ArcLength(_) => Err(failure),
         }
     }
@@ -164,6 +230,7 @@ impl PathControl {
             Self::Load(c) => c.finished(at),
             Self::Displacement(c) => c.finished(at),
             Self::ArcLength(c) => c.finished(at),
+            Self::Dissipation(c) => c.finished(at),
         }
     }
 
@@ -172,7 +239,7 @@ impl PathControl {
     pub fn bridging(&self) -> bool {
         match self {
             Self::Displacement(c) => c.bridging(),
-            Self::Load(_) | Self::ArcLength(_) => false,
+            Self::Load(_) | Self::ArcLength(_) | Self::Dissipation(_) => false,
         }
     }
 
@@ -182,6 +249,7 @@ impl PathControl {
             Self::Load(c) => c.fraction(at),
             Self::Displacement(c) => c.fraction(at),
             Self::ArcLength(c) => c.fraction(at),
+            Self::Dissipation(c) => c.fraction(at),
         };
         if f.is_finite() {
             f.clamp(0.0, 1.0)
@@ -208,4 +276,35 @@ fn clamp_to_target(next: f64, target: f64, nominal: f64) -> f64 {
     } else {
         next
     }
+}
+
+/// u_e = K⁻¹ F_ref on the global DOFs (zero on the restrained ones) with the tangent of the
+/// committed state `u`; the trial states are reverted after the assembly.
+fn reference_solution(st: &mut Structure, u: &[f64], f: &[f64], step: usize) -> Result<Vec<f64>, SolveError> {
+    let mut fi = vec![0.0; f.len()];
+    let assembled = st.assemble(u, &mut fi, true);
+    let solved = assembled
+        .map_err(|e| SolveError::Singular {
+            step,
+            detail: e.error.to_string(),
+        })
+        .and_then(|()| {
+            st.system.factor().map_err(|e| SolveError::Singular {
+                step,
+                detail: format!("{e:?}"),
+            })?;
+            let mut rhs = vec![0.0; st.n_equations()];
+            for (d, &fd) in f.iter().enumerate() {
+                if let Some(q) = st.equation(d) {
+                    rhs[q] = fd;
+                }
+            }
+            st.system.solve_in_place(&mut rhs).map_err(|e| SolveError::Singular {
+                step,
+                detail: format!("{e:?}"),
+            })?;
+            Ok((0..f.len()).map(|d| st.equation(d).map_or(0.0, |q| rhs[q])).collect())
+        });
+    st.revert();
+    solved
 }

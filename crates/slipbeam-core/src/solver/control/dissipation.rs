@@ -1,0 +1,281 @@
+//! Energy dissipated along the path, the control that follows it (dissipation-based arc length)
+//! and the rule that refuses an elastic-unloading step.
+//!
+//! **The dissipated energy** G (Verhoosel, Remmers & Gutiérrez 2009, IJNME 77:1290–1321, §4 for
+//! elastoplastic solids) is the work of the loads minus the energy that unloading with the
+//! elastic tangent of the start of the stage, K_e, would give back:
+//!
+//!   G = ∫ F·du − ½ Fᵀ K_e⁻¹ F,   F = F_fixed + λ F_ref.
+//!
+//! With u_e = K_e⁻¹ F_ref (solved once per stage) and the two scalars a = F_fixedᵀ u_e [mm·N/N]
+//! and c = F_refᵀ u_e (the compliance of the reference load), the work of an increment from
+//! (u₀, λ₀) to (u, λ) by the trapezoidal rule and the change of the elastic term give
+//!
+//!   ΔG = (F_fixed + λ̄ F_ref)·Δu − Δλ (a + λ̄ c),   λ̄ = (λ₀ + λ)/2, Δu = u − u₀, Δλ = λ − λ₀
+//!
+//! [N·mm]: exact for a step along which F varies linearly with the path. Its derivatives, used
+//! by Newton ([`crate::solver::newton`]): ∂ΔG/∂u = F_fixed + λ̄ F_ref and
+//! ∂ΔG/∂λ = ½ F_ref·Δu − a − c λ. Without constant loads (F_fixed = 0, a = 0) this is
+//! ΔG = λ̄ (F_ref·Δu − c Δλ); for a single load P with deflection δ under it and elastic
+//! stiffness K_e = 1/c, ΔG = P̄ (Δδ − ΔP/K_e): the step dissipates when the point (δ, P) moves to
+//! the right of the elastic unloading line through its start. (Gutiérrez 2004, Commun. Numer.
+//! Meth. Engng 20:19–29, gives the secant form ½ (λ₀ Δu − Δλ u₀)·F_ref for damage, whose
+//! unloading goes to the origin; the steel, the concrete in compression and the connectors of a
+//! composite beam unload with their initial stiffness, so the elastoplastic form is used here.)
+//!
+//! What it assumes: materials that unload with the initial stiffness of the stage's start
+//! (steel, concrete in compression, connectors, contact). Concrete cracked in tension unloads
+//! along a secant, softer than K_e, so a structure with open cracks that unloads elastically
+//! shows ΔG < 0: G then underestimates the dissipation. Co-rotational kinematics: the work is
+//! exact (the loads keep their direction), the recoverable energy ½ Fᵀ K_e⁻¹ F is the
+//! geometrically linear one; the error is of the order of the rotations squared (of the
+//! geometric stiffness relative to K_e), small for beams under transverse loads, and it only
+//! changes how the path is parametrised, never the equilibrium that is solved.
+//!
+//! **The refusal rule** ([`Compliance::unloads_elastically`]): an increment on which the load
+//! factor falls in magnitude and ΔG ≤ 10⁻⁴ × the energy exchanged in it (the work
+//! |(F_fixed + λ̄ F_ref)·Δu| plus the change of elastic energy |Δλ (a + λ̄ c)|; the margin covers
+//! the Newton tolerance) is an elastic unloading: the structure gives back energy and nothing
+//! softens further, so it is not the response to a monotonic loading (by the second law a
+//! softening zone that grows dissipates, ΔG > 0). Such a step is never stored.
+//!
+//! **The control** ([`DissipationControl`]): before anything dissipates ΔG ≡ 0 and cannot control
+//! the path, so the stage starts in displacement control of one DOF (increments target/steps)
+//! and switches, as Verhoosel et al. do, after the first increment that dissipates at least Δτ
+//! (or when displacement control cannot advance after some dissipation: a snap-back); from there
+//! every increment dissipates ΔG = Δτ, Δτ adapted as √(desired/actual iterations) (×0.5 to ×2,
+//! never above the nominal Δτ) and halved with a failed attempt. The stage ends when the DOF
+//! reaches its target or after `max_steps` increments.
+
+use super::arc_length::adapt;
+use super::{clamp_to_target, At, Ended};
+use crate::error::SolveError;
+use crate::solver::assembly::Structure;
+use crate::solver::newton::Constraint;
+
+/// Relative margin of the refusal rule (see the module documentation).
+pub const REFUSAL_MARGIN: f64 = 1e-4;
+
+/// The elastic compliances of a stage: a = F_fixed·u_e and c = F_ref·u_e with u_e = K_e⁻¹ F_ref
+/// [mm per unit load factor, times the loads: N·mm].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Compliance {
+    /// a = F_fixed·K_e⁻¹F_ref [N·mm].
+    pub held: f64,
+    /// c = F_ref·K_e⁻¹F_ref [N·mm].
+    pub reference: f64,
+}
+
+impl Compliance {
+    /// The compliances with the tangent of the committed state `u` (the start of a stage),
+    /// reference load `f` and constant load `held`.
+    pub fn of_stage(st: &mut Structure, u: &[f64], f: &[f64], held: &[f64], step: usize) -> Result<Self, SolveError> {
+        let ue = super::reference_solution(st, u, f, step)?;
+        let dot = |a: &[f64]| a.iter().zip(&ue).map(|(x, y)| x * y).sum::<f64>();
+        Ok(Self {
+            held: dot(held),
+            reference: dot(f),
+        })
+    }
+
+    /// ΔG [N·mm] of the increment from (`u0`, `lambda0`) to (`u`, `lambda`).
+    pub fn dissipated(&self, f: &[f64], held: &[f64], u0: &[f64], u: &[f64], lambda0: f64, lambda: f64) -> f64 {
+        self.work(f, held, u0, u, lambda0, lambda) - self.elastic(lambda0, lambda)
+    }
+
+    /// The change of the recoverable energy ½ FᵀK_e⁻¹F over the increment, Δλ (a + λ̄ c).
+    fn elastic(&self, lambda0: f64, lambda: f64) -> f64 {
+        (lambda - lambda0) * (self.held + 0.5 * (lambda0 + lambda) * self.reference)
+    }
+
+    /// The work of the loads over the increment by the trapezoidal rule, (F_fixed + λ̄ F_ref)·Δu.
+    fn work(&self, f: &[f64], held: &[f64], u0: &[f64], u: &[f64], lambda0: f64, lambda: f64) -> f64 {
+        (0..u.len())
+            .map(|d| self.d_u(f, held, lambda0, lambda, d) * (u[d] - u0[d]))
+            .sum()
+    }
+
+    /// ∂ΔG/∂u_d = F_fixed,d + λ̄ F_ref,d.
+    #[inline]
+    pub fn d_u(&self, f: &[f64], held: &[f64], lambda0: f64, lambda: f64, d: usize) -> f64 {
+        held[d] + 0.5 * (lambda0 + lambda) * f[d]
+    }
+
+    /// ∂ΔG/∂λ = ½ F_ref·Δu − a − c λ.
+    pub fn d_lambda(&self, f: &[f64], u0: &[f64], u: &[f64], lambda: f64) -> f64 {
+        let fdu: f64 = f.iter().zip(u.iter().zip(u0)).map(|(f, (a, b))| f * (a - b)).sum();
+        0.5 * fdu - self.held - self.reference * lambda
+    }
+
+    /// Whether the increment is an elastic unloading (the refusal rule of the module
+    /// documentation): |λ| falls and ΔG ≤ [`REFUSAL_MARGIN`] × the energy exchanged. Returns
+    /// ΔG with the verdict.
+    pub fn unloads_elastically(
+        &self,
+        f: &[f64],
+        held: &[f64],
+        u0: &[f64],
+        u: &[f64],
+        lambda0: f64,
+        lambda: f64,
+    ) -> (bool, f64) {
+        let work = self.work(f, held, u0, u, lambda0, lambda);
+        let elastic = self.elastic(lambda0, lambda);
+        let dg = work - elastic;
+        let falls = lambda.abs() < lambda0.abs();
+        (falls && dg <= REFUSAL_MARGIN * (work.abs() + elastic.abs()), dg)
+    }
+}
+
+/// Which constraint the increments use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Mode {
+    /// Displacement control of the DOF, before dissipation starts.
+    Start,
+    /// ΔG = Δτ.
+    Dissipating,
+}
+
+/// Dissipation-based arc length with a displacement-controlled elastic start.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DissipationControl {
+    dof: usize,
+    target: f64,
+    /// Displacement increment of the start [mm or rad].
+    nominal: f64,
+    /// Nominal Δτ [N·mm].
+    tau: f64,
+    /// Current Δτ [N·mm].
+    dtau: f64,
+    desired_iterations: usize,
+    max_steps: usize,
+    mode: Mode,
+    /// Energy dissipated in the stage so far [N·mm].
+    total: f64,
+}
+
+impl DissipationControl {
+    /// Starts with DOF `dof` in increments of `target/steps`; increments of ΔG = `tau` [N·mm]
+    /// once dissipation starts; ends at `target` or after `max_steps` increments.
+    pub fn new(dof: usize, target: f64, steps: usize, tau: f64, desired_iterations: usize, max_steps: usize) -> Self {
+        Self {
+            dof,
+            target,
+            nominal: target / steps as f64,
+            tau,
+            dtau: tau,
+            desired_iterations,
+            max_steps,
+            mode: Mode::Start,
+            total: 0.0,
+        }
+    }
+
+    /// Whether the increments are controlled by the dissipated energy (after the switch).
+    pub fn dissipating(&self) -> bool {
+        self.mode == Mode::Dissipating
+    }
+
+    /// The constraint of the next increment; an error when dissipating without the stage's
+    /// compliance (its elastic tangent could not be solved).
+    pub(super) fn constraint<'a>(
+        &self,
+        at: &At<'a>,
+        size: f64,
+        compliance: Option<Compliance>,
+        step: usize,
+    ) -> Result<Constraint<'a>, SolveError> {
+        Ok(match (self.mode, compliance) {
+            (Mode::Start, _) => Constraint::Displacement {
+                dof: self.dof,
+                target: clamp_to_target(at.u[self.dof] + self.nominal * size, self.target, self.nominal),
+            },
+            (Mode::Dissipating, Some(compliance)) => Constraint::Dissipation {
+                target: self.dtau,
+                lambda0: at.lambda,
+                compliance,
+            },
+            (Mode::Dissipating, None) => {
+                return Err(SolveError::Singular {
+                    step,
+                    detail: "the elastic tangent of the stage's start, which measures the dissipation, is singular"
+                        .into(),
+                })
+            }
+        })
+    }
+
+    /// After an accepted increment that dissipated `dg`: Ok(true) at the switch (the increments
+    /// restart at full size).
+    pub(super) fn accepted(&mut self, iterations: usize, at: &At<'_>, dg: f64, notes: &mut Vec<String>) -> bool {
+        self.total += dg;
+        match self.mode {
+            Mode::Start if dg >= self.tau => {
+                self.mode = Mode::Dissipating;
+                notes.push(format!(
+                    "step {}: the increment dissipated {dg:.6e} N·mm ≥ Δτ = {:.6e} N·mm; from here every \
+                     increment dissipates Δτ (analysis.type = \"dissipation_control\")",
+                    at.steps, self.tau
+                ));
+                true
+            }
+            Mode::Start => false,
+            Mode::Dissipating => {
+                self.dtau = (self.dtau * adapt(self.desired_iterations, iterations)).min(self.tau);
+                false
+            }
+        }
+    }
+
+    pub(super) fn failed(&mut self) {
+        if self.mode == Mode::Dissipating {
+            self.dtau *= 0.5;
+        }
+    }
+
+    /// In the start, after some dissipation, switches to the dissipation constraint (the DOF
+    /// cannot go on: `why`, at the increment after `at`); false when it cannot.
+    pub(super) fn switch(&mut self, at: &At<'_>, why: &str, notes: &mut Vec<String>) -> bool {
+        if self.mode != Mode::Start || self.total <= 0.0 {
+            return false;
+        }
+        self.mode = Mode::Dissipating;
+        self.dtau = self.tau;
+        notes.push(format!(
+            "step {}: {why} after {:.6e} N·mm had dissipated; from here every increment dissipates \
+             Δτ = {:.6e} N·mm (analysis.type = \"dissipation_control\")",
+            at.steps + 1,
+            self.total,
+            self.tau
+        ));
+        true
+    }
+
+    /// Every cut failed: the switch ([`Self::switch`]) or the failure.
+    pub(super) fn exhausted(
+        &mut self,
+        failure: SolveError,
+        at: &At<'_>,
+        notes: &mut Vec<String>,
+    ) -> Result<(), SolveError> {
+        if self.switch(at, "displacement control could not advance", notes) {
+            Ok(())
+        } else {
+            Err(failure)
+        }
+    }
+
+    pub(super) fn finished(&self, at: &At<'_>) -> Option<Ended> {
+        if at.u[self.dof].abs() >= self.target.abs() * (1.0 - 1e-12) && at.u[self.dof] * self.target > 0.0 {
+            return Some(Ended::target(format!("target displacement {} reached", self.target)));
+        }
+        (at.steps >= self.max_steps).then(|| Ended {
+            reason: format!("max_steps = {} increments done", self.max_steps),
+            target: false,
+        })
+    }
+
+    pub(super) fn fraction(&self, at: &At<'_>) -> f64 {
+        at.u[self.dof] / self.target
+    }
+}
