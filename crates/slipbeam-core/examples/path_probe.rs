@@ -38,6 +38,14 @@ fn main() {
             s.newton.iterations,
             s.newton.cuts
         );
+        if std::env::var_os("PROBE_CONNECTORS").is_some() {
+            for c in &s.connectors {
+                println!(
+                    "      connector x = {} slip {:.5} shear {:.1}",
+                    c.state.x, c.state.slip, c.state.shear
+                );
+            }
+        }
         if std::env::var_os("PROBE_RESIDUALS").is_some() {
             let r: Vec<String> = s.newton.residuals.iter().map(|v| format!("{v:.1e}")).collect();
             println!("      residuals {} (uzawa {})", r.join(" "), s.newton.uzawa);

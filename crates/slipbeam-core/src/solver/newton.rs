@@ -16,7 +16,10 @@
 //!   the increment, ΔG(Δu, Δλ) of [`super::control::dissipation`], must equal Δτ. The constraint
 //!   g = ΔG − Δτ is linearised about the current iterate, g + g_u·δu + g_λ δλ = 0, so
 //!   δλ = −(g + g_u·δu_R)/(g_u·δu_F + g_λ), with g_u = F_fixed + λ̄ F_ref and
-//!   g_λ = ½ F_ref·Δu − a − c λ (λ̄ = (λ₀ + λ)/2; a, c the elastic compliances of the step).
+//!   g_λ = ½ F_ref·Δu − a − c λ (λ̄ = (λ₀ + λ)/2; a, c the elastic compliances of the step);
+//!   where the tangent of the start dissipates nothing (g_u·δu_F + g_λ = 0 in an elastic state,
+//!   e.g. at the peak of a brittle structure), the first iteration moves one DOF by a given
+//!   increment instead, which takes the iterate into the inelastic range.
 //!
 //! Units in norms: moments and rotations are weighted by the mean element length ℓ
 //! (M/ℓ in force norms, θ·ℓ in displacement norms), so one norm measures N and N·mm (mm and rad)
@@ -101,6 +104,10 @@ pub enum Constraint<'a> {
         lambda0: f64,
         /// The elastic compliances of the stage (a = F_fixed·u_e, c = F_ref·u_e).
         compliance: super::control::dissipation::Compliance,
+        /// (global DOF, increment): the predictor where the tangent dissipates nothing (an
+        /// elastic state, where ∂ΔG/∂λ along the tangent vanishes): that DOF moves by the
+        /// increment in the first iteration.
+        predictor: (usize, f64),
     },
 }
 
@@ -387,6 +394,7 @@ fn load_factor_correction(
             target,
             lambda0,
             compliance,
+            predictor,
         } => {
             let g = compliance.dissipated(f_ref, &ws.fixed, start.u, u, lambda0, lambda);
             let g_lambda = compliance.d_lambda(f_ref, start.u, u, lambda);
@@ -400,7 +408,15 @@ fn load_factor_correction(
                 }
             }
             let denominator = gf + g_lambda;
-            if !denominator.is_finite() || denominator.abs() <= 1e-9 * scale.max(g_lambda.abs()) {
+            let degenerate = !denominator.is_finite() || denominator.abs() <= 1e-9 * scale.max(g_lambda.abs());
+            if degenerate && it == 0 {
+                if let Some(q) = st.equation(predictor.0) {
+                    if ws.du_f[q].is_finite() && ws.du_f[q] != 0.0 {
+                        return Ok((predictor.1 - ws.r[q]) / ws.du_f[q]);
+                    }
+                }
+            }
+            if degenerate {
                 return Err(SolveError::Singular {
                     step,
                     detail: "the dissipation constraint does not depend on the load factor here (an elastic \

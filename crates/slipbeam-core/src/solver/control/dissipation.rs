@@ -42,7 +42,8 @@
 //! **The control** ([`DissipationControl`]): before anything dissipates ΔG ≡ 0 and cannot control
 //! the path, so the stage starts in displacement control of one DOF (increments target/steps)
 //! and switches, as Verhoosel et al. do, after the first increment that dissipates at least Δτ
-//! (or when displacement control cannot advance after some dissipation: a snap-back); from there
+//! (or when displacement control cannot advance: a snap-back, possibly right at an elastic peak,
+//! where the first iteration moves the DOF by one displacement increment); from there
 //! every increment dissipates ΔG = Δτ, Δτ adapted as √(desired/actual iterations) (×0.5 to ×2,
 //! never above the nominal Δτ) and halved with a failed attempt. The stage ends when the DOF
 //! reaches its target or after `max_steps` increments.
@@ -194,6 +195,7 @@ impl DissipationControl {
                 target: self.dtau,
                 lambda0: at.lambda,
                 compliance,
+                predictor: (self.dof, self.nominal * size),
             },
             (Mode::Dissipating, None) => {
                 return Err(SolveError::Singular {
@@ -233,10 +235,10 @@ impl DissipationControl {
         }
     }
 
-    /// In the start, after some dissipation, switches to the dissipation constraint (the DOF
-    /// cannot go on: `why`, at the increment after `at`); false when it cannot.
+    /// In the start, switches to the dissipation constraint (the DOF cannot go on: `why`, at
+    /// the increment after `at`); false when it has switched already.
     pub(super) fn switch(&mut self, at: &At<'_>, why: &str, notes: &mut Vec<String>) -> bool {
-        if self.mode != Mode::Start || self.total <= 0.0 {
+        if self.mode != Mode::Start {
             return false;
         }
         self.mode = Mode::Dissipating;
@@ -277,5 +279,60 @@ impl DissipationControl {
 
     pub(super) fn fraction(&self, at: &At<'_>) -> f64 {
         at.u[self.dof] / self.target
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Two DOFs, a reference load and a constant load on both.
+    const F: [f64; 2] = [1.0, -0.5];
+    const HELD: [f64; 2] = [30.0, 10.0];
+    const C: Compliance = Compliance {
+        held: 0.7,
+        reference: 0.02,
+    };
+
+    #[test]
+    fn derivatives_match_central_differences() {
+        let u0 = [0.3, -0.1];
+        let (u, lambda0, lambda) = ([0.9, 0.4], 20.0, 23.0);
+        let g = |u: &[f64], l: f64| C.dissipated(&F, &HELD, &u0, u, lambda0, l);
+        let h = 1e-6;
+        let fd_l = (g(&u, lambda + h) - g(&u, lambda - h)) / (2.0 * h);
+        let an_l = C.d_lambda(&F, &u0, &u, lambda);
+        assert!((fd_l - an_l).abs() <= 1e-7 * an_l.abs().max(1.0), "{fd_l} vs {an_l}");
+        for d in 0..2 {
+            let (mut up, mut um) = (u, u);
+            up[d] += h;
+            um[d] -= h;
+            let fd = (g(&up, lambda) - g(&um, lambda)) / (2.0 * h);
+            let an = C.d_u(&F, &HELD, lambda0, lambda, d);
+            assert!((fd - an).abs() <= 1e-7 * an.abs().max(1.0), "DOF {d}: {fd} vs {an}");
+        }
+    }
+
+    /// One load P on one DOF δ, elastic compliance c: ΔG = P̄ (Δδ − ΔP c).
+    #[test]
+    fn the_rule_refuses_elastic_unloading_only() {
+        let c = Compliance {
+            held: 0.0,
+            reference: 0.01,
+        };
+        let f = [1.0];
+        let none = [0.0];
+        let at = |d0: f64, d: f64, p0: f64, p: f64| c.unloads_elastically(&f, &none, &[d0], &[d], p0, p);
+        // unloading along the elastic line: ΔG = 0, refused
+        let (refused, dg) = at(5.0, 5.0 - 0.01 * 100.0, 400.0, 300.0);
+        assert!(refused && dg.abs() < 1e-9, "{dg}");
+        // unloading more softly than the elastic line (open cracks): ΔG < 0, refused
+        assert!(at(5.0, 5.0 - 0.02 * 100.0, 400.0, 300.0).0);
+        // a snap-back that opens a softening zone: back less than the elastic line, ΔG > 0
+        let (refused, dg) = at(5.0, 5.0 - 0.005 * 100.0, 400.0, 300.0);
+        assert!(!refused && (dg - 350.0 * 0.5).abs() < 1e-9, "{dg}");
+        // a descending branch (δ grows) and a rising load are never refused
+        assert!(!at(5.0, 5.5, 400.0, 300.0).0);
+        assert!(!at(5.0, 5.0, 300.0, 400.0).0);
     }
 }
