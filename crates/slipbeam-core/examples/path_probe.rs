@@ -1,6 +1,6 @@
-//! Diagnostic (not a test): runs a model file and prints every stored step (load factor, the
-//! controlled or largest deflection, whether the snap-back bridge took it), the notes and why the
-//! run ended. For studying post-peak paths.
+//! Diagnostic (not a test, listed in the README): runs a model file and prints every stored step
+//! (load factor, the deflection of the concrete layer at a node, the `bridge` and `snap_back`
+//! marks, iterations, cuts), the notes and why the run ended. For studying post-peak paths.
 //!
 //! Run: `cargo run --release -p slipbeam-core --example path_probe MODEL.toml [NODE]`
 
@@ -27,14 +27,15 @@ fn main() {
     });
     let node: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(r.node_x.len() / 2);
     println!("node {node} at x = {} mm", r.node_x[node]);
-    println!("step  load[kN]  v_b[mm]  bridge  iterations  cuts");
+    println!("step  load[kN]  v_b[mm]  bridge  snap_back  iterations  cuts");
     for (k, s) in r.steps.iter().enumerate() {
         println!(
-            "{:4}  {:8.2}  {:8.3}  {:6}  {:3}  {}",
+            "{:4}  {:8.2}  {:8.3}  {:6}  {:9}  {:3}  {}",
             k + 1,
             s.load_factor / 1e3,
             s.nodes[node].v_b,
             s.bridge,
+            s.snap_back,
             s.newton.iterations,
             s.newton.cuts
         );

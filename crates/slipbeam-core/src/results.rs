@@ -177,10 +177,18 @@ pub struct FiberInfo {
 pub struct StepResult {
     /// Load factor λ.
     pub load_factor: f64,
-    /// Taken by the snap-back bridge (indirect control of the softening hinge), not by the
-    /// path control of the analysis: a converged equilibrium state on the snap-back branch,
-    /// where the controlled DOF may fall back ([`crate::solver::control::Bridge`]).
+    /// Taken by a snap-back bridge of displacement control, not by the path control of the
+    /// analysis: indirect control of the softening hinge ([`crate::solver::control::Bridge`]),
+    /// or the retry under the dissipation constraint after a refused elastic unloading
+    /// ([`crate::solver::control::DisplacementControl`]); a converged equilibrium state on the
+    /// snap-back branch, where the controlled DOF may fall back ([`Self::snap_back`]).
     pub bridge: bool,
+    /// The controlled deflection went back in this step (against the direction of its target,
+    /// or of the largest reference load under arc length without a target): a step on a
+    /// snap-back branch, whatever the control that took it (the snap-back bridges, the arc
+    /// length, the dissipation control). A displacement-controlled test of the same beam
+    /// records a vertical drop instead of these steps.
+    pub snap_back: bool,
     /// Newton report.
     pub newton: StepReport,
     /// Per node.
@@ -274,6 +282,7 @@ impl StepResult {
         Self {
             load_factor,
             bridge: false,
+            snap_back: false,
             newton,
             nodes,
             points,

@@ -164,7 +164,16 @@ fn dissipation_control_follows_the_closed_form_snap_back() {
         if s > S1 {
             min_after_peak = min_after_peak.min(d);
         }
+        // a step on which the deflection went back is marked, and only such a step
+        let back = k > 0 && d < pts[k - 1].1;
+        assert_eq!(r.steps[k].snap_back, back, "step {}: snap_back mark", k + 1);
+        assert!(
+            !r.steps[k].bridge,
+            "step {}: no bridge under the dissipation control",
+            k + 1
+        );
     }
+    assert!(r.steps.iter().any(|s| s.snap_back), "no snap-back step marked");
     // the genuine snap-back is followed down to the end of softening
     let (_, d2) = closed_form(S2);
     assert!(
@@ -237,10 +246,22 @@ fn pi4_fine(analysis: Option<&str>) -> Results {
 /// Bare IPE400 plastic collapse under a mid-span point load, 4 W_pl,y f_y / L [N].
 const BARE_STEEL_COLLAPSE: f64 = 4.0 * 1307.0e3 * 240.0 / 5000.0;
 
+/// Mid-span deflection (downward) of the slab, every step.
+fn mid_deflection(r: &Results) -> Vec<f64> {
+    let mid = r.node_x.iter().position(|&x| x == 2500.0).expect("a node at mid-span");
+    r.steps.iter().map(|s| -s.nodes[mid].v_b).collect()
+}
+
+/// Displacement control of PI4 on 128 elements: where the hinge bridge finds only an elastic
+/// unloading, the step is refused and retried under the dissipation constraint, and the run
+/// goes on to its target. References: the bare steel's collapse load (no stored step after the
+/// peak below it), the definition of the marks (a step whose deflection went back is marked
+/// `snap_back`; the retried steps are marked `bridge`), the target.
 #[test]
 #[cfg_attr(debug_assertions, ignore = "a 128-element nonlinear run: use --release")]
 fn pi4_on_a_fine_mesh_never_stores_the_elastic_unloading_branch() {
     let r = pi4_fine(None);
+    assert!(r.stopped.is_none(), "{:?}", r.stopped);
     let loads: Vec<f64> = r.steps.iter().map(|s| s.load_factor).collect();
     let peak = loads.iter().copied().fold(0.0, f64::max);
     let at_peak = loads.iter().position(|&p| p == peak).expect("peak");
@@ -251,6 +272,186 @@ fn pi4_on_a_fine_mesh_never_stores_the_elastic_unloading_branch() {
             k + 1
         );
     }
-    assert!(r.ended.contains("elastic unloading branch"), "{}", r.ended);
     assert!(peak > 3.8e5, "peak {peak}");
+    assert_eq!(r.ended, "target displacement -50 reached");
+    let retry = r
+        .notes
+        .iter()
+        .find(|n| n.contains("retried under the dissipation constraint"))
+        .expect("a refused step retried under the dissipation constraint");
+    assert!(retry.contains("elastic unloading"), "{retry}");
+    assert!(r
+        .notes
+        .iter()
+        .any(|n| n.contains("under the dissipation constraint took the path past")));
+    let w = mid_deflection(&r);
+    assert!((w[w.len() - 1] - 50.0).abs() < 1e-9);
+    for k in 1..w.len() {
+        assert_eq!(r.steps[k].snap_back, w[k] < w[k - 1], "step {}: snap_back mark", k + 1);
+        if w[k] < w[k - 1] {
+            assert!(r.steps[k].bridge, "step {} went back outside a bridge", k + 1);
+        }
+    }
+    assert!(r.steps.iter().any(|s| s.snap_back), "no snap-back step");
+    assert!(
+        !r.steps.last().expect("steps").bridge,
+        "ends under displacement control"
+    );
+}
+
+/// The ratios r_{k+1}/r_k² of consecutive relative residuals of `res` above the round-off
+/// floor 1e-9: bounded for quadratic convergence (a linear rate would make them grow as 1/r_k).
+fn quadratic_ratios(res: &[f64]) -> Vec<f64> {
+    res.windows(2)
+        .filter(|w| w[1] > 1e-9)
+        .map(|w| w[1] / (w[0] * w[0]))
+        .collect()
+}
+
+/// Newton under the dissipation constraint converges quadratically on a smooth problem: a
+/// composite IPE400 + slab with Ollgaard connectors (smooth laws) and EC2 concrete, simply
+/// supported, L = 5 m, mid-span load, 16 elements. The constraint is linearised consistently
+/// (its derivatives: the unit test of `dissipation.rs` checks them by central differences) and
+/// the secant predictor starts every increment near the solution: every increment after the
+/// switch converges in at most three iterations, nine in ten of them with r_{k+1} ≤ 10 r_k²
+/// (relative residuals) at every iteration (the others cross a kink of the bilinear steel or a
+/// cracking fibre), and the predictor starts within 0.2 of the load in residual.
+#[test]
+fn newton_converges_quadratically_under_the_dissipation_constraint() {
+    let text = r#"
+[beam]
+spans = [5000.0]
+[layers.steel]
+section = { type = "catalogue", name = "IPE400", material = { type = "steel_bilinear", E = 210000.0, fy = 240.0, Eh = 1050.0 } }
+[layers.concrete]
+section = { type = "rectangle", width = 800.0, depth = 100.0, material = { type = "concrete_ec2", fcm = 38.0 } }
+[connection]
+shear = { type = "ollgaard", du = 255.0 }
+uplift = { type = "linear", k = 1.0e5 }
+[[supports]]
+x = 0.0
+type = "pin"
+[[supports]]
+x = 5000.0
+type = "roller"
+[[loads]]
+type = "point"
+x = 2500.0
+layer = "concrete"
+fy = -1.0
+[mesh]
+elements_per_span = 16
+[analysis]
+type = "dissipation_control"
+control = { x = 2500.0, layer = "concrete", dof = "v" }
+target = -40.0
+steps = 40
+dissipation = 5.0e4
+max_steps = 400
+"#;
+    let r = slipbeam_core::run(&ModelSpec::from_toml(text).expect("valid")).expect("runs");
+    assert!(r.stopped.is_none(), "{:?}", r.stopped);
+    assert_eq!(r.ended, "target displacement -40 reached");
+    let switch = r
+        .notes
+        .iter()
+        .find_map(|n| {
+            n.strip_prefix("step ")
+                .filter(|t| t.contains("from here every increment dissipates"))
+                .and_then(|t| t.split(':').next())
+                .and_then(|k| k.parse::<usize>().ok())
+        })
+        .expect("the switch to the dissipation constraint");
+    // the first increment under the constraint has no secant yet (the tangent predictor)
+    let dissipating = &r.steps[switch + 1..];
+    assert!(
+        dissipating.len() >= 10,
+        "{} increments under the constraint",
+        dissipating.len()
+    );
+    let iterations: Vec<usize> = dissipating.iter().map(|s| s.newton.iterations).collect();
+    let ratios: Vec<f64> = dissipating
+        .iter()
+        .flat_map(|s| quadratic_ratios(&s.newton.residuals))
+        .collect();
+    let worst = ratios.iter().copied().fold(0.0, f64::max);
+    // steps whose every iteration above the floor is quadratic with r_k+1 ≤ 10 r_k²; the others
+    // cross a kink of a material law (the bilinear steel yields, a fibre cracks) in the step
+    let quadratic = dissipating
+        .iter()
+        .filter(|s| quadratic_ratios(&s.newton.residuals).iter().all(|&q| q <= 10.0))
+        .count();
+    // the first residual of an increment: how far the secant predictor starts from the solution
+    let first = dissipating.iter().map(|s| s.newton.residuals[0]).fold(0.0, f64::max);
+    for s in dissipating.iter().step_by(5) {
+        let res: Vec<String> = s.newton.residuals.iter().map(|v| format!("{v:.2e}")).collect();
+        println!("λ = {:10.1} N: residuals {}", s.load_factor, res.join(" "));
+    }
+    println!(
+        "{} increments under the constraint, iterations {iterations:?}; {} ratios r_k+1/r_k² above \
+         the floor, the largest {worst:.3}; {quadratic} steps quadratic; the largest first residual \
+         {first:.2e}",
+        dissipating.len(),
+        ratios.len()
+    );
+    assert!(iterations.iter().all(|&i| i <= 3), "{iterations:?}");
+    assert!(ratios.len() >= dissipating.len(), "{} ratios", ratios.len());
+    assert!(
+        10 * quadratic >= 9 * dissipating.len(),
+        "{quadratic} of {} steps quadratic (largest ratio {worst})",
+        dissipating.len()
+    );
+    assert!(first <= 0.2, "the secant predictor starts at a residual of {first}");
+    // and the nonlinear range was really entered: the secant stiffness fell below 60 % of the
+    // initial one
+    let w = mid_deflection(&r);
+    let k0 = r.steps[0].load_factor / w[0];
+    let ks = r.steps.last().expect("steps").load_factor / w[w.len() - 1];
+    assert!(ks < 0.6 * k0, "still elastic: {ks} vs {k0}");
+}
+
+/// PI4 on 128 elements under the dissipation control: the secant predictor keeps the
+/// increments at two to three iterations up to the peak (the tangent predictor took 5–8 and
+/// exhausted 400 steps at 35 mm), nothing below the bare steel's collapse load is stored, and
+/// the path passes 39 mm, beyond the point where displacement control alone is refused
+/// (37.9 mm). (It does not reach 50 mm: at the onset of crushing at mid-span, 39.5 mm, the
+/// increments shrink to nothing; docs/theory.md §8.)
+#[test]
+#[cfg_attr(debug_assertions, ignore = "a 128-element nonlinear run: use --release")]
+fn pi4_on_a_fine_mesh_under_the_dissipation_control() {
+    let r = pi4_fine(Some(
+        "type = \"dissipation_control\"\ncontrol = { x = 2500.0, layer = \"concrete\", dof = \"v\" }\n\
+         target = -50.0\nsteps = 100\ndissipation = 1.0e5\nmax_steps = 200",
+    ));
+    let w = mid_deflection(&r);
+    let loads: Vec<f64> = r.steps.iter().map(|s| s.load_factor).collect();
+    let peak = loads.iter().copied().fold(0.0, f64::max);
+    assert!(peak > 3.8e5, "peak {peak}");
+    let at_peak = loads.iter().position(|&p| p == peak).expect("peak");
+    assert!(loads[at_peak..].iter().all(|&p| p >= BARE_STEEL_COLLAPSE));
+    let reached = w.iter().copied().fold(0.0, f64::max);
+    assert!(
+        reached > 39.0,
+        "reached {reached} mm in {} steps ({})",
+        w.len(),
+        r.ended
+    );
+    // under the constraint, before the peak: at most 3 iterations in four increments of five
+    let switch = r
+        .notes
+        .iter()
+        .find_map(|n| {
+            n.strip_prefix("step ")
+                .filter(|t| t.contains("from here every increment dissipates"))
+                .and_then(|t| t.split(':').next())
+                .and_then(|k| k.parse::<usize>().ok())
+        })
+        .expect("the switch");
+    let before_peak: Vec<usize> = r.steps[switch..at_peak].iter().map(|s| s.newton.iterations).collect();
+    let easy = before_peak.iter().filter(|&&i| i <= 3).count();
+    println!(
+        "{} steps, reached {reached:.3} mm; iterations up to the peak {before_peak:?}",
+        w.len()
+    );
+    assert!(5 * easy >= 4 * before_peak.len(), "{before_peak:?}");
 }

@@ -442,6 +442,10 @@ fn results_dict<'py>(py: Python<'py>, r: &Results) -> PyResult<Bound<'py, PyDict
         PyArray1::from_vec(py, r.steps.iter().map(|s| s.bridge).collect()),
     )?;
     d.set_item(
+        "snap_back",
+        PyArray1::from_vec(py, r.steps.iter().map(|s| s.snap_back).collect()),
+    )?;
+    d.set_item(
         "uzawa",
         PyArray1::from_vec(py, r.steps.iter().map(|s| s.newton.uzawa as f64).collect()),
     )?;

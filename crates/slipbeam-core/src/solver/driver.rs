@@ -24,7 +24,7 @@
 //!   the converged steps are kept in every case, and `Results::ended` says why.
 
 use super::assembly::Structure;
-use super::control::{At, Compliance, Ended, PathControl};
+use super::control::{At, Compliance, Ended, First, PathControl};
 use super::newton::{NewtonSettings, Start, StepReport, Workspace};
 use super::uzawa;
 use crate::error::SolveError;
@@ -377,6 +377,14 @@ impl Run {
             }
             StageKind::ConstantLoads => None,
         };
+        // the DOF whose going back marks a snap-back step: the control's, else the largest
+        // component of the reference load, in its direction
+        let watched = stage.control.watched().or_else(|| {
+            (0..stage.load.len())
+                .filter(|&d| st.equation(d).is_some() && stage.load[d] != 0.0)
+                .max_by(|&a, &b| stage.load[a].abs().total_cmp(&stage.load[b].abs()))
+                .map(|d| (d, stage.load[d].signum()))
+        });
         // the constant loads: one stored step for all their increments
         let (mut total, mut increments) = (StepReport::default(), 0_usize);
         loop {
@@ -421,8 +429,10 @@ impl Run {
                             report.cuts = cut.cuts;
                             self.store(st, model, report.clone(), &stage.load, results);
                             // before `accepted`, which ends a bridge once it has passed
+                            let back = watched.is_some_and(|(d, sign)| (self.u[d] - u0[d]) * sign < 0.0);
                             if let Some(stored) = results.steps.last_mut() {
                                 stored.bridge = stage.control.bridging();
+                                stored.snap_back = back;
                             }
                         }
                         StageKind::ConstantLoads => {
@@ -525,9 +535,16 @@ impl Run {
             previous: &self.previous,
             steps: step - 1,
         };
-        let (constraint, lambda) = stage.control.constraint(st, &at, &stage.load, size, step, compliance)?;
-        if let Some(l) = lambda {
-            self.lambda = l;
+        let (constraint, first) = stage.control.constraint(st, &at, &stage.load, size, step, compliance)?;
+        match first {
+            First::Committed => {}
+            First::LoadFactor(l) => self.lambda = l,
+            First::Secant { scale, dlambda } => {
+                for ((u, &u0), &du) in self.u.iter_mut().zip(u0).zip(&self.previous) {
+                    *u = u0 + scale * du;
+                }
+                self.lambda = lambda0 + scale * dlambda;
+            }
         }
         let start = Start { u: u0 };
         uzawa::solve(

@@ -84,6 +84,10 @@ impl ArcLength {
         })
     }
 
+    pub(super) fn watched(&self) -> Option<(usize, f64)> {
+        self.target_displacement.map(|(d, t)| (d, t.signum()))
+    }
+
     pub(super) fn fraction(&self, at: &At<'_>) -> f64 {
         at.steps as f64 / self.max_steps as f64
     }

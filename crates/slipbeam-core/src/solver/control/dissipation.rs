@@ -153,7 +153,17 @@ pub struct DissipationControl {
     mode: Mode,
     /// Energy dissipated in the stage so far [N·mm].
     total: f64,
+    /// Load factor of the last accepted increment (of the stage's start before the first).
+    committed_lambda: f64,
+    /// (Δλ, ΔG) of the last accepted increment, for the secant predictor; None before the
+    /// first and after a switch forced by a snap-back (the last increment then points the
+    /// wrong way).
+    last: Option<(f64, f64)>,
 }
+
+/// Largest scale of the secant predictor (Δτ over the previous increment's ΔG): beyond it the
+/// previous increment says little about the next one and the tangent predictor is used.
+const SECANT_MAX_SCALE: f64 = 4.0;
 
 impl DissipationControl {
     /// Starts with DOF `dof` in increments of `target/steps`; increments of ΔG = `tau` [N·mm]
@@ -169,7 +179,57 @@ impl DissipationControl {
             max_steps,
             mode: Mode::Start,
             total: 0.0,
+            committed_lambda: 0.0,
+            last: None,
         }
+    }
+
+    /// Already under the dissipation constraint from a committed state at load factor
+    /// `lambda` (the retry of a displacement-controlled step that found an elastic unloading:
+    /// [`super::DisplacementControl`]): increments of ΔG = `tau`, the DOF `dof` watched with
+    /// increments of sign `nominal`.
+    /// `last` = (Δλ, ΔG) of the last accepted increment, for the first secant predictor.
+    pub(super) fn retry(
+        dof: usize,
+        nominal: f64,
+        tau: f64,
+        desired_iterations: usize,
+        lambda: f64,
+        last: Option<(f64, f64)>,
+    ) -> Self {
+        Self {
+            dof,
+            target: f64::INFINITY * nominal.signum(),
+            nominal,
+            tau,
+            dtau: tau,
+            desired_iterations,
+            max_steps: usize::MAX,
+            mode: Mode::Dissipating,
+            total: 0.0,
+            committed_lambda: lambda,
+            last,
+        }
+    }
+
+    /// The first iterate of the next increment from `at`: under the dissipation constraint,
+    /// the secant predictor (the last accepted increment scaled by Δτ/ΔG_prev, both Δu and
+    /// Δλ); None (start from the committed state, the tangent predictor of
+    /// [`crate::solver::newton`]) without a usable last increment.
+    ///
+    /// Why: the tangent of a committed state is the elastic (unloading) one wherever the
+    /// materials return to their yield surface only under a further strain increment, so the
+    /// tangent predictor Δλ = Δτ / ((F_fixed + λ₀F_ref)·(K_t⁻¹ − K_e⁻¹)F_ref) divides by a
+    /// difference of two nearly equal compliances and overshoots many times (PI4: ×25). ΔG is
+    /// homogeneous of degree one in a small increment, so the scaled last increment dissipates
+    /// about Δτ, and Newton starts from a state on the inelastic tangent.
+    pub(super) fn predictor(&self, at: &At<'_>) -> Option<(f64, f64)> {
+        if self.mode != Mode::Dissipating || at.previous.is_empty() {
+            return None;
+        }
+        let (dlambda, dg) = self.last?;
+        let scale = self.dtau / dg;
+        (dg > 0.0 && scale.is_finite() && scale <= SECANT_MAX_SCALE).then_some((scale, dlambda))
     }
 
     /// Whether the increments are controlled by the dissipated energy (after the switch).
@@ -211,6 +271,8 @@ impl DissipationControl {
     /// restart at full size).
     pub(super) fn accepted(&mut self, iterations: usize, at: &At<'_>, dg: f64, notes: &mut Vec<String>) -> bool {
         self.total += dg;
+        self.last = Some((at.lambda - self.committed_lambda, dg));
+        self.committed_lambda = at.lambda;
         match self.mode {
             Mode::Start if dg >= self.tau => {
                 self.mode = Mode::Dissipating;
@@ -243,6 +305,8 @@ impl DissipationControl {
         }
         self.mode = Mode::Dissipating;
         self.dtau = self.tau;
+        // the last increment went on along the branch that has just ended
+        self.last = None;
         notes.push(format!(
             "step {}: {why} after {:.6e} N·mm had dissipated; from here every increment dissipates \
              Δτ = {:.6e} N·mm (analysis.type = \"dissipation_control\")",
@@ -275,6 +339,10 @@ impl DissipationControl {
             reason: format!("max_steps = {} increments done", self.max_steps),
             target: false,
         })
+    }
+
+    pub(super) fn watched(&self) -> (usize, f64) {
+        (self.dof, self.nominal.signum())
     }
 
     pub(super) fn fraction(&self, at: &At<'_>) -> f64 {

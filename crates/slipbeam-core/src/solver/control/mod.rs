@@ -48,6 +48,23 @@ pub struct At<'a> {
     pub steps: usize,
 }
 
+/// Where Newton starts an increment from the committed state (u₀, λ₀).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum First {
+    /// At (u₀, λ₀).
+    Committed,
+    /// At (u₀, λ) (load control).
+    LoadFactor(f64),
+    /// At (u₀ + s Δu_prev, λ₀ + s Δλ_prev): the last accepted increment scaled (the secant
+    /// predictor of the dissipation constraint, [`DissipationControl`]).
+    Secant {
+        /// s.
+        scale: f64,
+        /// Δλ_prev.
+        dlambda: f64,
+    },
+}
+
 /// Why a stage ended without a failure.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Ended {
@@ -126,8 +143,8 @@ impl PathControl {
     }
 
     /// The constraint of the next increment of relative size `size` from `at` with reference
-    /// load `f` and the stage's elastic `compliance`, and the load factor to set when the
-    /// constraint fixes it (load control). An error is a failed attempt (cut like any other).
+    /// load `f` and the stage's elastic `compliance`, and where Newton starts. An error is a
+    /// failed attempt (cut like any other).
     pub fn constraint<'a>(
         &mut self,
         st: &mut Structure,
@@ -136,12 +153,17 @@ impl PathControl {
         size: f64,
         step: usize,
         compliance: Option<Compliance>,
-    ) -> Result<(Constraint<'a>, Option<f64>), SolveError> {
+    ) -> Result<(Constraint<'a>, First), SolveError> {
+        let first =
+            |p: Option<(f64, f64)>| p.map_or(First::Committed, |(scale, dlambda)| First::Secant { scale, dlambda });
         match self {
-            Self::Load(c) => Ok((Constraint::Load, Some(c.next(at, size)))),
-            Self::Displacement(c) => Ok((c.constraint(at, size), None)),
-            Self::ArcLength(c) => Ok((c.constraint(st, at, f, step)?, None)),
-            Self::Dissipation(c) => Ok((c.constraint(at, size, compliance, step)?, None)),
+            Self::Load(c) => Ok((Constraint::Load, First::LoadFactor(c.next(at, size)))),
+            Self::Displacement(c) => {
+                let constraint = c.constraint(at, size, compliance, step)?;
+                Ok((constraint, first(c.predictor(at))))
+            }
+            Self::ArcLength(c) => Ok((c.constraint(st, at, f, step)?, First::Committed)),
+            Self::Dissipation(c) => Ok((c.constraint(at, size, compliance, step)?, first(c.predictor(at)))),
         }
     }
 
@@ -157,7 +179,7 @@ impl PathControl {
     ) -> Result<bool, SolveError> {
         match self {
             Self::Load(_) => Ok(false),
-            Self::Displacement(c) => c.accepted(iterations, at, notes),
+            Self::Displacement(c) => c.accepted(iterations, at, dg, notes),
             Self::ArcLength(c) => {
                 c.accepted(iterations);
                 Ok(false)
@@ -179,7 +201,8 @@ impl PathControl {
     /// A converged increment from `at` (step `step`) unloaded elastically, dissipating `dg`
     /// [N·mm] ([`Compliance::unloads_elastically`]); it was reverted and is not stored. Ok
     /// when the control goes on another way (the dissipation control, in its start, switches
-    /// to the dissipation constraint), else why the stage ends here (with a note).
+    /// to the dissipation constraint; displacement control and its snap-back bridge retry the
+    /// step under the dissipation constraint), else why the stage ends here (with a note).
     pub fn refused(&mut self, at: &At<'_>, step: usize, dg: f64, notes: &mut Vec<String>) -> Result<(), Ended> {
         let how = match self {
             Self::Dissipation(c) if !c.dissipating() => {
@@ -189,8 +212,18 @@ impl PathControl {
                 "displacement control"
             }
             Self::Dissipation(_) => "the dissipation control",
-            Self::Displacement(c) if c.bridging() => "the snap-back bridge (control of the softening hinge's rotation)",
-            Self::Displacement(_) => "displacement control",
+            Self::Displacement(c) if c.retrying() => "the retry under the dissipation constraint",
+            Self::Displacement(c) => {
+                let how = if c.bridging() {
+                    "the snap-back bridge (control of the softening hinge's rotation)"
+                } else {
+                    "displacement control"
+                };
+                if c.refused(at, step, notes) {
+                    return Ok(());
+                }
+                how
+            }
             Self::ArcLength(_) => "the arc length",
             Self::Load(_) => "load control",
         };
@@ -240,6 +273,18 @@ impl PathControl {
         match self {
             Self::Displacement(c) => c.bridging(),
             Self::Load(_) | Self::ArcLength(_) | Self::Dissipation(_) => false,
+        }
+    }
+
+    /// The DOF whose going back marks a snap-back step, and the direction it is driven in:
+    /// the controlled DOF and the sign of its target; under arc length the target DOF, else
+    /// none (the driver then watches the largest component of the reference load).
+    pub fn watched(&self) -> Option<(usize, f64)> {
+        match self {
+            Self::Displacement(c) => Some(c.watched()),
+            Self::Dissipation(c) => Some(c.watched()),
+            Self::ArcLength(c) => c.watched(),
+            Self::Load(_) => None,
         }
     }
 

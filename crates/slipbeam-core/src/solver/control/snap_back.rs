@@ -82,6 +82,11 @@ impl Bridge {
         })
     }
 
+    /// The value the controlled DOF must pass to resume.
+    pub(super) fn pass(&self) -> f64 {
+        self.pass
+    }
+
     /// The indirect constraint θ_j − θ_i = (θ_j − θ_i)₀ ± Δl.
     pub(super) fn constraint<'a>(&self, at: &At<'a>) -> Constraint<'a> {
         let h = self.hinge;
