@@ -414,7 +414,18 @@ def _kitchen_sinks() -> list[Beam]:
     )
     c.displacement_control(x=2500.0, target=-10.0, steps=10, snap_back="stop")
     c.support(0.0, restrain=["u", "v", "theta"])
-    return [pi4(), a, b, c]
+    d = pi4()
+    d.dissipation_control(
+        x=2500.0,
+        target=-50.0,
+        dissipation=1.0e5,
+        layer="concrete",
+        dof="v",
+        steps=100,
+        max_steps=500,
+        desired_iterations=5,
+    )
+    return [pi4(), a, b, c, d]
 
 
 def _keys(obj, out: set[str]) -> set[str]:

@@ -110,3 +110,18 @@ def test_the_displacement_controlled_response_drops_vertically(bridged):
     for k in others:
         j = int(np.argmin(np.abs(path_w - w[k])))
         assert path_w[j] == w[k] and path_p[j] == pytest.approx(p[k], rel=1e-12)
+
+
+def test_steps_whose_deflection_goes_back_are_marked_snap_back(bridged):
+    """``Results.snap_back`` is True exactly where the controlled deflection fell back (its
+    definition), every such step is a bridged one (displacement control cannot go back), and
+    the summary, steps table and summary text carry it."""
+    w = -bridged.history_at("v_b", 2500.0)
+    back = np.concatenate([[False], np.diff(w) < 0.0])
+    assert back.any()
+    assert np.array_equal(bridged.snap_back, back)
+    assert np.all(bridged.bridge[bridged.snap_back])
+    assert bridged.summary_dict()["snap_back_steps"] == np.flatnonzero(back).tolist()
+    assert bridged.to_dataframe("steps")["snap_back"].sum() == back.sum()
+    line = next(ln for ln in bridged.summary().splitlines() if ln.startswith("snap-back:"))
+    assert f"{back.sum()} steps on which the controlled deflection went back" in line

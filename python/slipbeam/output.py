@@ -130,7 +130,15 @@ def _write_csv(r: Results, folder: Path) -> None:
             )
             newton = [int(r.iterations[s]), int(r.cuts[s]), int(r.uzawa[s])]
             writers["steps"].writerow(
-                [step, lam, *newton, float(r.max_penetration[s]), float(r.residuals[s][-1]), int(r.bridge[s])]
+                [
+                    step,
+                    lam,
+                    *newton,
+                    float(r.max_penetration[s]),
+                    float(r.residuals[s][-1]),
+                    int(r.bridge[s]),
+                    int(r.snap_back[s]),
+                ]
             )
             if has_contact:
                 cx, cg, cf = (r.contact_values(f, s).tolist() for f in ("x", "gap", "force"))
@@ -171,6 +179,7 @@ def _write_results_json(r: Results, path: Path) -> None:
                 "step": s + 1,
                 "load_factor": float(r.load_factor[s]),
                 "bridge": bool(r.bridge[s]),
+                "snap_back": bool(r.snap_back[s]),
                 "iterations": int(r.iterations[s]),
                 "residuals": r.residuals[s].tolist(),
                 "nodes": {f: r.node_values(f, s).tolist() for f in NODE_FIELDS},

@@ -44,6 +44,7 @@ STEP_FIELDS = (
     "max_penetration",
     "residual",
     "bridge",
+    "snap_back",
 )
 #: Where each nodal and integration-point field lives: ``steel`` (a), ``concrete`` (b) or
 #: ``interface`` (slip, gap, connector forces).
@@ -112,6 +113,12 @@ class Results:
         #: hinge, not the displacement control asked for): equilibrium states on the snap-back
         #: branch, where the controlled deflection may fall back (:meth:`controlled_response`).
         self.bridge: np.ndarray = raw["bridge"].astype(bool)
+        #: True for the steps on which the controlled deflection went back (against the
+        #: direction of the target; under arc length without a control DOF, of the largest
+        #: point load): steps on a snap-back branch, whatever the control that took them
+        #: (a bridge, the arc length, the dissipation control). A displacement-controlled test
+        #: records a vertical drop instead (:meth:`controlled_response`).
+        self.snap_back: np.ndarray = raw["snap_back"].astype(bool)
         #: Uzawa multiplier updates of every step.
         self.uzawa: np.ndarray = raw["uzawa"].astype(int)
         self.cuts: np.ndarray = raw["cuts"].astype(int)
@@ -363,6 +370,7 @@ class Results:
             "max_penetration": lambda: self.max_penetration.copy(),
             "residual": lambda: np.array([float(r[-1]) if len(r) else np.nan for r in self.residuals]),
             "bridge": lambda: self.bridge.astype(float),
+            "snap_back": lambda: self.snap_back.astype(float),
         }
         if field not in columns:
             raise KeyError(f"unknown step field {field!r}: expected one of {', '.join(STEP_FIELDS)}")
@@ -608,7 +616,8 @@ class Results:
         ``max_uplift_mm`` (largest positive nodal gap; 0 if none) with ``max_uplift_x_mm`` and
         ``max_uplift_step`` (None if none), ``max_nodal_penetration_mm`` (largest negative nodal gap, as a
         positive depth; 0 if none), ``bridge_steps`` (0-based steps taken by a snap-back bridge:
-        :attr:`bridge`), ``max_penetration_mm`` (the core's largest penetration,
+        :attr:`bridge`), ``snap_back_steps`` (0-based steps on which the controlled deflection
+        went back: :attr:`snap_back`), ``max_penetration_mm`` (the core's largest penetration,
         contact points and 21 samples per element; 0 without contact); with contact
         ``penetration_tolerance_mm`` and ``penetration_within_tolerance`` (False where the layers
         penetrate between the contact points by more than the tolerance: the summary text then
@@ -669,6 +678,7 @@ class Results:
             max_uplift_step=int(up[0]) if lifted else None,
             max_nodal_penetration_mm=max(0.0, float(-gaps.min())),
             bridge_steps=[int(k) for k in np.flatnonzero(self.bridge)],
+            snap_back_steps=[int(k) for k in np.flatnonzero(self.snap_back)],
             first_yield=self.first_event("yield"),
             first_nonlinearity=first_any,
         )
@@ -824,7 +834,7 @@ class Results:
                     "per element): non-penetration is not met there; refine the mesh, or use "
                     'contact.points = "adaptive" (the default)'
                 )
-        if d["bridge_steps"]:
+        if d["bridge_steps"] or d["snap_back_steps"]:
             w, p = self.controlled_response()
             drops = [
                 f"from {p[k] / 1e3:.4g} to {p[k + 1] / 1e3:.4g} kN at {w[k]:.4g} mm"
@@ -832,8 +842,10 @@ class Results:
                 if w[k + 1] == w[k]
             ]
             lines.append(
-                f"snap-back: {len(d['bridge_steps'])} steps taken by the bridge (Results.bridge, "
-                "steps.csv 'bridge'), on the snap-back branch, not under displacement control"
+                f"snap-back: {len(d['snap_back_steps'])} steps on which the controlled deflection went "
+                "back (Results.snap_back, steps.csv 'snap_back'), "
+                f"{len(d['bridge_steps'])} steps taken by a bridge (Results.bridge, steps.csv 'bridge'), "
+                "not under displacement control"
                 + (f"; a displacement-controlled test drops {'; '.join(drops)}" if drops else "")
             )
         lines += [f"{e['what']} first at load factor {e['load_factor']:.6g}" for e in self.events]

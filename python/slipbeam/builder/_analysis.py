@@ -228,3 +228,62 @@ class _Analysis:
         t.add("desired_iterations", desired_iterations, _int)
         self._newton(t, max_iterations, tolerance, displacement_tolerance, max_cuts, stop_at_load_drop)
         self._spec["analysis"] = t.spec
+
+    def dissipation_control(
+        self,
+        *,
+        x: float,
+        target: float,
+        dissipation: float,
+        layer: LayerName | None = None,
+        dof: Dof | None = None,
+        steps: int | None = None,
+        max_steps: int | None = None,
+        desired_iterations: int | None = None,
+        max_iterations: int | None = None,
+        tolerance: float | None = None,
+        displacement_tolerance: float | None = None,
+        max_cuts: int | None = None,
+        stop_at_load_drop: float | None = None,
+    ) -> None:
+        """Dissipation-based arc length (Gutiérrez 2004; Verhoosel et al. 2009): displacement
+        control of the DOF at ``x`` until an increment dissipates ``dissipation``, then every
+        increment dissipates that energy (follows snap-backs where load and deflection fall
+        together).
+
+        Parameters
+        ----------
+        x : float
+            Position of the controlled DOF [mm] (``analysis.control.x``).
+        target : float
+            The run ends when the DOF reaches it [mm or rad]; negative = downward for ``v``.
+        dissipation : float
+            Energy Δτ each increment dissipates once dissipation has started [N·mm] (> 0),
+            adapted down to ``desired_iterations``.
+        layer, dof : optional
+            As in :meth:`displacement_control`.
+        steps : int, optional
+            Increments ``target / steps`` of the displacement-controlled start; model-file
+            default 100.
+        max_steps : int, optional
+            Largest number of increments; model-file default 1000.
+        desired_iterations : int, optional
+            Newton iterations per increment aimed at; model-file default 5.
+        max_iterations, tolerance, displacement_tolerance, max_cuts, stop_at_load_drop : optional
+            Newton options, as in :meth:`load_control`.
+
+        Examples
+        --------
+        >>> beam = Beam(5000.0)
+        >>> beam.dissipation_control(x=2500.0, target=-50.0, dissipation=1.0e5)
+        >>> beam.to_dict()["analysis"]
+        {'type': 'dissipation_control', 'control': {'x': 2500.0}, 'target': -50.0, 'dissipation': 100000.0}
+        """
+        t = _Table("analysis", kind="dissipation_control")
+        c = _Table("analysis.control").need("x", x, _num).add("layer", layer, _str).add("dof", dof, _str)
+        t.spec["control"] = c.spec
+        t.need("target", target, _num).need("dissipation", dissipation, _num)
+        t.add("steps", steps, _int).add("max_steps", max_steps, _int)
+        t.add("desired_iterations", desired_iterations, _int)
+        self._newton(t, max_iterations, tolerance, displacement_tolerance, max_cuts, stop_at_load_drop)
+        self._spec["analysis"] = t.spec

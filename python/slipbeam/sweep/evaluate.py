@@ -90,7 +90,7 @@ def _reference_point(spec: Mapping[str, Any]) -> Point:
     analysis = spec.get("analysis") or {}
     control = analysis.get("control")
     if (
-        analysis.get("type") in ("displacement_control", "arc_length")
+        analysis.get("type") in ("displacement_control", "arc_length", "dissipation_control")
         and control
         and control.get("dof", "v") == "v"
     ):
