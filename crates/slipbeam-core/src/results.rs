@@ -332,17 +332,21 @@ pub enum EventKind {
     ConnectorsYieldInShear,
     /// A connector yields in uplift.
     ConnectorsYieldInUplift,
+    /// A connector (a stud row, or the smeared connector of an integration point) reaches its
+    /// ultimate slip and starts to break ([`Status::Fractured`]): one event per connector.
+    ConnectorsFracture,
 }
 
 impl EventKind {
     /// Every kind, in the order events are looked for at a step.
-    pub const ALL: [Self; 6] = [
+    pub const ALL: [Self; 7] = [
         Self::SteelYields,
         Self::ReinforcementYields,
         Self::ConcreteCracks,
         Self::ConcreteCrushes,
         Self::ConnectorsYieldInShear,
         Self::ConnectorsYieldInUplift,
+        Self::ConnectorsFracture,
     ];
 
     /// Identifier (`steel_yields`, …).
@@ -354,6 +358,7 @@ impl EventKind {
             Self::ConcreteCrushes => "concrete_crushes",
             Self::ConnectorsYieldInShear => "connectors_yield_in_shear",
             Self::ConnectorsYieldInUplift => "connectors_yield_in_uplift",
+            Self::ConnectorsFracture => "connectors_fracture",
         }
     }
 
@@ -366,6 +371,7 @@ impl EventKind {
             Self::ConcreteCrushes => "concrete crushes",
             Self::ConnectorsYieldInShear => "connectors yield in shear",
             Self::ConnectorsYieldInUplift => "connectors yield in uplift",
+            Self::ConnectorsFracture => "connectors fracture",
         }
     }
 
@@ -375,7 +381,7 @@ impl EventKind {
         match self {
             Self::SteelYields => "steel",
             Self::ReinforcementYields | Self::ConcreteCracks | Self::ConcreteCrushes => "concrete",
-            Self::ConnectorsYieldInShear | Self::ConnectorsYieldInUplift => "interface",
+            Self::ConnectorsYieldInShear | Self::ConnectorsYieldInUplift | Self::ConnectorsFracture => "interface",
         }
     }
 }
@@ -391,12 +397,19 @@ pub struct Event {
     pub kind: EventKind,
     /// Where [mm]: the integration point (fibres) or the connector.
     pub x: f64,
+    /// The connector's slip at that step [mm], for a fracture (`None` for the other kinds).
+    pub slip: Option<f64>,
 }
 
 impl Event {
-    /// A sentence: "steel yields at x = 2428 mm".
+    /// A sentence: "steel yields at x = 2428 mm", "connectors fracture at x = 150 mm (slip
+    /// 6.02 mm)".
     pub fn what(&self) -> String {
-        format!("{} at x = {:.0} mm", self.kind.description(), self.x)
+        let at = format!("{} at x = {:.0} mm", self.kind.description(), self.x);
+        match self.slip {
+            Some(s) => format!("{at} (slip {s:.3} mm)"),
+            None => at,
+        }
     }
 }
 
@@ -443,9 +456,12 @@ pub struct Results {
 impl Results {
     /// First occurrences along the path: steel yielding, concrete cracking and crushing,
     /// reinforcement yielding, connectors yielding in shear or in uplift; with the step, the load
-    /// factor and the position.
+    /// factor and the position. Then every connector fracture: one event per connector (stud row
+    /// or smeared point) at the step where it passes its ultimate slip, with its slip, in the
+    /// order of the connectors within a step.
     pub fn events(&self) -> Vec<Event> {
         let mut out: Vec<Event> = Vec::new();
+        let mut broken: Vec<bool> = Vec::new();
         for (k, s) in self.steps.iter().enumerate() {
             let mut note = |kind: EventKind, x: f64| {
                 if !out.iter().any(|e| e.kind == kind) {
@@ -454,6 +470,7 @@ impl Results {
                         load_factor: s.load_factor,
                         kind,
                         x,
+                        slip: None,
                     });
                 }
             };
@@ -478,6 +495,19 @@ impl Results {
                 }
                 if c.uplift_status == Status::Yielded {
                     note(EventKind::ConnectorsYieldInUplift, c.x);
+                }
+            }
+            broken.resize(s.connectors.len(), false);
+            for (c, was) in s.connectors.iter().map(|c| &c.state).zip(broken.iter_mut()) {
+                if c.shear_status == Status::Fractured && !*was {
+                    *was = true;
+                    out.push(Event {
+                        step: k,
+                        load_factor: s.load_factor,
+                        kind: EventKind::ConnectorsFracture,
+                        x: c.x,
+                        slip: Some(c.slip),
+                    });
                 }
             }
         }

@@ -8,10 +8,14 @@
 //!
 //! Two models: uncoupled (independent uniaxial laws D(s) and V(g) of crate::material, each with
 //! committed/trial history) and coupled (circular shear–tension interaction, [`coupled`]).
+//! Either may fracture ([`fracture`]): beyond an ultimate slip the force of the model drops to
+//! zero or a residual, driven by |s| (uncoupled) or by √(s² + ⟨g⟩²) (coupled).
 
 mod coupled;
+mod fracture;
 
 pub use coupled::{CircularInteraction, CoupledState};
+pub use fracture::{DamageState, Fracture, FractureState, DEFAULT_DROP_FRACTION, DEFAULT_ULTIMATE_SLIP};
 
 use crate::material::{Increment, Status, UniState, UniaxialLaw};
 
@@ -31,6 +35,8 @@ pub enum Connector {
         committed: CoupledState,
         /// Trial state.
         trial: CoupledState,
+        /// Fracture (none: the connector never breaks).
+        fracture: Option<FractureState>,
     },
 }
 
@@ -41,6 +47,7 @@ pub struct Uncoupled {
     uplift: UniaxialLaw,
     committed: [UniState; 2],
     trial: [UniState; 2],
+    fracture: Option<FractureState>,
 }
 
 impl Connector {
@@ -52,6 +59,7 @@ impl Connector {
             uplift,
             committed: s,
             trial: s,
+            fracture: None,
         })
     }
 
@@ -62,6 +70,45 @@ impl Connector {
             law,
             committed: s,
             trial: s,
+            fracture: None,
+        }
+    }
+
+    /// The connector breaking by `fracture` ([`fracture`]), from its virgin state.
+    pub fn with_fracture(mut self, fracture: Fracture) -> Self {
+        let state = FractureState::new(fracture, self.unbroken_force(), self.unbroken_tangent());
+        match &mut self {
+            Self::Uncoupled(u) => u.fracture = Some(state),
+            Self::Coupled { fracture, .. } => *fracture = Some(state),
+        }
+        self
+    }
+
+    /// The fracture parameters, if the connector can break.
+    pub fn fracture(&self) -> Option<Fracture> {
+        self.fracture_state().map(|f| f.law)
+    }
+
+    fn fracture_state(&self) -> Option<&FractureState> {
+        match self {
+            Self::Uncoupled(u) => u.fracture.as_ref(),
+            Self::Coupled { fracture, .. } => fracture.as_ref(),
+        }
+    }
+
+    /// [D, V] of the unbroken model at the trial state.
+    fn unbroken_force(&self) -> [f64; 2] {
+        match self {
+            Self::Uncoupled(u) => [u.trial[0].sig, u.trial[1].sig],
+            Self::Coupled { trial, .. } => trial.sig,
+        }
+    }
+
+    /// Tangent of the unbroken model at the trial state.
+    fn unbroken_tangent(&self) -> Mat2 {
+        match self {
+            Self::Uncoupled(u) => [[u.trial[0].tan, 0.0], [0.0, u.trial[1].tan]],
+            Self::Coupled { trial, .. } => trial.tan,
         }
     }
 
@@ -81,17 +128,37 @@ impl Connector {
                 u.trial = [
                     u.shear.trial(&u.committed[0], slip, inc),
                     u.uplift.trial(&u.committed[1], gap, inc),
-                ]
+                ];
+                if let Some(f) = &mut u.fracture {
+                    let sig = [u.trial[0].sig, u.trial[1].sig];
+                    let tan = [[u.trial[0].tan, 0.0], [0.0, u.trial[1].tan]];
+                    // ρ = |s|; at s = 0 (ρ cannot grow there) the direction does not matter
+                    f.set_trial(slip.abs(), [slip.signum(), 0.0], sig, tan);
+                }
             }
-            Self::Coupled { law, committed, trial } => *trial = law.trial(committed, slip, gap),
+            Self::Coupled {
+                law,
+                committed,
+                trial,
+                fracture,
+            } => {
+                *trial = law.trial(committed, slip, gap);
+                if let Some(f) = fracture {
+                    // ρ = √(s² + ⟨g⟩²), ∂ρ/∂[s, g] = [s, ⟨g⟩]/ρ (0 at ρ = 0, where ρ cannot grow)
+                    let gp = gap.max(0.0);
+                    let rho = slip.hypot(gp);
+                    let drho = if rho > 0.0 { [slip / rho, gp / rho] } else { [0.0; 2] };
+                    f.set_trial(rho, drho, trial.sig, trial.tan);
+                }
+            }
         }
     }
 
     /// [D, V] at the trial state.
     pub fn force(&self) -> [f64; 2] {
-        match self {
-            Self::Uncoupled(u) => [u.trial[0].sig, u.trial[1].sig],
-            Self::Coupled { trial, .. } => trial.sig,
+        match self.fracture_state() {
+            Some(f) => f.trial.sig,
+            None => self.unbroken_force(),
         }
     }
 
@@ -105,14 +172,24 @@ impl Connector {
 
     /// Consistent tangent at the trial state.
     pub fn tangent(&self) -> Mat2 {
-        match self {
-            Self::Uncoupled(u) => [[u.trial[0].tan, 0.0], [0.0, u.trial[1].tan]],
-            Self::Coupled { trial, .. } => trial.tan,
+        match self.fracture_state() {
+            Some(f) => f.trial.tan,
+            None => self.unbroken_tangent(),
         }
     }
 
-    /// Status of the shear and uplift behaviour (coupled: both yielded once γ > 0).
+    /// Largest slip measure reached κ [mm] at the trial state (|s| uncoupled, √(s² + ⟨g⟩²)
+    /// coupled), if the connector can break.
+    pub fn largest_slip(&self) -> Option<f64> {
+        self.fracture_state().map(|f| f.trial.kappa)
+    }
+
+    /// Status of the shear and uplift behaviour (coupled: both yielded once γ > 0); both
+    /// [`Status::Fractured`] once the drop has started (κ > s_u): a broken stud carries neither.
     pub fn status(&self) -> (Status, Status) {
+        if self.fracture_state().is_some_and(FractureState::fractured) {
+            return (Status::Fractured, Status::Fractured);
+        }
         match self {
             Self::Uncoupled(u) => (u.shear.status(&u.trial[0]), u.uplift.status(&u.trial[1])),
             Self::Coupled { law, trial, .. } => {
@@ -138,16 +215,38 @@ impl Connector {
     /// Accepts the trial state.
     pub fn commit(&mut self) {
         match self {
-            Self::Uncoupled(u) => u.committed = u.trial,
-            Self::Coupled { committed, trial, .. } => *committed = *trial,
+            Self::Uncoupled(u) => {
+                u.committed = u.trial;
+                u.fracture.iter_mut().for_each(FractureState::commit);
+            }
+            Self::Coupled {
+                committed,
+                trial,
+                fracture,
+                ..
+            } => {
+                *committed = *trial;
+                fracture.iter_mut().for_each(FractureState::commit);
+            }
         }
     }
 
     /// Returns to the last committed state.
     pub fn revert(&mut self) {
         match self {
-            Self::Uncoupled(u) => u.trial = u.committed,
-            Self::Coupled { committed, trial, .. } => *trial = *committed,
+            Self::Uncoupled(u) => {
+                u.trial = u.committed;
+                u.fracture.iter_mut().for_each(FractureState::revert);
+            }
+            Self::Coupled {
+                committed,
+                trial,
+                fracture,
+                ..
+            } => {
+                *trial = *committed;
+                fracture.iter_mut().for_each(FractureState::revert);
+            }
         }
     }
 }
@@ -183,5 +282,202 @@ mod tests {
         let mut c = stud();
         c.set_trial(2.0, 4.0, &Increment::STATIC);
         assert_eq!(c.status(), (Status::Yielded, Status::Yielded));
+    }
+
+    use crate::material::{Bilinear, TensionPlastic, UniaxialLaw};
+
+    /// Elastic–perfectly plastic shear (k = 100, D_u = 50: yield at s = 0.5 mm) and
+    /// tension-plastic uplift (k_v = 300, V_u = 30, k_c = 300) breaking at s_u = 2 mm over
+    /// Δs = 0.5 mm to r.
+    fn breaking(residual: f64) -> Connector {
+        Connector::uncoupled(
+            UniaxialLaw::Bilinear(Bilinear {
+                e: 100.0,
+                fy: 50.0,
+                eh: 0.0,
+            }),
+            UniaxialLaw::TensionPlastic(TensionPlastic {
+                k: 300.0,
+                vu: 30.0,
+                kc: 300.0,
+            }),
+        )
+        .with_fracture(Fracture {
+            su: 2.0,
+            drop: 0.5,
+            residual,
+        })
+    }
+
+    fn breaking_stud() -> Connector {
+        let Connector::Coupled { law, .. } = stud() else {
+            unreachable!()
+        };
+        Connector::coupled(CircularInteraction {
+            compression_stiffness: 125.0,
+            ..law
+        })
+        .with_fracture(Fracture {
+            su: 1.5,
+            drop: 0.4,
+            residual: 0.1,
+        })
+    }
+
+    /// Follows `path` of (s, g), committing at every point; at every point the 2×2 tangent
+    /// matches central differences of the trial forces from the same committed state.
+    fn check_tangent_path(mut c: Connector, path: &[(f64, f64)]) {
+        let h = 1e-7;
+        let inc = &Increment::STATIC;
+        for &(s, g) in path {
+            c.set_trial(s, g, inc);
+            let (f, t) = (c.force(), c.tangent());
+            for j in 0..2 {
+                let d = |x: f64| if j == 0 { (s + x, g) } else { (s, g + x) };
+                let (sp, gp) = d(h);
+                c.set_trial(sp, gp, inc);
+                let fp = c.force();
+                let (sm, gm) = d(-h);
+                c.set_trial(sm, gm, inc);
+                let fm = c.force();
+                for i in 0..2 {
+                    let fd = (fp[i] - fm[i]) / (2.0 * h);
+                    assert!(
+                        (fd - t[i][j]).abs() <= 1e-5 * 300.0,
+                        "({s}, {g}): C[{i}][{j}] = {} vs FD {fd}",
+                        t[i][j]
+                    );
+                }
+            }
+            // the trial is computed from the committed state alone: repeatable bit for bit
+            c.set_trial(s, g, inc);
+            assert_eq!((c.force(), c.tangent()), (f, t));
+            c.commit();
+        }
+    }
+
+    /// Before s_u (elastic, plastic), on the drop (with tension and with the gap closed),
+    /// unloading and reverse loading after partial damage, reloading below and past κ, fully
+    /// broken with a residual, and the drop driven from the negative side.
+    #[test]
+    fn uncoupled_fracture_tangent_on_every_branch() {
+        check_tangent_path(
+            breaking(0.2),
+            &[
+                (0.3, 0.05),
+                (1.0, 0.05),
+                (1.9, -0.01),
+                (2.1, 0.05),
+                (2.3, -0.02),
+                (1.8, 0.05),
+                (0.5, 0.05),
+                (-0.3, 0.04),
+                (1.0, 0.05),
+                (2.2, 0.05),
+                (2.4, 0.02),
+                (2.7, 0.05),
+                (3.5, -0.01),
+                (-2.0, 0.05),
+                (-3.7, 0.05),
+            ],
+        );
+    }
+
+    /// The same branches for the coupled model on ρ = √(s² + ⟨g⟩²) (s_u = 1.5, Δs = 0.4,
+    /// r = 0.1): plastic before s_u, on the drop in tension (ρ grows through s and g), with the
+    /// gap closed, unloading, reloading, fully broken.
+    #[test]
+    fn coupled_fracture_tangent_on_every_branch() {
+        check_tangent_path(
+            breaking_stud(),
+            &[
+                (0.8, 0.15),
+                (1.3, 0.3),
+                (1.5, 0.4),
+                (1.55, 0.5),
+                (1.0, 0.1),
+                (1.7, -0.1),
+                (1.2, 0.6),
+                (1.75, 0.3),
+                (2.2, 0.3),
+                (-2.5, 0.2),
+            ],
+        );
+    }
+
+    /// Monotonic slip: the backbone min(k s, D_u) up to s_u, then the linear drop
+    /// D = D_u (1 − (1 − r)(s − s_u)/Δs) to r D_u at s_u + Δs, constant after (k = 100,
+    /// D_u = 50, s_u = 2, Δs = 0.5); the uplift tension is scaled by the same factor, the
+    /// compression is not; status Fractured past s_u.
+    #[test]
+    fn uncoupled_backbone_then_linear_drop() {
+        for r in [0.0, 0.2] {
+            let mut c = breaking(r);
+            for i in 1..=80 {
+                let s = 0.05 * i as f64;
+                c.set_trial(s, 0.05, &Increment::STATIC);
+                let factor = if s <= 2.0 {
+                    1.0
+                } else if s < 2.5 {
+                    1.0 - (1.0 - r) * (s - 2.0) / 0.5
+                } else {
+                    r
+                };
+                let d = (100.0 * s).min(50.0) * factor;
+                assert!((c.force()[0] - d).abs() < 1e-9, "s = {s}: D = {:?} vs {d}", c.force());
+                assert!((c.force()[1] - 15.0 * factor).abs() < 1e-9);
+                let fractured = s > 2.0 + 1e-12;
+                assert_eq!(c.status().0 == Status::Fractured, fractured, "s = {s}");
+                c.commit();
+            }
+            // compression of the interface is not the stud's: untouched by the damage
+            c.set_trial(4.0, -0.1, &Increment::STATIC);
+            assert!((c.force()[1] + 30.0).abs() < 1e-12);
+            assert_eq!(c.largest_slip(), Some(4.0));
+        }
+    }
+
+    /// A discarded trial leaves everything as committed; reverting restores the committed
+    /// forces; a trial is never accumulated: reaching 2.3 in one trial or after a discarded
+    /// trial at 2.1 gives the same state, and damage only grows on commit.
+    #[test]
+    fn fracture_commit_and_revert() {
+        for (mut c, below, on, further) in [(breaking(0.0), 1.8, 2.1, 2.3), (breaking_stud(), 1.3, 1.55, 1.7)] {
+            c.set_trial(below, 0.1, &Increment::STATIC);
+            c.commit();
+            let committed = c.clone();
+            c.set_trial(further, 0.1, &Increment::STATIC);
+            let direct = c.clone();
+            c.revert();
+            assert_eq!(c, committed);
+            c.set_trial(on, 0.1, &Increment::STATIC);
+            c.set_trial(further, 0.1, &Increment::STATIC);
+            assert_eq!(c, direct);
+            assert_eq!(c.status(), (Status::Fractured, Status::Fractured));
+            c.revert();
+            assert_ne!(c.status().0, Status::Fractured);
+            // back below: no damage was kept from the discarded trials
+            c.set_trial(1.0, 0.1, &Increment::STATIC);
+            let mut fresh = committed.clone();
+            fresh.set_trial(1.0, 0.1, &Increment::STATIC);
+            assert_eq!(c, fresh);
+        }
+    }
+
+    /// Coupled, pure shear (g = 0): the elastic–perfectly plastic law (k_s = 250, D_u = 255)
+    /// then the drop on ρ = |s| from s_u = 1.5 over 0.4 to r D_u = 25.5.
+    #[test]
+    fn coupled_pure_shear_drop() {
+        let mut c = breaking_stud();
+        for (s, d) in [
+            (1.0, 250.0),
+            (1.5, 255.0),
+            (1.7, 255.0 * (1.0 - 0.9 * 0.5)),
+            (2.5, 25.5),
+        ] {
+            c.set_trial(s, 0.0, &Increment::STATIC);
+            assert!((c.force()[0] - d).abs() < 1e-9, "s = {s}: {:?} vs {d}", c.force());
+            c.commit();
+        }
     }
 }

@@ -65,6 +65,8 @@ pub enum Status {
     Yielded = 2,
     /// Concrete beyond the crushing strain ε_cu1.
     Crushed = 3,
+    /// Connector past its ultimate slip: its force drops or has dropped (connector fracture).
+    Fractured = 4,
 }
 
 /// A uniaxial law (parameters only).

@@ -5,14 +5,17 @@
 //!   per_row / spacing (forces and stiffnesses, not slips).
 //! * Discrete: one connector per stud row at its position, weighted by the number of studs.
 //!
+//! * Fracture (`connection.fracture`, off unless given): every connector gets the same
+//!   [`Fracture`] ([`fracture`]: s_u, Δs and r, slips in mm, unscaled by the smearing).
+//!
 //! The strengths are those of the resolved spec ([`super::studs::resolve`]); [`Layout::build`]
 //! checks the connection (laws, stud layout) and builds the layout only when it is valid.
 
 use super::limits::MAX_STUDS;
-use crate::check::{tol, Checker};
-use crate::connector::{CircularInteraction, Connector};
+use crate::check::{short, tol, Checker};
+use crate::connector::{CircularInteraction, Connector, Fracture, DEFAULT_DROP_FRACTION, DEFAULT_ULTIMATE_SLIP};
 use crate::material::{Backbone, BackbonePlasticity, Bilinear, TensionPlastic, UniaxialLaw};
-use crate::spec::{ConnectionSpec, ConnectorModel, Placement, ShearLawSpec, StudsSpec, UpliftLawSpec};
+use crate::spec::{ConnectionSpec, ConnectorModel, FractureParams, Placement, ShearLawSpec, StudsSpec, UpliftLawSpec};
 
 /// Where the connectors act.
 #[derive(Debug, Clone, PartialEq)]
@@ -58,6 +61,10 @@ impl Layout {
                 shear_law(&spec.shear, factor),
                 uplift_law(&spec.uplift, factor, tension_only),
             ),
+        };
+        let connector = match fracture(spec) {
+            Some(f) => connector.with_fracture(f),
+            None => connector,
         };
         match &spec.studs {
             Some(studs) if studs.placement == Placement::Discrete => Self::Discrete {
@@ -136,6 +143,27 @@ pub fn strengths(spec: &ConnectionSpec) -> [Option<f64>; 2] {
     [shear.map(|v| v * f), uplift.map(|v| v * f)]
 }
 
+/// The fracture of the connectors, `None` when off: the given parameters, else s_u = the slip
+/// of the last point of a multilinear (push-out) shear law or [`DEFAULT_ULTIMATE_SLIP`]
+/// (EN 1994-1-1 §6.6.1.1), Δs = [`DEFAULT_DROP_FRACTION`] s_u, r = 0.
+pub fn fracture(spec: &ConnectionSpec) -> Option<Fracture> {
+    let p = spec.fracture.as_ref()?.params()?;
+    let su = p.slip.unwrap_or_else(|| default_ultimate_slip(&spec.shear));
+    Some(Fracture {
+        su,
+        drop: p.drop.unwrap_or(DEFAULT_DROP_FRACTION * su),
+        residual: p.residual.unwrap_or(0.0),
+    })
+}
+
+/// s_u of a shear law without a given one: the last point of a backbone, else 6 mm.
+fn default_ultimate_slip(shear: &ShearLawSpec) -> f64 {
+    match shear {
+        ShearLawSpec::Multilinear(s) => s.points.last().map_or(DEFAULT_ULTIMATE_SLIP, |p| p[0]),
+        _ => DEFAULT_ULTIMATE_SLIP,
+    }
+}
+
 /// Row positions of a stud layout (uniform from `first` every `spacing`, or explicit).
 pub fn rows(studs: &StudsSpec, length: f64) -> Vec<(f64, f64)> {
     let n = studs.per_row as f64;
@@ -197,6 +225,26 @@ pub fn uplift_law(spec: &UpliftLawSpec, f: f64, tension_only: bool) -> UniaxialL
     }
 }
 
+/// Checks the given fracture parameters (the defaults are valid).
+fn check_fracture(c: &mut Checker, p: &FractureParams) {
+    if let Some(su) = p.slip {
+        c.positive("connection.fracture.slip", su, "[mm]");
+        c.length("connection.fracture.slip", su, 0.0);
+    }
+    if let Some(ds) = p.drop {
+        c.positive("connection.fracture.drop", ds, "[mm]");
+        c.length("connection.fracture.drop", ds, 0.0);
+    }
+    if let Some(r) = p.residual {
+        if !(0.0..1.0).contains(&r) {
+            c.push(
+                "connection.fracture.residual",
+                format!("must lie in [0, 1) (the fraction of the force kept), got {}", short(r)),
+            );
+        }
+    }
+}
+
 /// Checks `connection` on a beam of `length` (NaN when the beam itself is invalid).
 fn check(c: &mut Checker, spec: &ConnectionSpec, length: f64) {
     let unit = if spec.studs.is_some() {
@@ -254,6 +302,9 @@ fn check(c: &mut Checker, spec: &ConnectionSpec, length: f64) {
             c.push("connection.hardening.r0", format!("must lie in (0, 1], got {}", h.r0));
         }
         c.non_negative("connection.hardening.hr", h.hr, "(per unit of γ)");
+    }
+    if let Some(p) = spec.fracture.as_ref().and_then(|f| f.params()) {
+        check_fracture(c, &p);
     }
     let Some(studs) = &spec.studs else { return };
     c.count("connection.studs.per_row", studs.per_row, 1, 1000);

@@ -24,6 +24,60 @@ pub struct ConnectionSpec {
     /// of the laws: N for smeared laws, N·mm per stud); none = perfect plasticity.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub hardening: Option<InteractionHardening>,
+    /// Fracture of the connectors beyond an ultimate slip: `true` (the defaults), `false` or
+    /// omitted (off: the connectors never break), or a table `{ slip, drop, residual }`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fracture: Option<FractureSpec>,
+}
+
+/// Connector fracture: on with the defaults, off, or with its parameters.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
+#[serde(untagged)]
+pub enum FractureSpec {
+    /// `true`: fracture with the defaults; `false`: no fracture.
+    Switch(bool),
+    /// Fracture with these parameters (the defaults for those omitted).
+    Params(FractureParams),
+}
+
+/// Parameters of connector fracture.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct FractureParams {
+    /// Ultimate slip s_u [mm] where the force starts to drop (default 6 mm, the characteristic
+    /// slip capacity of a ductile stud, EN 1994-1-1 §6.6.1.1; for a multilinear shear law the
+    /// slip of its last point). Coupled model: the slip measure √(s² + ⟨g⟩²).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub slip: Option<f64>,
+    /// Slip width Δs of the linear drop [mm] (default s_u / 10).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub drop: Option<f64>,
+    /// Fraction of the force kept after the drop, 0 ≤ r < 1 (default 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub residual: Option<f64>,
+}
+
+impl FractureSpec {
+    /// The parameters given, or `None` when fracture is off.
+    pub fn params(&self) -> Option<FractureParams> {
+        match self {
+            Self::Switch(true) => Some(FractureParams::default()),
+            Self::Switch(false) => None,
+            Self::Params(p) => Some(*p),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for FractureSpec {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        match serde_json::Value::deserialize(d)? {
+            serde_json::Value::Bool(b) => Ok(Self::Switch(b)),
+            serde_json::Value::Object(map) => super::tagged::variant(map).map(Self::Params),
+            other => Err(serde::de::Error::custom(format!(
+                "expected true, false or a table {{ slip, drop, residual }}, got {other}"
+            ))),
+        }
+    }
 }
 
 /// Connector model.

@@ -25,9 +25,9 @@ pub use analysis::{
     AnalysisSpec, ArcLengthSpec, DisplacementControlSpec, DofSpec, LoadControlSpec, NewtonSpec, SnapBack,
 };
 pub use connection::{
-    ConnectionSpec, ConnectorModel, ElasticPlasticSpec, HardeningSpec, InteractionHardening, LinearLawSpec,
-    OllgaardSpec, Placement, PointsSpec, ShearLawSpec, StudShearFormula, StudSpec, StudsSpec, TensionPlasticSpec,
-    UpliftLawSpec,
+    ConnectionSpec, ConnectorModel, ElasticPlasticSpec, FractureParams, FractureSpec, HardeningSpec,
+    InteractionHardening, LinearLawSpec, OllgaardSpec, Placement, PointsSpec, ShearLawSpec, StudShearFormula, StudSpec,
+    StudsSpec, TensionPlasticSpec, UpliftLawSpec,
 };
 pub use contact::ContactSpec;
 pub use element::{ElementSpec, IntegrationSpec};
