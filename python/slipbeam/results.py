@@ -33,7 +33,7 @@ CONNECTOR_FIELDS: tuple[str, ...] = tuple(_COLUMNS["connectors"][:6])
 #: Columns of the contact array.
 CONTACT_FIELDS: tuple[str, ...] = tuple(_COLUMNS["contact"])
 #: Status codes of fibres and connectors.
-STATUS_NAMES = ("elastic", "cracked", "yielded", "crushed")
+STATUS_NAMES = ("elastic", "cracked", "yielded", "crushed", "fractured")
 #: Columns of the per-step table (``history(field, "steps")``, ``to_dataframe("steps")``).
 STEP_FIELDS = (
     "load_factor",
@@ -76,7 +76,9 @@ class Results:
         First occurrences along the path, in order: ``step``, ``load_factor``, ``kind``
         (``steel_yields``, ``reinforcement_yields``, ``concrete_cracks``, ``concrete_crushes``,
         ``connectors_yield_in_shear``, ``connectors_yield_in_uplift``), ``layer`` (``steel``,
-        ``concrete`` or ``interface``), ``x`` [mm] and ``what`` (a sentence).
+        ``concrete`` or ``interface``), ``x`` [mm] and ``what`` (a sentence); then every
+        ``connectors_fracture`` (one per connector that passes its ultimate slip, with its
+        ``slip`` [mm] as well).
     derived : list of dict
         Values the core derived from the input (stud strengths): ``field``, ``value``, ``unit``,
         ``source``.

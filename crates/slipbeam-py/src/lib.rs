@@ -453,6 +453,9 @@ fn results_dict<'py>(py: Python<'py>, r: &Results) -> PyResult<Bound<'py, PyDict
         item.set_item("kind", e.kind.name())?;
         item.set_item("layer", e.kind.layer())?;
         item.set_item("x", e.x)?;
+        if let Some(slip) = e.slip {
+            item.set_item("slip", slip)?;
+        }
         item.set_item("what", e.what())?;
         events.append(item)?;
     }
