@@ -77,8 +77,10 @@ class Results:
         (``steel_yields``, ``reinforcement_yields``, ``concrete_cracks``, ``concrete_crushes``,
         ``connectors_yield_in_shear``, ``connectors_yield_in_uplift``), ``layer`` (``steel``,
         ``concrete`` or ``interface``), ``x`` [mm] and ``what`` (a sentence); then every
-        ``connectors_fracture`` (one per connector that passes its ultimate slip, with its
-        ``slip`` [mm] as well).
+        ``connectors_fracture`` at the step where connectors pass their ultimate slip, with
+        ``slip`` [mm] and ``count`` as well: one per stud row (discrete studs, ``count`` 1); with a
+        smeared connection one per step and contiguous zone of integration points, from ``x`` to
+        ``x_end`` [mm], ``count`` points, ``slip`` the largest in magnitude.
     derived : list of dict
         Values the core derived from the input (stud strengths): ``field``, ``value``, ``unit``,
         ``source``.

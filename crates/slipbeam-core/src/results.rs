@@ -332,8 +332,9 @@ pub enum EventKind {
     ConnectorsYieldInShear,
     /// A connector yields in uplift.
     ConnectorsYieldInUplift,
-    /// A connector (a stud row, or the smeared connector of an integration point) reaches its
-    /// ultimate slip and starts to break ([`Status::Fractured`]): one event per connector.
+    /// Connectors reach their ultimate slip and start to break ([`Status::Fractured`]): one
+    /// event per stud row (discrete studs); with a smeared connection one event per step and
+    /// contiguous zone of integration points that break at that step ([`Results::events`]).
     ConnectorsFracture,
 }
 
@@ -397,18 +398,32 @@ pub struct Event {
     pub kind: EventKind,
     /// Where [mm]: the integration point (fibres) or the connector.
     pub x: f64,
-    /// The connector's slip at that step [mm], for a fracture (`None` for the other kinds).
+    /// The connector's slip at that step [mm], for a fracture (`None` for the other kinds);
+    /// the slip of largest magnitude in a smeared zone.
     pub slip: Option<f64>,
+    /// How many connectors break in the event, for a fracture: 1 for a stud row, the number of
+    /// integration points of a smeared zone (`None` for the other kinds).
+    pub count: Option<usize>,
+    /// The last position of a smeared zone [mm] (`x` is its first), for a fracture (`None` for
+    /// a stud row and the other kinds).
+    pub x_end: Option<f64>,
 }
 
 impl Event {
     /// A sentence: "steel yields at x = 2428 mm", "connectors fracture at x = 150 mm (slip
-    /// 6.02 mm)".
+    /// 6.020 mm)", "connectors fracture at x = 1950–2050 mm (12 points, largest slip 6.020 mm)".
     pub fn what(&self) -> String {
-        let at = format!("{} at x = {:.0} mm", self.kind.description(), self.x);
-        match self.slip {
-            Some(s) => format!("{at} (slip {s:.3} mm)"),
-            None => at,
+        let at = match self.x_end {
+            Some(end) if (end - self.x).abs() >= 0.5 => {
+                format!("{} at x = {:.0}–{:.0} mm", self.kind.description(), self.x, end)
+            }
+            _ => format!("{} at x = {:.0} mm", self.kind.description(), self.x),
+        };
+        match (self.slip, self.x_end, self.count) {
+            (Some(s), Some(_), Some(1)) => format!("{at} (1 point, slip {s:.3} mm)"),
+            (Some(s), Some(_), Some(n)) => format!("{at} ({n} points, largest slip {s:.3} mm)"),
+            (Some(s), _, _) => format!("{at} (slip {s:.3} mm)"),
+            _ => at,
         }
     }
 }
@@ -454,14 +469,28 @@ pub struct Results {
 }
 
 impl Results {
+    /// Whether the connection is smeared: a connector at every integration point of every
+    /// element (discrete studs sit only at their rows).
+    pub fn smeared_connection(&self) -> bool {
+        let Some(s) = self.steps.first() else { return false };
+        let n = self.points_per_element;
+        n > 0
+            && s.connectors.len() == self.elements.len() * n
+            && (0..self.elements.len()).all(|e| s.connectors.iter().filter(|c| c.element == e).count() == n)
+    }
+
     /// First occurrences along the path: steel yielding, concrete cracking and crushing,
     /// reinforcement yielding, connectors yielding in shear or in uplift; with the step, the load
-    /// factor and the position. Then every connector fracture: one event per connector (stud row
-    /// or smeared point) at the step where it passes its ultimate slip, with its slip, in the
-    /// order of the connectors within a step.
+    /// factor and the position. Then every connector fracture, at the step where the connector
+    /// passes its ultimate slip, in the order of x within a step: with discrete studs one event
+    /// per row, with its slip; with a smeared connection (a connector at every integration
+    /// point, [`Results::smeared_connection`]) one event per contiguous zone of points that
+    /// break at that step (no unbroken-before point between them), at its first position `x`,
+    /// with its last `x_end`, the number of points `count` and the slip of largest magnitude.
     pub fn events(&self) -> Vec<Event> {
         let mut out: Vec<Event> = Vec::new();
         let mut broken: Vec<bool> = Vec::new();
+        let smeared = self.smeared_connection();
         for (k, s) in self.steps.iter().enumerate() {
             let mut note = |kind: EventKind, x: f64| {
                 if !out.iter().any(|e| e.kind == kind) {
@@ -471,6 +500,8 @@ impl Results {
                         kind,
                         x,
                         slip: None,
+                        count: None,
+                        x_end: None,
                     });
                 }
             };
@@ -498,17 +529,37 @@ impl Results {
                 }
             }
             broken.resize(s.connectors.len(), false);
-            for (c, was) in s.connectors.iter().map(|c| &c.state).zip(broken.iter_mut()) {
+            // connectors newly broken at this step, in the order of x (element by element)
+            let mut fresh: Vec<usize> = Vec::new();
+            for (i, (c, was)) in s.connectors.iter().map(|c| &c.state).zip(broken.iter_mut()).enumerate() {
                 if c.shear_status == Status::Fractured && !*was {
                     *was = true;
-                    out.push(Event {
-                        step: k,
-                        load_factor: s.load_factor,
-                        kind: EventKind::ConnectorsFracture,
-                        x: c.x,
-                        slip: Some(c.slip),
-                    });
+                    fresh.push(i);
                 }
+            }
+            let mut zones: Vec<Vec<usize>> = Vec::new();
+            for i in fresh {
+                match zones.last_mut() {
+                    Some(z) if smeared && z.last() == Some(&(i - 1)) => z.push(i),
+                    _ => zones.push(vec![i]),
+                }
+            }
+            for z in zones {
+                let states: Vec<_> = z.iter().map(|&i| &s.connectors[i].state).collect();
+                let slip = states
+                    .iter()
+                    .map(|c| c.slip)
+                    .fold(0.0, |m: f64, v| if v.abs() > m.abs() { v } else { m });
+                let (first, last) = (states[0].x, states[states.len() - 1].x);
+                out.push(Event {
+                    step: k,
+                    load_factor: s.load_factor,
+                    kind: EventKind::ConnectorsFracture,
+                    x: first,
+                    slip: Some(slip),
+                    count: Some(z.len()),
+                    x_end: smeared.then_some(last),
+                });
             }
         }
         out

@@ -1,103 +1,232 @@
 //! Goal: connector fracture in a beam, against a hand calculation.
 //!
-//! Simply supported span L = 4000 mm, point load Q at mid-span on the steel, displacement
-//! control. Steel: a 100 × 20 mm plate (40 fibre layers), bilinear E = 210 000, f_y = 355 MPa,
-//! perfectly plastic, its axis h_a = 150 mm below the interface: N_pl = 100·20·355 = 710 kN,
-//! M_pl = 100·20²·355/4 = 3.55e6 N·mm. Slab: elastic, A = 4000 mm², I = 1333 mm⁴ (2 mm thick:
-//! no moment of its own), h_b = 1 mm; lever arm d = h_a + h_b = 151 mm. Two stud rows per half
-//! span (x = 300, 850 | 3150, 3700), one stud each, elastic–perfectly plastic P = 23.5 kN
-//! (k = 100 kN/mm), stiff bilateral uplift, fracture at s_u = 4 mm over Δs = 0.2 mm.
+//! Span L = 4000 mm, point load Q at mid-span on the steel (the load factor is Q in N), linear
+//! kinematics, 160 elements (25 mm: the stud rows and mid-span are nodes). Steel: two lumped
+//! flanges of A_f = 500 mm² at y = ±10 mm (a `fibres` section), bilinear E = 210 000 MPa,
+//! f_y = 355 MPa, E_h = 21 MPa (10⁻⁴ E: keeps a fully yielded section from losing all its
+//! stiffness; its stress at the strains reached here is below 1 MPa). With two fibres the hinge
+//! is sharp: under a tension F the section holds at most M_pl,N = (2 A_f f_y − F)·h/2 =
+//! M_pl (1 − F/N_pl), N_pl = 2·500·355 = 355 kN, M_pl = 500·355·20 = 3.55e6 N·mm, reached as
+//! soon as the tension flange yields. Axis h_a = 150 mm below the interface; EA = 2.1e8 N,
+//! EI = 210 000·2·500·10² = 2.1e10 N·mm². Slab: elastic strip, E_c A_c = 30 000·4000 = 1.2e8 N,
+//! h_b = 1 mm: lever arm d = 151 mm. Two stud rows per half span at x = 200, 1000 | 3000, 3800,
+//! one stud each, elastic–perfectly plastic, k = 100 kN/mm, P = 23.5 kN, stiff bilateral uplift
+//! (the slab is tied vertically only at the rows, so it carries no moment of its own), fracture
+//! at s_u = 4 mm over Δs = 0.2 mm. Symmetry plane restrained: u of both layers at x = 2000, the
+//! steel on rollers at both ends (a free slab on four plastic studs would float on the plateau,
+//! its axial translation without stiffness).
 //!
-//! Hand calculation of the peak: once both rows of a half span carry P, the slab force at
-//! mid-span is F_c = 2P = 47 kN and the mid-span section holds M = F_c d + M_pl (1 − (F_c/N_pl)²)
-//! (the steel plate fully plastic under its tension F_c; the slab carries no moment):
-//! M = 47 000·151 + 3.55e6 (1 − (47/710)²) = 7.097e6 + 3.5344e6 = 10.631e6 N·mm, so
-//! Q = 4M/L = 10 631 N. The rows are placed so that nowhere else does the plate reach M_pl
-//! (M(x) − F(x) d at the rows: 0.45, 0.28 and −0.73 M_pl on the plateau), so the mid-span hinge
-//! governs. The load cannot rise past it: the studs carry at most P, and the first one to reach
-//! s_u breaks, the slab force falls, and so does the load.
+//! Hand calculation. Once both rows of a half carry P, the slab force at mid-span is F = 2P and
+//! the hinge there holds M = 2P d + M_pl (1 − 2P/N_pl) = 7.097e6 + 3.55e6·0.86761 = 10.177e6,
+//! Q₁ = 4M/L = 10 177 N. Elsewhere the steel stays elastic (its moment M(x) − F(x) d, M(x) =
+//! Q₁x/2, at most 0.43 M_pl,N: 1.02e6 at x = 200⁻, −2.53e6 at 200⁺, 1.54e6 at 1000⁻,
+//! −2.01e6 at 1000⁺, against M_pl,N(P) = 3.315e6 and M_pl,N(2P) = 3.080e6), so the load cannot
+//! rise past Q₁: a plateau, on which every slip grows by the hinge rotation alike.
 //!
-//! Which row breaks first: on the plateau the slip grows by the mid-span hinge rotation, the same
-//! at every row, plus the elastic part s(x₁) − s(x₂) = ∫ (F/EA + κ d) dx between the rows, where
-//! the plate carries M − P d < 0 over most of [300, 850] (from −0.55 M_pl at x₁ to
-//! +0.28 M_pl at x₂): the hogging of the plate there takes slip away from the outer row, so the
-//! inner rows (x = 850, 3150) slip most and break first.
+//! Which row breaks first: between the rows the slab carries P and the steel M(x) − P d, so the
+//! slip changes by ds/dx = κ h_a − P (1/E_cA_c + 1/EA) (κ = (M − P d)/EI; the slab does not bend),
+//! and on the plateau |s(1000)| − |s(200)| = −∫₂₀₀¹⁰⁰⁰ (κ h_a − P c) dx with
+//! ∫ (M − P d) dx = (Q₁/4)(1000² − 200²) − P d·800 = −0.3963e9 N·mm², κ h_a part −2.831 mm,
+//! P c·800 = 23 500·800·1.3095e-8 = 0.246 mm: the inner rows slip 3.08 mm more than the outer
+//! ones, and break first, at Q₁ (the outer rows at ≈ 0.92 mm, yielded since 0.235 mm).
+//!
+//! After them (not followed here, see below) the plateaus would be Q₂ = 4(P d + M_pl(1 −
+//! P/N_pl))/L = 6 864 N with the outer rows alone, breaking at s_u, and Q₃ = 4 M_pl/L = 3 550 N.
+//! The path past the first fracture is a sharp snap-back (the slab force falls by P over 0.2 mm
+//! of slip while the steel, now carrying P d more, bends by tens of mm of slip at a fixed load):
+//! displacement control of the deflection cannot pass it, its bridge controls a softening fibre
+//! hinge (there is none: the fibres harden), and the cylindrical arc length does not converge
+//! at the first increment past s_u however small (measured: also with Δs = 2 mm, with r = 0.5,
+//! and with one row per half span).
 
 use slipbeam_core::results::EventKind;
 use slipbeam_core::spec::ModelSpec;
 
-fn beam(analysis: &str, n: usize) -> String {
+const STEEL: &str = "{ type = \"steel_bilinear\", E = 210000.0, fy = 355.0, Eh = 21.0 }";
+
+fn beam(connection: &str, analysis: &str) -> String {
     format!(
         r#"kinematics = "linear"
 [beam]
 spans = [4000.0]
 [layers.steel]
 h = 150.0
-section = {{ type = "rectangle", width = 100.0, depth = 20.0, layers = 40, material = {{ type = "steel_bilinear", E = 210000.0, fy = 355.0 }} }}
+section = {{ type = "fibres", fibres = [{{ y = -10.0, area = 500.0, material = {STEEL} }}, {{ y = 10.0, area = 500.0, material = {STEEL} }}] }}
 [layers.concrete]
 h = 1.0
 section = {{ type = "elastic", E = 30000.0, A = 4000.0, I = 1333.3 }}
 [connection]
-shear = {{ type = "elastic_plastic", k = 1.0e5, du = 23500.0 }}
-uplift = {{ type = "linear", k = 1.0e5 }}
-studs = {{ per_row = 1, positions = [300.0, 850.0, 3150.0, 3700.0], placement = "discrete" }}
-fracture = {{ slip = 4.0, drop = 0.2 }}
+{connection}
 [[supports]]
 x = 0.0
 layer = "steel"
-type = "pin"
+type = "roller"
 [[supports]]
 x = 4000.0
 layer = "steel"
 type = "roller"
+[[supports]]
+x = 2000.0
+layer = "steel"
+restrain = ["u"]
+[[supports]]
+x = 2000.0
+layer = "concrete"
+restrain = ["u"]
 [[loads]]
 type = "point"
 x = 2000.0
 layer = "steel"
 fy = -1.0
 [mesh]
-elements_per_span = {n}
+elements_per_span = 160
 [analysis]
 {analysis}
 "#
     )
 }
 
-const HAND_PEAK: f64 = 10_631.0;
+const STUDS: &str = r#"shear = { type = "elastic_plastic", k = 1.0e5, du = 23500.0 }
+uplift = { type = "linear", k = 1.0e5 }
+studs = { per_row = 1, positions = [200.0, 1000.0, 3000.0, 3800.0], placement = "discrete" }
+fracture = { slip = 4.0, drop = 0.2 }"#;
 
+/// Q₁ = 4 (2 P d + M_pl (1 − 2P/N_pl)) / L.
+const HAND_PEAK: f64 = 4.0 * (2.0 * 23_500.0 * 151.0 + 3.55e6 * (1.0 - 47_000.0 / 355_000.0)) / 4000.0;
+
+/// |s(inner)| − |s(outer)| on the plateau: ∫₂₀₀¹⁰⁰⁰ (P d − M) dx h_a/EI + P c·800.
+fn hand_slip_difference(q: f64) -> f64 {
+    let p = 23_500.0;
+    let integral = q / 4.0 * (1000.0_f64.powi(2) - 200.0_f64.powi(2)) - p * 151.0 * 800.0;
+    -integral * 150.0 / 2.1e10 + p * 800.0 * (1.0 / 1.2e8 + 1.0 / 2.1e8)
+}
+
+const DC: &str = "type = \"displacement_control\"\ncontrol = { x = 2000.0, dof = \"v\", layer = \"steel\" }\ntarget = -150.0\nsteps = 300";
+
+/// The largest |slip| of the rows at `x` over the last converged step, and ρ = √(s² + ⟨g⟩²).
+fn last_slip(r: &slipbeam_core::Results, x: f64) -> (f64, f64) {
+    let c = r
+        .steps
+        .last()
+        .expect("steps")
+        .connectors
+        .iter()
+        .find(|c| (c.state.x - x).abs() < 1e-6)
+        .expect("a row")
+        .state;
+    (c.slip.abs(), c.slip.hypot(c.gap.max(0.0)))
+}
+
+/// The peak, the rows that reach s_u first and the lag of the others, by hand. The path stops
+/// where the inner rows reach s_u (no converged state past it: see the module notes), so the
+/// fracture events themselves are checked on the smeared beam below and in the unit tests.
 #[test]
-fn peak_and_first_fracture_match_the_hand_calculation() {
-    let a = "type = \"displacement_control\"\ncontrol = { x = 2000.0, dof = \"v\", layer = \"steel\" }\ntarget = -150.0\nsteps = 300";
-    let spec = ModelSpec::from_toml(&beam(a, 32)).expect("valid");
+fn peak_and_first_rows_to_break_match_the_hand_calculation() {
+    let spec = ModelSpec::from_toml(&beam(STUDS, DC)).expect("valid");
     let r = slipbeam_core::run(&spec).expect("builds");
     let peak = r.steps.iter().map(|s| s.load_factor).fold(0.0, f64::max);
     let err = (peak - HAND_PEAK) / HAND_PEAK;
     assert!(
         err.abs() < 0.03,
-        "peak {peak:.1} N vs {HAND_PEAK} N by hand ({:+.2} %)",
+        "peak {peak:.1} N vs {HAND_PEAK:.1} N by hand ({:+.2} %)",
         100.0 * err
     );
-    let fractures: Vec<_> = r
+    let (inner, outer) = (last_slip(&r, 1000.0).0, last_slip(&r, 200.0).0);
+    assert!((3.99..4.2).contains(&inner), "the inner rows reach s_u: {inner}");
+    assert!((last_slip(&r, 3000.0).0 - inner).abs() < 1e-6, "symmetric");
+    let (lag, hand) = (inner - outer, hand_slip_difference(HAND_PEAK));
+    assert!(
+        ((lag - hand) / hand).abs() < 0.03,
+        "inner − outer slip {lag:.3} mm vs {hand:.3} mm by hand"
+    );
+    let last = r.steps.last().expect("steps").load_factor;
+    assert!(((last - HAND_PEAK) / HAND_PEAK).abs() < 0.03, "on the plateau: {last}");
+    eprintln!(
+        "peak {peak:.1} N vs {HAND_PEAK:.1} N ({:+.2} %); inner rows at {inner:.3} mm, outer at {outer:.3} mm: \
+         lag {lag:.3} mm vs {hand:.3} mm by hand ({:+.2} %); {}",
+        100.0 * err,
+        100.0 * (lag - hand) / hand,
+        r.ended
+    );
+}
+
+/// The coupled model breaks on ρ = √(s² + ⟨g⟩²): with stiff uplift springs the gap is tiny, so a
+/// coupled beam (k_s = 100 kN/mm, D_u = 23.5 kN, k_v = 1e5 N/mm, V_u = 1e6 N: the shear
+/// strength governs) is in pure shear and follows the uncoupled one: the same peak within
+/// 0.5 %, and its path stops where ρ at the inner rows reaches s_u, as |s| does uncoupled.
+#[test]
+fn coupled_model_reaches_fracture_on_its_combined_measure_like_the_uncoupled_in_pure_shear() {
+    let coupled = r#"model = "coupled"
+shear = { type = "elastic_plastic", k = 1.0e5, du = 23500.0 }
+uplift = { type = "tension_plastic", k = 1.0e5, vu = 1.0e6 }
+studs = { per_row = 1, positions = [200.0, 1000.0, 3000.0, 3800.0], placement = "discrete" }
+fracture = { slip = 4.0, drop = 0.2 }"#;
+    let run = |connection: &str| {
+        let spec = ModelSpec::from_toml(&beam(connection, DC)).expect("valid");
+        slipbeam_core::run(&spec).expect("builds")
+    };
+    let (u, c) = (run(STUDS), run(coupled));
+    let peak = |r: &slipbeam_core::Results| r.steps.iter().map(|s| s.load_factor).fold(0.0, f64::max);
+    assert!(
+        ((peak(&c) - peak(&u)) / peak(&u)).abs() < 5e-3,
+        "{} vs {}",
+        peak(&c),
+        peak(&u)
+    );
+    let (s, rho) = last_slip(&c, 1000.0);
+    assert!((3.99..4.2).contains(&rho), "ρ = {rho} (|s| = {s})");
+    assert!(
+        (last_slip(&u, 1000.0).0 - rho).abs() < 0.02,
+        "{} vs {rho}",
+        last_slip(&u, 1000.0).0
+    );
+}
+
+/// Smeared connection (a connector at every integration point, studs every 400 mm, long drop
+/// Δs = 4 mm to r = 0.5 so that displacement control follows the progressive fracture): the
+/// events group the points that break at one step into contiguous zones, each with its first and
+/// last position and its count; every fractured point is in exactly one event, at the step where
+/// it first reports `fractured`.
+#[test]
+fn smeared_fracture_events_are_zones_per_step() {
+    let smeared = r#"shear = { type = "elastic_plastic", k = 1.0e5, du = 23500.0 }
+uplift = { type = "linear", k = 1.0e5 }
+studs = { per_row = 1, spacing = 400.0, placement = "smeared" }
+fracture = { slip = 4.0, drop = 4.0, residual = 0.5 }"#;
+    let analysis = "type = \"displacement_control\"\ncontrol = { x = 2000.0, dof = \"v\", layer = \"steel\" }\ntarget = -100.0\nsteps = 200";
+    let text = beam(smeared, analysis).replace("elements_per_span = 160", "elements_per_span = 40");
+    let spec = ModelSpec::from_toml(&text).expect("valid");
+    let r = slipbeam_core::run(&spec).expect("builds");
+    assert!(r.smeared_connection());
+    let events: Vec<_> = r
         .events()
         .into_iter()
         .filter(|e| e.kind == EventKind::ConnectorsFracture)
         .collect();
-    let first = fractures.first().expect("a stud row breaks");
-    assert!(
-        [850.0, 3150.0].iter().any(|x| (first.x - x).abs() < 1e-6),
-        "first fracture at x = {} (expected an inner row)",
-        first.x
-    );
-    let slip = first.slip.expect("a fracture event has its slip").abs();
-    assert!((4.0..4.0 + 0.2).contains(&slip), "slip {slip}");
-    let err = (first.load_factor - HAND_PEAK) / HAND_PEAK;
-    assert!(
-        err.abs() < 0.03,
-        "load at the first fracture {} vs {HAND_PEAK} ({:+.2} %)",
-        first.load_factor,
-        100.0 * err
-    );
-    eprintln!("peak {peak:.1} N ({:+.2} % of the hand value); first fracture at x = {} mm, load {:.1} N, slip {slip:.3} mm; {}", 100.0 * (peak - HAND_PEAK) / HAND_PEAK, first.x, first.load_factor, r.ended);
+    let last = r.steps.last().expect("steps");
+    let broken = last
+        .connectors
+        .iter()
+        .filter(|c| c.state.shear_status == slipbeam_core::material::Status::Fractured)
+        .count();
+    assert!(broken > 10, "progressive fracture: {broken} points");
+    assert!(events.len() < broken, "{} events for {broken} points", events.len());
+    assert_eq!(events.iter().map(|e| e.count.expect("count")).sum::<usize>(), broken);
+    for e in &events {
+        let end = e.x_end.expect("a zone has its end");
+        assert!(end >= e.x);
+        // every point of the zone breaks at this step, and none broke before
+        let fresh = |s: usize| {
+            r.steps[s]
+                .connectors
+                .iter()
+                .filter(|c| c.state.x >= e.x && c.state.x <= end)
+                .all(|c| c.state.shear_status == slipbeam_core::material::Status::Fractured)
+        };
+        assert!(fresh(e.step), "{e:?}");
+        assert!(!fresh(e.step - 1), "{e:?}");
+        assert!(e.what().contains("connectors fracture at x = "), "{}", e.what());
+    }
 }
 
 /// `fracture = true` gives s_u = 6 mm (EN 1994-1-1 §6.6.1.1), Δs = 0.6 mm, r = 0; a
@@ -108,7 +237,7 @@ fn fracture_option_defaults_and_checks() {
     use slipbeam_core::connector::Fracture;
     use slipbeam_core::model::connection::fracture;
     let with = |f: &str, shear: &str| {
-        let text = beam("type = \"load_control\"", 8)
+        let text = beam(STUDS, "type = \"load_control\"")
             .replace("fracture = { slip = 4.0, drop = 0.2 }", f)
             .replace("shear = { type = \"elastic_plastic\", k = 1.0e5, du = 23500.0 }", shear);
         ModelSpec::from_toml(&text)
