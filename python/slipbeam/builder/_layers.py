@@ -112,6 +112,7 @@ class _Layers:
         studs: Mapping[str, Any] | None = None,
         model: Literal["uncoupled", "coupled"] | None = None,
         hardening: Mapping[str, Any] | None = None,
+        fracture: bool | Mapping[str, Any] | None = None,
     ) -> None:
         """The shear connection between the layers: ``connection``.
 
@@ -131,6 +132,10 @@ class _Layers:
             interaction (needs ``elastic_plastic`` and ``tension_plastic``).
         hardening : dict, optional
             Isotropic hardening of the coupled model (:func:`isotropic_hardening`); default none.
+        fracture : bool or dict, optional
+            Connector fracture (off unless given): ``True`` for the defaults, or
+            ``{"slip": s_u, "drop": Δs, "residual": r}`` [mm, mm, fraction] (each optional;
+            defaults s_u = 6 mm or the last point of a multilinear law, Δs = s_u/10, r = 0).
 
         Examples
         --------
@@ -145,6 +150,10 @@ class _Layers:
         t.need("uplift", uplift, lambda v, w: _table(v, w, _LAW_HINT))
         t.add("studs", studs, lambda v, w: _table(v, w, "use stud_rows(spacing, ...)"))
         t.add("model", model, _str).add("hardening", hardening, _table)
+        if isinstance(fracture, bool):
+            t.spec["fracture"] = fracture
+        else:
+            t.add("fracture", fracture, _table)
         self._spec["connection"] = t.spec
 
     def contact(
