@@ -341,17 +341,22 @@ pub enum EventKind {
     ConnectorsYieldInShear,
     /// A connector yields in uplift.
     ConnectorsYieldInUplift,
+    /// Connectors reach their ultimate slip and start to break ([`Status::Fractured`]): one
+    /// event per stud row (discrete studs); with a smeared connection one event per step and
+    /// contiguous zone of integration points that break at that step ([`Results::events`]).
+    ConnectorsFracture,
 }
 
 impl EventKind {
     /// Every kind, in the order events are looked for at a step.
-    pub const ALL: [Self; 6] = [
+    pub const ALL: [Self; 7] = [
         Self::SteelYields,
         Self::ReinforcementYields,
         Self::ConcreteCracks,
         Self::ConcreteCrushes,
         Self::ConnectorsYieldInShear,
         Self::ConnectorsYieldInUplift,
+        Self::ConnectorsFracture,
     ];
 
     /// Identifier (`steel_yields`, …).
@@ -363,6 +368,7 @@ impl EventKind {
             Self::ConcreteCrushes => "concrete_crushes",
             Self::ConnectorsYieldInShear => "connectors_yield_in_shear",
             Self::ConnectorsYieldInUplift => "connectors_yield_in_uplift",
+            Self::ConnectorsFracture => "connectors_fracture",
         }
     }
 
@@ -375,6 +381,7 @@ impl EventKind {
             Self::ConcreteCrushes => "concrete crushes",
             Self::ConnectorsYieldInShear => "connectors yield in shear",
             Self::ConnectorsYieldInUplift => "connectors yield in uplift",
+            Self::ConnectorsFracture => "connectors fracture",
         }
     }
 
@@ -384,7 +391,7 @@ impl EventKind {
         match self {
             Self::SteelYields => "steel",
             Self::ReinforcementYields | Self::ConcreteCracks | Self::ConcreteCrushes => "concrete",
-            Self::ConnectorsYieldInShear | Self::ConnectorsYieldInUplift => "interface",
+            Self::ConnectorsYieldInShear | Self::ConnectorsYieldInUplift | Self::ConnectorsFracture => "interface",
         }
     }
 }
@@ -400,12 +407,33 @@ pub struct Event {
     pub kind: EventKind,
     /// Where [mm]: the integration point (fibres) or the connector.
     pub x: f64,
+    /// The connector's slip at that step [mm], for a fracture (`None` for the other kinds);
+    /// the slip of largest magnitude in a smeared zone.
+    pub slip: Option<f64>,
+    /// How many connectors break in the event, for a fracture: 1 for a stud row, the number of
+    /// integration points of a smeared zone (`None` for the other kinds).
+    pub count: Option<usize>,
+    /// The last position of a smeared zone [mm] (`x` is its first), for a fracture (`None` for
+    /// a stud row and the other kinds).
+    pub x_end: Option<f64>,
 }
 
 impl Event {
-    /// A sentence: "steel yields at x = 2428 mm".
+    /// A sentence: "steel yields at x = 2428 mm", "connectors fracture at x = 150 mm (slip
+    /// 6.020 mm)", "connectors fracture at x = 1950–2050 mm (12 points, largest slip 6.020 mm)".
     pub fn what(&self) -> String {
-        format!("{} at x = {:.0} mm", self.kind.description(), self.x)
+        let at = match self.x_end {
+            Some(end) if (end - self.x).abs() >= 0.5 => {
+                format!("{} at x = {:.0}–{:.0} mm", self.kind.description(), self.x, end)
+            }
+            _ => format!("{} at x = {:.0} mm", self.kind.description(), self.x),
+        };
+        match (self.slip, self.x_end, self.count) {
+            (Some(s), Some(_), Some(1)) => format!("{at} (1 point, slip {s:.3} mm)"),
+            (Some(s), Some(_), Some(n)) => format!("{at} ({n} points, largest slip {s:.3} mm)"),
+            (Some(s), _, _) => format!("{at} (slip {s:.3} mm)"),
+            _ => at,
+        }
     }
 }
 
@@ -450,11 +478,28 @@ pub struct Results {
 }
 
 impl Results {
+    /// Whether the connection is smeared: a connector at every integration point of every
+    /// element (discrete studs sit only at their rows).
+    pub fn smeared_connection(&self) -> bool {
+        let Some(s) = self.steps.first() else { return false };
+        let n = self.points_per_element;
+        n > 0
+            && s.connectors.len() == self.elements.len() * n
+            && (0..self.elements.len()).all(|e| s.connectors.iter().filter(|c| c.element == e).count() == n)
+    }
+
     /// First occurrences along the path: steel yielding, concrete cracking and crushing,
     /// reinforcement yielding, connectors yielding in shear or in uplift; with the step, the load
-    /// factor and the position.
+    /// factor and the position. Then every connector fracture, at the step where the connector
+    /// passes its ultimate slip, in the order of x within a step: with discrete studs one event
+    /// per row, with its slip; with a smeared connection (a connector at every integration
+    /// point, [`Results::smeared_connection`]) one event per contiguous zone of points that
+    /// break at that step (no unbroken-before point between them), at its first position `x`,
+    /// with its last `x_end`, the number of points `count` and the slip of largest magnitude.
     pub fn events(&self) -> Vec<Event> {
         let mut out: Vec<Event> = Vec::new();
+        let mut broken: Vec<bool> = Vec::new();
+        let smeared = self.smeared_connection();
         for (k, s) in self.steps.iter().enumerate() {
             let mut note = |kind: EventKind, x: f64| {
                 if !out.iter().any(|e| e.kind == kind) {
@@ -463,6 +508,9 @@ impl Results {
                         load_factor: s.load_factor,
                         kind,
                         x,
+                        slip: None,
+                        count: None,
+                        x_end: None,
                     });
                 }
             };
@@ -488,6 +536,39 @@ impl Results {
                 if c.uplift_status == Status::Yielded {
                     note(EventKind::ConnectorsYieldInUplift, c.x);
                 }
+            }
+            broken.resize(s.connectors.len(), false);
+            // connectors newly broken at this step, in the order of x (element by element)
+            let mut fresh: Vec<usize> = Vec::new();
+            for (i, (c, was)) in s.connectors.iter().map(|c| &c.state).zip(broken.iter_mut()).enumerate() {
+                if c.shear_status == Status::Fractured && !*was {
+                    *was = true;
+                    fresh.push(i);
+                }
+            }
+            let mut zones: Vec<Vec<usize>> = Vec::new();
+            for i in fresh {
+                match zones.last_mut() {
+                    Some(z) if smeared && z.last() == Some(&(i - 1)) => z.push(i),
+                    _ => zones.push(vec![i]),
+                }
+            }
+            for z in zones {
+                let states: Vec<_> = z.iter().map(|&i| &s.connectors[i].state).collect();
+                let slip = states
+                    .iter()
+                    .map(|c| c.slip)
+                    .fold(0.0, |m: f64, v| if v.abs() > m.abs() { v } else { m });
+                let (first, last) = (states[0].x, states[states.len() - 1].x);
+                out.push(Event {
+                    step: k,
+                    load_factor: s.load_factor,
+                    kind: EventKind::ConnectorsFracture,
+                    x: first,
+                    slip: Some(slip),
+                    count: Some(z.len()),
+                    x_end: smeared.then_some(last),
+                });
             }
         }
         out
