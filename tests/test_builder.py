@@ -363,6 +363,7 @@ def _kitchen_sinks() -> list[Beam]:
     a.connect(
         shear=hardening(100e3, kh=1e3, du=100e3),
         uplift=tension_plastic(50e3, vu=100e3),
+        fracture={"slip": 6.0, "drop": 0.6, "residual": 0.0},
         studs=stud_rows(
             per_row=2,
             positions=[100.0, 4900.0],

@@ -229,7 +229,7 @@ fracture = { slip = 4.0, drop = 4.0, residual = 0.5 }"#;
     }
 }
 
-/// `fracture = true` gives s_u = 6 mm (EN 1994-1-1 §6.6.1.1), Δs = 0.6 mm, r = 0; a
+/// `fracture = {}` gives s_u = 6 mm (EN 1994-1-1 §6.6.1.1), Δs = 0.6 mm, r = 0; a
 /// multilinear law takes the slip of its last point; without the option no fracture; bad
 /// values name their field.
 #[test]
@@ -243,7 +243,7 @@ fn fracture_option_defaults_and_checks() {
         ModelSpec::from_toml(&text)
     };
     let ep = "shear = { type = \"elastic_plastic\", k = 1.0e5, du = 23500.0 }";
-    let spec = with("fracture = true", ep).expect("valid");
+    let spec = with("fracture = {}", ep).expect("valid");
     assert_eq!(
         fracture(&spec.connection),
         Some(Fracture {
@@ -254,8 +254,7 @@ fn fracture_option_defaults_and_checks() {
     );
     let spec = with("", ep).expect("valid");
     assert_eq!(fracture(&spec.connection), None);
-    let spec = with("fracture = false", ep).expect("valid");
-    assert_eq!(fracture(&spec.connection), None);
+    assert!(with("fracture = true", ep).is_err(), "a table, not a switch");
     let ml = "shear = { type = \"multilinear\", points = [[0.2, 20000.0], [8.0, 25000.0]] }";
     let spec = with("fracture = { residual = 0.1 }", ml).expect("valid");
     assert_eq!(

@@ -133,7 +133,8 @@ class _Layers:
         hardening : dict, optional
             Isotropic hardening of the coupled model (:func:`isotropic_hardening`); default none.
         fracture : bool or dict, optional
-            Connector fracture (off unless given): ``True`` for the defaults, or
+            Connector fracture (off unless given or ``False``): ``True`` for the defaults
+            (the table ``{}``), or
             ``{"slip": s_u, "drop": Δs, "residual": r}`` [mm, mm, fraction] (each optional;
             defaults s_u = 6 mm or the last point of a multilinear law, Δs = s_u/10, r = 0).
 
@@ -150,9 +151,9 @@ class _Layers:
         t.need("uplift", uplift, lambda v, w: _table(v, w, _LAW_HINT))
         t.add("studs", studs, lambda v, w: _table(v, w, "use stud_rows(spacing, ...)"))
         t.add("model", model, _str).add("hardening", hardening, _table)
-        if isinstance(fracture, bool):
-            t.spec["fracture"] = fracture
-        else:
+        if fracture is True:
+            t.spec["fracture"] = {}
+        elif fracture is not False:
             t.add("fracture", fracture, _table)
         self._spec["connection"] = t.spec
 

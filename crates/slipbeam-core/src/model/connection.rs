@@ -147,7 +147,7 @@ pub fn strengths(spec: &ConnectionSpec) -> [Option<f64>; 2] {
 /// of the last point of a multilinear (push-out) shear law or [`DEFAULT_ULTIMATE_SLIP`]
 /// (EN 1994-1-1 §6.6.1.1), Δs = [`DEFAULT_DROP_FRACTION`] s_u, r = 0.
 pub fn fracture(spec: &ConnectionSpec) -> Option<Fracture> {
-    let p = spec.fracture.as_ref()?.params()?;
+    let p = spec.fracture?;
     let su = p.slip.unwrap_or_else(|| default_ultimate_slip(&spec.shear));
     Some(Fracture {
         su,
@@ -303,8 +303,8 @@ fn check(c: &mut Checker, spec: &ConnectionSpec, length: f64) {
         }
         c.non_negative("connection.hardening.hr", h.hr, "(per unit of γ)");
     }
-    if let Some(p) = spec.fracture.as_ref().and_then(|f| f.params()) {
-        check_fracture(c, &p);
+    if let Some(p) = spec.fracture.as_ref() {
+        check_fracture(c, p);
     }
     let Some(studs) = &spec.studs else { return };
     c.count("connection.studs.per_row", studs.per_row, 1, 1000);

@@ -24,20 +24,10 @@ pub struct ConnectionSpec {
     /// of the laws: N for smeared laws, N·mm per stud); none = perfect plasticity.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub hardening: Option<InteractionHardening>,
-    /// Fracture of the connectors beyond an ultimate slip: `true` (the defaults), `false` or
-    /// omitted (off: the connectors never break), or a table `{ slip, drop, residual }`.
+    /// Fracture of the connectors beyond an ultimate slip: a table `{ slip?, drop?, residual? }`
+    /// (`{}`: the defaults); omitted: off (the connectors never break).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub fracture: Option<FractureSpec>,
-}
-
-/// Connector fracture: on with the defaults, off, or with its parameters.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
-#[serde(untagged)]
-pub enum FractureSpec {
-    /// `true`: fracture with the defaults; `false`: no fracture.
-    Switch(bool),
-    /// Fracture with these parameters (the defaults for those omitted).
-    Params(FractureParams),
+    pub fracture: Option<FractureParams>,
 }
 
 /// Parameters of connector fracture.
@@ -55,29 +45,6 @@ pub struct FractureParams {
     /// Fraction of the force kept after the drop, 0 ≤ r < 1 (default 0).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub residual: Option<f64>,
-}
-
-impl FractureSpec {
-    /// The parameters given, or `None` when fracture is off.
-    pub fn params(&self) -> Option<FractureParams> {
-        match self {
-            Self::Switch(true) => Some(FractureParams::default()),
-            Self::Switch(false) => None,
-            Self::Params(p) => Some(*p),
-        }
-    }
-}
-
-impl<'de> Deserialize<'de> for FractureSpec {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        match serde_json::Value::deserialize(d)? {
-            serde_json::Value::Bool(b) => Ok(Self::Switch(b)),
-            serde_json::Value::Object(map) => super::tagged::variant(map).map(Self::Params),
-            other => Err(serde::de::Error::custom(format!(
-                "expected true, false or a table {{ slip, drop, residual }}, got {other}"
-            ))),
-        }
-    }
 }
 
 /// Connector model.

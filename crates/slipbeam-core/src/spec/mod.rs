@@ -26,9 +26,9 @@ pub use analysis::{
     SnapBack,
 };
 pub use connection::{
-    ConnectionSpec, ConnectorModel, ElasticPlasticSpec, FractureParams, FractureSpec, HardeningSpec,
-    InteractionHardening, LinearLawSpec, OllgaardSpec, Placement, PointsSpec, ShearLawSpec, StudShearFormula, StudSpec,
-    StudsSpec, TensionPlasticSpec, UpliftLawSpec,
+    ConnectionSpec, ConnectorModel, ElasticPlasticSpec, FractureParams, HardeningSpec, InteractionHardening,
+    LinearLawSpec, OllgaardSpec, Placement, PointsSpec, ShearLawSpec, StudShearFormula, StudSpec, StudsSpec,
+    TensionPlasticSpec, UpliftLawSpec,
 };
 pub use contact::ContactSpec;
 pub use element::{ElementSpec, IntegrationSpec};
