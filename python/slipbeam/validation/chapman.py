@@ -87,6 +87,9 @@ class Rule:
     eps_c1: float | None = None
     eps_cu1: float | None = None
     concrete_residual: float = 0.2
+    # the softening after the peak: "crack_band" (the program's default) or "none" (the EC2 law
+    # as written, the rule before issue 17)
+    concrete_regularisation: str = "crack_band"
     bar_cover_in: float = 1.25
     bar_fy_mpa: float = 250.0
     bar_e_mpa: float = 200_000.0
@@ -111,6 +114,8 @@ class Rule:
 
 #: The rule of the validation.
 RULE = Rule()
+#: The deflection the rule's runs go to [mm] (for the report).
+RULE_TARGET_MM = RULE.target_mm
 
 
 @cache
@@ -228,6 +233,7 @@ def spec(beam: str, rule: Rule = RULE) -> dict[str, Any]:
         "Ecm": m["Ec"],
         "tension": "softening",
         "residual": rule.concrete_residual,
+        "regularisation": rule.concrete_regularisation,
     }
     if rule.eps_c1 is not None:
         concrete["eps_c1"] = rule.eps_c1
@@ -562,6 +568,13 @@ def rigid_plastic_load(
     }
 
 
+def unregularised_spec(beam: str, rule: Rule = RULE) -> dict[str, Any]:
+    """:func:`spec` with the slab concrete unregularised (``regularisation = "none"``): the rule
+    as it was before the crack band became the program's default, for the report's before/after
+    table."""
+    return spec(beam, replace(rule, concrete_regularisation="none"))
+
+
 def non_softening_spec(beam: str, target_mm: float, rule: Rule = RULE) -> dict[str, Any]:
     """:func:`spec` with a slab concrete that never softens: the EN 1992-1-1 curve up to f_cm at
     ε_c1 = 0.7 f_cm^0.31 ‰ (≤ 2.8 ‰, Table 3.1), then constant (ε_cu1 = ε_c1), and the path to
@@ -572,6 +585,7 @@ def non_softening_spec(beam: str, target_mm: float, rule: Rule = RULE) -> dict[s
     eps_c1 = _core.ec2_table_3_1(concrete["fcm"])["eps_c1"]  # the core's EC2 Table 3.1
     concrete["eps_c1"] = eps_c1
     concrete["eps_cu1"] = eps_c1
+    concrete["regularisation"] = "none"  # the held peak is the unregularised law's
     model["analysis"]["newton"] = {}
     return model
 
