@@ -28,7 +28,7 @@ def test_service_deflections_within_ten_percent(rows):
             assert abs(p[key] / m[key] - 1.0) <= 0.10, (r["beam"], key, p[key], m[key])
 
 
-def test_every_beam_reaches_a_peak_and_the_error_is_reported(rows):
+def test_every_beam_has_an_ultimate_load_and_the_error_is_reported(rows):
     for r in rows:
         assert r["predicted"]["ultimate"] > chapman.LOAD_20T
         assert math.isfinite(r["error_ultimate"])

@@ -18,11 +18,12 @@
 //! gives ε_r. (With r = 0.2 this is the definition of Coleman & Spacone 2001, J. Struct. Eng.
 //! 127(11):1257–1265, Eq. 6, from the peak to 20 % of the strength.)
 //!
-//! A point too long for its fracture energy would need a branch steeper than unloading (a
-//! snap-back of the material itself). Such points soften with the steepest branch allowed, slope
-//! −E₀ (−E in tension), and dissipate more than G/L_p: in tension when L_p > G_F E/f_ct²
+//! A point so long that its branch would be steeper than its unloading line gets the slope −E₀
+//! (−E in tension) instead, and dissipates more than G/L_p: in tension when L_p > G_F E/f_ct²
 //! (ε_tu < 2 ε_cr), in compression when L_p > G_fc E₀/((1 − r²) f_c²); the model says so in a
-//! note.
+//! note. This is a choice for robustness, not a limit of the energy balance (the energy could be
+//! matched, with steeper drops down to a vertical one, for points up to twice those lengths): a
+//! near-vertical drop is a jump that Newton cannot follow.
 //!
 //! Defaults: G_F = 73 f_cm^0.18 N/m (fib Model Code 2010, Eq. 5.1-9, f_cm in MPa) and
 //! G_fc = 8.8 √f_c N/mm (Nakamura & Higai 2001, "Compressive fracture energy and fracture zone

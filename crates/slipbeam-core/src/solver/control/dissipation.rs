@@ -25,8 +25,10 @@
 //!
 //! What it assumes: materials that unload with the initial stiffness of the stage's start
 //! (steel, concrete in compression, connectors, contact). Concrete cracked in tension unloads
-//! along a secant, softer than K_e, so a structure with open cracks that unloads elastically
-//! shows ΔG < 0: G then underestimates the dissipation. Co-rotational kinematics: the work is
+//! along a secant, and a fractured connector along (1 − ω) k, both softer than K_e: there G
+//! overestimates the dissipation, and an increment in which such a zone unloads shows ΔG < 0
+//! although it dissipates nothing (so a genuine snap-back with such zones unloading can show
+//! ΔG ≤ 0 and be refused). Co-rotational kinematics: the work is
 //! exact (the loads keep their direction), the recoverable energy ½ Fᵀ K_e⁻¹ F is the
 //! geometrically linear one; the error is of the order of the rotations squared (of the
 //! geometric stiffness relative to K_e), small for beams under transverse loads, and it only
