@@ -88,3 +88,23 @@ def test_every_mesh_reaches_the_target_with_the_same_peak_and_energy(name: str) 
         if name == "CTB1" and n == 8:
             continue  # 3.3 % (module documentation)
         assert abs(p / peak - 1.0) <= PEAK_TOL, f"{name}, {n} elements: peak {p:.0f} vs {peak:.0f} N"
+
+
+def test_points_too_long_for_their_fracture_energy_are_noted() -> None:
+    """PI4's slab (f_cm = 35, E_cm = 32 000, f_ct = 2.7 MPa) with the default crack band:
+    G_F = 73 · 35^0.18 N/m = 0.1391 N/mm, so the tension line is steeper than unloading beyond
+    L_p = G_F E/f_ct² = 0.1391 · 32 000 / 2.7² = 611 mm. Two elements on the 5 m span give Lobatto
+    points of 0.356 · 2500 = 889 mm (noted); twelve give at most 0.356 · 417 = 148 mm (no note)."""
+    text = resources.files("slipbeam.validation").joinpath("models", "pi4.toml").read_text("utf-8")
+    gf = 73.0 * 35.0**0.18 * 1e-3
+    assert 148.0 < gf * 32000.0 / 2.7**2 < 889.0
+    notes = {}
+    for n in (2, 12):
+        m = tomllib.loads(text)
+        m["layers"]["concrete"]["section"]["material"]["regularisation"] = "crack_band"
+        m["mesh"] = {"elements_per_span": n}
+        m["analysis"]["target"] = -2.0
+        m["analysis"]["steps"] = 2
+        notes[n] = [s for s in slipbeam.run(m).notes if s.startswith("crack band:")]
+    assert len(notes[2]) == 1 and "tension softening" in notes[2][0], notes[2]
+    assert notes[12] == []

@@ -102,7 +102,7 @@ impl TwoLayerElement {
         section_b: &Section,
         connectors: Vec<ConnectorPoint>,
     ) -> Self {
-        let at = |s: &Section| -> Vec<Section> { quad.weight.iter().map(|w| s.at_length(w * geom.length).0).collect() };
+        let at = |s: &Section| -> Vec<Section> { quad.weight.iter().map(|w| s.at_length(w * geom.length)).collect() };
         let (sections_a, sections_b) = (at(section_a), at(section_b));
         Self {
             geom,

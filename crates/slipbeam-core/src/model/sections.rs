@@ -355,7 +355,7 @@ pub(super) fn crack_band_note(sections: [&Section; 2], lengths: &[f64], weights:
     for s in sections {
         for &l in lengths {
             for &w in weights {
-                let (_, lim) = s.at_length(w * l);
+                let lim = s.limits_at(w * l);
                 total += 1;
                 if lim.compression || lim.tension {
                     count += 1;

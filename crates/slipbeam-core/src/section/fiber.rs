@@ -55,29 +55,30 @@ impl FiberSection {
 
     /// The section at an integration point that stands for a length `lp` = w·L [mm]: its laws
     /// sized for that length where they depend on it (regularised concrete,
-    /// [`UniaxialLaw::at_length`]), shared with the prototype where none does; with the branches
-    /// any law had to limit.
-    pub fn at_length(&self, lp: f64) -> (Self, Limited) {
-        let mut limited = Limited::default();
-        let mut changed = false;
-        let laws: Vec<UniaxialLaw> = self
-            .laws
-            .iter()
-            .map(|l| match l.at_length(lp) {
-                Some((law, lim)) => {
-                    changed = true;
-                    limited.compression |= lim.compression;
-                    limited.tension |= lim.tension;
-                    law
-                }
-                None => l.clone(),
-            })
-            .collect();
+    /// [`UniaxialLaw::at_length`]), shared with the prototype where none does.
+    pub fn at_length(&self, lp: f64) -> Self {
         let mut s = self.clone();
-        if changed {
-            s.laws = laws.into();
+        if self.laws.iter().any(|l| l.at_length(lp).is_some()) {
+            s.laws = self
+                .laws
+                .iter()
+                .map(|l| l.at_length(lp).map_or_else(|| l.clone(), |(law, _)| law))
+                .collect::<Vec<_>>()
+                .into();
         }
-        (s, limited)
+        s
+    }
+
+    /// The softening branches any law of the section has to limit at a point of length `lp`
+    /// [mm] ([`UniaxialLaw::at_length`]), without building the section there.
+    pub fn limits_at(&self, lp: f64) -> Limited {
+        self.laws
+            .iter()
+            .filter_map(|l| l.at_length(lp).map(|(_, lim)| lim))
+            .fold(Limited::default(), |a, b| Limited {
+                compression: a.compression || b.compression,
+                tension: a.tension || b.tension,
+            })
     }
 
     /// The fibres.

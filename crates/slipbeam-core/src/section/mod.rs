@@ -60,15 +60,20 @@ pub enum Section {
 
 impl Section {
     /// The section at an integration point that stands for a length `lp` = w·L [mm] of the beam
-    /// ([`FiberSection::at_length`]; an elastic section is the same everywhere), with the
-    /// softening branches that had to be limited there.
-    pub fn at_length(&self, lp: f64) -> (Self, Limited) {
+    /// ([`FiberSection::at_length`]; an elastic section is the same everywhere).
+    pub fn at_length(&self, lp: f64) -> Self {
         match self {
-            Self::Elastic(_) => (self.clone(), Limited::default()),
-            Self::Fiber(s) => {
-                let (s, lim) = s.at_length(lp);
-                (Self::Fiber(s), lim)
-            }
+            Self::Elastic(_) => self.clone(),
+            Self::Fiber(s) => Self::Fiber(s.at_length(lp)),
+        }
+    }
+
+    /// The softening branches the section's laws have to limit at a point of length `lp` [mm]
+    /// ([`FiberSection::limits_at`]; none for an elastic section).
+    pub fn limits_at(&self, lp: f64) -> Limited {
+        match self {
+            Self::Elastic(_) => Limited::default(),
+            Self::Fiber(s) => s.limits_at(lp),
         }
     }
 
