@@ -216,15 +216,16 @@ fracture = { slip = 4.0, drop = 4.0, residual = 0.5 }"#;
         let end = e.x_end.expect("a zone has its end");
         assert!(end >= e.x);
         // every point of the zone breaks at this step, and none broke before
-        let fresh = |s: usize| {
+        let broken = |s: usize| {
             r.steps[s]
                 .connectors
                 .iter()
                 .filter(|c| c.state.x >= e.x && c.state.x <= end)
-                .all(|c| c.state.shear_status == slipbeam_core::material::Status::Fractured)
+                .map(|c| c.state.shear_status == slipbeam_core::material::Status::Fractured)
+                .collect::<Vec<_>>()
         };
-        assert!(fresh(e.step), "{e:?}");
-        assert!(!fresh(e.step - 1), "{e:?}");
+        assert!(broken(e.step).iter().all(|&b| b), "{e:?}");
+        assert!(broken(e.step - 1).iter().all(|&b| !b), "{e:?}");
         assert!(e.what().contains("connectors fracture at x = "), "{}", e.what());
     }
 }

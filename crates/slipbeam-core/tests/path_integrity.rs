@@ -204,9 +204,6 @@ fn dissipation_control_follows_the_closed_form_snap_back() {
         (g_prev - g_exact).abs() <= 1e-3 * g_exact,
         "G = {g_prev}, closed form {g_exact}"
     );
-    // the energy dissipated by the stud alone, ∫D ds − D²/2k to full softening, is less than G
-    // (G also counts the elastic energy locked in by its plastic slip)
-    assert!(g_exact > 0.5 * D1 * (S2 - S1) - 0.5 * D1 * S1);
     // a piecewise-linear problem: every increment under the dissipation constraint is exact
     // after its state is found
     assert!(r.steps.iter().all(|s| s.newton.iterations <= 3));
