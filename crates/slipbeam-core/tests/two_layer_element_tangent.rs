@@ -4,11 +4,13 @@
 //! Legendre and Lobatto rules. Then fibre sections (IPE400 bilinear steel, EC2 slab with bars)
 //! and nonlinear connectors (Ollgaard shear, tension-plastic uplift), smeared and discrete, at
 //! states beyond yield reached along a committed path.
-//! Reference: central finite differences of the internal force, h = 1e-6 × the DOF scale.
+//! Reference: central finite differences of the internal force, h = 1e-6 × the DOF scale; the
+//! same for the gradient of the stored energy (the element's Ψ, which the dissipation control
+//! differentiates).
 //! Tolerance: 1e-6 relative to the largest entry; symmetry to 1e-12.
 
 mod common;
-use common::nonlinear::{assert_really_nonlinear, fibre_sections};
+use common::nonlinear::{assert_energy_gradient, assert_really_nonlinear, fibre_sections};
 use slipbeam_core::connector::Connector;
 use slipbeam_core::element::quadrature::Quadrature;
 use slipbeam_core::element::{ConnectorPoint, ElementGeometry, Mat12, Transform, TwoLayerElement, Vec12};
@@ -139,6 +141,8 @@ fn check_element(mut el: TwoLayerElement, scale: f64, rot: f64, commits: usize) 
                 assert!((k[r][c] - k[c][r]).abs() <= 1e-12 * kmax * 1e6, "asymmetric at {r},{c}");
             }
         }
+        // the gradient of the stored energy, which the dissipation control differentiates
+        assert_energy_gradient(&mut el, &p, (1e-6 * scale, 1e-9 * scale), 625.0);
     }
     el
 }

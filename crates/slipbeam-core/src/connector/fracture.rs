@@ -67,6 +67,10 @@ pub struct DamageState {
     pub sig: [f64; 2],
     /// Their consistent tangent.
     pub tan: super::Mat2,
+    /// Damage ω(κ).
+    pub omega: f64,
+    /// ∂ω/∂[s, g] along the trial: ω' ∂ρ/∂[s, g] while κ grows, else 0.
+    pub d_omega: [f64; 2],
 }
 
 /// Committed and trial damage of one connector.
@@ -83,7 +87,13 @@ pub struct FractureState {
 impl FractureState {
     /// The virgin state of a connector whose unbroken response is (`sig`, `tan`).
     pub fn new(law: Fracture, sig: [f64; 2], tan: super::Mat2) -> Self {
-        let s = DamageState { kappa: 0.0, sig, tan };
+        let s = DamageState {
+            kappa: 0.0,
+            sig,
+            tan,
+            omega: 0.0,
+            d_omega: [0.0; 2],
+        };
         Self {
             law,
             committed: s,
@@ -99,9 +109,10 @@ impl FractureState {
         t.kappa = if growing { rho } else { self.committed.kappa };
         let (omega, slope) = self.law.damage(t.kappa);
         let slope = if growing { slope } else { 0.0 };
+        (t.omega, t.d_omega) = (omega, [slope * drho[0], slope * drho[1]]);
         for i in 0..2 {
             // the tension of the uplift force only; shear in both directions
-            if i == 0 || sig0[1] > 0.0 {
+            if Self::damages(i, sig0) {
                 t.sig[i] = (1.0 - omega) * sig0[i];
                 for j in 0..2 {
                     t.tan[i][j] = (1.0 - omega) * tan0[i][j] - slope * sig0[i] * drho[j];
@@ -111,6 +122,12 @@ impl FractureState {
                 t.tan[i] = tan0[i];
             }
         }
+    }
+
+    /// Whether component `i` (0: shear, 1: normal force) of the unbroken force `sig0` is
+    /// damaged: the shear always, the normal force in tension only.
+    pub fn damages(i: usize, sig0: [f64; 2]) -> bool {
+        i == 0 || sig0[1] > 0.0
     }
 
     /// Whether the drop has started (κ > s_u) at the trial state.

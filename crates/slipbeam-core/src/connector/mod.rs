@@ -178,21 +178,69 @@ impl Connector {
         }
     }
 
+    /// The energy the connector gives back when it unloads from the trial state to zero force,
+    /// ψ [N·mm/mm smeared, N·mm per stud], and ∂ψ/∂[s, g] along the trial.
+    ///
+    /// Unbroken: the sum over the two directions of what each gives back, ψ⁰ᵢ: by its uniaxial
+    /// law ([`UniaxialLaw::stored_energy`]) for the uncoupled model; σᵢ²/(2kᵢ) with the elastic
+    /// stiffness of the circular interaction (k_s; k_v in tension, the compression stiffness in
+    /// compression, none when it is 0), ∂ψ⁰ᵢ/∂εⱼ = σᵢ/kᵢ C_alg,ij, for the coupled one.
+    /// Breaking ([`fracture`]): a damaged component unloads along (1 − ω) times its unbroken
+    /// law, so ψ = Σᵢ mᵢ ψ⁰ᵢ with mᵢ = 1 − ω where the damage acts (shear, tension) and 1 where
+    /// it does not, and ∂ψ/∂εⱼ = Σᵢ mᵢ ∂ψ⁰ᵢ/∂εⱼ − ∂ω/∂εⱼ Σ_damaged ψ⁰ᵢ.
+    pub fn stored_energy(&self) -> (f64, [f64; 2]) {
+        let (psi0, dpsi0) = match self {
+            Self::Uncoupled(u) => {
+                let (s, ds) = u.shear.stored_energy(&u.trial[0]);
+                let (v, dv) = u.uplift.stored_energy(&u.trial[1]);
+                ([s, v], [[ds, 0.0], [0.0, dv]])
+            }
+            Self::Coupled { law, trial, .. } => {
+                let k = [
+                    law.ks,
+                    if trial.sig[1] > 0.0 {
+                        law.kv
+                    } else {
+                        law.compression_stiffness
+                    },
+                ];
+                let mut psi = [0.0; 2];
+                let mut dpsi = [[0.0; 2]; 2];
+                for i in 0..2 {
+                    if k[i] > 0.0 {
+                        psi[i] = 0.5 * trial.sig[i] * trial.sig[i] / k[i];
+                        dpsi[i] = [
+                            trial.sig[i] / k[i] * trial.tan[i][0],
+                            trial.sig[i] / k[i] * trial.tan[i][1],
+                        ];
+                    }
+                }
+                (psi, dpsi)
+            }
+        };
+        let Some(f) = self.fracture_state() else {
+            return (
+                psi0[0] + psi0[1],
+                [dpsi0[0][0] + dpsi0[1][0], dpsi0[0][1] + dpsi0[1][1]],
+            );
+        };
+        let sig0 = self.unbroken_force();
+        let (mut psi, mut grad) = (0.0, [0.0; 2]);
+        for i in 0..2 {
+            let damaged = FractureState::damages(i, sig0);
+            let m = if damaged { 1.0 - f.trial.omega } else { 1.0 };
+            psi += m * psi0[i];
+            for j in 0..2 {
+                grad[j] += m * dpsi0[i][j] - if damaged { f.trial.d_omega[j] * psi0[i] } else { 0.0 };
+            }
+        }
+        (psi, grad)
+    }
+
     /// Largest slip measure reached κ [mm] at the trial state (|s| uncoupled, √(s² + ⟨g⟩²)
     /// coupled), if the connector can break.
     pub fn largest_slip(&self) -> Option<f64> {
         self.fracture_state().map(|f| f.trial.kappa)
-    }
-
-    /// Whether the trial state has more damage than the committed one, ω(κ_trial) > ω(κ_n)
-    /// ([`fracture`]): the connector is on its drop and its slip measure grows. Such a step
-    /// dissipates: the force lost at a fixed slip, ½ k⁻¹ (D⁰)² Δω per unit of the unbroken
-    /// elastic energy, is not recovered on unloading (the unloading stiffness is (1 − ω) k).
-    pub fn breaking(&self) -> bool {
-        self.fracture_state().is_some_and(|f| {
-            let omega = |k: f64| f.law.damage(k).0;
-            omega(f.trial.kappa) > omega(f.committed.kappa)
-        })
     }
 
     /// Status of the shear and uplift behaviour (coupled: both yielded once γ > 0); both
@@ -368,6 +416,96 @@ mod tests {
             assert_eq!((c.force(), c.tangent()), (f, t));
             c.commit();
         }
+    }
+
+    /// Follows `path` of (s, g) in `n` straight substeps per segment, committing at every
+    /// substep: ∂ψ/∂[s, g] matches central differences of ψ of the trial from the same committed
+    /// state (away from kinks), and D = ∫[D, V]·d[s, g] − ψ never decreases by more than the
+    /// error of the trapezoidal work across a kink (stiffnesses ≤ `scale`). Returns D at the end.
+    fn check_energy_path(mut c: Connector, path: &[(f64, f64)], n: usize, scale: f64) -> f64 {
+        let (h, inc) = (1e-7, &Increment::STATIC);
+        let (mut at, mut w, mut d_prev) = ((0.0, 0.0), 0.0, 0.0);
+        let mut force = c.force();
+        for &(s1, g1) in path {
+            let from = at;
+            for k in 1..=n {
+                let t = k as f64 / n as f64;
+                let (s, g) = (from.0 + (s1 - from.0) * t, from.1 + (g1 - from.1) * t);
+                c.set_trial(s, g, inc);
+                let (psi, grad) = c.stored_energy();
+                let (f, tan) = (c.force(), c.tangent());
+                for j in 0..2 {
+                    let d = |x: f64| if j == 0 { (s + x, g) } else { (s, g + x) };
+                    let ((sp, gp), (sm, gm)) = (d(h), d(-h));
+                    c.set_trial(sp, gp, inc);
+                    let (psi_p, tan_p) = (c.stored_energy().0, c.tangent());
+                    c.set_trial(sm, gm, inc);
+                    let (psi_m, tan_m) = (c.stored_energy().0, c.tangent());
+                    let kink = (0..2).any(|i| (tan_p[i][j] - tan_m[i][j]).abs() > 1e-6 * scale);
+                    let fd = (psi_p - psi_m) / (2.0 * h);
+                    assert!(
+                        kink || (fd - grad[j]).abs() <= 1e-6 * scale,
+                        "({s}, {g}): ∂ψ/∂ε[{j}] = {} vs FD {fd}",
+                        grad[j]
+                    );
+                }
+                c.set_trial(s, g, inc);
+                assert_eq!((c.force(), c.tangent()), (f, tan));
+                let (ds, dg) = (s - at.0, g - at.1);
+                w += 0.5 * ((force[0] + f[0]) * ds + (force[1] + f[1]) * dg);
+                let d = w - psi;
+                let tol = 0.25 * scale * (ds * ds + dg * dg) + 1e-9 * (w.abs() + psi.abs());
+                assert!(d >= d_prev - tol, "({s}, {g}): dissipated {d} after {d_prev}");
+                (d_prev, at, force) = (d, (s, g), f);
+                c.commit();
+            }
+        }
+        d_prev
+    }
+
+    /// The stored energy of every model on every branch of the tangent tests (uncoupled and
+    /// coupled, unbroken and breaking); hand calculation: a connector broken to zero force has
+    /// dissipated all the work done on it.
+    #[test]
+    fn stored_energy_on_every_branch() {
+        let uncoupled = [
+            (0.3, 0.05),
+            (1.0, 0.05),
+            (1.9, -0.01),
+            (2.1, 0.05),
+            (2.3, -0.02),
+            (1.8, 0.05),
+            (0.5, 0.05),
+            (-0.3, 0.04),
+            (1.0, 0.05),
+            (2.2, 0.05),
+            (2.4, 0.02),
+            (2.7, 0.05),
+            (3.5, -0.01),
+            (-2.0, 0.05),
+            (-3.7, 0.05),
+        ];
+        let coupled = [
+            (0.8, 0.15),
+            (1.3, 0.3),
+            (1.5, 0.4),
+            (1.55, 0.5),
+            (1.0, 0.1),
+            (1.7, -0.1),
+            (1.2, 0.6),
+            (1.75, 0.3),
+            (2.2, 0.3),
+            (-2.5, 0.2),
+        ];
+        check_energy_path(breaking(0.2), &uncoupled, 20, 300.0);
+        check_energy_path(breaking_stud(), &coupled, 20, 300.0);
+        check_energy_path(stud(), &coupled, 20, 300.0);
+        // hand (k = 100, D_u = 50, s_u = 2, Δs = 0.5, r = 0; uplift k_v = 300 at g = 0.05,
+        // V = 15): shear ½·50·0.5 + 50·1.5 + ½·50·0.5 = 100, uplift ½·15·0.05 = 0.375 given up
+        // when the stud breaks; the path stops at the kinks (yield, s_u, s_u + Δs)
+        let path = [(0.0, 0.05), (0.5, 0.05), (2.0, 0.05), (2.5, 0.05), (3.0, 0.05)];
+        let d = check_energy_path(breaking(0.0), &path, 20, 300.0);
+        assert!((d - 100.375).abs() < 1e-9, "broken stud: dissipated {d}, hand 100.375");
     }
 
     /// Before s_u (elastic, plastic), on the drop (with tension and with the gap closed),

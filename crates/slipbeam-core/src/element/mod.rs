@@ -122,6 +122,14 @@ impl Element {
         }
     }
 
+    /// The energy the element gives back unloading from its trial state [N·mm], with its gradient
+    /// with respect to `p` if asked ([`TwoLayerElement::stored_energy`]).
+    pub fn stored_energy(&self, p: &Vec12, grad: Option<&mut Vec12>) -> Option<f64> {
+        match self {
+            Self::TwoLayer(e) => e.stored_energy(p, grad),
+        }
+    }
+
     /// Accepts the trial state.
     pub fn commit(&mut self) {
         match self {

@@ -188,6 +188,10 @@ impl ConcreteEc2 {
     pub(super) fn status(&self, s: &UniState) -> Status {
         concrete_status(s, self.eps_cu1, self.tension_branch().cracking_strain())
     }
+
+    pub(super) fn stored_energy(&self, s: &UniState) -> (f64, f64) {
+        stored_energy(s, |x| self.compression(x), self.e0())
+    }
 }
 
 /// A regularised law at a point of length `lp`: the branches of `cb` for `law`, with the tension
@@ -265,8 +269,7 @@ pub(super) fn hysteresis(
     tension: &ConcreteTension,
 ) -> UniState {
     let (eps_min, et_max) = (c.v[0], c.v[1]);
-    let sig_min = -compression(-eps_min).0;
-    let eps_pl = eps_min - sig_min / e0;
+    let eps_pl = plastic_strain(eps_min, &compression, e0);
     let state = |sig: f64, tan: f64, v0: f64, v1: f64| UniState {
         eps,
         sig,
@@ -290,6 +293,23 @@ pub(super) fn hysteresis(
     }
     let secant = tension.envelope(et_max).0 / et_max;
     state(secant * e, secant, eps_min, et_max)
+}
+
+/// ε_pl = ε_min − σ(ε_min)/E₀: where unloading from the most compressive strain reached,
+/// `eps_min`, with E₀ reaches zero stress (`compression` as in [`hysteresis`]).
+fn plastic_strain(eps_min: f64, compression: impl Fn(f64) -> (f64, f64), e0: f64) -> f64 {
+    eps_min + compression(-eps_min).0 / e0
+}
+
+/// The energy a concrete point gives back unloading from the trial state `s` to zero stress,
+/// ψ [MPa], and dψ/dε ([`super::UniaxialLaw::stored_energy`]): σ²/(2E₀) in compression,
+/// ½ σ (ε − ε_pl) along the secant in tension (`compression`, `e0` as in [`hysteresis`]).
+pub(super) fn stored_energy(s: &UniState, compression: impl Fn(f64) -> (f64, f64), e0: f64) -> (f64, f64) {
+    if s.sig <= 0.0 {
+        return (0.5 * s.sig * s.sig / e0, s.sig * s.tan / e0);
+    }
+    let e = s.eps - plastic_strain(s.v[0], compression, e0);
+    (0.5 * s.sig * e, 0.5 * (s.tan * e + s.sig))
 }
 
 /// Status of a concrete history: crushed once the most compressive strain passes `eps_cu`

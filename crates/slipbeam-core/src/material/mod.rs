@@ -146,6 +146,39 @@ impl UniaxialLaw {
         }
     }
 
+    /// The energy the point gives back when it unloads from the trial state `s` to zero stress
+    /// along the law's own unloading path, ψ [N·mm/mm³ = MPa for a fibre; N·mm/mm² for a smeared
+    /// connector, N·mm for a stud], and dψ/dε along the trial (from the same committed state).
+    ///
+    /// * elastic, steel (bilinear, backbone), tension-plastic: unloading with the elastic modulus
+    ///   k (k_c of the tension-plastic law in compression; none when it is 0),
+    ///   ψ = σ²/(2k), dψ/dε = σ E_t/k;
+    /// * concrete (EC2, Popovics): in compression unloading with E₀, ψ = σ²/(2E₀); in tension
+    ///   along the secant to ε_pl (cracked or not: uncracked it is the line of modulus E),
+    ///   ψ = ½ σ (ε − ε_pl), dψ/dε = ½ (E_t (ε − ε_pl) + σ).
+    ///
+    /// What the point has dissipated since the virgin state is then ∫σ dε − ψ ≥ 0, growing only
+    /// where the law yields, softens or crushes (tested for every law in `testing`). The
+    /// dissipation control measures the energy dissipated by the structure with it
+    /// ([`crate::solver::control::dissipation`]).
+    pub fn stored_energy(&self, s: &UniState) -> (f64, f64) {
+        let unloading = |k: f64| {
+            if k > 0.0 {
+                (0.5 * s.sig * s.sig / k, s.sig * s.tan / k)
+            } else {
+                (0.0, 0.0)
+            }
+        };
+        match self {
+            Self::Elastic { e } => unloading(*e),
+            Self::Bilinear(l) => unloading(l.e),
+            Self::Backbone(l) => unloading(l.initial_stiffness()),
+            Self::TensionPlastic(l) => unloading(if s.sig > 0.0 { l.k } else { l.kc }),
+            Self::Concrete(l) => l.stored_energy(s),
+            Self::Popovics(l) => l.stored_energy(s),
+        }
+    }
+
     /// Initial modulus (tangent at the virgin state).
     pub fn initial_modulus(&self) -> f64 {
         match self {
@@ -246,6 +279,44 @@ pub(crate) mod testing {
         (w, s)
     }
 
+    /// Along `path` (committing at every point, in `n` trapezoids per segment): the stored
+    /// energy's derivative matches central differences of ψ of the trial from the same committed
+    /// state, and the energy dissipated, D = ∫σ dε − ψ, never decreases (the second law: ψ is
+    /// what the law gives back on unloading; step by step, within the error of the trapezoidal
+    /// work). Returns D at the end.
+    pub fn check_stored_energy(law: &UniaxialLaw, path: &[f64], h: f64, n: usize) -> f64 {
+        let (mut c, mut w, mut d_prev) = (law.initial_state(), 0.0, 0.0);
+        let scale = law.initial_modulus().abs().max(1e-12);
+        for &eps in path {
+            let from = c.eps;
+            for i in 1..=n {
+                let e = from + (eps - from) * i as f64 / n as f64;
+                let inc = &Increment::STATIC;
+                let t = law.trial(&c, e, inc);
+                let (psi, dpsi) = law.stored_energy(&t);
+                let (up, down) = (law.trial(&c, e + h, inc), law.trial(&c, e - h, inc));
+                let fd = (law.stored_energy(&up).0 - law.stored_energy(&down).0) / (2.0 * h);
+                // a point within h of a kink (yield, cracking, σ = 0) has no derivative to check
+                let kink = (up.tan - down.tan).abs() > 1e-6 * scale || up.sig * down.sig < 0.0;
+                assert!(
+                    kink || (fd - dpsi).abs() <= 1e-6 * scale * e.abs().max(1e-4),
+                    "{law:?} at eps = {e}: dψ/dε {dpsi} vs FD {fd}"
+                );
+                let step = t.eps - c.eps;
+                w += 0.5 * (c.sig + t.sig) * step;
+                let d = w - psi;
+                // the trapezoidal work errs where the step crosses a kink (by at most
+                // |Δtan| step²/8 ≤ scale step²/4) or a curve; the margin is far below the energy
+                // an elastic unloading exchanges, which a wrong ψ would show as a loss
+                let tol = 0.25 * scale * step * step + 1e-9 * (w.abs() + psi.abs());
+                assert!(d >= d_prev - tol, "{law:?} at eps = {e}: dissipated {d} after {d_prev}");
+                d_prev = d;
+                c = t;
+            }
+        }
+        d_prev
+    }
+
     /// A state is only changed by committing: evaluating trials and discarding them leaves the
     /// committed state as it was, bit for bit.
     pub fn check_revert(law: &UniaxialLaw, path: &[f64]) {
@@ -258,5 +329,84 @@ pub(crate) mod testing {
             assert_eq!(before, c);
             c = law.trial(&c, eps, inc);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::testing::check_stored_energy;
+    use super::*;
+
+    /// Every law: dψ/dε against central differences and D = ∫σ dε − ψ never decreasing, along
+    /// cyclic paths through every branch; D at the end against hand calculations.
+    #[test]
+    fn stored_energy_of_every_law() {
+        let steel = UniaxialLaw::Bilinear(Bilinear {
+            e: 200_000.0,
+            fy: 400.0,
+            eh: 0.0,
+        });
+        // hand: to ε = 0.004, W = ½·400·0.002 + 400·0.002 = 1.2, ψ = 400²/(2·200 000) = 0.4
+        let d = check_stored_energy(&steel, &[0.004], 1e-9, 20);
+        assert!((d - 0.8).abs() < 1e-9, "bilinear to 4 ‰: dissipated {d}, hand 0.8");
+        let hardening = UniaxialLaw::Bilinear(Bilinear {
+            e: 200_000.0,
+            fy: 400.0,
+            eh: 2000.0,
+        });
+        let trilinear = UniaxialLaw::Backbone(BackbonePlasticity::trilinear(200_000.0, 300.0, 0.01, 3000.0, 420.0));
+        let cyclic = [0.001, 0.003, 0.001, -0.002, -0.004, 0.0, 0.012, 0.05, 0.02];
+        for law in [UniaxialLaw::Elastic { e: 30_000.0 }, hardening, trilinear] {
+            check_stored_energy(&law, &cyclic, 1e-9, 20);
+        }
+        for kc in [100.0, 0.0] {
+            let uplift = UniaxialLaw::TensionPlastic(TensionPlastic { k: 100.0, vu: 30.0, kc });
+            let d = check_stored_energy(&uplift, &[0.1, 0.6, 0.5, 0.3, -0.1, 0.2], 1e-7, 20);
+            // hand: yield at g = 0.3, plastic gap 0.3 at 0.6: D = V_u·0.3 = 9
+            assert!(
+                (d - 9.0).abs() < 1e-9,
+                "tension-plastic (k_c = {kc}): dissipated {d}, hand 9"
+            );
+        }
+        let ec2 = ConcreteEc2::from_fcm(38.0);
+        let regularised = ConcreteEc2 {
+            crack_band: Some(CrackBand {
+                gf: CrackBand::mc2010_gf(38.0),
+                gfc: CrackBand::nakamura_higai_gfc(38.0),
+            }),
+            ..ec2
+        }
+        .at_length(100.0)
+        .0;
+        let popovics = Popovics::new(38.0, 33_000.0, 0.0022);
+        let concrete = [
+            0.0003, 0.0001, 0.00035, -0.001, -0.0025, -0.001, 0.0, 0.0003, -0.0005, -0.004, -0.008, -0.004, 0.002, 0.0,
+        ];
+        for law in [
+            UniaxialLaw::Concrete(ec2),
+            UniaxialLaw::Concrete(regularised),
+            UniaxialLaw::Popovics(popovics),
+        ] {
+            check_stored_energy(&law, &concrete, 1e-10, 40);
+        }
+        // hand: a crack opened through its whole softening branch has dissipated the area under
+        // the tension curve, ½ f_ct ε_tu = G_F/L_p (the path stops at the kinks, where the
+        // trapezoidal work is exact)
+        let (fct, ecr) = (regularised.fct, regularised.fct / regularised.e);
+        let TensionBranch::Softening { factor } = regularised.tension else {
+            panic!("the regularised law softens in tension")
+        };
+        let d = check_stored_energy(
+            &UniaxialLaw::Concrete(regularised),
+            &[ecr, factor * ecr, 1.5 * factor * ecr],
+            1e-10,
+            40,
+        );
+        let gf = CrackBand::mc2010_gf(38.0) / 100.0;
+        assert!(
+            (d - gf).abs() < 1e-9 * gf.max(1.0),
+            "crack opened: dissipated {d}, G_F/L_p {gf}"
+        );
+        assert!((0.5 * fct * factor * ecr - gf).abs() < 1e-12);
     }
 }

@@ -35,7 +35,7 @@
 //! Internal variables: those of the shared rules (v[0] = ε_min ≤ 0, v[1] = largest tensile
 //! strain from ε_pl).
 
-use super::concrete::{concrete_status, hysteresis, regularised, ConcreteTension};
+use super::concrete::{concrete_status, hysteresis, regularised, stored_energy, ConcreteTension};
 use super::crack_band::{self, softening_line, CrackBand, Limited, RegularisationSpec, SofteningLaw};
 use super::{ec2_table_3_1, Increment, Status, TensionBranch, TensionSpec, UniState, UniaxialLaw};
 use crate::check::Checker;
@@ -141,6 +141,10 @@ impl Popovics {
 
     pub(super) fn status(&self, s: &UniState) -> Status {
         concrete_status(s, self.eps_cu, self.tension_branch().cracking_strain())
+    }
+
+    pub(super) fn stored_energy(&self, s: &UniState) -> (f64, f64) {
+        stored_energy(s, |x| self.compression(x), self.ec)
     }
 
     /// The secant modulus from σ = 0 to 0.4 f_c [MPa] (E_cm as EN 1992-1-1 §3.1.3(2) defines

@@ -197,14 +197,32 @@ impl Structure {
         self.elements.iter_mut().for_each(Element::revert);
     }
 
-    /// Whether some connector breaks further in the trial state than in the committed one
-    /// ([`crate::connector::Connector::breaking`]): an increment that does so dissipates, whatever
-    /// the estimate ΔG of [`super::control::dissipation`] says, so it is never an elastic
-    /// unloading.
-    pub fn connectors_break(&self) -> bool {
-        self.elements
-            .iter()
-            .any(|el| el.connectors().iter().any(|c| c.connector.breaking()))
+    /// The energy the structure gives back when it unloads from its trial state to zero stress,
+    /// Ψ [N·mm] (every element's [`Element::stored_energy`]: fibres, sections, connectors; the
+    /// contact stores none), at the displacements `u` of the last assembly, whose trial state
+    /// it reads; with `grad`, ∇Ψ over all global DOFs. NaN when an element's bubble stiffness
+    /// is not finite.
+    pub fn stored_energy(&self, u: &[f64], mut grad: Option<&mut [f64]>) -> f64 {
+        if let Some(g) = grad.as_deref_mut() {
+            g.iter_mut().for_each(|v| *v = 0.0);
+        }
+        let (mut psi, mut p, mut ge) = (0.0, [0.0; 12], [0.0; 12]);
+        for (e, el) in self.elements.iter().enumerate() {
+            let dofs = element_dofs(self.connectivity[e]);
+            for (pk, &d) in p.iter_mut().zip(&dofs) {
+                *pk = u[d];
+            }
+            let Some(pe) = el.stored_energy(&p, grad.is_some().then_some(&mut ge)) else {
+                return f64::NAN;
+            };
+            psi += pe;
+            if let Some(g) = grad.as_deref_mut() {
+                for (r, &dr) in dofs.iter().enumerate() {
+                    g[dr] += ge[r];
+                }
+            }
+        }
+        psi
     }
 }
 

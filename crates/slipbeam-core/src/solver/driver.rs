@@ -14,7 +14,7 @@
 //!   grows ×1.5 back towards the nominal one. At the smallest size the path control may go on
 //!   another way (the snap-back bridge of displacement control) or the analysis stops.
 //! * **Path integrity:** a converged increment on which the structure unloads elastically (the
-//!   load factor falls and it dissipates nothing, [`Compliance::unloads_elastically`]) is not
+//!   load factor falls and it dissipates nothing, [`Energy::unloads_elastically`]) is not
 //!   the response to the loading: it is reverted, never stored, and the path control either goes
 //!   on another way (the dissipation control switches to its dissipation constraint) or ends the
 //!   stage with that reason ([`PathControl::refused`]).
@@ -24,7 +24,7 @@
 //!   the converged steps are kept in every case, and `Results::ended` says why.
 
 use super::assembly::Structure;
-use super::control::{At, Compliance, Ended, First, PathControl};
+use super::control::{At, Compliance, Ended, Energy, First, PathControl};
 use super::newton::{NewtonSettings, Start, StepReport, Workspace};
 use super::uzawa;
 use crate::error::SolveError;
@@ -370,8 +370,12 @@ impl Run {
         (self.lambda, self.previous) = (0.0, Vec::new());
         let mut cut = Cutter::new(stage.max_cuts);
         let mut peak = 0.0_f64;
-        // the elastic compliances that measure the dissipation (none for the constant loads, or
-        // when the tangent of the start is singular: then no step is judged by its dissipation)
+        // the energy stored at the start of the next increment, from which the energy it
+        // dissipates is measured (the committed state: after a commit or a revert the trial state
+        // is the committed one)
+        let mut energy = Energy::at(st, &self.u);
+        // the elastic compliances with which the dissipation control parametrises the path (none
+        // for the constant loads, or when the tangent of the start is singular)
         let compliance = match stage.kind {
             StageKind::Loading => {
                 Compliance::of_stage(st, &self.u, &stage.load, &self.held, results.steps.len() + 1).ok()
@@ -406,20 +410,31 @@ impl Run {
             let attempt = self.increment(stage, st, &u0, lambda0, cut.size, step, compliance);
             match attempt {
                 Ok(mut report) => {
-                    let (refuse, dg) = compliance.map_or((false, 0.0), |c| {
-                        c.unloads_elastically(&stage.load, &self.held, &u0, &self.u, lambda0, self.lambda)
+                    let stored = st.stored_energy(&self.u, None);
+                    // the constant loads are not a loading path: none of their steps is judged
+                    let (refuse, dissipated) = match stage.kind {
+                        StageKind::Loading => energy.unloads_elastically(
+                            &stage.load,
+                            &self.held,
+                            &u0,
+                            &self.u,
+                            lambda0,
+                            self.lambda,
+                            stored,
+                        ),
+                        StageKind::ConstantLoads => (false, 0.0),
+                    };
+                    // the increment in the measure of the dissipation control
+                    let dg = compliance.map_or(0.0, |c| {
+                        c.dissipated(&stage.load, &self.held, &u0, &self.u, lambda0, self.lambda)
                     });
-                    // a connector that breaks further dissipates: with broken connectors the
-                    // structure unloads more softly than K_e and the estimate ΔG falls below zero
-                    // on the drop of the next one ([`super::control::dissipation`])
-                    let refuse = refuse && !st.connectors_break();
                     if refuse {
                         // an elastic unloading is not the response: revert, never store
                         st.revert();
                         self.u = u0;
                         self.lambda = lambda0;
                         let at = self.at(&self.u, self.lambda, results.steps.len());
-                        match stage.control.refused(&at, step, dg, &mut results.notes) {
+                        match stage.control.refused(&at, step, dissipated, &mut results.notes) {
                             Ok(()) => {
                                 cut.restart();
                                 continue;
@@ -428,6 +443,7 @@ impl Run {
                         }
                     }
                     st.commit();
+                    energy = Energy { stored };
                     increments += 1;
                     match stage.kind {
                         StageKind::Loading => {

@@ -2,7 +2,7 @@
 //! in increments of `target / steps`; λ follows. At a snap-back (every cut of an increment
 //! failed) it bridges the point under indirect control of the softening hinge, or of the slip of
 //! the connector nearest to breaking where no material softens ([`super::snap_back`]), when `snap_back = "bridge"`. When an increment (of either) converges
-//! to an elastic unloading, which the driver refuses ([`super::Compliance::unloads_elastically`]),
+//! to an elastic unloading, which the driver refuses ([`super::Energy::unloads_elastically`]),
 //! the step is retried under the dissipation constraint ΔG = Δτ ([`super::dissipation`]; Δτ the
 //! energy the last accepted increment dissipated) until the DOF has passed the point where it
 //! stuck; then displacement control resumes. The steps of both bridges are marked

@@ -26,20 +26,39 @@
 //! What it assumes: materials that unload with the initial stiffness of the stage's start
 //! (steel, concrete in compression, connectors, contact). Concrete cracked in tension unloads
 //! along a secant, and a fractured connector along (1 − ω) k, both softer than K_e: there G
-//! overestimates the dissipation, and an increment in which such a zone unloads shows ΔG < 0
-//! although it dissipates nothing (so a genuine snap-back with such zones unloading can show
-//! ΔG ≤ 0 and be refused). Co-rotational kinematics: the work is
+//! overestimates the dissipation, and a genuine snap-back in which such a zone unloads can show
+//! ΔG < 0 (which is why the refusal rule below uses the exact measure). Co-rotational kinematics: the work is
 //! exact (the loads keep their direction), the recoverable energy ½ Fᵀ K_e⁻¹ F is the
 //! geometrically linear one; the error is of the order of the rotations squared (of the
-//! geometric stiffness relative to K_e), small for beams under transverse loads, and it only
-//! changes how the path is parametrised, never the equilibrium that is solved.
+//! geometric stiffness relative to K_e), small for beams under transverse loads. Either way it
+//! only changes how the path is parametrised, never the equilibrium that is solved: this
+//! estimate is smooth in (u, λ) (linear), which keeps Newton under the constraint quadratic.
 //!
-//! **The refusal rule** ([`Compliance::unloads_elastically`]): an increment on which the load
-//! factor falls in magnitude and ΔG ≤ 10⁻⁴ × the energy exchanged in it (the work
-//! |(F_fixed + λ̄ F_ref)·Δu| plus the change of elastic energy |Δλ (a + λ̄ c)|; the margin covers
-//! the Newton tolerance) is an elastic unloading: the structure gives back energy and nothing
-//! softens further, so it is not the response to a monotonic loading (by the second law a
-//! softening zone that grows dissipates, ΔG > 0). Such a step is never stored.
+//! **The energy dissipated, exactly** ([`Energy`]): the work of the loads minus the energy the
+//! structure would give back if every material point unloaded along its own unloading path,
+//!
+//!   D = ∫ F·du − Ψ(u),   ΔD = (F_fixed + λ̄ F_ref)·Δu − (Ψ(u) − Ψ₀),
+//!
+//! Ψ [N·mm] from every fibre, section and connector at the state
+//! ([`crate::solver::assembly::Structure::stored_energy`], each law's
+//! [`crate::material::UniaxialLaw::stored_energy`]: σ²/(2E) for steel, σ²/(2E₀) for concrete in
+//! compression, ½σ(ε − ε_pl) along the secant of a crack, (1 − ω) times the unbroken energy of a
+//! breaking connector); the energy balance of May, Vignollet & de Borst 2016 (Eng. Comput.
+//! 33(1):100–115). Each point's ∫σ dε − ψ never decreases (tested for every law), so ΔD ≥ 0 on
+//! any increment in which some zone softens further, whatever the cracked or broken zones do
+//! while they unload. It leaves out the work of the contact forces at the small penetrations
+//! the augmented Lagrangian leaves (counted as dissipated). It judges the increments (the rule
+//! below); it does not parametrise the path: its gradient ∇Ψ has the kinks of the laws, and
+//! with it in the constraint Newton 2-cycles where a crushing zone unloads (tried and measured:
+//! PI4 with 128 elements, the retry of step 82 at 391 kN; docs/theory.md, path integrity).
+//!
+//! **The refusal rule** ([`Energy::unloads_elastically`]): an increment on which the load
+//! factor falls in magnitude and ΔD ≤ 10⁻⁴ × the energy exchanged in it (the work
+//! |(F_fixed + λ̄ F_ref)·Δu| plus the change of stored energy |Ψ(u) − Ψ₀|; the margin covers
+//! the Newton tolerance and the trapezoidal work) is an elastic unloading: the structure gives
+//! back energy and nothing softens further, so it is not the response to a monotonic loading
+//! (by the second law a softening zone that grows dissipates, ΔD > 0). Such a step is never
+//! stored.
 //!
 //! **The control** ([`DissipationControl`]): before anything dissipates ΔG ≡ 0 and cannot control
 //! the path, so the stage starts in displacement control of one DOF (increments target/steps)
@@ -83,7 +102,7 @@ impl Compliance {
 
     /// ΔG [N·mm] of the increment from (`u0`, `lambda0`) to (`u`, `lambda`).
     pub fn dissipated(&self, f: &[f64], held: &[f64], u0: &[f64], u: &[f64], lambda0: f64, lambda: f64) -> f64 {
-        self.work(f, held, u0, u, lambda0, lambda) - self.elastic(lambda0, lambda)
+        work(f, held, u0, u, lambda0, lambda) - self.elastic(lambda0, lambda)
     }
 
     /// The change of the recoverable energy ½ FᵀK_e⁻¹F over the increment, Δλ (a + λ̄ c).
@@ -91,17 +110,10 @@ impl Compliance {
         (lambda - lambda0) * (self.held + 0.5 * (lambda0 + lambda) * self.reference)
     }
 
-    /// The work of the loads over the increment by the trapezoidal rule, (F_fixed + λ̄ F_ref)·Δu.
-    fn work(&self, f: &[f64], held: &[f64], u0: &[f64], u: &[f64], lambda0: f64, lambda: f64) -> f64 {
-        (0..u.len())
-            .map(|d| self.d_u(f, held, lambda0, lambda, d) * (u[d] - u0[d]))
-            .sum()
-    }
-
     /// ∂ΔG/∂u_d = F_fixed,d + λ̄ F_ref,d.
     #[inline]
     pub fn d_u(&self, f: &[f64], held: &[f64], lambda0: f64, lambda: f64, d: usize) -> f64 {
-        held[d] + 0.5 * (lambda0 + lambda) * f[d]
+        load(f, held, lambda0, lambda, d)
     }
 
     /// ∂ΔG/∂λ = ½ F_ref·Δu − a − c λ.
@@ -109,10 +121,44 @@ impl Compliance {
         let fdu: f64 = f.iter().zip(u.iter().zip(u0)).map(|(f, (a, b))| f * (a - b)).sum();
         0.5 * fdu - self.held - self.reference * lambda
     }
+}
 
-    /// Whether the increment is an elastic unloading (the refusal rule of the module
-    /// documentation): |λ| falls and ΔG ≤ [`REFUSAL_MARGIN`] × the energy exchanged. Returns
-    /// ΔG with the verdict.
+/// F_fixed,d + λ̄ F_ref,d: the mean load of the increment on DOF `d`.
+#[inline]
+fn load(f: &[f64], held: &[f64], lambda0: f64, lambda: f64, d: usize) -> f64 {
+    held[d] + 0.5 * (lambda0 + lambda) * f[d]
+}
+
+/// The work of the loads over the increment by the trapezoidal rule, (F_fixed + λ̄ F_ref)·Δu
+/// [N·mm].
+fn work(f: &[f64], held: &[f64], u0: &[f64], u: &[f64], lambda0: f64, lambda: f64) -> f64 {
+    (0..u.len())
+        .map(|d| load(f, held, lambda0, lambda, d) * (u[d] - u0[d]))
+        .sum()
+}
+
+/// The energy stored in the structure at the start of an increment, Ψ₀ [N·mm], from which the
+/// energy the increment dissipates, ΔD, is measured (module documentation).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Energy {
+    /// Ψ₀ [N·mm].
+    pub stored: f64,
+}
+
+impl Energy {
+    /// Ψ₀ of the structure's trial state at `u` (its committed state at the start of an
+    /// increment).
+    pub fn at(st: &Structure, u: &[f64]) -> Self {
+        Self {
+            stored: st.stored_energy(u, None),
+        }
+    }
+
+    /// Whether the increment from (`u0`, `lambda0`) to (`u`, `lambda`), where the structure
+    /// stores `stored` = Ψ(u), is an elastic unloading (the refusal rule of the module
+    /// documentation): |λ| falls and ΔD ≤ [`REFUSAL_MARGIN`] × the energy exchanged. Returns ΔD
+    /// with the verdict.
+    #[allow(clippy::too_many_arguments)]
     pub fn unloads_elastically(
         &self,
         f: &[f64],
@@ -121,12 +167,13 @@ impl Compliance {
         u: &[f64],
         lambda0: f64,
         lambda: f64,
+        stored: f64,
     ) -> (bool, f64) {
-        let work = self.work(f, held, u0, u, lambda0, lambda);
-        let elastic = self.elastic(lambda0, lambda);
-        let dg = work - elastic;
+        let work = work(f, held, u0, u, lambda0, lambda);
+        let change = stored - self.stored;
+        let dd = work - change;
         let falls = lambda.abs() < lambda0.abs();
-        (falls && dg <= REFUSAL_MARGIN * (work.abs() + elastic.abs()), dg)
+        (falls && dd <= REFUSAL_MARGIN * (work.abs() + change.abs()), dd)
     }
 }
 
@@ -383,26 +430,32 @@ mod tests {
         }
     }
 
-    /// One load P on one DOF δ, elastic compliance c: ΔG = P̄ (Δδ − ΔP c).
+    /// One load P on one DOF δ of a structure that stores Ψ: ΔD = P̄ Δδ − ΔΨ.
     #[test]
     fn the_rule_refuses_elastic_unloading_only() {
-        let c = Compliance {
-            held: 0.0,
-            reference: 0.01,
-        };
         let f = [1.0];
         let none = [0.0];
-        let at = |d0: f64, d: f64, p0: f64, p: f64| c.unloads_elastically(&f, &none, &[d0], &[d], p0, p);
-        // unloading along the elastic line: ΔG = 0, refused
-        let (refused, dg) = at(5.0, 5.0 - 0.01 * 100.0, 400.0, 300.0);
-        assert!(refused && dg.abs() < 1e-9, "{dg}");
-        // unloading more softly than the elastic line (open cracks): ΔG < 0, refused
-        assert!(at(5.0, 5.0 - 0.02 * 100.0, 400.0, 300.0).0);
-        // a snap-back that opens a softening zone: back less than the elastic line, ΔG > 0
-        let (refused, dg) = at(5.0, 5.0 - 0.005 * 100.0, 400.0, 300.0);
-        assert!(!refused && (dg - 350.0 * 0.5).abs() < 1e-9, "{dg}");
+        // from P = 400 N, δ = 5 mm, with Ψ₀ = 400²/(2·100) = 800 N·mm stored (a spring of
+        // k = 100 N/mm, elastic so far)
+        let e = Energy { stored: 800.0 };
+        let at = |d: f64, p: f64, stored: f64| e.unloads_elastically(&f, &none, &[5.0], &[d], 400.0, p, stored);
+        // unloading along the elastic line to 300 N: ΔD = 350·(−1) − (450 − 800) = 0, refused
+        let (refused, dd) = at(4.0, 300.0, 300.0 * 300.0 / 200.0);
+        assert!(refused && dd.abs() < 1e-9, "{dd}");
+        // a snap-back that opens a softening zone: back only 0.5 mm while the spring unloads to
+        // 450 N·mm: ΔD = −175 + 350 = 175 N·mm dissipated, not refused
+        let (refused, dd) = at(4.5, 300.0, 450.0);
+        assert!(!refused && (dd - 175.0).abs() < 1e-9, "{dd}");
+        // an open crack unloading along its secant gives back more than the elastic line: back
+        // 1.5 mm, stored energy down to 200 N·mm, ΔD = −525 + 600 = 75 N·mm > 0 (a softening
+        // zone grew elsewhere): not refused (the estimate with K_e, ΔG = P̄ (Δδ − ΔP/k) =
+        // −175 N·mm, would refuse it)
+        let (refused, dd) = at(3.5, 300.0, 200.0);
+        assert!(!refused && (dd - 75.0).abs() < 1e-9, "{dd}");
+        // giving back more than was stored is refused: ΔD = −525 + 350 < 0
+        assert!(at(3.5, 300.0, 450.0).0);
         // a descending branch (δ grows) and a rising load are never refused
-        assert!(!at(5.0, 5.5, 400.0, 300.0).0);
-        assert!(!at(5.0, 5.0, 300.0, 400.0).0);
+        assert!(!at(5.5, 300.0, 450.0).0);
+        assert!(!at(5.0, 500.0, 1250.0).0);
     }
 }

@@ -10,7 +10,7 @@
 //! | [`DissipationControl`] | u_c = u_c,0 + Δu_c until dissipation starts, then ΔG = Δτ ([`dissipation`]) | the mode, Δτ | u_c reaches its target, or `max_steps` |
 //!
 //! Whatever the control, an increment that unloads elastically (the load factor falls and
-//! nothing dissipates: [`Compliance::unloads_elastically`]) is not stored: the driver reverts it
+//! nothing dissipates: [`Energy::unloads_elastically`]) is not stored: the driver reverts it
 //! and asks the control ([`PathControl::refused`]) to go on another way or to end the stage.
 //!
 //! Adding a control: a module with its state and the five methods below, one variant here, its
@@ -25,7 +25,7 @@ pub mod snap_back;
 
 pub use arc_length::ArcLength;
 pub use displacement::DisplacementControl;
-pub use dissipation::{Compliance, DissipationControl};
+pub use dissipation::{Compliance, DissipationControl, Energy};
 pub use load::LoadControl;
 pub use snap_back::{Bridge, BRIDGE_MAX_INCREMENTS};
 
@@ -199,7 +199,7 @@ impl PathControl {
     }
 
     /// A converged increment from `at` (step `step`) unloaded elastically, dissipating `dg`
-    /// [N·mm] ([`Compliance::unloads_elastically`]); it was reverted and is not stored. Ok
+    /// [N·mm] ([`Energy::unloads_elastically`]); it was reverted and is not stored. Ok
     /// when the control goes on another way (the dissipation control, in its start, switches
     /// to the dissipation constraint; displacement control and its snap-back bridge retry the
     /// step under the dissipation constraint), else why the stage ends here (with a note).
