@@ -5,11 +5,11 @@
 //! Contact: the gap on the steel section normal (theory.md §2.6) vanishes when the slab node
 //! sits on that normal at any rotation, and the contact terms pass the finite-difference check.
 //! References: rigid-body invariance and objectivity (exact properties of the formulation);
-//! central finite differences of the internal force and of the stored energy (its gradient).
+//! central finite differences of the internal force.
 //! Tolerances: 1e-10 relative (invariance, objectivity), 1e-6 relative (tangent).
 
 mod common;
-use common::nonlinear::{assert_energy_gradient, assert_really_nonlinear, fibre_sections};
+use common::nonlinear::{assert_really_nonlinear, fibre_sections};
 use slipbeam_core::connector::Connector;
 use slipbeam_core::constraint::{ContactPoint, ElementContact};
 use slipbeam_core::element::quadrature::Quadrature;
@@ -243,7 +243,6 @@ fn tangent_matches_finite_differences_at_large_rotation() {
         }
         let p = rigid(1.1, (10.0, 20.0), &def);
         assert_tangent(&mut el, &p, (1e-6, 1e-8), L0, &format!("nonlinear {nonlinear}"));
-        assert_energy_gradient(&mut el, &p, (1e-6, 1e-8), L0);
         if nonlinear {
             assert_really_nonlinear(&el);
         }

@@ -4,13 +4,12 @@
 //! Legendre and Lobatto rules. Then fibre sections (IPE400 bilinear steel, EC2 slab with bars)
 //! and nonlinear connectors (Ollgaard shear, tension-plastic uplift), smeared and discrete, at
 //! states beyond yield reached along a committed path.
-//! Reference: central finite differences of the internal force, h = 1e-6 × the DOF scale; the
-//! same for the gradient of the stored energy (the element's Ψ, which the dissipation control
-//! differentiates).
+//! Reference: central finite differences of the internal force, h = 1e-6 × the DOF scale. The
+//! stored energy of an elastic element is the work of its forces, Ψ = ½ f·p (Clapeyron).
 //! Tolerance: 1e-6 relative to the largest entry; symmetry to 1e-12.
 
 mod common;
-use common::nonlinear::{assert_energy_gradient, assert_really_nonlinear, fibre_sections};
+use common::nonlinear::{assert_really_nonlinear, fibre_sections};
 use slipbeam_core::connector::Connector;
 use slipbeam_core::element::quadrature::Quadrature;
 use slipbeam_core::element::{ConnectorPoint, ElementGeometry, Mat12, Transform, TwoLayerElement, Vec12};
@@ -141,8 +140,6 @@ fn check_element(mut el: TwoLayerElement, scale: f64, rot: f64, commits: usize) 
                 assert!((k[r][c] - k[c][r]).abs() <= 1e-12 * kmax * 1e6, "asymmetric at {r},{c}");
             }
         }
-        // the gradient of the stored energy, which the dissipation control differentiates
-        assert_energy_gradient(&mut el, &p, (1e-6 * scale, 1e-9 * scale), 625.0);
     }
     el
 }
@@ -157,6 +154,31 @@ fn linear_axial_tangent_matches_finite_differences() {
 fn condensed_quadratic_axial_tangent_matches_finite_differences() {
     check(AxialInterpolation::Quadratic, QuadratureRule::GaussLegendre, 4);
     check(AxialInterpolation::Quadratic, QuadratureRule::GaussLobatto, 5);
+}
+
+/// The energy an elastic element stores ([`TwoLayerElement::stored_energy`], the sum over its
+/// sections and connectors, which the path controls use to measure the energy dissipated) is
+/// ½ f·p (Clapeyron: the element is linear in p, its bubbles at their internal equilibrium), at
+/// random states, both axial variants and both rules, to 1e-10.
+#[test]
+fn elastic_stored_energy_is_half_the_work_of_the_forces() {
+    for axial in [AxialInterpolation::Linear, AxialInterpolation::Quadratic] {
+        for (rule, n) in [(QuadratureRule::GaussLegendre, 4), (QuadratureRule::GaussLobatto, 5)] {
+            let mut el = element(axial, rule, n);
+            let mut seed = 0x2545_F491_4F6C_DD1D;
+            for _ in 0..3 {
+                let p: Vec12 = std::array::from_fn(|k| pseudo_random(&mut seed) * if k % 3 == 2 { 1e-3 } else { 1.0 });
+                let (mut f, mut k): (Vec12, Mat12) = ([0.0; 12], [[0.0; 12]; 12]);
+                el.evaluate(&p, &mut f, &mut k).expect("evaluates");
+                let work = 0.5 * f.iter().zip(&p).map(|(f, p)| f * p).sum::<f64>();
+                let psi = el.stored_energy();
+                assert!(
+                    work > 0.0 && (psi - work).abs() <= 1e-10 * work,
+                    "{axial:?} {rule:?}: Ψ = {psi}, ½ f·p = {work}"
+                );
+            }
+        }
+    }
 }
 
 /// Rigid-body motions (translations and a rotation about an interface point) produce no force.

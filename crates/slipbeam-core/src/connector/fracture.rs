@@ -67,10 +67,6 @@ pub struct DamageState {
     pub sig: [f64; 2],
     /// Their consistent tangent.
     pub tan: super::Mat2,
-    /// Damage ω(κ).
-    pub omega: f64,
-    /// ∂ω/∂[s, g] along the trial: ω' ∂ρ/∂[s, g] while κ grows, else 0.
-    pub d_omega: [f64; 2],
 }
 
 /// Committed and trial damage of one connector.
@@ -87,13 +83,7 @@ pub struct FractureState {
 impl FractureState {
     /// The virgin state of a connector whose unbroken response is (`sig`, `tan`).
     pub fn new(law: Fracture, sig: [f64; 2], tan: super::Mat2) -> Self {
-        let s = DamageState {
-            kappa: 0.0,
-            sig,
-            tan,
-            omega: 0.0,
-            d_omega: [0.0; 2],
-        };
+        let s = DamageState { kappa: 0.0, sig, tan };
         Self {
             law,
             committed: s,
@@ -109,7 +99,6 @@ impl FractureState {
         t.kappa = if growing { rho } else { self.committed.kappa };
         let (omega, slope) = self.law.damage(t.kappa);
         let slope = if growing { slope } else { 0.0 };
-        (t.omega, t.d_omega) = (omega, [slope * drho[0], slope * drho[1]]);
         for i in 0..2 {
             // the tension of the uplift force only; shear in both directions
             if Self::damages(i, sig0) {

@@ -179,22 +179,17 @@ impl Connector {
     }
 
     /// The energy the connector gives back when it unloads from the trial state to zero force,
-    /// ψ [N·mm/mm smeared, N·mm per stud], and ∂ψ/∂[s, g] along the trial.
+    /// ψ [N·mm/mm smeared, N·mm per stud].
     ///
     /// Unbroken: the sum over the two directions of what each gives back, ψ⁰ᵢ: by its uniaxial
     /// law ([`UniaxialLaw::stored_energy`]) for the uncoupled model; σᵢ²/(2kᵢ) with the elastic
     /// stiffness of the circular interaction (k_s; k_v in tension, the compression stiffness in
-    /// compression, none when it is 0), ∂ψ⁰ᵢ/∂εⱼ = σᵢ/kᵢ C_alg,ij, for the coupled one.
-    /// Breaking ([`fracture`]): a damaged component unloads along (1 − ω) times its unbroken
-    /// law, so ψ = Σᵢ mᵢ ψ⁰ᵢ with mᵢ = 1 − ω where the damage acts (shear, tension) and 1 where
-    /// it does not, and ∂ψ/∂εⱼ = Σᵢ mᵢ ∂ψ⁰ᵢ/∂εⱼ − ∂ω/∂εⱼ Σ_damaged ψ⁰ᵢ.
-    pub fn stored_energy(&self) -> (f64, [f64; 2]) {
-        let (psi0, dpsi0) = match self {
-            Self::Uncoupled(u) => {
-                let (s, ds) = u.shear.stored_energy(&u.trial[0]);
-                let (v, dv) = u.uplift.stored_energy(&u.trial[1]);
-                ([s, v], [[ds, 0.0], [0.0, dv]])
-            }
+    /// compression, none when it is 0) for the coupled one. Breaking ([`fracture`]): a damaged
+    /// component unloads along (1 − ω) times its unbroken law, so ψ = Σᵢ mᵢ ψ⁰ᵢ with
+    /// mᵢ = 1 − ω where the damage acts (shear, tension) and 1 where it does not.
+    pub fn stored_energy(&self) -> f64 {
+        let psi0 = match self {
+            Self::Uncoupled(u) => [u.shear.stored_energy(&u.trial[0]), u.uplift.stored_energy(&u.trial[1])],
             Self::Coupled { law, trial, .. } => {
                 let k = [
                     law.ks,
@@ -204,37 +199,28 @@ impl Connector {
                         law.compression_stiffness
                     },
                 ];
-                let mut psi = [0.0; 2];
-                let mut dpsi = [[0.0; 2]; 2];
-                for i in 0..2 {
+                std::array::from_fn(|i| {
                     if k[i] > 0.0 {
-                        psi[i] = 0.5 * trial.sig[i] * trial.sig[i] / k[i];
-                        dpsi[i] = [
-                            trial.sig[i] / k[i] * trial.tan[i][0],
-                            trial.sig[i] / k[i] * trial.tan[i][1],
-                        ];
+                        0.5 * trial.sig[i] * trial.sig[i] / k[i]
+                    } else {
+                        0.0
                     }
-                }
-                (psi, dpsi)
+                })
             }
         };
         let Some(f) = self.fracture_state() else {
-            return (
-                psi0[0] + psi0[1],
-                [dpsi0[0][0] + dpsi0[1][0], dpsi0[0][1] + dpsi0[1][1]],
-            );
+            return psi0[0] + psi0[1];
         };
-        let sig0 = self.unbroken_force();
-        let (mut psi, mut grad) = (0.0, [0.0; 2]);
-        for i in 0..2 {
-            let damaged = FractureState::damages(i, sig0);
-            let m = if damaged { 1.0 - f.trial.omega } else { 1.0 };
-            psi += m * psi0[i];
-            for j in 0..2 {
-                grad[j] += m * dpsi0[i][j] - if damaged { f.trial.d_omega[j] * psi0[i] } else { 0.0 };
-            }
-        }
-        (psi, grad)
+        let (omega, sig0) = (f.law.damage(f.trial.kappa).0, self.unbroken_force());
+        (0..2)
+            .map(|i| {
+                if FractureState::damages(i, sig0) {
+                    (1.0 - omega) * psi0[i]
+                } else {
+                    psi0[i]
+                }
+            })
+            .sum()
     }
 
     /// Largest slip measure reached κ [mm] at the trial state (|s| uncoupled, √(s² + ⟨g⟩²)
@@ -419,11 +405,9 @@ mod tests {
     }
 
     /// Follows `path` of (s, g) in `n` straight substeps per segment, committing at every
-    /// substep: ∂ψ/∂[s, g] matches central differences of ψ of the trial from the same committed
-    /// state (away from kinks), and D = ∫[D, V]·d[s, g] − ψ never decreases by more than the
-    /// error of the trapezoidal work across a kink (stiffnesses ≤ `scale`). Returns D at the end.
+    /// substep: ψ ≥ 0 and D = ∫[D, V]·d[s, g] − ψ never decreases by more than the error of the
+    /// trapezoidal work across a kink (stiffnesses ≤ `scale`). Returns D at the end.
     fn check_energy_path(mut c: Connector, path: &[(f64, f64)], n: usize, scale: f64) -> f64 {
-        let (h, inc) = (1e-7, &Increment::STATIC);
         let (mut at, mut w, mut d_prev) = ((0.0, 0.0), 0.0, 0.0);
         let mut force = c.force();
         for &(s1, g1) in path {
@@ -431,26 +415,9 @@ mod tests {
             for k in 1..=n {
                 let t = k as f64 / n as f64;
                 let (s, g) = (from.0 + (s1 - from.0) * t, from.1 + (g1 - from.1) * t);
-                c.set_trial(s, g, inc);
-                let (psi, grad) = c.stored_energy();
-                let (f, tan) = (c.force(), c.tangent());
-                for j in 0..2 {
-                    let d = |x: f64| if j == 0 { (s + x, g) } else { (s, g + x) };
-                    let ((sp, gp), (sm, gm)) = (d(h), d(-h));
-                    c.set_trial(sp, gp, inc);
-                    let (psi_p, tan_p) = (c.stored_energy().0, c.tangent());
-                    c.set_trial(sm, gm, inc);
-                    let (psi_m, tan_m) = (c.stored_energy().0, c.tangent());
-                    let kink = (0..2).any(|i| (tan_p[i][j] - tan_m[i][j]).abs() > 1e-6 * scale);
-                    let fd = (psi_p - psi_m) / (2.0 * h);
-                    assert!(
-                        kink || (fd - grad[j]).abs() <= 1e-6 * scale,
-                        "({s}, {g}): ∂ψ/∂ε[{j}] = {} vs FD {fd}",
-                        grad[j]
-                    );
-                }
-                c.set_trial(s, g, inc);
-                assert_eq!((c.force(), c.tangent()), (f, tan));
+                c.set_trial(s, g, &Increment::STATIC);
+                let (psi, f) = (c.stored_energy(), c.force());
+                assert!(psi >= 0.0, "({s}, {g}): stored energy {psi} < 0");
                 let (ds, dg) = (s - at.0, g - at.1);
                 w += 0.5 * ((force[0] + f[0]) * ds + (force[1] + f[1]) * dg);
                 let d = w - psi;

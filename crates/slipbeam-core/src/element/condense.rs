@@ -47,43 +47,16 @@ pub(super) fn bubble_correction(f: &[f64; ALL], k: &[[f64; ALL]; ALL]) -> Option
     ])
 }
 
-/// The gradient with respect to the nodal DOFs of a function Ψ of the 14 DOFs whose bubbles
-/// follow the nodal ones (the internal residual r_i stays zero): with `g` = ∂Ψ/∂[q_e, q_i] and
-/// `rows` = the bubble rows [K_ie, K_ii] of the tangent, dq_i/dq_e = −K_ii⁻¹ K_ie and
-///
-/// dΨ/dq_e = g_e − K_ieᵀ K_ii⁻ᵀ g_i
-///
-/// (the transposed form: the tangent of a breaking connector is not symmetric). `None` when
-/// K_ii is not finite.
-pub fn condense_gradient(g: &[f64; ALL], rows: &[[f64; ALL]; 2], out: &mut Vec12) -> Option<()> {
-    let kmax = rows.iter().flatten().fold(0.0_f64, |m, v| m.max(v.abs()));
-    let inv = inverse_2x2([[rows[0][12], rows[0][13]], [rows[1][12], rows[1][13]]], kmax)?;
-    // z = K_ii⁻ᵀ g_i
-    let z = [
-        inv[0][0] * g[12] + inv[1][0] * g[13],
-        inv[0][1] * g[12] + inv[1][1] * g[13],
-    ];
-    for (c, o) in out.iter_mut().enumerate() {
-        *o = g[c] - rows[0][c] * z[0] - rows[1][c] * z[1];
-    }
-    Some(())
-}
-
 /// K_ii⁻¹, regularised when singular (see the module doc); `None` only for NaN.
 fn kii_inverse(k: &[[f64; ALL]; ALL]) -> Option<[[f64; 2]; 2]> {
-    let kmax = k.iter().flatten().fold(0.0_f64, |m, v| m.max(v.abs()));
-    inverse_2x2([[k[12][12], k[12][13]], [k[13][12], k[13][13]]], kmax)
-}
-
-/// The inverse of the 2×2 `kii`, with 1e-12 × `kmax` (the largest entry of the tangent) added
-/// to its diagonal when it is singular; `None` only for NaN.
-fn inverse_2x2(mut kii: [[f64; 2]; 2], kmax: f64) -> Option<[[f64; 2]; 2]> {
+    let mut kii = [[k[12][12], k[12][13]], [k[13][12], k[13][13]]];
     let det = kii[0][0] * kii[1][1] - kii[0][1] * kii[1][0];
     let scale = kii[0][0].abs().max(kii[1][1].abs());
     if det.is_nan() {
         return None;
     }
     if det.abs() <= 1e-14 * scale * scale {
+        let kmax = k.iter().flatten().fold(0.0_f64, |m, v| m.max(v.abs()));
         let reg = 1e-12 * kmax.max(f64::MIN_POSITIVE);
         kii[0][0] += reg;
         kii[1][1] += reg;

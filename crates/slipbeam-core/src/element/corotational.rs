@@ -115,9 +115,11 @@ pub fn b_matrix(f: &Frame) -> Mat12 {
     b
 }
 
-/// f_g = Bᵀ f_l of the local force `fl` with the B matrix `b` of the frame; the local force
-/// is left with the components of the vanishing local DOFs zeroed.
-fn global_force(b: &Mat12, fl: &mut Vec12) -> Vec12 {
+/// Maps the local force and tangent to global ones in place.
+pub fn to_global(f: &Frame, fl: &mut Vec12, kl: &mut Mat12) {
+    let b = b_matrix(f);
+    let (r, z, g1, g2) = vectors(f);
+    let l = f.l;
     // the forces of the vanishing local DOFs are local reactions: they do no work
     for m in [UA_I, VA_I, VA_J] {
         fl[m] = 0.0;
@@ -126,20 +128,6 @@ fn global_force(b: &Mat12, fl: &mut Vec12) -> Vec12 {
     for (c, fgc) in fg.iter_mut().enumerate() {
         *fgc = (0..12).map(|m| b[m][c] * fl[m]).sum();
     }
-    fg
-}
-
-/// Maps a local force to the global one in place (the force part of [`to_global`]).
-pub fn force_to_global(f: &Frame, fl: &mut Vec12) {
-    *fl = global_force(&b_matrix(f), fl);
-}
-
-/// Maps the local force and tangent to global ones in place.
-pub fn to_global(f: &Frame, fl: &mut Vec12, kl: &mut Mat12) {
-    let b = b_matrix(f);
-    let (r, z, g1, g2) = vectors(f);
-    let l = f.l;
-    let fg = global_force(&b, fl);
     // Bᵀ K B
     let mut kb = [[0.0; 12]; 12];
     for i in 0..12 {

@@ -122,11 +122,11 @@ impl Element {
         }
     }
 
-    /// The energy the element gives back unloading from its trial state [N·mm], with its gradient
-    /// with respect to `p` if asked ([`TwoLayerElement::stored_energy`]).
-    pub fn stored_energy(&self, p: &Vec12, grad: Option<&mut Vec12>) -> Option<f64> {
+    /// The energy the element gives back unloading from its trial state [N·mm]
+    /// ([`TwoLayerElement::stored_energy`]).
+    pub fn stored_energy(&self) -> f64 {
         match self {
-            Self::TwoLayer(e) => e.stored_energy(p, grad),
+            Self::TwoLayer(e) => e.stored_energy(),
         }
     }
 

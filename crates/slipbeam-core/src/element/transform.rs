@@ -41,15 +41,6 @@ impl Frame {
         }
     }
 
-    /// Maps a local force (or any gradient with respect to the local displacements) to the
-    /// global one, in place: f_g = Bᵀ f_l.
-    pub fn force_to_global(&self, f: &mut Vec12) {
-        match self {
-            Self::Linear(_) => {}
-            Self::Corotational(frame) => corotational::force_to_global(frame, f),
-        }
-    }
-
     /// Maps the local force and tangent to global ones, in place.
     pub fn to_global(&self, f: &mut Vec12, k: &mut Mat12) {
         match self {

@@ -9,7 +9,7 @@
 //! the element (inner Newton to ‖r_i‖ ≤ 1e-13·‖f‖) and condensed out, so the element always
 //! presents 12 nodal DOFs to the assembly.
 
-use super::condense::{bubble_correction, condense_bubbles, condense_gradient};
+use super::condense::{bubble_correction, condense_bubbles};
 use super::quadrature::Quadrature;
 use super::shape::{fill_b, BMatrix, ALL, NODAL, STRAINS};
 use super::AxialInterpolation;
@@ -88,10 +88,6 @@ pub struct TwoLayerElement {
     connectors: Vec<ConnectorPoint>,
     bubble: [f64; 2],
     bubble_committed: [f64; 2],
-    /// The bubble rows [K_ie, K_ii] of the tangent of the trial state (quadratic axial
-    /// interpolation), for [`Self::stored_energy`], and of the committed one.
-    bubble_rows: [[f64; ALL]; 2],
-    bubble_rows_committed: [[f64; ALL]; 2],
     b: BMatrix,
 }
 
@@ -120,8 +116,6 @@ impl TwoLayerElement {
             connectors,
             bubble: [0.0; 2],
             bubble_committed: [0.0; 2],
-            bubble_rows: [[0.0; ALL]; 2],
-            bubble_rows_committed: [[0.0; ALL]; 2],
             b: [[0.0; ALL]; STRAINS],
         }
     }
@@ -172,7 +166,6 @@ impl TwoLayerElement {
             }
             AxialInterpolation::Quadratic => {
                 self.solve_bubbles(terms, &mut q, &mut f14, &mut k14)?;
-                self.bubble_rows = [k14[12], k14[13]];
                 condense_bubbles(&f14, &k14, f, k).ok_or(ElementError::SingularBubble)?;
             }
         }
@@ -299,52 +292,20 @@ impl TwoLayerElement {
 
     /// The energy the element gives back when it unloads from its trial state to zero stress
     /// [N·mm]: Σ_points w L (ψ_a + ψ_b) of the sections plus Σ weight ψ of the connectors
-    /// ([`Section::stored_energy`], [`Connector::stored_energy`]); with `grad`, its gradient with
-    /// respect to the global element displacements `p` (those of the trial state, which it
-    /// reads): Σ w Bᵀ ∂ψ/∂e, the bubbles condensed as they follow the nodes
-    /// ([`super::condense::condense_gradient`], with the bubble rows of the trial state),
-    /// mapped by the transform. `None` when the bubble stiffness is not finite.
-    pub fn stored_energy(&self, p: &Vec12, grad: Option<&mut Vec12>) -> Option<f64> {
-        let g = self.geom;
-        let ncol = if self.axial == AxialInterpolation::Quadratic {
-            ALL
-        } else {
-            NODAL
-        };
-        let with_gradient = grad.is_some();
-        let (mut psi, mut g14, mut b) = (0.0, [0.0; ALL], [[0.0; ALL]; STRAINS]);
-        let mut add = |b: &BMatrix, row: usize, de: [f64; 2], w: f64| {
-            for (c, gc) in g14.iter_mut().enumerate().take(ncol) {
-                *gc += w * (b[row][c] * de[0] + b[row + 1][c] * de[1]);
-            }
-        };
-        for ip in 0..self.quad.len() {
-            let w = self.quad.weight[ip] * g.length;
-            let (pa, ga) = self.sections_a[ip].stored_energy();
-            let (pb, gb) = self.sections_b[ip].stored_energy();
-            psi += w * (pa + pb);
-            if with_gradient {
-                fill_b(&mut b, self.quad.xi[ip], g.length, g.h_a, g.h_b);
-                add(&b, 0, ga, w);
-                add(&b, 2, gb, w);
-            }
-        }
-        for cp in &self.connectors {
-            let (pc, gc) = cp.connector.stored_energy();
-            psi += cp.weight * pc;
-            if with_gradient {
-                fill_b(&mut b, cp.xi, g.length, g.h_a, g.h_b);
-                add(&b, 4, gc, cp.weight);
-            }
-        }
-        if let Some(out) = grad {
-            match self.axial {
-                AxialInterpolation::Linear => out.copy_from_slice(&g14[..NODAL]),
-                AxialInterpolation::Quadratic => condense_gradient(&g14, &self.bubble_rows, out)?,
-            }
-            self.transform.frame(g.length, p).force_to_global(out);
-        }
-        Some(psi)
+    /// ([`Section::stored_energy`], [`Connector::stored_energy`]).
+    pub fn stored_energy(&self) -> f64 {
+        let l = self.geom.length;
+        let sections: f64 = (0..self.quad.len())
+            .map(|ip| {
+                self.quad.weight[ip] * l * (self.sections_a[ip].stored_energy() + self.sections_b[ip].stored_energy())
+            })
+            .sum();
+        let connectors: f64 = self
+            .connectors
+            .iter()
+            .map(|cp| cp.weight * cp.connector.stored_energy())
+            .sum();
+        sections + connectors
     }
 
     /// Connector points (position, weight, state).
@@ -434,7 +395,6 @@ impl TwoLayerElement {
         self.sections_b.iter_mut().for_each(Section::commit);
         self.connectors.iter_mut().for_each(|c| c.connector.commit());
         self.bubble_committed = self.bubble;
-        self.bubble_rows_committed = self.bubble_rows;
     }
 
     /// Returns every point and the bubble DOFs to the last committed state.
@@ -443,7 +403,6 @@ impl TwoLayerElement {
         self.sections_b.iter_mut().for_each(Section::revert);
         self.connectors.iter_mut().for_each(|c| c.connector.revert());
         self.bubble = self.bubble_committed;
-        self.bubble_rows = self.bubble_rows_committed;
     }
 }
 

@@ -189,7 +189,7 @@ impl ConcreteEc2 {
         concrete_status(s, self.eps_cu1, self.tension_branch().cracking_strain())
     }
 
-    pub(super) fn stored_energy(&self, s: &UniState) -> (f64, f64) {
+    pub(super) fn stored_energy(&self, s: &UniState) -> f64 {
         stored_energy(s, |x| self.compression(x), self.e0())
     }
 }
@@ -302,14 +302,13 @@ fn plastic_strain(eps_min: f64, compression: impl Fn(f64) -> (f64, f64), e0: f64
 }
 
 /// The energy a concrete point gives back unloading from the trial state `s` to zero stress,
-/// ψ [MPa], and dψ/dε ([`super::UniaxialLaw::stored_energy`]): σ²/(2E₀) in compression,
-/// ½ σ (ε − ε_pl) along the secant in tension (`compression`, `e0` as in [`hysteresis`]).
-pub(super) fn stored_energy(s: &UniState, compression: impl Fn(f64) -> (f64, f64), e0: f64) -> (f64, f64) {
+/// ψ [MPa] ([`super::UniaxialLaw::stored_energy`]): σ²/(2E₀) in compression, ½ σ (ε − ε_pl)
+/// along the secant in tension (`compression`, `e0` as in [`hysteresis`]).
+pub(super) fn stored_energy(s: &UniState, compression: impl Fn(f64) -> (f64, f64), e0: f64) -> f64 {
     if s.sig <= 0.0 {
-        return (0.5 * s.sig * s.sig / e0, s.sig * s.tan / e0);
+        return 0.5 * s.sig * s.sig / e0;
     }
-    let e = s.eps - plastic_strain(s.v[0], compression, e0);
-    (0.5 * s.sig * e, 0.5 * (s.tan * e + s.sig))
+    0.5 * s.sig * (s.eps - plastic_strain(s.v[0], compression, e0))
 }
 
 /// Status of a concrete history: crushed once the most compressive strain passes `eps_cu`

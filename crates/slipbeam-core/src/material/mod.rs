@@ -148,27 +148,21 @@ impl UniaxialLaw {
 
     /// The energy the point gives back when it unloads from the trial state `s` to zero stress
     /// along the law's own unloading path, ψ [N·mm/mm³ = MPa for a fibre; N·mm/mm² for a smeared
-    /// connector, N·mm for a stud], and dψ/dε along the trial (from the same committed state).
+    /// connector, N·mm for a stud].
     ///
     /// * elastic, steel (bilinear, backbone), tension-plastic: unloading with the elastic modulus
     ///   k (k_c of the tension-plastic law in compression; none when it is 0),
-    ///   ψ = σ²/(2k), dψ/dε = σ E_t/k;
+    ///   ψ = σ²/(2k);
     /// * concrete (EC2, Popovics): in compression unloading with E₀, ψ = σ²/(2E₀); in tension
     ///   along the secant to ε_pl (cracked or not: uncracked it is the line of modulus E),
-    ///   ψ = ½ σ (ε − ε_pl), dψ/dε = ½ (E_t (ε − ε_pl) + σ).
+    ///   ψ = ½ σ (ε − ε_pl).
     ///
     /// What the point has dissipated since the virgin state is then ∫σ dε − ψ ≥ 0, growing only
     /// where the law yields, softens or crushes (tested for every law in `testing`). The
     /// dissipation control measures the energy dissipated by the structure with it
     /// ([`crate::solver::control::dissipation`]).
-    pub fn stored_energy(&self, s: &UniState) -> (f64, f64) {
-        let unloading = |k: f64| {
-            if k > 0.0 {
-                (0.5 * s.sig * s.sig / k, s.sig * s.tan / k)
-            } else {
-                (0.0, 0.0)
-            }
-        };
+    pub fn stored_energy(&self, s: &UniState) -> f64 {
+        let unloading = |k: f64| if k > 0.0 { 0.5 * s.sig * s.sig / k } else { 0.0 };
         match self {
             Self::Elastic { e } => unloading(*e),
             Self::Bilinear(l) => unloading(l.e),
@@ -279,29 +273,20 @@ pub(crate) mod testing {
         (w, s)
     }
 
-    /// Along `path` (committing at every point, in `n` trapezoids per segment): the stored
-    /// energy's derivative matches central differences of ψ of the trial from the same committed
-    /// state, and the energy dissipated, D = ∫σ dε − ψ, never decreases (the second law: ψ is
-    /// what the law gives back on unloading; step by step, within the error of the trapezoidal
-    /// work). Returns D at the end.
-    pub fn check_stored_energy(law: &UniaxialLaw, path: &[f64], h: f64, n: usize) -> f64 {
+    /// Along `path` (committing at every point, in `n` trapezoids per segment), the energy
+    /// dissipated, D = ∫σ dε − ψ, never decreases (the second law: ψ is what the law gives back
+    /// on unloading; step by step, within the error of the trapezoidal work). Returns D at the
+    /// end.
+    pub fn check_stored_energy(law: &UniaxialLaw, path: &[f64], n: usize) -> f64 {
         let (mut c, mut w, mut d_prev) = (law.initial_state(), 0.0, 0.0);
         let scale = law.initial_modulus().abs().max(1e-12);
         for &eps in path {
             let from = c.eps;
             for i in 1..=n {
                 let e = from + (eps - from) * i as f64 / n as f64;
-                let inc = &Increment::STATIC;
-                let t = law.trial(&c, e, inc);
-                let (psi, dpsi) = law.stored_energy(&t);
-                let (up, down) = (law.trial(&c, e + h, inc), law.trial(&c, e - h, inc));
-                let fd = (law.stored_energy(&up).0 - law.stored_energy(&down).0) / (2.0 * h);
-                // a point within h of a kink (yield, cracking, σ = 0) has no derivative to check
-                let kink = (up.tan - down.tan).abs() > 1e-6 * scale || up.sig * down.sig < 0.0;
-                assert!(
-                    kink || (fd - dpsi).abs() <= 1e-6 * scale * e.abs().max(1e-4),
-                    "{law:?} at eps = {e}: dψ/dε {dpsi} vs FD {fd}"
-                );
+                let t = law.trial(&c, e, &Increment::STATIC);
+                let psi = law.stored_energy(&t);
+                assert!(psi >= 0.0, "{law:?} at eps = {e}: stored energy {psi} < 0");
                 let step = t.eps - c.eps;
                 w += 0.5 * (c.sig + t.sig) * step;
                 let d = w - psi;
@@ -337,8 +322,9 @@ mod tests {
     use super::testing::check_stored_energy;
     use super::*;
 
-    /// Every law: dψ/dε against central differences and D = ∫σ dε − ψ never decreasing, along
-    /// cyclic paths through every branch; D at the end against hand calculations.
+    /// Every law: D = ∫σ dε − ψ never decreasing along cyclic paths through every branch (a
+    /// crack unloading along its secant, concrete unloading from crushing, steel reversing); D
+    /// at the end against hand calculations.
     #[test]
     fn stored_energy_of_every_law() {
         let steel = UniaxialLaw::Bilinear(Bilinear {
@@ -347,7 +333,7 @@ mod tests {
             eh: 0.0,
         });
         // hand: to ε = 0.004, W = ½·400·0.002 + 400·0.002 = 1.2, ψ = 400²/(2·200 000) = 0.4
-        let d = check_stored_energy(&steel, &[0.004], 1e-9, 20);
+        let d = check_stored_energy(&steel, &[0.004], 20);
         assert!((d - 0.8).abs() < 1e-9, "bilinear to 4 ‰: dissipated {d}, hand 0.8");
         let hardening = UniaxialLaw::Bilinear(Bilinear {
             e: 200_000.0,
@@ -357,11 +343,11 @@ mod tests {
         let trilinear = UniaxialLaw::Backbone(BackbonePlasticity::trilinear(200_000.0, 300.0, 0.01, 3000.0, 420.0));
         let cyclic = [0.001, 0.003, 0.001, -0.002, -0.004, 0.0, 0.012, 0.05, 0.02];
         for law in [UniaxialLaw::Elastic { e: 30_000.0 }, hardening, trilinear] {
-            check_stored_energy(&law, &cyclic, 1e-9, 20);
+            check_stored_energy(&law, &cyclic, 20);
         }
         for kc in [100.0, 0.0] {
             let uplift = UniaxialLaw::TensionPlastic(TensionPlastic { k: 100.0, vu: 30.0, kc });
-            let d = check_stored_energy(&uplift, &[0.1, 0.6, 0.5, 0.3, -0.1, 0.2], 1e-7, 20);
+            let d = check_stored_energy(&uplift, &[0.1, 0.6, 0.5, 0.3, -0.1, 0.2], 20);
             // hand: yield at g = 0.3, plastic gap 0.3 at 0.6: D = V_u·0.3 = 9
             assert!(
                 (d - 9.0).abs() < 1e-9,
@@ -387,7 +373,7 @@ mod tests {
             UniaxialLaw::Concrete(regularised),
             UniaxialLaw::Popovics(popovics),
         ] {
-            check_stored_energy(&law, &concrete, 1e-10, 40);
+            check_stored_energy(&law, &concrete, 40);
         }
         // hand: a crack opened through its whole softening branch has dissipated the area under
         // the tension curve, ½ f_ct ε_tu = G_F/L_p (the path stops at the kinks, where the
@@ -399,7 +385,6 @@ mod tests {
         let d = check_stored_energy(
             &UniaxialLaw::Concrete(regularised),
             &[ecr, factor * ecr, 1.5 * factor * ecr],
-            1e-10,
             40,
         );
         let gf = CrackBand::mc2010_gf(38.0) / 100.0;

@@ -143,7 +143,7 @@ impl Popovics {
         concrete_status(s, self.eps_cu, self.tension_branch().cracking_strain())
     }
 
-    pub(super) fn stored_energy(&self, s: &UniState) -> (f64, f64) {
+    pub(super) fn stored_energy(&self, s: &UniState) -> f64 {
         stored_energy(s, |x| self.compression(x), self.ec)
     }
 

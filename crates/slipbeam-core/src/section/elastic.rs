@@ -43,11 +43,10 @@ impl ElasticSection {
         [self.ea * self.trial[0], self.ei * self.trial[1]]
     }
 
-    /// ½ (EA ε² + EI κ²) of the mechanical strain at the trial state [N·mm/mm] and its gradient,
-    /// the stress resultants.
-    pub(super) fn stored_energy(&self) -> (f64, Vec2) {
+    /// ½ (EA ε² + EI κ²) of the mechanical strain at the trial state [N·mm/mm].
+    pub(super) fn stored_energy(&self) -> f64 {
         let f = self.force();
-        (0.5 * (f[0] * self.trial[0] + f[1] * self.trial[1]), f)
+        0.5 * (f[0] * self.trial[0] + f[1] * self.trial[1])
     }
 
     pub(super) fn tangent(&self) -> Mat2 {

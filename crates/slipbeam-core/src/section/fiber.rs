@@ -131,17 +131,13 @@ impl FiberSection {
         self.force
     }
 
-    /// Σ_f A_f ψ_f over the fibres at the trial state [N·mm/mm] and its gradient with respect to
-    /// [ε, κ], [Σ A_f ψ'_f, −Σ A_f ψ'_f y_f] ([`UniaxialLaw::stored_energy`]).
-    pub(super) fn stored_energy(&self) -> (f64, Vec2) {
-        let (mut psi, mut g) = (0.0, [0.0; 2]);
-        for (s, f) in self.trial.iter().zip(self.fibers.iter()) {
-            let (p, dp) = self.laws[f.law].stored_energy(s);
-            psi += f.area * p;
-            g[0] += f.area * dp;
-            g[1] -= f.area * dp * f.y;
-        }
-        (psi, g)
+    /// Σ_f A_f ψ_f over the fibres at the trial state [N·mm/mm] ([`UniaxialLaw::stored_energy`]).
+    pub(super) fn stored_energy(&self) -> f64 {
+        self.trial
+            .iter()
+            .zip(self.fibers.iter())
+            .map(|(s, f)| f.area * self.laws[f.law].stored_energy(s))
+            .sum()
     }
 
     pub(super) fn tangent(&self) -> Mat2 {

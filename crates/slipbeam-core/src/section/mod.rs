@@ -97,10 +97,9 @@ impl Section {
     }
 
     /// The energy per unit length the section gives back when it unloads from the trial state
-    /// to zero stress [N·mm/mm = N], and its gradient with respect to [ε, κ] [N, N·mm]: the sum
-    /// of its fibres' ([`crate::material::UniaxialLaw::stored_energy`]), ½ Σ·e for an elastic
-    /// section.
-    pub fn stored_energy(&self) -> (f64, Vec2) {
+    /// to zero stress [N·mm/mm = N]: the sum of its fibres'
+    /// ([`crate::material::UniaxialLaw::stored_energy`]), ½ Σ·e for an elastic section.
+    pub fn stored_energy(&self) -> f64 {
         match self {
             Self::Elastic(s) => s.stored_energy(),
             Self::Fiber(s) => s.stored_energy(),

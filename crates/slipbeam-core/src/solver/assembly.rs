@@ -198,31 +198,10 @@ impl Structure {
     }
 
     /// The energy the structure gives back when it unloads from its trial state to zero stress,
-    /// Ψ [N·mm] (every element's [`Element::stored_energy`]: fibres, sections, connectors; the
-    /// contact stores none), at the displacements `u` of the last assembly, whose trial state
-    /// it reads; with `grad`, ∇Ψ over all global DOFs. NaN when an element's bubble stiffness
-    /// is not finite.
-    pub fn stored_energy(&self, u: &[f64], mut grad: Option<&mut [f64]>) -> f64 {
-        if let Some(g) = grad.as_deref_mut() {
-            g.iter_mut().for_each(|v| *v = 0.0);
-        }
-        let (mut psi, mut p, mut ge) = (0.0, [0.0; 12], [0.0; 12]);
-        for (e, el) in self.elements.iter().enumerate() {
-            let dofs = element_dofs(self.connectivity[e]);
-            for (pk, &d) in p.iter_mut().zip(&dofs) {
-                *pk = u[d];
-            }
-            let Some(pe) = el.stored_energy(&p, grad.is_some().then_some(&mut ge)) else {
-                return f64::NAN;
-            };
-            psi += pe;
-            if let Some(g) = grad.as_deref_mut() {
-                for (r, &dr) in dofs.iter().enumerate() {
-                    g[dr] += ge[r];
-                }
-            }
-        }
-        psi
+    /// Ψ [N·mm]: every element's [`Element::stored_energy`] (fibres, sections, connectors; the
+    /// contact stores none).
+    pub fn stored_energy(&self) -> f64 {
+        self.elements.iter().map(Element::stored_energy).sum()
     }
 }
 

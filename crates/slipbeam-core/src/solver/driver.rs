@@ -373,7 +373,7 @@ impl Run {
         // the energy stored at the start of the next increment, from which the energy it
         // dissipates is measured (the committed state: after a commit or a revert the trial state
         // is the committed one)
-        let mut energy = Energy::at(st, &self.u);
+        let mut energy = Energy::at(st);
         // the elastic compliances with which the dissipation control parametrises the path (none
         // for the constant loads, or when the tangent of the start is singular)
         let compliance = match stage.kind {
@@ -410,7 +410,7 @@ impl Run {
             let attempt = self.increment(stage, st, &u0, lambda0, cut.size, step, compliance);
             match attempt {
                 Ok(mut report) => {
-                    let stored = st.stored_energy(&self.u, None);
+                    let stored = st.stored_energy();
                     // the constant loads are not a loading path: none of their steps is judged
                     let (refuse, dissipated) = match stage.kind {
                         StageKind::Loading => energy.unloads_elastically(

@@ -2,7 +2,7 @@
 //! load of 1 N (so the load factor is the load in N), and the fibre sections used by the element
 //! tests (IPE400 bilinear steel; 800 × 100 EC2 slab with one bar layer pair).
 
-use slipbeam_core::element::{Mat12, TwoLayerElement, Vec12};
+use slipbeam_core::element::TwoLayerElement;
 use slipbeam_core::material::{Bilinear, ConcreteEc2, Status, UniaxialLaw};
 use slipbeam_core::section::builders::{catalogue, i_section, rectangle};
 use slipbeam_core::section::{Fiber, FiberSection, Section};
@@ -129,43 +129,4 @@ pub fn assert_really_nonlinear(el: &TwoLayerElement) {
             .any(|c| c.connector.status().0 == Status::Yielded),
         "connectors elastic"
     );
-}
-
-/// Asserts that the gradient of the element's stored energy Ψ (what it gives back unloading
-/// from its trial state, [`TwoLayerElement::stored_energy`]) at the global displacements `p`
-/// matches central differences of Ψ of trials from the same committed state: steps `h` =
-/// (translations [mm], rotations [rad]), tolerance 1e-6 of the largest component times the
-/// DOF scale. And that Ψ ≥ 0. Leaves the element evaluated at `p`.
-pub fn assert_energy_gradient(el: &mut TwoLayerElement, p: &Vec12, h: (f64, f64), len: f64) {
-    let eval = |el: &mut TwoLayerElement, p: &Vec12| {
-        let (mut f, mut k): (Vec12, Mat12) = ([0.0; 12], [[0.0; 12]; 12]);
-        el.evaluate(p, &mut f, &mut k).expect("evaluates");
-    };
-    eval(el, p);
-    let mut grad = [0.0; 12];
-    let psi = el.stored_energy(p, Some(&mut grad)).expect("finite");
-    assert!(psi >= 0.0, "stored energy {psi} < 0");
-    let gmax = grad
-        .iter()
-        .enumerate()
-        .map(|(c, g)| (g * if c % 3 == 2 { 1.0 / len } else { 1.0 }).abs())
-        .fold(0.0_f64, f64::max);
-    for c in 0..12 {
-        let hc = if c % 3 == 2 { h.1 } else { h.0 };
-        let (mut pp, mut pm) = (*p, *p);
-        pp[c] += hc;
-        pm[c] -= hc;
-        eval(el, &pp);
-        let up = el.stored_energy(&pp, None).expect("finite");
-        eval(el, &pm);
-        let down = el.stored_energy(&pm, None).expect("finite");
-        let fd = (up - down) / (2.0 * hc);
-        let scale = if c % 3 == 2 { len } else { 1.0 };
-        assert!(
-            (fd - grad[c]).abs() <= 1e-6 * gmax * scale,
-            "∂Ψ/∂p[{c}] = {} vs FD {fd} (largest {gmax})",
-            grad[c]
-        );
-    }
-    eval(el, p);
 }

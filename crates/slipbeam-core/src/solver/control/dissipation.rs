@@ -146,11 +146,10 @@ pub struct Energy {
 }
 
 impl Energy {
-    /// Ψ₀ of the structure's trial state at `u` (its committed state at the start of an
-    /// increment).
-    pub fn at(st: &Structure, u: &[f64]) -> Self {
+    /// Ψ₀ of the structure's trial state (its committed state at the start of an increment).
+    pub fn at(st: &Structure) -> Self {
         Self {
-            stored: st.stored_energy(u, None),
+            stored: st.stored_energy(),
         }
     }
 
