@@ -158,9 +158,9 @@ impl UniaxialLaw {
     ///   ψ = ½ σ (ε − ε_pl).
     ///
     /// What the point has dissipated since the virgin state is then ∫σ dε − ψ ≥ 0, growing only
-    /// where the law yields, softens or crushes (tested for every law in `testing`). The
-    /// dissipation control measures the energy dissipated by the structure with it
-    /// ([`crate::solver::control::dissipation`]).
+    /// where the law yields, softens or crushes (tested for every law). With it the path
+    /// controls judge whether an increment dissipates (the refusal rule of
+    /// [`crate::solver::control::dissipation`]).
     pub fn stored_energy(&self, s: &UniState) -> f64 {
         let unloading = |k: f64| if k > 0.0 { 0.5 * s.sig * s.sig / k } else { 0.0 };
         match self {
