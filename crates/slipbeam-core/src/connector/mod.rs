@@ -404,6 +404,44 @@ mod tests {
         }
     }
 
+    /// (s, g) [mm] through every branch of the uncoupled breaking connector (k = 100, D_u = 50,
+    /// s_u = 2, Δs = 0.5): elastic, plastic, on the drop (with tension and with the gap
+    /// closed), unloading and reverse loading after partial damage, reloading below and past κ,
+    /// fully broken, the drop driven from the negative side.
+    const UNCOUPLED_PATH: [(f64, f64); 15] = [
+        (0.3, 0.05),
+        (1.0, 0.05),
+        (1.9, -0.01),
+        (2.1, 0.05),
+        (2.3, -0.02),
+        (1.8, 0.05),
+        (0.5, 0.05),
+        (-0.3, 0.04),
+        (1.0, 0.05),
+        (2.2, 0.05),
+        (2.4, 0.02),
+        (2.7, 0.05),
+        (3.5, -0.01),
+        (-2.0, 0.05),
+        (-3.7, 0.05),
+    ];
+
+    /// (s, g) [mm] through every branch of the coupled breaking stud (s_u = 1.5, Δs = 0.4):
+    /// plastic before s_u, on the drop in tension, with the gap closed, unloading, reloading,
+    /// fully broken.
+    const COUPLED_PATH: [(f64, f64); 10] = [
+        (0.8, 0.15),
+        (1.3, 0.3),
+        (1.5, 0.4),
+        (1.55, 0.5),
+        (1.0, 0.1),
+        (1.7, -0.1),
+        (1.2, 0.6),
+        (1.75, 0.3),
+        (2.2, 0.3),
+        (-2.5, 0.2),
+    ];
+
     /// Follows `path` of (s, g) in `n` straight substeps per segment, committing at every
     /// substep: ψ ≥ 0 and D = ∫[D, V]·d[s, g] − ψ never decreases by more than the error of the
     /// trapezoidal work across a kink (stiffnesses ≤ `scale`). Returns D at the end.
@@ -435,38 +473,9 @@ mod tests {
     /// dissipated all the work done on it.
     #[test]
     fn stored_energy_on_every_branch() {
-        let uncoupled = [
-            (0.3, 0.05),
-            (1.0, 0.05),
-            (1.9, -0.01),
-            (2.1, 0.05),
-            (2.3, -0.02),
-            (1.8, 0.05),
-            (0.5, 0.05),
-            (-0.3, 0.04),
-            (1.0, 0.05),
-            (2.2, 0.05),
-            (2.4, 0.02),
-            (2.7, 0.05),
-            (3.5, -0.01),
-            (-2.0, 0.05),
-            (-3.7, 0.05),
-        ];
-        let coupled = [
-            (0.8, 0.15),
-            (1.3, 0.3),
-            (1.5, 0.4),
-            (1.55, 0.5),
-            (1.0, 0.1),
-            (1.7, -0.1),
-            (1.2, 0.6),
-            (1.75, 0.3),
-            (2.2, 0.3),
-            (-2.5, 0.2),
-        ];
-        check_energy_path(breaking(0.2), &uncoupled, 20, 300.0);
-        check_energy_path(breaking_stud(), &coupled, 20, 300.0);
-        check_energy_path(stud(), &coupled, 20, 300.0);
+        check_energy_path(breaking(0.2), &UNCOUPLED_PATH, 20, 300.0);
+        check_energy_path(breaking_stud(), &COUPLED_PATH, 20, 300.0);
+        check_energy_path(stud(), &COUPLED_PATH, 20, 300.0);
         // hand (k = 100, D_u = 50, s_u = 2, Δs = 0.5, r = 0; uplift k_v = 300 at g = 0.05,
         // V = 15): shear ½·50·0.5 + 50·1.5 + ½·50·0.5 = 100, uplift ½·15·0.05 = 0.375 given up
         // when the stud breaks; the path stops at the kinks (yield, s_u, s_u + Δs)
@@ -480,26 +489,7 @@ mod tests {
     /// broken with a residual, and the drop driven from the negative side.
     #[test]
     fn uncoupled_fracture_tangent_on_every_branch() {
-        check_tangent_path(
-            breaking(0.2),
-            &[
-                (0.3, 0.05),
-                (1.0, 0.05),
-                (1.9, -0.01),
-                (2.1, 0.05),
-                (2.3, -0.02),
-                (1.8, 0.05),
-                (0.5, 0.05),
-                (-0.3, 0.04),
-                (1.0, 0.05),
-                (2.2, 0.05),
-                (2.4, 0.02),
-                (2.7, 0.05),
-                (3.5, -0.01),
-                (-2.0, 0.05),
-                (-3.7, 0.05),
-            ],
-        );
+        check_tangent_path(breaking(0.2), &UNCOUPLED_PATH);
     }
 
     /// The same branches for the coupled model on ρ = √(s² + ⟨g⟩²) (s_u = 1.5, Δs = 0.4,
@@ -507,21 +497,7 @@ mod tests {
     /// gap closed, unloading, reloading, fully broken.
     #[test]
     fn coupled_fracture_tangent_on_every_branch() {
-        check_tangent_path(
-            breaking_stud(),
-            &[
-                (0.8, 0.15),
-                (1.3, 0.3),
-                (1.5, 0.4),
-                (1.55, 0.5),
-                (1.0, 0.1),
-                (1.7, -0.1),
-                (1.2, 0.6),
-                (1.75, 0.3),
-                (2.2, 0.3),
-                (-2.5, 0.2),
-            ],
-        );
+        check_tangent_path(breaking_stud(), &COUPLED_PATH);
     }
 
     /// Monotonic slip: the backbone min(k s, D_u) up to s_u, then the linear drop
