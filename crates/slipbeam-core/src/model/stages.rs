@@ -83,10 +83,19 @@ pub struct StagePlan {
     /// The stage's reference load (6 per node) [N, N·mm], without the released reactions (the
     /// solver adds −R when it removes a support).
     pub load: Vec<f64>,
+    /// What the stage changes at its start.
+    pub changes: Changes,
+}
+
+/// What a construction stage changes at its start, in this order: the supports it removes are
+/// replaced by their reactions, the restraints become its own, the slab and the connectors it
+/// activates are joined stress-free where they are (the solver's `Run::change`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Changes {
     /// Restrained global DOFs during the stage (the supports present, and the slab's DOFs while
     /// the slab is absent), increasing.
     pub restrained: Vec<usize>,
-    /// The slab is present during the stage.
+    /// The slab is present during the stage (else it is drawn on the steel after every step).
     pub slab: bool,
     /// The slab is joined at the start of the stage.
     pub activate_slab: bool,
@@ -577,12 +586,14 @@ pub(super) fn plan(
             name: d.name,
             analysis,
             load,
-            restrained,
-            slab,
-            activate_slab: slab_from == Some(k),
-            activate_connection: zones[k].clone(),
-            released,
-            imposed: d.imposed,
+            changes: Changes {
+                restrained,
+                slab,
+                activate_slab: slab_from == Some(k),
+                activate_connection: zones[k].clone(),
+                released,
+                imposed: d.imposed,
+            },
         });
     }
     if !issues.is_empty() {

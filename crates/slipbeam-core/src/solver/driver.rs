@@ -33,6 +33,7 @@ use super::newton::{NewtonSettings, Start, StepReport, Workspace};
 use super::uzawa;
 use crate::error::SolveError;
 use crate::model::dofs::describe;
+use crate::model::stages::Changes;
 use crate::model::Model;
 use crate::results::{fiber_layout, Restraint, Results, StageRecord, StepResult, PENETRATION_SAMPLES};
 
@@ -95,25 +96,6 @@ pub struct Stage {
     pub changes: Option<Changes>,
 }
 
-/// What a construction stage changes at its start ([`crate::model::stages`]), in this order:
-/// the supports it removes are replaced by their reactions, the restraints become its own, the
-/// slab and the connectors it activates are joined stress-free where they are.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Changes {
-    /// Restrained global DOFs during the stage.
-    pub restrained: Vec<usize>,
-    /// The slab is present during the stage (else it is drawn on the steel after every step).
-    pub slab: bool,
-    /// The slab is joined at the start.
-    pub activate_slab: bool,
-    /// Connection zones [from, to] [mm] joined at the start.
-    pub activate_connection: Vec<(f64, f64)>,
-    /// DOFs of the supports removed at the start.
-    pub released: Vec<usize>,
-    /// Stress-free strains [[ε₀, κ₀] of the steel, of the slab] the stage's λ multiplies.
-    pub imposed: [[f64; 2]; 2],
-}
-
 fn newton_settings(ns: &crate::model::analysis::Newton) -> NewtonSettings {
     NewtonSettings {
         max_iterations: ns.max_iterations,
@@ -138,14 +120,7 @@ impl Stage {
                     max_cuts: p.analysis.newton.max_cuts,
                     stop_at_load_drop: p.analysis.newton.stop_at_load_drop,
                     name: p.name.clone(),
-                    changes: Some(Changes {
-                        restrained: p.restrained.clone(),
-                        slab: p.slab,
-                        activate_slab: p.activate_slab,
-                        activate_connection: p.activate_connection.clone(),
-                        released: p.released.clone(),
-                        imposed: p.imposed,
-                    }),
+                    changes: Some(p.changes.clone()),
                 })
                 .collect();
         }
