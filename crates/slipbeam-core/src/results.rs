@@ -325,7 +325,7 @@ pub fn fiber_layout(s: &Section) -> Vec<FiberInfo> {
             .map(|(i, fb)| FiberInfo {
                 y: fb.y,
                 area: fb.area,
-                concrete: f.law_of(i).is_concrete(),
+                concrete: f.is_concrete(i),
             })
             .collect(),
     }

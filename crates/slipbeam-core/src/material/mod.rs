@@ -29,11 +29,15 @@ pub use tension_plastic::TensionPlastic;
 
 /// The step a trial state belongs to.
 ///
-/// Rate-independent laws (all laws today) ignore it; a rate-dependent law (creep, relaxation)
-/// integrates its history over Δt = `dt` from the committed state. Use [`Increment::STATIC`]
+/// Rate-independent laws (all the uniaxial laws) ignore it; the creep of the concrete fibres
+/// ([`crate::section::creep`]) integrates its history over Δt = `dt` from the committed state at
+/// the age `t`. Use [`Increment::STATIC`]
 /// (or `Default`) for a step without time.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Increment {
+    /// Time t [days] of the committed state: the age of the concrete (0 in an analysis
+    /// without time).
+    pub t: f64,
     /// Time step Δt [days] from the committed state to the trial state (≥ 0); 0 for a
     /// rate-independent (static) step.
     pub dt: f64,
@@ -41,7 +45,7 @@ pub struct Increment {
 
 impl Increment {
     /// A step without time (Δt = 0): what every rate-independent analysis passes.
-    pub const STATIC: Self = Self { dt: 0.0 };
+    pub const STATIC: Self = Self { t: 0.0, dt: 0.0 };
 }
 
 /// History and response of one law at one point.

@@ -71,7 +71,8 @@ pub(super) fn layer(c: &mut Checker, path: &str, layer: &LayerSpec) -> Option<(S
             (c.issues.len() == before).then(|| {
                 let mut fibers = rectangle(s.width, s.depth, s.layers, 0);
                 fibers.extend(bars);
-                let section = Section::Fiber(FiberSection::new(fibers, laws.unwrap_or_default()));
+                // the rectangle's own material is the slab's concrete, also when it is elastic
+                let section = Section::Fiber(FiberSection::new(fibers, laws.unwrap_or_default()).with_concrete_law(0));
                 (section, layer.h.unwrap_or(s.depth / 2.0))
             })
         }

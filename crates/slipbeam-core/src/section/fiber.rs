@@ -10,8 +10,11 @@
 //! field is given, not a function of [ε, κ], so the tangent is unchanged.
 //!
 //! The fibre geometry and the laws are shared (reference-counted) by all integration points;
-//! each point owns the committed and trial history of its fibres.
+//! each point owns the committed and trial history of its fibres. The concrete fibres of a
+//! time-dependent layer creep ([`super::creep`]): the law sees the mechanical strain less the
+//! creep strain, and the tangent is the consistent one of the creep step.
 
+use super::creep::{FiberCreep, LayerCreep};
 use super::{Imposed, Mat2, Vec2};
 use crate::material::{Increment, Limited, Status, UniState, UniaxialLaw};
 use std::sync::Arc;
@@ -32,6 +35,10 @@ pub struct Fiber {
 pub struct FiberSection {
     fibers: Arc<[Fiber]>,
     laws: Arc<[UniaxialLaw]>,
+    /// Whether each law is the layer's concrete (it shrinks, and creeps with [`Self::creep`]).
+    concrete: Arc<[bool]>,
+    /// The creep of the concrete fibres, if the layer's concrete is time-dependent.
+    creep: Option<FiberCreep>,
     committed: Vec<UniState>,
     trial: Vec<UniState>,
     force: Vec2,
@@ -42,9 +49,12 @@ impl FiberSection {
     /// Section from fibres and the laws they refer to (indices checked by the builders).
     pub fn new(fibers: Vec<Fiber>, laws: Vec<UniaxialLaw>) -> Self {
         let states: Vec<UniState> = fibers.iter().map(|f| laws[f.law].initial_state()).collect();
+        let concrete: Vec<bool> = laws.iter().map(UniaxialLaw::is_concrete).collect();
         let mut s = Self {
             fibers: fibers.into(),
             laws: laws.into(),
+            concrete: concrete.into(),
+            creep: None,
             committed: states.clone(),
             trial: states,
             force: [0.0; 2],
@@ -81,6 +91,38 @@ impl FiberSection {
             .fold(Limited::default(), Limited::or)
     }
 
+    /// The section with law `law` counted as its concrete whatever its kind (the material of a
+    /// slab's rectangle, also when it is elastic): it shrinks and creeps.
+    pub fn with_concrete_law(mut self, law: usize) -> Self {
+        let mut c = self.concrete.to_vec();
+        c[law] = true;
+        self.concrete = c.into();
+        self
+    }
+
+    /// The section with its concrete fibres creeping by `layer` ([`super::creep`]), from a
+    /// virgin creep history.
+    pub fn with_creep(mut self, layer: Arc<LayerCreep>) -> Self {
+        let scale: Vec<f64> = self
+            .laws
+            .iter()
+            .zip(self.concrete.iter())
+            .map(|(l, &c)| layer.scale(l, c))
+            .collect();
+        self.creep = Some(FiberCreep::new(layer, scale.into(), self.fibers.len()));
+        self
+    }
+
+    /// Whether fibre `i` is of the layer's concrete (it shrinks, and creeps).
+    pub fn is_concrete(&self, i: usize) -> bool {
+        self.concrete[self.fibers[i].law]
+    }
+
+    /// The creep strain ε_cr of fibre `i` at the trial state (0 without creep).
+    pub fn creep_strain(&self, i: usize) -> f64 {
+        self.creep.as_ref().map_or(0.0, |c| c.strain(i))
+    }
+
     /// The fibres.
     pub fn fibers(&self) -> &[Fiber] {
         &self.fibers
@@ -91,7 +133,8 @@ impl FiberSection {
         &self.laws[self.fibers[i].law]
     }
 
-    /// Trial states of the fibres (their ε is the mechanical strain, total − imposed).
+    /// Trial states of the fibres (their ε is the mechanical strain, total − imposed, less the
+    /// creep strain of a creeping fibre; their `tan` the consistent dσ/dε of that strain).
     pub fn fiber_states(&self) -> &[UniState] {
         &self.trial
     }
@@ -110,15 +153,29 @@ impl FiberSection {
         let (eps, kappa) = (e[0] - imposed.eps, e[1] - imposed.kappa);
         let [ec, kc] = imposed.concrete;
         let shrinking = ec != 0.0 || kc != 0.0;
-        for ((t, c), f) in self.trial.iter_mut().zip(&self.committed).zip(self.fibers.iter()) {
+        let step = self.creep.as_ref().map(|c| c.layer().step(inc));
+        for (i, ((t, c), f)) in self
+            .trial
+            .iter_mut()
+            .zip(&self.committed)
+            .zip(self.fibers.iter())
+            .enumerate()
+        {
             let law = &self.laws[f.law];
             // the concrete's own field (shrinkage) is not the rebars'
-            let own = if shrinking && law.is_concrete() {
+            let own = if shrinking && self.concrete[f.law] {
                 ec - f.y * kc
             } else {
                 0.0
             };
-            *t = law.trial(c, eps - f.y * kappa - own, inc);
+            let eps_mech = eps - f.y * kappa - own;
+            *t = match (&mut self.creep, &step) {
+                (Some(cr), Some(k)) if cr.scale(f.law) > 0.0 => {
+                    let s = cr.scale(f.law);
+                    cr.trial(i, law, s, c, eps_mech, k)
+                }
+                _ => law.trial(c, eps_mech, inc),
+            };
         }
         self.integrate();
     }
@@ -156,10 +213,16 @@ impl FiberSection {
 
     pub(super) fn commit(&mut self) {
         self.committed.copy_from_slice(&self.trial);
+        if let Some(c) = &mut self.creep {
+            c.commit();
+        }
     }
 
     pub(super) fn revert(&mut self) {
         self.trial.copy_from_slice(&self.committed);
+        if let Some(c) = &mut self.creep {
+            c.revert();
+        }
         self.integrate();
     }
 }

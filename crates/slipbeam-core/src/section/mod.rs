@@ -19,6 +19,7 @@
 //! N = −EA ε₀ (tension under shrinkage) and M = −EI κ₀.
 
 pub mod builders;
+pub mod creep;
 mod elastic;
 mod fiber;
 

@@ -74,6 +74,38 @@ pub struct ChainStep {
     pub state: ChainState,
 }
 
+/// The coefficients of one step of the exponential algorithm ([`DirichletSeries::coefficients`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ChainCoefficients {
+    /// Units M of the series.
+    pub units: usize,
+    /// β_μ = e^{−Δt/τ_μ}.
+    pub beta: [f64; MAX_UNITS],
+    /// 1 − β_μ, computed as such (exact for short steps).
+    pub one_minus_beta: [f64; MAX_UNITS],
+    /// λ_μ/D_μ(t*) [1/MPa], λ_μ = (1 − β_μ)/(Δt/τ_μ) (1 for Δt = 0).
+    pub lambda_a: [f64; MAX_UNITS],
+    /// The creep compliance of the step, Σ_μ (1 − λ_μ)/D_μ(t*) [1/MPa] (0 for Δt = 0).
+    pub compliance: f64,
+    /// The modulus E(t*) at the mid-step age [MPa].
+    pub modulus: f64,
+}
+
+impl ChainCoefficients {
+    /// The creep strain of the step under the past stresses, Δε″ = Σ_μ (1 − β_μ) h_μ.
+    pub fn creep_to_come(&self, h: &[f64]) -> f64 {
+        (0..self.units).map(|mu| self.one_minus_beta[mu] * h[mu]).sum()
+    }
+
+    /// The internal variables at the end of the step with the stress increment `d_sig` [MPa]:
+    /// h_μ ← β_μ h_μ + λ_μ Δσ/D_μ(t*).
+    pub fn advance(&self, h: &mut [f64], d_sig: f64) {
+        for mu in 0..self.units {
+            h[mu] = self.beta[mu] * h[mu] + self.lambda_a[mu] * d_sig;
+        }
+    }
+}
+
 /// The committed and trial states of one point.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ChainPoint {
@@ -202,41 +234,49 @@ impl DirichletSeries {
     /// constant at their mid-step values; Δt = 0 is the elastic step Δσ = E(t) Δε. The tangent
     /// dΔσ/dΔε is E″. No allocation.
     pub fn step(&self, c: &ChainState, t: f64, dt: f64, d_eps: f64, d_eps_imposed: f64) -> ChainStep {
-        let t_mid = t + 0.5 * dt;
-        let a = self.inverse_moduli(t_mid);
-        let mut beta = [1.0; MAX_UNITS];
-        let mut lambda = [1.0; MAX_UNITS];
-        let e = self.concrete.modulus(t_mid);
-        let mut creep_compliance = 0.0;
-        let mut d_eps_creep = 0.0;
-        for mu in 0..self.spec.units {
-            let x = dt / self.tau[mu];
-            let one_minus_beta = -(-x).exp_m1();
-            beta[mu] = 1.0 - one_minus_beta;
-            lambda[mu] = if x > 0.0 { one_minus_beta / x } else { 1.0 };
-            creep_compliance += (1.0 - lambda[mu]) * a[mu];
-            d_eps_creep += one_minus_beta * c.h[mu];
-        }
+        let k = self.coefficients(t, dt);
+        let d_eps_creep = k.creep_to_come(&c.h);
         // Δt = 0: no creep compliance (λ = 1), and E″ is E itself, bit for bit
-        let modulus = if creep_compliance > 0.0 {
-            1.0 / (1.0 / e + creep_compliance)
+        let modulus = if k.compliance > 0.0 {
+            1.0 / (1.0 / k.modulus + k.compliance)
         } else {
-            e
+            k.modulus
         };
         let d_sig = modulus * (d_eps - d_eps_imposed - d_eps_creep);
-        let mut state = ChainState {
-            sig: c.sig + d_sig,
-            h: c.h,
-        };
-        for mu in 0..self.spec.units {
-            state.h[mu] = beta[mu] * c.h[mu] + lambda[mu] * a[mu] * d_sig;
-        }
+        let mut state = ChainState { sig: c.sig + d_sig, h: c.h };
+        k.advance(&mut state.h, d_sig);
         ChainStep {
             d_sig,
             modulus,
             d_eps_creep,
             state,
         }
+    }
+
+    /// The coefficients of a step of the exponential algorithm over [t, t + Δt] ([`Self::step`]):
+    /// β_μ, λ_μ/D_μ(t*), Σ (1 − λ_μ)/D_μ(t*) and E(t*) at the mid-step age t* = t + Δt/2. The
+    /// same for every point of one concrete in one step. No allocation.
+    pub fn coefficients(&self, t: f64, dt: f64) -> ChainCoefficients {
+        let t_mid = t + 0.5 * dt;
+        let a = self.inverse_moduli(t_mid);
+        let mut k = ChainCoefficients {
+            units: self.spec.units,
+            beta: [1.0; MAX_UNITS],
+            one_minus_beta: [0.0; MAX_UNITS],
+            lambda_a: [0.0; MAX_UNITS],
+            compliance: 0.0,
+            modulus: self.concrete.modulus(t_mid),
+        };
+        for mu in 0..self.spec.units {
+            let x = dt / self.tau[mu];
+            let one_minus_beta = -(-x).exp_m1();
+            k.beta[mu] = 1.0 - one_minus_beta;
+            k.one_minus_beta[mu] = one_minus_beta;
+            let lambda = if x > 0.0 { one_minus_beta / x } else { 1.0 };
+            k.lambda_a[mu] = lambda * a[mu];
+            k.compliance += (1.0 - lambda) * a[mu];
+        }
+        k
     }
 
     /// The relaxation function R(t, t₀) [MPa], the stress under a unit strain imposed at `t0`

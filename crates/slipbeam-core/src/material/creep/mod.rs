@@ -56,7 +56,7 @@ mod mc2010;
 mod nnls;
 
 pub use aemm::{aging_coefficient, DEFAULT_AGING_COEFFICIENT};
-pub use dirichlet::{ChainPoint, ChainState, ChainStep, DirichletSeries, DirichletSpec, MAX_UNITS};
+pub use dirichlet::{ChainCoefficients, ChainPoint, ChainState, ChainStep, DirichletSeries, DirichletSpec, MAX_UNITS};
 pub use ec2::{
     adjusted_loading_age, ec2_creep_factors, ec2_kh, ec2_shrinkage_factors, strength_development, Ec2CreepFactors,
     Ec2ShrinkageFactors,
