@@ -212,6 +212,9 @@ pub struct StepResult {
     pub fibers_b: FiberField,
     /// The stage the step belongs to (index into [`Results::stages`]).
     pub stage: usize,
+    /// The time of the step: the age of the slab's concrete [days] (none without time-dependent
+    /// concrete).
+    pub time: Option<f64>,
 }
 
 impl StepResult {
@@ -299,6 +302,7 @@ impl StepResult {
             fibers_a,
             fibers_b,
             stage: 0,
+            time: None,
         }
     }
 }

@@ -193,6 +193,13 @@ impl Element {
         }
     }
 
+    /// Sets the time step (age of the committed state, Δt) [days] of the next trial states.
+    pub fn set_increment(&mut self, increment: crate::material::Increment) {
+        match self {
+            Self::TwoLayer(e) => e.set_increment(increment),
+        }
+    }
+
     /// Takes away the connectors in [from, to] [mm] (positions within `tol`).
     pub fn remove_connectors(&mut self, zone: (f64, f64), tol: f64) {
         match self {

@@ -114,6 +114,8 @@ pub struct TwoLayerElement {
     /// Stress-free strains [[ε₀, κ₀] of the steel, of the slab] [–, 1/mm], uniform along the
     /// element (shrinkage, temperature: [`crate::section::Imposed`]).
     imposed: [[f64; 2]; 2],
+    /// The time step the trial states belong to (age of the committed state, Δt) [days].
+    increment: crate::material::Increment,
     bubble: [f64; 2],
     bubble_committed: [f64; 2],
     b: BMatrix,
@@ -146,6 +148,7 @@ impl TwoLayerElement {
             slab: true,
             slab_joined_at: vec![[0.0; 2]; points],
             imposed: [[0.0; 2]; 2],
+            increment: crate::material::Increment::STATIC,
             bubble: [0.0; 2],
             bubble_committed: [0.0; 2],
             b: [[0.0; ALL]; STRAINS],
@@ -198,6 +201,11 @@ impl TwoLayerElement {
     /// add to those of its joining).
     pub fn set_imposed(&mut self, imposed: [[f64; 2]; 2]) {
         self.imposed = imposed;
+    }
+
+    /// Sets the time step of the next trial states (it enters at the next assembly).
+    pub fn set_increment(&mut self, increment: crate::material::Increment) {
+        self.increment = increment;
     }
 
     /// Whether the connector at ξ lies in [from, to] [mm] (within `tol`).
@@ -343,7 +351,7 @@ impl TwoLayerElement {
                     kappa: kappa_a,
                     concrete: [0.0; 2],
                 },
-                &crate::material::Increment::STATIC,
+                &self.increment,
             );
             let w = self.quad.weight[ip] * g.length;
             let b = &self.b;
@@ -369,7 +377,7 @@ impl TwoLayerElement {
                     kappa: kappa0,
                     concrete: [eps_b, kappa_b],
                 },
-                &crate::material::Increment::STATIC,
+                &self.increment,
             );
             add_block(
                 b,
@@ -395,11 +403,8 @@ impl TwoLayerElement {
         for cp in self.connectors.iter_mut().filter(|cp| cp.present) {
             fill_b(&mut self.b, cp.xi, g.length, g.h_a, g.h_b);
             let e = strains(&self.b, q, ncol);
-            cp.connector.set_trial(
-                e[4] - cp.joined_at[0],
-                e[5] - cp.joined_at[1],
-                &crate::material::Increment::STATIC,
-            );
+            cp.connector
+                .set_trial(e[4] - cp.joined_at[0], e[5] - cp.joined_at[1], &self.increment);
             add_block(
                 &self.b,
                 4,

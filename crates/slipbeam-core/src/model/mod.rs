@@ -13,6 +13,7 @@ pub mod sections;
 pub mod stages;
 pub mod studs;
 pub mod supports;
+pub mod time;
 
 /// Positions closer than this are the same point on a beam of the given length [mm]: the
 /// tolerance of every check that a position lies on the beam, and of every later lookup.
@@ -73,6 +74,8 @@ pub struct Model {
     /// Construction stages (`stages` of the model file), which then replace `load`,
     /// `constant_load` and `analysis`; `restrained` holds every support of any stage.
     pub staging: Option<stages::Staging>,
+    /// The slab's time-dependent concrete (with stages that have a duration).
+    pub time: Option<time::TimeModel>,
 }
 
 impl Model {
@@ -108,6 +111,11 @@ impl Model {
             // it bounds the mesh before it is allocated
             mesh::check_size(&mut c, &spec.beam.spans, &keys, density);
         }
+        let time = time::build(&mut c, spec, concrete.as_ref().map(|(s, _)| s));
+        let concrete = match (&time, concrete) {
+            (Some(t), Some((s, h))) => Some((s.with_creep(t.creep.clone()), h)),
+            (_, concrete) => concrete,
+        };
         let integration = spec.element.integration;
         let quadrature = Quadrature::checked(&mut c, integration.rule, integration.points);
         let analysis = analysis::build(&mut c, &spec.analysis, length);
@@ -173,6 +181,7 @@ impl Model {
             derived: derived_values,
             connector_strength: connection::strengths(&spec.connection),
             staging,
+            time,
         };
         let mut model = model;
         let lengths: Vec<f64> = model.element_geometry().iter().map(|g| g.length).collect();

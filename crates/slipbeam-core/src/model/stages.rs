@@ -55,6 +55,8 @@ pub(super) struct Draft {
     analysis: Option<Analysis>,
     /// [[ε₀, κ₀] of the steel, of the slab] at λ = 1.
     imposed: [[f64; 2]; 2],
+    /// How long the stage's loads are held, if they are.
+    sustain: Option<Sustain>,
 }
 
 impl Draft {
@@ -73,6 +75,37 @@ impl Draft {
     }
 }
 
+/// The time a stage's loads are held while the concrete creeps and shrinks.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sustain {
+    /// Duration [days].
+    pub duration: f64,
+    /// Time steps, growing logarithmically from 0.1 day ([`Sustain::times`]).
+    pub steps: usize,
+}
+
+impl Sustain {
+    /// The longest duration of a stage [days] (100 years).
+    pub const MAX_DURATION: f64 = 36_500.0;
+    /// The time steps of a stage when it gives none.
+    pub const DEFAULT_STEPS: usize = 20;
+
+    /// The times τ_k [days] after the stage's start at the end of its steps, k = 1 … n:
+    /// τ_k = τ₁ (D/τ₁)^((k−1)/(n−1)) with τ₁ = min(0.1 day, D), the last exactly the duration D
+    /// (one step: τ₁ = D).
+    pub fn times(&self) -> impl Iterator<Item = f64> + '_ {
+        let n = self.steps.max(1);
+        let first = self.duration.min(0.1);
+        (1..=n).map(move |k| {
+            if k == n {
+                self.duration
+            } else {
+                first * (self.duration / first).powf((k - 1) as f64 / (n - 1) as f64)
+            }
+        })
+    }
+}
+
 /// A stage ready to run.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StagePlan {
@@ -85,6 +118,9 @@ pub struct StagePlan {
     pub load: Vec<f64>,
     /// What the stage changes at its start.
     pub changes: Changes,
+    /// How long its loads are then held while the concrete creeps and shrinks (none: no time
+    /// passes).
+    pub sustain: Option<Sustain>,
 }
 
 /// What a construction stage changes at its start, in this order: the supports it removes are
@@ -218,6 +254,7 @@ fn draft(c: &mut Checker, k: usize, s: &StageSpec, names: &[Option<String>], len
     }
     let analysis = analysis::build(&mut sub, &s.analysis, length);
     let imposed = imposed_strains(&mut sub, s);
+    let sustain = sustain(&mut sub, s);
     if !s.remove.is_empty() && !matches!(s.analysis, AnalysisSpec::LoadControl(_)) {
         // λ = 1 is where the reaction is gone: a control that solves for λ would scale it
         sub.push(
@@ -237,7 +274,35 @@ fn draft(c: &mut Checker, k: usize, s: &StageSpec, names: &[Option<String>], len
         loads,
         analysis,
         imposed,
+        sustain,
     }
+}
+
+/// The stage's duration and time steps, checked.
+fn sustain(c: &mut Checker, s: &StageSpec) -> Option<Sustain> {
+    let steps = s.time_steps.unwrap_or(Sustain::DEFAULT_STEPS);
+    c.count("time_steps", steps, 1, 1000);
+    let Some(duration) = s.duration else {
+        if s.time_steps.is_some() {
+            c.push(
+                "time_steps",
+                "is for a stage with a `duration` [days]: give one, or leave time_steps out",
+            );
+        }
+        return None;
+    };
+    if !(duration.is_finite() && duration > 0.0 && duration <= Sustain::MAX_DURATION) {
+        c.push(
+            "duration",
+            format!(
+                "must be a time in days, 0 < duration ≤ {} (100 years), got {}",
+                Sustain::MAX_DURATION,
+                short(duration)
+            ),
+        );
+        return None;
+    }
+    Some(Sustain { duration, steps })
 }
 
 /// The stage's imposed strains, checked: strains (not per mille), finite curvatures, under load
@@ -586,6 +651,7 @@ pub(super) fn plan(
             name: d.name,
             analysis,
             load,
+            sustain: d.sustain,
             changes: Changes {
                 restrained,
                 slab,

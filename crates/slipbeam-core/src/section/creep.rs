@@ -165,7 +165,15 @@ impl FiberCreep {
     /// The trial state of fibre `i` of `law` with scale `s` > 0 at the mechanical strain
     /// `eps_mech` from its committed state `c`, in the step `k` ([`LayerCreep::step`]); its `tan`
     /// is the consistent dσ/dε_mech. No allocation.
-    pub fn trial(&mut self, i: usize, law: &UniaxialLaw, s: f64, c: &UniState, eps_mech: f64, k: &CreepStep) -> UniState {
+    pub fn trial(
+        &mut self,
+        i: usize,
+        law: &UniaxialLaw,
+        s: f64,
+        c: &UniState,
+        eps_mech: f64,
+        k: &CreepStep,
+    ) -> UniState {
         let base = i * self.stride;
         let m = self.stride - 1;
         let (eps_cr, h) = (self.committed[base], &self.committed[base + 1..base + 1 + m]);
@@ -201,7 +209,10 @@ impl FiberCreep {
             st = law.trial(c, a, &inc);
         }
         let d_sig = st.sig - c.sig;
-        let (committed, trial) = (&self.committed[base..base + self.stride], &mut self.trial[base..base + self.stride]);
+        let (committed, trial) = (
+            &self.committed[base..base + self.stride],
+            &mut self.trial[base..base + self.stride],
+        );
         trial[0] = eps_cr + history + sc * d_sig;
         trial[1..].copy_from_slice(&committed[1..]);
         if k.chained {

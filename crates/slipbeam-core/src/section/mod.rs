@@ -77,6 +77,15 @@ impl Section {
         }
     }
 
+    /// The section with its concrete fibres creeping by `layer` ([`FiberSection::with_creep`]);
+    /// an elastic section as it is (a time-dependent slab is a fibre section: the model's checks).
+    pub fn with_creep(self, layer: std::sync::Arc<creep::LayerCreep>) -> Self {
+        match self {
+            Self::Fiber(s) => Self::Fiber(s.with_creep(layer)),
+            other => other,
+        }
+    }
+
     /// The softening branches the section's laws have to limit at a point of length `lp` [mm]
     /// ([`FiberSection::limits_at`]; none for an elastic section).
     pub fn limits_at(&self, lp: f64) -> Limited {

@@ -120,6 +120,12 @@ impl Structure {
         self.elements.iter_mut().for_each(|el| el.set_imposed(imposed));
     }
 
+    /// Sets the time step (age t of the committed state, Δt) [days] of every element (it enters
+    /// at the next assembly).
+    pub fn set_increment(&mut self, increment: crate::material::Increment) {
+        self.elements.iter_mut().for_each(|el| el.set_increment(increment));
+    }
+
     /// Takes away the connectors in the zone [from, to] [mm].
     pub fn remove_connectors(&mut self, zone: (f64, f64)) {
         let tol = self.tol;

@@ -29,11 +29,13 @@
 
 use super::assembly::Structure;
 use super::control::{At, Compliance, Ended, Energy, First, PathControl};
+use super::newton::Constraint;
 use super::newton::{NewtonSettings, Start, StepReport, Workspace};
 use super::uzawa;
 use crate::error::SolveError;
+use crate::material::Increment;
 use crate::model::dofs::describe;
-use crate::model::stages::Changes;
+use crate::model::stages::{Changes, Sustain};
 use crate::model::Model;
 use crate::results::{fiber_layout, Restraint, Results, StageRecord, StepResult, PENETRATION_SAMPLES};
 
@@ -94,6 +96,21 @@ pub struct Stage {
     pub name: String,
     /// What a construction stage changes at its start (none for the model's own analysis).
     pub changes: Option<Changes>,
+    /// How long its loads are then held while the concrete creeps and shrinks (none: no time
+    /// passes).
+    pub sustain: Option<Sustain>,
+}
+
+impl Stage {
+    /// A stage that only holds the loads for a time: nothing to load, release or impose.
+    fn holds_only(&self) -> bool {
+        self.sustain.is_some()
+            && self.load.iter().all(|&f| f == 0.0)
+            && self
+                .changes
+                .as_ref()
+                .is_none_or(|c| c.imposed.iter().flatten().all(|&v| v == 0.0))
+    }
 }
 
 fn newton_settings(ns: &crate::model::analysis::Newton) -> NewtonSettings {
@@ -121,6 +138,7 @@ impl Stage {
                     stop_at_load_drop: p.analysis.newton.stop_at_load_drop,
                     name: p.name.clone(),
                     changes: Some(p.changes.clone()),
+                    sustain: p.sustain,
                 })
                 .collect();
         }
@@ -137,6 +155,7 @@ impl Stage {
                 stop_at_load_drop: None,
                 name: "constant loads".into(),
                 changes: None,
+                sustain: None,
             });
         }
         stages.push(Self {
@@ -148,6 +167,7 @@ impl Stage {
             stop_at_load_drop: ns.stop_at_load_drop,
             name: "loading".into(),
             changes: None,
+            sustain: None,
         });
         stages
     }
@@ -321,7 +341,14 @@ fn analyse_once(
         slab: true,
         imposed_held: [[0.0; 2]; 2],
         stage_of: (0, 1),
+        time: model.time.as_ref().map_or(0.0, |t| t.age),
+        slab_joined: match &model.staging {
+            Some(staging) if staging.slab_absent => None,
+            _ => model.time.as_ref().map(|t| t.age),
+        },
+        shrinkage: 0.0,
     };
+    st.set_increment(Increment { t: run.time, dt: 0.0 });
     let mut outcome = Ok(Ended {
         reason: "no stage to run".into(),
         target: true,
@@ -334,9 +361,18 @@ fn analyse_once(
         if model.staging.is_some() {
             run.stage_of = (k, stages_len);
         }
-        outcome = run
-            .change(stage, &mut st, first + 1)
-            .and_then(|()| run.stage(model, stage, &mut st, &mut results, observer));
+        outcome = run.change(stage, &mut st, first + 1).and_then(|()| {
+            if stage.holds_only() {
+                Ok(Ended::target("nothing to load".into()))
+            } else {
+                run.stage(model, stage, &mut st, &mut results, observer)
+            }
+        });
+        if let (Some(sustain), Ok(ended)) = (stage.sustain, &outcome) {
+            if ended.target {
+                outcome = run.sustain(model, stage, sustain, &mut st, &mut results, observer);
+            }
+        }
         for s in &mut results.steps[first..] {
             s.stage = k;
         }
@@ -416,6 +452,13 @@ struct Run {
     imposed_held: [[f64; 2]; 2],
     /// (k, n): the run is in construction stage k of n ((0, 1) without construction stages).
     stage_of: (usize, usize),
+    /// The time: the age of the slab's concrete [days] at the committed state (0 without
+    /// time-dependent concrete).
+    time: f64,
+    /// The age at which the slab was joined (none while it is absent, or without time).
+    slab_joined: Option<f64>,
+    /// The code's shrinkage of the slab's concrete since it was joined, at the committed state.
+    shrinkage: f64,
 }
 
 impl Run {
@@ -452,6 +495,7 @@ impl Run {
         self.ws.set_fixed_load(&self.held);
         if ch.activate_slab {
             st.join_slab(&mut self.u);
+            self.slab_joined = Some(self.time);
         }
         for &zone in &ch.activate_connection {
             st.join_connectors(&self.u, zone);
@@ -471,8 +515,135 @@ impl Run {
             for (a, s) in at.iter_mut().flatten().zip(ch.imposed.iter().flatten()) {
                 *a += lambda * s;
             }
+            // the code's shrinkage is the slab's concrete's own
+            at[1][0] += self.shrinkage;
             st.set_imposed(at);
         }
+    }
+
+    /// Holds the loads of a finished stage for the time of `sustain` while the slab's concrete
+    /// creeps and shrinks ([`crate::section::creep`], [`crate::model::time`]): time steps of the
+    /// load factor's equilibrium (λ stays 0, the loads are held), each stored at its time.
+    ///
+    /// Step by step, each step starts from the step before and is halved (up to the stage's
+    /// cuts) when it fails; with the age-adjusted method each step is one from the stage's
+    /// start, which stays the committed state until the last.
+    fn sustain(
+        &mut self,
+        model: &Model,
+        stage: &Stage,
+        sustain: Sustain,
+        st: &mut Structure,
+        results: &mut Results,
+        observer: &mut dyn FnMut(&Progress) -> Flow,
+    ) -> Result<Ended, SolveError> {
+        let Some(time) = &model.time else {
+            return Ok(Ended::target("no time-dependent concrete".into()));
+        };
+        let from_start = matches!(
+            time.creep.method,
+            crate::section::creep::CreepMethod::AgeAdjusted { .. }
+        );
+        let start = self.time;
+        let times: Vec<f64> = sustain.times().collect();
+        let last = sustain.duration;
+        // the elapsed time of the committed state, and of the trial
+        let mut done = 0.0_f64;
+        let mut cuts = 0_u32;
+        let mut k = 0;
+        while k < times.len() {
+            let step = results.steps.len() + 1;
+            let reach = if cuts == 0 {
+                times[k]
+            } else {
+                done + (times[k] - done) * 0.5_f64.powi(cuts as i32)
+            };
+            let (t0, dt) = if from_start {
+                (start, reach)
+            } else {
+                (start + done, reach - done)
+            };
+            st.set_increment(Increment { t: t0, dt });
+            let shrinkage = self.shrinkage;
+            if let Some(joined) = self.slab_joined {
+                self.shrinkage = time.shrinkage_since(joined, start + reach);
+            }
+            self.impose(stage, st, self.lambda);
+            let u0 = self.u.clone();
+            let attempt = uzawa::solve(
+                st,
+                &mut self.ws,
+                (&mut self.u, &mut self.lambda),
+                stage.newton,
+                &Start { u: &u0 },
+                &stage.load,
+                Constraint::Load,
+                step,
+            );
+            match attempt {
+                Ok(mut report) => {
+                    report.cuts = cuts;
+                    let iterations = report.iterations;
+                    let final_step = reach >= last;
+                    if !from_start || final_step {
+                        st.commit();
+                        done = reach;
+                    }
+                    let at = start + reach;
+                    self.time = if from_start && !final_step { start } else { at };
+                    self.store(st, model, report, &stage.load, results);
+                    if let Some(s) = results.steps.last_mut() {
+                        s.time = Some(at);
+                    }
+                    if from_start && !final_step {
+                        // the next step starts again from the stage's start
+                        st.revert();
+                        self.shrinkage = shrinkage;
+                    }
+                    if reach >= times[k] {
+                        k += 1;
+                        cuts = 0;
+                    }
+                    let progress = Progress {
+                        converged: true,
+                        step: results.steps.len(),
+                        load_factor: self.lambda,
+                        iterations,
+                        fraction: self.along(reach / last),
+                    };
+                    if observer(&progress) == Flow::Stop {
+                        return Err(SolveError::Interrupted { step: progress.step });
+                    }
+                }
+                Err(e) => {
+                    st.revert();
+                    self.u = u0;
+                    self.shrinkage = shrinkage;
+                    if from_start || cuts >= stage.max_cuts {
+                        self.finish_time(stage, st);
+                        return Err(SolveError::CutsExhausted {
+                            last: Box::new(e),
+                            cuts,
+                            fraction: 0.5_f64.powi(cuts as i32),
+                        });
+                    }
+                    cuts += 1;
+                }
+            }
+        }
+        self.finish_time(stage, st);
+        Ok(Ended::target(format!(
+            "the loads held for {} days, to the age {} days",
+            crate::check::short(last),
+            crate::check::short(self.time)
+        )))
+    }
+
+    /// After a stage's time: the next trial states are instantaneous at the committed time,
+    /// under the committed shrinkage.
+    fn finish_time(&mut self, stage: &Stage, st: &mut Structure) {
+        st.set_increment(Increment { t: self.time, dt: 0.0 });
+        self.impose(stage, st, self.lambda);
     }
 
     /// How far along the run a stage's `fraction` is ([`Progress::fraction`]).
@@ -739,6 +910,7 @@ impl Run {
             &model.restrained,
         ));
         if let Some(stored) = results.steps.last_mut() {
+            stored.time = model.time.as_ref().map(|_| self.time);
             for (r, &d) in stored.reactions.iter_mut().zip(&model.restrained) {
                 if st.equation(d).is_some() {
                     *r = 0.0;

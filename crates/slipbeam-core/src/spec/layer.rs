@@ -27,6 +27,10 @@ pub struct LayerSpec {
     pub h: Option<f64>,
     /// The cross-section.
     pub section: SectionSpec,
+    /// Creep and shrinkage of the slab's concrete (the concrete layer only, with a fibre
+    /// section; needs stages with a `duration`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub time: Option<super::TimeSpec>,
 }
 
 /// A layer cross-section.

@@ -16,6 +16,7 @@ mod precheck;
 mod stage;
 mod support;
 pub(crate) mod tagged;
+mod time;
 
 pub use crate::constraint::contact::{ContactMethod, ContactPoints};
 pub use crate::element::quadrature::QuadratureRule;
@@ -44,6 +45,7 @@ pub use material::{
 pub use mesh::MeshSpec;
 pub use stage::{ImposedSpec, PartSpec, StageSpec, ZoneSpec};
 pub use support::{LayerSelection, SupportPreset, SupportSpec};
+pub use time::{CementName, CodeName, CreepMethodName, TimeSpec};
 
 use crate::error::{Issue, ModelError};
 use schemars::JsonSchema;

@@ -35,6 +35,14 @@ pub struct StageSpec {
     /// Path control of the stage (default: load control, λ from 0 to 1 in one increment).
     #[serde(default)]
     pub analysis: AnalysisSpec,
+    /// Time [days] the stage lasts after its loads are applied: they are held while the
+    /// concrete creeps and shrinks ([`super::TimeSpec`], needed), in `time_steps` steps growing
+    /// logarithmically from 0.1 day (0 < duration ≤ 36 500).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub duration: Option<f64>,
+    /// Time steps over the duration (default 20, 1 to 1000).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub time_steps: Option<usize>,
     /// Strains the layers undergo without stress during the stage (shrinkage, a temperature
     /// change), reached at λ = 1 and held by the stages after it; under load control only.
     #[serde(default, skip_serializing_if = "Option::is_none")]

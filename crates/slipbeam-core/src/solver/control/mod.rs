@@ -75,7 +75,7 @@ pub struct Ended {
 }
 
 impl Ended {
-    fn target(reason: String) -> Self {
+    pub(crate) fn target(reason: String) -> Self {
         Self { reason, target: true }
     }
 }
