@@ -25,7 +25,10 @@
 //! issue's bound: the AEMM is an approximation of the step-by-step solution, and the near-full
 //! interaction is not full); the instantaneous deflection within 0.5 % of full interaction; the
 //! program's age-adjusted method with χ = 0.8 within 0.5 % of the same hand calculation with
-//! χ = 0.8 (the same method; the difference is the connection's slip). Measured values printed.
+//! χ = 0.8 (the same method; the difference is the connection's slip). A second reference, the
+//! general method (the section's integral equations solved step by step with the code's J,
+//! [`general_method`]), checks the load's and the code's shrinkage's deflections at 30 years
+//! within 0.5 % and 1 %. Measured values printed.
 
 use slipbeam_core::material::creep::{ec2_creep_factors, CementClass};
 use slipbeam_core::spec::ModelSpec;
@@ -145,6 +148,94 @@ fn aemm_deflections(t: f64, chi: f64) -> (f64, f64) {
     (defl(e0_strain[1]), defl(e0_strain[1] + d[1]))
 }
 
+/// The code's total shrinkage ε_cs(t) (negative), EN 1992-1-1 (3.8)–(3.13) and Annex B.2 for
+/// f_cm = 38 MPa, RH 50 %, h₀ = 200 mm, cement N, drying from t_s = 7 days, by hand.
+fn eps_cs(t: f64) -> f64 {
+    let (fck, ts, h0, rh): (f64, f64, f64, f64) = (FCM - 8.0, 7.0, 200.0, 50.0);
+    // drying: ε_cd,0 (B.11) with α_ds1 = 4, α_ds2 = 0.12 (N), β_RH (B.12); k_h (Table 3.3) at 200 mm
+    let beta_rh = 1.55 * (1.0 - (rh / 100.0_f64).powi(3));
+    let eps_cd0 = 0.85 * ((220.0 + 110.0 * 4.0) * (-0.12 * FCM / 10.0).exp()) * 1e-6 * beta_rh;
+    let kh = 0.85;
+    let beta_ds = (t - ts) / ((t - ts) + 0.04 * h0.powf(1.5));
+    // autogenous (3.12), (3.13)
+    let eps_ca_inf = 2.5 * (fck - 10.0) * 1e-6;
+    let beta_as = 1.0 - (-0.2 * t.sqrt()).exp();
+    -(beta_ds * kh * eps_cd0 + beta_as * eps_ca_inf)
+}
+
+/// The shrinkage deflection [mm] (downward positive: the slab shortens on top) of the
+/// fully composite beam from t₀ to t by the AEMM: Δσ_c = Ē (Δε − ε_sh), K̄ Δe = Ē ε_sh [A_c, −S_c];
+/// the curvature is uniform, the deflection κ L²/8 (downward positive).
+fn aemm_shrinkage_deflection(t: f64, chi: f64) -> f64 {
+    let e0 = e_at(T0);
+    let c = slab_geometry();
+    let ph = phi(t, T0) * e0 / e_c();
+    let e_bar = e0 / (1.0 + chi * ph);
+    let sh = eps_cs(t) - eps_cs(T0);
+    let d = solve(rigidity(e_bar), [e_bar * sh * c[0], -e_bar * sh * c[1]]);
+    d[1] * L * L / 8.0
+}
+
+/// The section at mid-span by the general method (Bažant 1972; Gilbert & Ranzi 2011 §4.4): the
+/// concrete's stress σ(y, t) = p(t) + y q(t) (the strain and J are linear, resp. the same over the
+/// slab), its strain ε_r − y κ = ∫ J(t, τ) dσ(y, τ) + ε_sh(t) by the trapezoidal rule on times from
+/// t₀ growing from 1e-3 d by 30 per decade, the steel elastic, N = 0 and M = `m` throughout;
+/// `shrinkage`: with ε_sh = ε_cs(t) − ε_cs(t₀). Returns κ(t).
+fn general_method(t: f64, m: f64, shrinkage: bool) -> f64 {
+    let mut times = vec![T0];
+    let mut k = 0.0;
+    loop {
+        let d = 1e-3 * 10f64.powf(k / 30.0);
+        if d >= t - T0 {
+            times.push(t);
+            break;
+        }
+        times.push(T0 + d);
+        k += 1.0;
+    }
+    let (sg, c) = (steel_geometry(), slab_geometry());
+    // per step i: the stress increments Δp_i, Δq_i; at the end ε_r, κ
+    let (mut dp, mut dq) = (Vec::<f64>::new(), Vec::<f64>::new());
+    let mut kappa = 0.0;
+    for (kk, &tk) in times.iter().enumerate() {
+        // the weight of increment i in ∫ J(t_k, τ) dσ: J(t_k, t₀) for i = 0, ½ [J(t_k, t_{i−1}) + J(t_k, t_i)]
+        let w = |i: usize| {
+            if i == 0 {
+                j(tk, T0)
+            } else {
+                0.5 * (j(tk, times[i - 1]) + j(tk, times[i]))
+            }
+        };
+        let past_p: f64 = (0..kk).map(|i| w(i) * dp[i]).sum();
+        let past_q: f64 = (0..kk).map(|i| w(i) * dq[i]).sum();
+        let (p0, q0) = (dp.iter().sum::<f64>(), dq.iter().sum::<f64>());
+        let sh = if shrinkage { eps_cs(tk) - eps_cs(T0) } else { 0.0 };
+        let wk = w(kk);
+        // ε_r = past_p + wk Δp + sh, −κ = past_q + wk Δq; unknowns Δp, Δq from the equilibrium:
+        // E_a (A_s ε_r − S_s κ) + (p A_c + q S_c) = 0, E_a (−S_s ε_r + I_s κ) − (p S_c + q I_c) = m
+        // with p = p0 + Δp, q = q0 + Δq, ε_r and κ linear in Δp, Δq.
+        let eps = |dp: f64| past_p + wk * dp + sh;
+        let kap = |dq: f64| -(past_q + wk * dq);
+        let f = |x: [f64; 2]| {
+            let (er, ka) = (eps(x[0]), kap(x[1]));
+            let (p, q) = (p0 + x[0], q0 + x[1]);
+            [
+                E_A * (sg[0] * er - sg[1] * ka) + p * c[0] + q * c[1],
+                E_A * (-sg[1] * er + sg[2] * ka) - (p * c[1] + q * c[2]) - m,
+            ]
+        };
+        // linear in (Δp, Δq): one Newton step with the exact Jacobian
+        let r0 = f([0.0, 0.0]);
+        let (r1, r2) = (f([1.0, 0.0]), f([0.0, 1.0]));
+        let jac = [[r1[0] - r0[0], r2[0] - r0[0]], [r1[1] - r0[1], r2[1] - r0[1]]];
+        let x = solve(jac, [-r0[0], -r0[1]]);
+        dp.push(x[0]);
+        dq.push(x[1]);
+        kappa = kap(x[1]);
+    }
+    kappa
+}
+
 fn model(method: &str) -> String {
     format!(
         r#"title = "sustained load, 30 years"
@@ -161,7 +252,6 @@ fcm = {FCM}
 rh = 50.0
 h0 = 200.0
 age = {T0}
-shrinkage = false
 {method}
 [connection]
 shear = {{ type = "linear", k = 1.0e5 }}
@@ -215,7 +305,7 @@ fn step_by_step_creep_matches_the_age_adjusted_hand_calculation() {
     let ph = phi(t, T0) * e_at(T0) / e_c();
     let chi = e_at(T0) / (e_at(T0) - relaxation(T0, t)) - 1.0 / ph;
     let (w0, wt) = aemm_deflections(t, chi);
-    let r = run(&model(""));
+    let r = run(&model("shrinkage = false"));
     let h = history(&r);
     let (t_first, fe0) = h[0];
     let (t_last, fet) = *h.last().expect("steps");
@@ -242,7 +332,7 @@ fn step_by_step_creep_matches_the_age_adjusted_hand_calculation() {
 fn age_adjusted_method_matches_its_hand_calculation() {
     let t = T0 + YEARS_30;
     let (w0, wt) = aemm_deflections(t, 0.8);
-    let r = run(&model("method = \"age_adjusted\""));
+    let r = run(&model("shrinkage = false\nmethod = \"age_adjusted\""));
     let h = history(&r);
     let (_, fe0) = h[0];
     let (_, fet) = *h.last().expect("steps");
@@ -252,4 +342,39 @@ fn age_adjusted_method_matches_its_hand_calculation() {
         100.0 * e_long
     );
     assert!(e_long.abs() < 5e-3, "30-year deflection off by {e_long}");
+}
+
+/// The code's shrinkage from 28 days on adds the deflection of the restrained slab's shrinkage
+/// (uniform curvature in full interaction: κ L²/8), against the general method of the
+/// full-interaction section, within 1 % (the connection's end zones, about 1/α = 80 mm long,
+/// take a little of it; the series fits J within 0.2 %); the load's part against the general
+/// method too, within 0.5 %. The AEMM
+/// hand calculation of the shrinkage, with the χ of a sudden strain, is printed beside: the
+/// shrinkage develops gradually, so it creeps less than the AEMM assumes.
+#[test]
+fn shrinkage_and_load_over_time_match_the_general_method() {
+    let t = T0 + YEARS_30;
+    let ph = phi(t, T0) * e_at(T0) / e_c();
+    let chi = e_at(T0) / (e_at(T0) - relaxation(T0, t)) - 1.0 / ph;
+    let without = history(&run(&model("shrinkage = false")));
+    let with = history(&run(&model("")));
+    let part = with.last().expect("steps").1 - without.last().expect("steps").1;
+    let general = general_method(t, 0.0, true) * L * L / 8.0;
+    let aemm = aemm_shrinkage_deflection(t, chi);
+    let e = part / general - 1.0;
+    let load = 5.0 / 48.0 * L * L * general_method(t, Q * L * L / 8.0, false);
+    let e_load = without.last().expect("steps").1 / load - 1.0;
+    println!(
+        "shrinkage eps_cs(t) - eps_cs(t0) = {:.4e}; its deflection at 30 years FE {part:.4}, general method \
+         {general:.4} ({:+.3} %), AEMM {aemm:.4}; the load's FE {:.4}, general method {load:.4} ({:+.3} %)",
+        eps_cs(t) - eps_cs(T0),
+        100.0 * e,
+        without.last().expect("steps").1,
+        100.0 * e_load
+    );
+    assert!(general > 0.5, "the shrinkage deflects the beam downward: {general}");
+    assert!(e.abs() < 0.01, "shrinkage deflection off by {e}");
+    assert!(e_load.abs() < 5e-3, "load's deflection off by {e_load}");
+    // at 28 days no shrinkage has acted yet (it counts from the joining age)
+    assert!((with[0].1 - without[0].1).abs() < 1e-12);
 }
