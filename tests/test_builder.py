@@ -42,6 +42,7 @@ from slipbeam.builder import (
     steel_trilinear,
     stud_rows,
     tension_plastic,
+    time_dependent,
     zone,
 )
 from slipbeam.results import NODE_FIELDS, POINT_FIELDS
@@ -446,7 +447,25 @@ def _kitchen_sinks() -> list[Beam]:
     imposed = {"slab_strain": -3e-4, "slab_curvature": 0.0, "steel_strain": 0.0, "steel_curvature": 1e-7}
     with e.stage("shrinkage", imposed=imposed):
         pass
-    return [pi4(), a, b, c, d, e]
+    f = newmark()
+    creep = time_dependent(
+        rh=50,
+        h0=200,
+        age=28,
+        code="mc2010",
+        fcm=38,
+        cement="R",
+        drying=3,
+        shrinkage=False,
+        method="age_adjusted",
+        chi=0.8,
+    )
+    f.slab(rectangle(800, 100, material=elastic(34e3)), time=creep)
+    with f.stage("load"):
+        f.uniform_load(-10.0)
+    with f.stage("30 years", duration=10957.5, time_steps=10):
+        pass
+    return [pi4(), a, b, c, d, e, f]
 
 
 def _keys(obj, out: set[str]) -> set[str]:

@@ -88,3 +88,48 @@ def test_unshored_example():
     assert abs(r.connector_values("shear", end)).max() == 0.0
     assert r.total_load()[-1] == pytest.approx(2.65 * 5000 + r.load_factor[-1], rel=1e-6)
     assert r.value_at("v_b", 2500.0) == pytest.approx(-50.0, rel=1e-9)
+
+
+def test_unshored_50_years_example(tmp_path):
+    """The times are the stages' (age 0, 28 days, then 28 + τ_k with τ_k = 0.1 (D/0.1)^((k−1)/29),
+    D = 18 262.5 days); stage 1 ends at the bare steel's 5 q L⁴/(384 EI_a) and the 28 days of
+    hardening, with no slab joined, change nothing; under the sustained load the deflection grows
+    at every step; steps.csv and results.json carry the times."""
+    import csv
+    import json
+    import subprocess
+    import sys
+
+    import numpy as np
+
+    model = EXAMPLES / "unshored_50_years.toml"
+    r = slipbeam.run(model)
+    assert r.completed and r.timed
+    names = [s["name"] for s in r.stages]
+    assert names == [
+        "steel and wet concrete",
+        "hardening",
+        "composite: finishes and quasi-permanent load",
+        "50 years",
+    ]
+    d, n = 18262.5, 30
+    tau = [0.1 * (d / 0.1) ** ((k - 1) / (n - 1)) for k in range(1, n + 1)]
+    assert np.allclose(r.time, [0.0, 28.0, 28.0, 28.0, 28.0, 28.0, *(28.0 + t for t in tau)], rtol=1e-12)
+    w = np.array([r.value_at("v_b", 2500.0, s) for s in range(r.n_steps)])
+    assert w[0] == pytest.approx(-5 * 2.65 * 5000**4 / (384 * 210000 * 2.313e8), rel=2e-3)
+    assert w[1] == pytest.approx(w[0], rel=1e-12)
+    sustained = w[r.stage == 3]
+    assert (np.diff(sustained) < 0).all()
+    out = tmp_path / "out"
+    p = subprocess.run(
+        [sys.executable, "-m", "slipbeam.cli", "run", str(model), "-o", str(out), "-q"],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert p.returncode == 0, p.stderr
+    rows = list(csv.DictReader((out / "steps.csv").open()))
+    assert float(rows[-1]["time"]) == pytest.approx(28.0 + d, rel=1e-12)
+    doc = json.loads((out / "results.json").read_text())
+    assert doc["units"]["time"] == "days"
+    assert doc["steps"][0]["time"] == 0.0

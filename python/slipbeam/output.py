@@ -139,6 +139,7 @@ def _write_csv(r: Results, folder: Path) -> None:
                     int(r.bridge[s]),
                     int(r.snap_back[s]),
                     int(r.stage[s]) + 1,
+                    "" if np.isnan(r.time[s]) else float(r.time[s]),
                 ]
             )
             if has_contact:
@@ -167,7 +168,7 @@ def _write_results_json(r: Results, path: Path) -> None:
     head = {
         "title": r.title,
         "notes": r.notes,
-        "units": {"length": "mm", "force": "N", "moment": "N*mm", "stress": "MPa"},
+        "units": {"length": "mm", "force": "N", "moment": "N*mm", "stress": "MPa", "time": "days"},
         "x": r.x.tolist(),
         "point_x": r.point_x.tolist(),
         "point_element": (r.point_element + 1).tolist(),
@@ -188,6 +189,7 @@ def _write_results_json(r: Results, path: Path) -> None:
                 "bridge": bool(r.bridge[s]),
                 "snap_back": bool(r.snap_back[s]),
                 "stage": int(r.stage[s]) + 1,
+                "time": None if np.isnan(r.time[s]) else float(r.time[s]),
                 "iterations": int(r.iterations[s]),
                 "residuals": r.residuals[s].tolist(),
                 "nodes": {f: r.node_values(f, s).tolist() for f in NODE_FIELDS},

@@ -46,6 +46,7 @@ STEP_FIELDS = (
     "bridge",
     "snap_back",
     "stage",
+    "time",
 )
 #: Where each nodal and integration-point field lives: ``steel`` (a), ``concrete`` (b) or
 #: ``interface`` (slip, gap, connector forces).
@@ -129,6 +130,9 @@ class Results:
         self.cuts: np.ndarray = raw["cuts"].astype(int)
         #: The stage of every step (0-based index into :attr:`stages`).
         self.stage: np.ndarray = raw["stage"].astype(int)
+        #: The time of every step: the age of the slab's concrete [days] (NaN without a
+        #: time-dependent concrete, ``layers.concrete.time``).
+        self.time: np.ndarray = np.asarray(raw["time"], dtype=float)
         #: The stages run, in order: ``name``, ``first_step`` (0-based), ``steps`` (how many
         #: converged steps it stored) and ``ended`` (its target, or why the run stopped in it).
         #: A model without construction stages has one stage, ``loading`` (after ``constant
@@ -140,6 +144,11 @@ class Results:
         for e in self.events:
             e["stage"] = self.stages[int(self.stage[e["step"]])]["name"] if self.n_steps else None
         self.derived: list[dict[str, Any]] = [dict(d) for d in raw["derived"]]
+
+    @property
+    def timed(self) -> bool:
+        """True when the steps have times (a time-dependent concrete: :attr:`time`)."""
+        return bool(self.n_steps) and not bool(np.isnan(self.time).all())
 
     @property
     def n_steps(self) -> int:
@@ -412,6 +421,7 @@ class Results:
             "bridge": lambda: self.bridge.astype(float),
             "snap_back": lambda: self.snap_back.astype(float),
             "stage": lambda: self.stage.astype(float),
+            "time": lambda: self.time.copy(),
         }
         if field not in columns:
             raise KeyError(f"unknown step field {field!r}: expected one of {', '.join(STEP_FIELDS)}")

@@ -368,6 +368,10 @@ fn results_dict<'py>(py: Python<'py>, r: &Results) -> PyResult<Bound<'py, PyDict
         "stage",
         PyArray1::from_vec(py, r.steps.iter().map(|s| s.stage as f64).collect()),
     )?;
+    d.set_item(
+        "time",
+        PyArray1::from_vec(py, r.steps.iter().map(|s| s.time.unwrap_or(f64::NAN)).collect()),
+    )?;
     let stages = PyList::empty(py);
     for st in &r.stages {
         let item = PyDict::new(py);

@@ -54,6 +54,7 @@ from slipbeam.builder.materials import (
     multilinear,
     steel_bilinear,
     steel_trilinear,
+    time_dependent,
 )
 from slipbeam.builder.sections import (
     HEA,
@@ -96,5 +97,6 @@ __all__ = [
     "steel_trilinear",
     "stud_rows",
     "tension_plastic",
+    "time_dependent",
     "zone",
 ]

@@ -25,6 +25,7 @@ class _Layers:
         material: Mapping[str, Any] | None,
         rebars: Sequence[Mapping[str, Any]] | None,
         h: float | None,
+        time: Mapping[str, Any] | None = None,
     ) -> None:
         where = f"layers.{name}"
         sec = _table(section, f"{where}.section", _SECTION_HINT)
@@ -38,6 +39,8 @@ class _Layers:
             sec[key] = (_table if key == "material" else _tables)(value, f"{where}.section.{key}")
         layer = _Table(where).add("h", h, _num).spec
         layer["section"] = sec
+        if time is not None:
+            layer["time"] = _table(time, f"{where}.time", "use time_dependent(rh=..., h0=..., age=...)")
         self._spec.setdefault("layers", {})[name] = layer
 
     def steel(
@@ -77,6 +80,7 @@ class _Layers:
         *,
         rebars: Sequence[Mapping[str, Any]] | None = None,
         h: float | None = None,
+        time: Mapping[str, Any] | None = None,
     ) -> None:
         """The concrete layer (layer b, top): ``layers.concrete``.
 
@@ -93,6 +97,9 @@ class _Layers:
         h : float, optional
             Distance from the interface to the slab's reference axis [mm]; required for
             ``elastic_section`` and ``fibres``, default for a rectangle half its depth.
+        time : dict, optional
+            Creep and shrinkage of the concrete (``layers.concrete.time``,
+            :func:`time_dependent`); time passes in the stages with a ``duration``.
 
         Examples
         --------
@@ -102,7 +109,7 @@ class _Layers:
         >>> sorted(beam.to_dict()["layers"]["concrete"]["section"])
         ['depth', 'material', 'rebars', 'type', 'width']
         """
-        self._layer("concrete", section, material, rebars, h)
+        self._layer("concrete", section, material, rebars, h, time)
 
     def connect(
         self,

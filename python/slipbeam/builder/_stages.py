@@ -11,7 +11,7 @@ from collections.abc import Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from typing import Any
 
-from slipbeam.builder._checks import BuilderTypeError, Spec, _list, _num, _show, _str, _strs, _Table
+from slipbeam.builder._checks import BuilderTypeError, Spec, _int, _list, _num, _show, _str, _strs, _Table
 
 
 def _parts(values: Any, where: str) -> list[Any]:
@@ -84,6 +84,8 @@ class _Stages:
         activate: Sequence[str | Mapping[str, Any]] | None = None,
         remove: Sequence[str] | None = None,
         imposed: Mapping[str, float] | None = None,
+        duration: float | None = None,
+        time_steps: int | None = None,
     ) -> Iterator[None]:
         """A construction stage: one entry of ``stages``; the loads and the path control given
         inside the ``with`` block are the stage's.
@@ -103,6 +105,12 @@ class _Stages:
             Stress-free strains reached at the end of the stage (load control only):
             ``slab_strain`` (shrinkage: negative), ``slab_curvature`` [1/mm], ``steel_strain``,
             ``steel_curvature`` [1/mm].
+        duration : float, optional
+            Days the stage's loads are then held while the concrete creeps and shrinks (needs
+            ``time`` of the slab, :func:`time_dependent`).
+        time_steps : int, optional
+            Time steps over the duration, growing logarithmically from 0.1 day; model-file
+            default 20.
 
         Examples
         --------
@@ -127,6 +135,8 @@ class _Stages:
             .add("activate", activate, _parts)
             .add("remove", remove, _strs)
             .add("imposed", imposed, _imposed)
+            .add("duration", duration, _num)
+            .add("time_steps", time_steps, _int)
         )
         stages.append(t.spec)
         self._stage = (t.spec, f"{where}.")

@@ -7,7 +7,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Literal
 
-from slipbeam.builder._checks import Spec, _num, _points, _str, _Table
+from slipbeam.builder._checks import Spec, _bool, _num, _points, _str, _Table
 
 
 def elastic(E: float) -> Spec:
@@ -226,3 +226,53 @@ def multilinear(points: Sequence[Sequence[float]]) -> Spec:
     {'type': 'multilinear', 'points': [[0.5, 80000.0], [6.0, 110000.0]]}
     """
     return _Table("multilinear", call=True, kind="multilinear").need("points", points, _points).spec
+
+
+def time_dependent(
+    *,
+    rh: float,
+    h0: float,
+    age: float,
+    code: Literal["ec2", "mc2010"] | None = None,
+    fcm: float | None = None,
+    cement: Literal["S", "N", "R"] | None = None,
+    drying: float | None = None,
+    shrinkage: bool | None = None,
+    method: Literal["step", "age_adjusted"] | None = None,
+    chi: float | None = None,
+) -> Spec:
+    """Creep and shrinkage of the slab's concrete (``layers.concrete.time``), for
+    :meth:`~slipbeam.builder.Beam.slab`; time passes in the stages with a ``duration``.
+
+    Parameters
+    ----------
+    rh : float
+        Relative humidity of the environment [%], 20 to 100.
+    h0 : float
+        Notional size 2 A_c/u [mm] (u the perimeter exposed to drying).
+    age : float
+        Age of the concrete at the start of the first stage [days].
+    code : {"ec2", "mc2010"}, optional
+        EN 1992-1-1 Annex B (model-file default) or fib Model Code 2010.
+    fcm : float, optional
+        Mean strength at 28 days [MPa]; default the slab's concrete law's.
+    cement : {"S", "N", "R"}, optional
+        Cement class; model-file default ``"N"``.
+    drying : float, optional
+        Age at which drying starts [days]; model-file default 7.
+    shrinkage : bool, optional
+        The code's shrinkage strains the slab (model-file default ``True``).
+    method : {"step", "age_adjusted"}, optional
+        Step by step (model-file default) or the age-adjusted effective modulus.
+    chi : float, optional
+        Ageing coefficient of ``"age_adjusted"``; model-file default 0.8.
+
+    Examples
+    --------
+    >>> time_dependent(rh=50, h0=200, age=28)
+    {'rh': 50.0, 'h0': 200.0, 'age': 28.0}
+    """
+    t = _Table("time_dependent", call=True).need("rh", rh, _num).need("h0", h0, _num)
+    t.need("age", age, _num).add("code", code, _str).add("fcm", fcm, _num)
+    t.add("cement", cement, _str).add("drying", drying, _num).add("shrinkage", shrinkage, _bool)
+    return t.add("method", method, _str).add("chi", chi, _num).spec
