@@ -212,3 +212,23 @@ def test_standard_figures(pi4, coupled, newmark, tmp_path):
         f.name for f in elastic
     ]
     assert plt.get_fignums() == []
+
+
+def test_time_history(request, newmark, tmp_path):
+    """The curve is the results' history at the section against their times (those after age 0),
+    on a log axis; results without times are refused."""
+    r = slipbeam.run(request.config.rootpath / "examples" / "unshored_50_years.toml")
+    fig = plots.time_history(r)
+    ax = fig.axes[0]
+    labels_have_units(ax)
+    assert ax.get_xscale() == "log"
+    (line,) = ax.lines[:1]
+    keep = r.time > 0.0
+    assert np.array_equal(line.get_xdata(), r.time[keep])
+    assert np.array_equal(line.get_ydata(), -r.history_at("v_a", 2500.0)[keep])
+    slip = plots.time_history(r, "slip", x=0.0).axes[0].lines[0]
+    assert np.array_equal(slip.get_ydata(), r.history_at("slip", 0.0)[keep])
+    with pytest.raises(ValueError, match="no times"):
+        plots.time_history(newmark)
+    names = [p.name for p in plots.standard_figures(r, tmp_path)]
+    assert names[-2:] == ["deflection_time.png", "slip_time.png"]

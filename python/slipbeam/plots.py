@@ -39,6 +39,7 @@ __all__ = [
     "load_displacement",
     "section_profile",
     "standard_figures",
+    "time_history",
 ]
 
 #: Size [in] and resolution [dpi] of a new figure (as the validation report's).
@@ -220,6 +221,79 @@ def load_displacement(
     ax.set_xlabel(xlabels[dof])
     ax.set_ylabel(ylabel)
     _finish(ax, results.title or "load–displacement")
+    return fig
+
+
+def time_history(
+    results: Results,
+    field: str = "v_a",
+    x: float | None = None,
+    ax: Axes | None = None,
+    label: str | None = None,
+) -> Figure:
+    """A quantity at one section against the age of the concrete, on a logarithmic time axis:
+    how the beam creeps and shrinks (a model with ``layers.concrete.time``).
+
+    Every converged step after the age 0 is drawn (several steps at one age, an instantaneous
+    loading, make a vertical segment); a dotted line marks the start of each stage, with its
+    name.
+
+    Parameters
+    ----------
+    results : Results
+        The analysis; it must have times (:attr:`Results.timed`).
+    field : str
+        A nodal or integration-point field (:data:`~slipbeam.results.NODE_FIELDS`,
+        :data:`~slipbeam.results.POINT_FIELDS`) read by :meth:`Results.value_at`; ``v_a`` and
+        ``v_b`` are drawn as the deflection w = −v (downward positive).
+    x : float, optional
+        Position [mm]; default :meth:`Results.control_point`.
+    ax : matplotlib.axes.Axes, optional
+        Where to draw (e.g. to overlay a step-by-step and an age-adjusted run).
+    label : str, optional
+        Legend entry (none by default; the title names the model).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    _check_steps(results)
+    if not results.timed:
+        raise ValueError(
+            "the results have no times: give the slab a time-dependent concrete (layers.concrete.time)"
+        )
+    if x is None:
+        x, _ = results.control_point()
+    values = results.history_at(field, float(x))
+    deflection = field in ("v_a", "v_b")
+    if deflection:
+        values = -values
+    keep = results.time > 0.0
+    fig, ax = _figure(ax)
+    ax.plot(results.time[keep], values[keep], ".-", ms=3, label=label)
+    ax.set_xscale("log")
+    starts: dict[float, list[str]] = {}
+    for st in results.stages:
+        # a stage starts where the one before ended
+        t0 = float(results.time[max(st["first_step"] - 1, 0)]) if st["steps"] else 0.0
+        if t0 > 0.0:
+            starts.setdefault(t0, []).append(st["name"])
+    for t0, names in starts.items():
+        ax.axvline(t0, color="0.7", ls=":", lw=0.8)
+        ax.annotate(
+            " / ".join(names),
+            (t0, 0.02),
+            xycoords=("data", "axes fraction"),
+            rotation=90,
+            va="bottom",
+            ha="right",
+            fontsize=7,
+            color="0.4",
+        )
+    name = f"deflection w = −{field}" if deflection else field
+    ax.set_xlabel("age of the concrete t [days]")
+    ax.set_ylabel(f"{name} at {_where(results, float(x))} [{UNITS.get(field, '-')}]")
+    _finish(ax, results.title or "time history")
     return fig
 
 
@@ -639,7 +713,9 @@ def standard_figures(results: Results, folder: str | Path) -> list[Path]:
     ``slip.png``, ``gap.png``, ``connector_shear.png``, ``connector_tension.png``,
     ``axial_forces.png``, ``moments.png``, and when they apply ``contact.png`` (with contact),
     ``section_profile.png`` (fibre sections; at the control point, last step) and
-    ``interaction.png`` (connector strengths known). Each file is written under a temporary
+    ``interaction.png`` (connector strengths known), ``deflection_time.png`` and
+    ``slip_time.png`` (at the control point and the left end, against the age of the concrete:
+    results with times). Each file is written under a temporary
     name in ``folder`` and renamed, so a file is either complete or absent.
 
     Parameters
@@ -676,6 +752,9 @@ def standard_figures(results: Results, folder: str | Path) -> list[Path]:
         jobs.append(("section_profile", lambda: section_profile(results, xc)))
     if results.connector_strength() is not None:
         jobs.append(("interaction", lambda: interaction_diagram(results)))
+    if results.timed:
+        jobs.append(("deflection_time", lambda: time_history(results)))
+        jobs.append(("slip_time", lambda: time_history(results, "slip", x=float(results.x[0]))))
     written = []
     for name, draw in jobs:
         fig = draw()

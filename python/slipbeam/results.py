@@ -683,7 +683,8 @@ class Results:
         for each stage its ``name``, ``first_step`` and ``steps`` (0-based), ``ended`` and, at
         its last step ``end_step``, ``load_factor`` (each stage's λ runs from 0),
         ``total_load_N``, ``max_deflection_mm`` with ``max_deflection_x_mm`` and
-        ``end_slips_mm``; the peak keys then compare load factors of different stages, so read
+        ``end_slips_mm`` (and ``age_days``, the concrete's age, with a time-dependent concrete);
+        the peak keys then compare load factors of different stages, so read
         ``total_load_N`` across stages.
         """
         doc: dict[str, Any] = {
@@ -769,6 +770,8 @@ class Results:
                 max_deflection_x_mm=float(self.x[i]),
                 end_slips_mm=[float(slip[0]), float(slip[-1])],
             )
+            if self.timed:
+                out["age_days"] = float(self.time[end])
         return out
 
     def to_dataframe(self, kind: str = "nodes") -> Any:
@@ -910,6 +913,8 @@ class Results:
                     f"x = {st['max_deflection_x_mm']:.6g} mm, end slips {st['end_slips_mm'][0]:.6g} / "
                     f"{st['end_slips_mm'][1]:.6g} mm"
                 )
+                if "age_days" in st:
+                    head += f", age of the concrete {st['age_days']:.6g} days"
             lines.append(f"{head}; ended: {st['ended']}")
         lines += [
             f"steps converged: {self.n_steps}, load factor {d['load_factor']:.6g}, "
