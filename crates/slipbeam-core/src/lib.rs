@@ -69,3 +69,99 @@ pub fn run_observed(
     let model = Model::from_spec(spec)?;
     Ok(solver::analyse_observed(&model, observer))
 }
+
+/// As [`run_observed`], with a checkpoint at the end of stage `save_after` (0-based) of a staged
+/// model ([`solver::Checkpoint`]; none when the run does not finish that stage, e.g. when it
+/// stops in it). The run goes on through its later stages as without the checkpoint.
+pub fn run_saving(
+    spec: &spec::ModelSpec,
+    save_after: usize,
+    observer: &mut dyn FnMut(&solver::Progress) -> solver::Flow,
+) -> Result<(Results, Option<solver::Checkpoint>), ModelError> {
+    let model = Model::from_spec(spec)?;
+    let stages = spec.stages.len();
+    if save_after >= stages {
+        let message = if stages == 0 {
+            "a checkpoint is taken at the end of a construction stage: the model has no `stages`".to_string()
+        } else {
+            format!("must name one of the model's {stages} stages (0 to {}), got {save_after}", stages - 1)
+        };
+        return Err(ModelError::Invalid {
+            issues: vec![Issue::new("save_after", message)],
+        });
+    }
+    let restart = solver::Restart {
+        from: None,
+        save_after: Some(save_after),
+    };
+    let (results, saved) = solver::analyse_restarting(&model, solver::Stage::of_model(&model), observer, restart);
+    Ok((
+        results,
+        saved.map(|mut c| {
+            c.spec = spec.to_json();
+            c
+        }),
+    ))
+}
+
+/// Continues a checkpoint ([`run_saving`]) with the stages after its stage: of its own model
+/// (`spec` none), or of `spec`, which must be the same model up to and including that stage
+/// (only the title and the later stages may differ) on the same mesh. The results hold the
+/// stages run here; they equal, bit for bit, those of the same stages in the uninterrupted run.
+pub fn resume(
+    checkpoint: &solver::Checkpoint,
+    spec: Option<&spec::ModelSpec>,
+    observer: &mut dyn FnMut(&solver::Progress) -> solver::Flow,
+) -> Result<Results, ModelError> {
+    let own = spec::ModelSpec::from_json(&checkpoint.spec)?;
+    let spec = spec.unwrap_or(&own);
+    let k = checkpoint.stage;
+    let head = |s: &spec::ModelSpec| {
+        let mut s = s.clone();
+        s.title.clear();
+        s.stages.truncate(k + 1);
+        s
+    };
+    let invalid = |path: &str, message: String| ModelError::Invalid {
+        issues: vec![Issue::new(path, message)],
+    };
+    if head(spec) != head(&own) {
+        return Err(invalid(
+            "stages",
+            format!(
+                "the model differs from the checkpoint's up to its stage {} (\"{}\"): a continued run needs the same \
+                 model up to there; only the title and the stages after it may change",
+                k + 1,
+                checkpoint.stage_name
+            ),
+        ));
+    }
+    if spec.stages.len() <= k + 1 {
+        return Err(invalid(
+            "stages",
+            format!(
+                "the model has no stage after the checkpoint's stage {} (\"{}\"): add the stages to continue with",
+                k + 1,
+                checkpoint.stage_name
+            ),
+        ));
+    }
+    let model = Model::from_spec(spec)?;
+    if model.mesh.nodes != checkpoint.node_x {
+        return Err(invalid(
+            "stages",
+            format!(
+                "the later stages change the mesh ({} nodes, the checkpoint's {}): the loads and controls of the stages \
+                 after the checkpoint must lie at nodes of its mesh (run the first part with them, or with a mesh \
+                 fine enough, e.g. mesh.element_length)",
+                model.mesh.nodes.len(),
+                checkpoint.node_x.len()
+            ),
+        ));
+    }
+    let restart = solver::Restart {
+        from: Some(checkpoint),
+        save_after: None,
+    };
+    Ok(solver::analyse_restarting(&model, solver::Stage::of_model(&model), observer, restart).0)
+}

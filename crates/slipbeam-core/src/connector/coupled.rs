@@ -18,7 +18,7 @@
 use super::Mat2;
 
 /// Parameters of the coupled law.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct CircularInteraction {
     /// Shear stiffness k_s.
     pub ks: f64,
@@ -35,7 +35,7 @@ pub struct CircularInteraction {
 }
 
 /// State of the coupled law.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct CoupledState {
     /// Slip and gap.
     pub eps: [f64; 2],

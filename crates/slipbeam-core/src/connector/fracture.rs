@@ -27,7 +27,7 @@
 //! no width, the drop is short); r = 0.
 
 /// Parameters of the drop.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Fracture {
     /// Ultimate slip s_u [mm] (> 0), where the drop starts.
     pub su: f64,
@@ -59,7 +59,7 @@ impl Fracture {
 }
 
 /// κ and the damaged response at one state.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct DamageState {
     /// Largest slip measure reached κ [mm].
     pub kappa: f64,
@@ -70,7 +70,7 @@ pub struct DamageState {
 }
 
 /// Committed and trial damage of one connector.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct FractureState {
     /// Parameters.
     pub law: Fracture,

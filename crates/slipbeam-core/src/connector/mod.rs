@@ -23,7 +23,7 @@ use crate::material::{Increment, Status, UniState, UniaxialLaw};
 pub type Mat2 = [[f64; 2]; 2];
 
 /// Connector model at one interface point.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum Connector {
     /// Independent laws D(s) and V(g).
     Uncoupled(Uncoupled),
@@ -41,7 +41,7 @@ pub enum Connector {
 }
 
 /// Two uniaxial laws with their histories.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Uncoupled {
     shear: UniaxialLaw,
     uplift: UniaxialLaw,

@@ -27,7 +27,7 @@ use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 /// Contact settings of a model (`contact` of the model file, with the penalty resolved).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ContactSettings {
     /// Enforcement.
     pub method: ContactMethod,
@@ -68,7 +68,7 @@ pub enum ContactPoints {
 }
 
 /// A non-penetration contact point.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ContactPoint {
     /// Position ξ ∈ [0, 1] in its element.
     pub xi: f64,
@@ -124,7 +124,7 @@ impl ContactPoint {
 
 /// The contact points of one element; as [`InterfaceTerms`] it adds their terms inside the
 /// element's local problem.
-#[derive(Debug, Clone, PartialEq, Default)]
+#[derive(Debug, Clone, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct ElementContact {
     /// The points.
     pub points: Vec<ContactPoint>,
@@ -152,7 +152,7 @@ impl InterfaceTerms for ElementContact {
 }
 
 /// Whether the Uzawa loop of an increment is done.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum UzawaStatus {
     /// No update needed: the penetration is within tolerance and no frozen point pulls.
     Done,
@@ -169,7 +169,7 @@ pub enum UzawaStatus {
 
 /// Non-penetration over the whole beam: the points of every element, the settings, and the
 /// Uzawa loop's test and update.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Contact {
     elements: Vec<ElementContact>,
     settings: Option<ContactSettings>,

@@ -25,7 +25,7 @@ const UA_J: usize = 9;
 const VA_J: usize = 10;
 
 /// The current frame of an element.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 pub struct Frame {
     /// Local displacements.
     pub d_l: Vec12,

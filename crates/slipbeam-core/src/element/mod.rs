@@ -65,7 +65,7 @@ impl InterfaceTerms for () {
 }
 
 /// A connector's state as an element reports it.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ConnectorOutput {
     /// Position [mm].
     pub x: f64,
@@ -101,7 +101,7 @@ pub struct ElementOutput<'a> {
 
 /// An element of the structure (one kind today; a force-based or mixed element is another
 /// variant).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum Element {
     /// The displacement-based two-layer element (linear or locking-free axial interpolation).
     TwoLayer(TwoLayerElement),

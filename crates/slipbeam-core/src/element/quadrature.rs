@@ -24,7 +24,7 @@ pub enum QuadratureRule {
 pub const MAX_POINTS: usize = 10;
 
 /// Points and weights on [0, 1].
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Quadrature {
     /// Positions ξ ∈ [0, 1], increasing.
     pub xi: Vec<f64>,

@@ -133,7 +133,7 @@ pub fn fill_b(b: &mut BMatrix, xi: f64, l: f64, h_a: f64, h_b: f64) {
 
 /// Rows over the 14 element DOFs of Δu = u_b − u_a, Δv = v_b − v_a and θ_a = v_a′ at ξ: the
 /// inputs of the gap measure ([`super::Transform::gap`]), from the same interpolation as B.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct GapRows {
     /// Δu = u_b − u_a (linear, plus the bubbles).
     pub du: [f64; ALL],

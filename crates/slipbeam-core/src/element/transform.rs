@@ -11,7 +11,7 @@ use super::shape::{GapRows, ALL};
 use super::{Mat12, Vec12};
 
 /// Kinematics of an element.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub enum Transform {
     /// Small displacements: the beam axis is the global x axis, local = global.
     #[default]
@@ -24,7 +24,7 @@ pub enum Transform {
 }
 
 /// The current frame of one element: its local displacements and the map back to global.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 pub enum Frame {
     /// Local = global.
     Linear(Vec12),
@@ -51,7 +51,7 @@ impl Frame {
 }
 
 /// The gap at one point with the inputs of its derivatives (see [`Transform::gap`]).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Gap {
     /// g [mm] (> 0: separation).
     pub g: f64,

@@ -25,7 +25,7 @@ const MAX_INNER: usize = 20;
 const INNER_TOL: f64 = 1e-13;
 
 /// Geometry of one element.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ElementGeometry {
     /// Initial length L [mm].
     pub length: f64,
@@ -38,7 +38,7 @@ pub struct ElementGeometry {
 }
 
 /// Generalised strains and stresses at one integration point.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PointState {
     /// Global position [mm].
     pub x: f64,
@@ -51,7 +51,7 @@ pub struct PointState {
 }
 
 /// Element failure during state determination.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error, serde::Serialize, serde::Deserialize)]
 pub enum ElementError {
     /// The bubble stiffness K_ii is singular.
     #[error("the internal axial stiffness (bubble DOFs of the locking-free element) is not finite")]
@@ -68,7 +68,7 @@ pub enum ElementError {
 }
 
 /// A connector inside an element.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ConnectorPoint {
     /// Position ξ ∈ [0, 1].
     pub xi: f64,
@@ -97,7 +97,7 @@ impl ConnectorPoint {
 }
 
 /// Two-layer element with its integration-point states.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct TwoLayerElement {
     geom: ElementGeometry,
     axial: AxialInterpolation,

@@ -14,7 +14,7 @@
 use super::{Increment, UniState};
 
 /// The shape of the backbone for ε ≥ 0.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum Backbone {
     /// Piecewise linear through (0, 0) and the points (ε_i, σ_i), constant beyond the last one.
     Points(Vec<(f64, f64)>),
@@ -71,7 +71,7 @@ impl Backbone {
 }
 
 /// A backbone law with its initial stiffness.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct BackbonePlasticity {
     curve: Backbone,
     k0: f64,

@@ -11,7 +11,7 @@
 use super::{Increment, UniState};
 
 /// Bilinear law.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Bilinear {
     /// Elastic modulus E.
     pub e: f64,

@@ -85,7 +85,7 @@ impl TensionSpec {
 }
 
 /// Behaviour after cracking.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum TensionBranch {
     /// No tensile strength after cracking (and none before if `fct` is 0).
     None,
@@ -122,7 +122,7 @@ impl TensionBranch {
 }
 
 /// EC2 concrete parameters.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ConcreteEc2 {
     /// Mean compressive strength f_cm [MPa] (> 0).
     pub fcm: f64,
@@ -273,7 +273,7 @@ pub(super) fn regularised<L>(
 
 /// The tension side of a concrete law: linear with modulus `e` up to the tensile strength `fct`,
 /// then `branch`; strains measured from ε_pl (module documentation).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub(super) struct ConcreteTension {
     /// Modulus up to cracking [MPa] (E_cm for EC2).
     pub e: f64,

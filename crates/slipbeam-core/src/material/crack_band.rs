@@ -66,7 +66,7 @@ pub fn band_length(element_length: f64) -> f64 {
 }
 
 /// Fracture energies of a regularised concrete law, and the length of the point it acts at.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct CrackBand {
     /// Fracture energy in tension G_F [N/mm].
     pub gf: f64,
@@ -76,7 +76,7 @@ pub struct CrackBand {
 
 /// Softening branches of a law at one point: the strain where the compression line reaches
 /// its residual, and ε_tu/ε_cr of the tension line.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PointSoftening {
     /// ε_r: strain magnitude where the compression softening line reaches r·f_c.
     pub compression_end: f64,
@@ -85,7 +85,7 @@ pub struct PointSoftening {
 }
 
 /// Which branches of a law at a point are limited by the steepest branch allowed.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 pub struct Limited {
     /// The compression branch (the point is longer than G_fc allows).
     pub compression: bool,
@@ -175,7 +175,7 @@ impl CrackBand {
 }
 
 /// What the regularisation needs of a concrete law.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SofteningLaw {
     /// Strain magnitude at the peak ε_p.
     pub eps_p: f64,

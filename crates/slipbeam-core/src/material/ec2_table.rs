@@ -9,7 +9,7 @@
 
 /// The properties of EN 1992-1-1 Table 3.1 for one mean compressive strength (see
 /// [`ec2_table_3_1`]).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Ec2Properties {
     /// Mean cylinder compressive strength f_cm [MPa] (the argument of [`ec2_table_3_1`]).
     pub f_cm: f64,

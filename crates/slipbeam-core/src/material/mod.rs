@@ -33,7 +33,7 @@ pub use tension_plastic::TensionPlastic;
 /// ([`crate::section::creep`]) integrates its history over Δt = `dt` from the committed state at
 /// the age `t`. Use [`Increment::STATIC`]
 /// (or `Default`) for a step without time.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct Increment {
     /// Time t [days] of the committed state: the age of the concrete (0 in an analysis
     /// without time).
@@ -49,7 +49,7 @@ impl Increment {
 }
 
 /// History and response of one law at one point.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct UniState {
     /// Strain (or slip, gap).
     pub eps: f64,
@@ -62,7 +62,7 @@ pub struct UniState {
 }
 
 /// What a law has gone through, for outputs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, serde::Serialize, serde::Deserialize)]
 pub enum Status {
     /// Never left the elastic range.
     Elastic = 0,
@@ -77,7 +77,7 @@ pub enum Status {
 }
 
 /// A uniaxial law (parameters only).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum UniaxialLaw {
     /// σ = E ε.
     Elastic {

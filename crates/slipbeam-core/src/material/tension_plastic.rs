@@ -5,7 +5,7 @@
 use super::{Increment, UniState};
 
 /// Tension-plastic spring.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct TensionPlastic {
     /// Stiffness k (per unit length or per stud).
     pub k: f64,

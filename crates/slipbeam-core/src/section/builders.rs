@@ -23,7 +23,7 @@ pub fn rectangle(width: f64, depth: f64, layers: usize, law: usize) -> Vec<Fiber
 }
 
 /// Dimensions of an I-section [mm].
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct IDims {
     /// Depth.
     pub h: f64,
@@ -79,7 +79,7 @@ pub fn i_section(d: IDims, flange_layers: usize, web_layers: usize, law: usize) 
 }
 
 /// Dimensions and tabulated properties of a rolled section.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct RolledSection {
     /// Depth h [mm].
     pub h: f64,

@@ -48,7 +48,7 @@ use crate::material::{Increment, UniState, UniaxialLaw};
 use std::sync::Arc;
 
 /// How the creep of the concrete is integrated in time.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum CreepMethod {
     /// Step by step with the Dirichlet series and its exponential algorithm.
     Step,
@@ -61,7 +61,7 @@ pub enum CreepMethod {
 }
 
 /// The time-dependent concrete of a layer, shared by all its points.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct LayerCreep {
     /// The concrete's compliance as a Dirichlet series.
     pub series: DirichletSeries,
@@ -71,7 +71,7 @@ pub struct LayerCreep {
 
 /// What one step asks of every creeping fibre ([`LayerCreep::step`]); s = 1 here, each fibre
 /// scales it by its own s.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct CreepStep {
     chain: ChainCoefficients,
     /// c of the module documentation [1/MPa].
@@ -124,7 +124,7 @@ impl LayerCreep {
 
 /// The creep history of the fibres of one section: per fibre [ε_cr, h_1 … h_M], committed and
 /// trial.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct FiberCreep {
     layer: Arc<LayerCreep>,
     /// s of each law (0: does not creep).

@@ -5,7 +5,7 @@ use super::{Imposed, Mat2, Vec2};
 
 /// Elastic section with axial rigidity `ea` [N] and flexural rigidity `ei` [N·mm²] about the
 /// reference axis (the centroid, so there is no axial–bending coupling).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ElasticSection {
     ea: f64,
     ei: f64,

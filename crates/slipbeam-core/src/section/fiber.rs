@@ -20,7 +20,7 @@ use crate::material::{Increment, Limited, Status, UniState, UniaxialLaw};
 use std::sync::Arc;
 
 /// One fibre.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Fiber {
     /// Height above the reference axis [mm].
     pub y: f64,
@@ -31,7 +31,7 @@ pub struct Fiber {
 }
 
 /// A fibre section with its history.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct FiberSection {
     fibers: Arc<[Fiber]>,
     laws: Arc<[UniaxialLaw]>,

@@ -35,7 +35,7 @@ pub type Mat2 = [[f64; 2]; 2];
 
 /// A strain field imposed on a layer that produces no stress by itself: ε_imp(y) = ε₀ − y κ₀
 /// (y upward from the layer's reference axis). See the module documentation for the signs.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct Imposed {
     /// Uniform imposed strain ε₀ of the reference axis (extension positive; shrinkage ε_cs < 0).
     pub eps: f64,
@@ -59,7 +59,7 @@ impl Imposed {
 }
 
 /// A cross-section at one integration point.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum Section {
     /// Linear elastic section.
     Elastic(ElasticSection),

@@ -31,6 +31,7 @@ use super::assembly::Structure;
 use super::control::{At, Compliance, Ended, Energy, First, PathControl};
 use super::newton::Constraint;
 use super::newton::{NewtonSettings, Start, StepReport, Workspace};
+use super::checkpoint::{Checkpoint, RunState};
 use super::uzawa;
 use crate::error::SolveError;
 use crate::material::Increment;
@@ -248,20 +249,53 @@ pub fn analyse_observed(model: &Model, observer: &mut dyn FnMut(&Progress) -> Fl
 /// ([`crate::constraint::Contact::to_refine`]). The results are those of the last run, with a
 /// note on the elements refined; an interrupted run is not repeated.
 pub fn analyse_stages(model: &Model, stages: Vec<Stage>, observer: &mut dyn FnMut(&Progress) -> Flow) -> Results {
-    let mut refined: Vec<usize> = Vec::new();
+    analyse_restarting(model, stages, observer, Restart::default()).0
+}
+
+/// Where a run starts and what it saves ([`analyse_restarting`]).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Restart<'a> {
+    /// Continue after the stage of this checkpoint (its state replaces the unloaded one; the
+    /// model must be the checkpoint's, [`crate::resume`] checks it).
+    pub from: Option<&'a Checkpoint>,
+    /// Take a checkpoint at the end of this stage (0-based).
+    pub save_after: Option<usize>,
+}
+
+/// As [`analyse_stages`], from a checkpoint or from the unloaded state, with a checkpoint at the
+/// end of the stage `restart.save_after` (none when the run does not finish that stage). A
+/// continued run is not repeated with refined contact elements (the stages before it are not
+/// run again): it keeps the checkpoint's and says so in a note if it would need more.
+pub fn analyse_restarting(
+    model: &Model,
+    stages: Vec<Stage>,
+    observer: &mut dyn FnMut(&Progress) -> Flow,
+    restart: Restart<'_>,
+) -> (Results, Option<Checkpoint>) {
+    let mut refined: Vec<usize> = restart.from.map(|c| c.refined.clone()).unwrap_or_default();
     let mut runs = 1;
     loop {
-        let (mut results, st) = analyse_once(model, stages.clone(), &refined, observer);
-        let Some(st) = st else { return results };
+        let (mut results, st, saved) = analyse_once(model, stages.clone(), &refined, observer, restart);
+        let Some(st) = st else { return (results, saved) };
         let interrupted = matches!(results.stopped, Some(SolveError::Interrupted { .. }));
         let more = st.contact.to_refine();
+        if restart.from.is_some() && !more.is_empty() {
+            results.notes.push(format!(
+                "contact: the gap sampled between the nodes penetrated by more than the tolerance in {} element{} \
+                 after the checkpoint; a continued run is not repeated with contact at their sample points (the \
+                 stages before it would have to run again): run the whole model for that",
+                more.len(),
+                if more.len() == 1 { "" } else { "s" }
+            ));
+            return (results, saved);
+        }
         if interrupted || more.is_empty() || runs > MAX_CONTACT_REPEATS {
             if !refined.is_empty() {
                 results
                     .notes
                     .push(contact_note(model, &refined, runs, st.contact.deepest()));
             }
-            return results;
+            return (results, saved);
         }
         refined.extend(more);
         refined.sort_unstable();
@@ -308,7 +342,8 @@ fn analyse_once(
     mut stages: Vec<Stage>,
     refined: &[usize],
     observer: &mut dyn FnMut(&Progress) -> Flow,
-) -> (Results, Option<Structure>) {
+    restart: Restart<'_>,
+) -> (Results, Option<Structure>, Option<Checkpoint>) {
     let mut results = empty_results(model);
     let mut st = match Structure::new(model, model.transform) {
         Ok(st) => st,
@@ -317,7 +352,7 @@ fn analyse_once(
                 step: 0,
                 detail: format!("{e:?}"),
             });
-            return (results, None);
+            return (results, None, None);
         }
     };
     for &e in refined {
@@ -349,13 +384,24 @@ fn analyse_once(
         shrinkage: 0.0,
     };
     st.set_increment(Increment { t: run.time, dt: 0.0 });
+    // a continued run: the checkpoint's state, and the stages after its stage
+    let (skip, before) = match restart.from {
+        Some(cp) => {
+            st.elements.clone_from(&cp.elements);
+            st.contact = cp.contact.clone();
+            run.restore(&cp.run);
+            (cp.stage + 1, cp.steps)
+        }
+        None => (0, 0),
+    };
+    let mut saved = None;
     let mut outcome = Ok(Ended {
         reason: "no stage to run".into(),
         target: true,
     });
     let mut last = None;
     let stages_len = stages.len();
-    for (k, stage) in stages.iter_mut().enumerate() {
+    for (k, stage) in stages.iter_mut().enumerate().skip(skip) {
         last = Some(k);
         let first = results.steps.len();
         if model.staging.is_some() {
@@ -374,7 +420,7 @@ fn analyse_once(
             }
         }
         for s in &mut results.steps[first..] {
-            s.stage = k;
+            s.stage = results.stages.len();
         }
         results.stages.push(StageRecord {
             name: stage.name.clone(),
@@ -387,6 +433,10 @@ fn analyse_once(
         if !matches!(&outcome, Ok(e) if e.target) {
             break;
         }
+        if restart.save_after == Some(k) {
+            let steps = before + results.steps.len();
+            saved = Some(Checkpoint::take(&st, run.state(), k, &stage.name, steps, refined));
+        }
     }
     if let Some(k) = last {
         stages[k].control.closing_note(results.steps.len(), &mut results.notes);
@@ -395,7 +445,7 @@ fn analyse_once(
         Ok(ended) => results.ended = ended.reason,
         Err(e) => results.fail(e),
     }
-    (results, Some(st))
+    (results, Some(st), saved)
 }
 
 /// The results of `model` before its first step: what they carry of the model.
@@ -462,6 +512,30 @@ struct Run {
 }
 
 impl Run {
+    /// The state a checkpoint keeps ([`Checkpoint`]), at a stage boundary.
+    fn state(&self) -> RunState {
+        RunState {
+            u: self.u.clone(),
+            held: self.held.clone(),
+            slab: self.slab,
+            imposed_held: self.imposed_held,
+            time: self.time,
+            slab_joined: self.slab_joined,
+            shrinkage: self.shrinkage,
+        }
+    }
+
+    /// Takes the state of a checkpoint.
+    fn restore(&mut self, r: &RunState) {
+        self.u.clone_from(&r.u);
+        self.held.clone_from(&r.held);
+        self.slab = r.slab;
+        self.imposed_held = r.imposed_held;
+        self.time = r.time;
+        self.slab_joined = r.slab_joined;
+        self.shrinkage = r.shrinkage;
+    }
+
     /// Applies what a construction stage changes at its start (none for other stages): the
     /// removed supports' reactions become held loads that the stage's load releases, the
     /// restraints and equations become the stage's, then the slab and connectors it activates are

@@ -8,6 +8,7 @@
 //! assembled structure for the integration tests only (not part of the API).
 
 mod assembly;
+pub mod checkpoint;
 pub mod control;
 mod diagnostics;
 mod driver;
@@ -16,7 +17,10 @@ mod newton;
 mod uzawa;
 
 pub(crate) use assembly::Structure;
-pub use driver::{analyse, analyse_observed, analyse_stages, Flow, Progress, Stage, StageKind};
+pub use checkpoint::{Checkpoint, CheckpointError};
+pub use driver::{
+    analyse, analyse_observed, analyse_restarting, analyse_stages, Flow, Progress, Restart, Stage, StageKind,
+};
 pub use newton::{NewtonSettings, StepReport};
 
 /// For the integration tests: the assembled structure (elements, contact, DOF maps). Not part of

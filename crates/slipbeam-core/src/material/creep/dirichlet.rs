@@ -12,7 +12,7 @@ use faer::{Col, Mat};
 pub const MAX_UNITS: usize = 16;
 
 /// The layout of a Dirichlet series and of its fit.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct DirichletSpec {
     /// The shortest retardation time τ₁ [days].
     pub tau_1: f64,
@@ -52,7 +52,7 @@ impl Default for DirichletSpec {
 /// The state of one point of an ageing linear viscoelastic material in the Dirichlet-series
 /// (Kelvin chain) form: its stress and one internal variable per unit (plain data; keep a
 /// committed and a trial copy, [`ChainPoint`]).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct ChainState {
     /// Stress σ [MPa].
     pub sig: f64,
@@ -62,7 +62,7 @@ pub struct ChainState {
 }
 
 /// What a step of the exponential algorithm gives ([`DirichletSeries::step`]).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ChainStep {
     /// Stress increment Δσ [MPa].
     pub d_sig: f64,
@@ -75,7 +75,7 @@ pub struct ChainStep {
 }
 
 /// The coefficients of one step of the exponential algorithm ([`DirichletSeries::coefficients`]).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ChainCoefficients {
     /// Units M of the series.
     pub units: usize,
@@ -107,7 +107,7 @@ impl ChainCoefficients {
 }
 
 /// The committed and trial states of one point.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct ChainPoint {
     /// The state at the end of the last committed step.
     pub committed: ChainState,
@@ -136,7 +136,7 @@ impl ChainPoint {
 }
 
 /// The ageing compliance of a [`CreepConcrete`] as a Dirichlet series, with its step integrator.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct DirichletSeries {
     concrete: CreepConcrete,
     spec: DirichletSpec,

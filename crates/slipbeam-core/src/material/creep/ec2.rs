@@ -19,7 +19,7 @@ pub fn strength_development(s: f64, t: f64) -> f64 {
 }
 
 /// The factors of EN 1992-1-1:2004 Annex B.1 for one load: φ(t, t₀) = φ₀ β_c(t, t₀) (B.1).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Ec2CreepFactors {
     /// α₁ = (35/f_cm)^0.7, α₂ = (35/f_cm)^0.2, α₃ = (35/f_cm)^0.5 (B.8c) for f_cm > 35 MPa; 1 for
     /// f_cm ≤ 35 MPa, which turns (B.3b) and (B.8b) into (B.3a) and (B.8a).
@@ -102,7 +102,7 @@ pub fn ec2_kh(h0: f64) -> f64 {
 
 /// The terms of the EN 1992-1-1 shrinkage, as magnitudes (positive for a shortening, the
 /// standard's sign).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Ec2ShrinkageFactors {
     /// β_RH = 1.55 [1 − (RH/100)³] (B.12).
     pub beta_rh: f64,

@@ -8,7 +8,7 @@ use super::ec2::adjusted_loading_age;
 use super::CementClass;
 
 /// The factors of MC2010 §5.1.9.4.3 for one load: φ(t, t₀) = φ_bc(t, t₀) + φ_dc(t, t₀).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Mc2010CreepFactors {
     /// The age at loading adjusted for the cement [days] (as (B.9) of EN 1992-1-1).
     pub t0_adj: f64,
@@ -78,7 +78,7 @@ pub fn mc2010_creep_factors(
 }
 
 /// The terms of the MC2010 shrinkage, signed as MC2010 signs them (negative for a shortening).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Mc2010ShrinkageFactors {
     /// ε_cbs0 = −α_bs [0.1 f_cm/(6 + 0.1 f_cm)]^2.5 10⁻⁶ (basic shrinkage, notional).
     pub eps_cbs0: f64,

@@ -66,7 +66,7 @@ pub use mc2010::{mc2010_creep_factors, mc2010_shrinkage_factors, Mc2010CreepFact
 use super::ec2_table_3_1;
 
 /// Bad input to the time-dependent concrete, or a series that could not be fitted.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error, serde::Serialize, serde::Deserialize)]
 pub enum CreepError {
     /// A parameter out of its range.
     #[error("time-dependent concrete: {name} = {value} is invalid, expected {expected}")]
@@ -87,7 +87,7 @@ pub enum CreepError {
 }
 
 /// The code whose formulas give the creep coefficient, the moduli and the shrinkage.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 pub enum CreepCode {
     /// EN 1992-1-1:2004 §3.1.2(6), §3.1.3(3), §3.1.4 and Annex B.
     #[default]
@@ -98,7 +98,7 @@ pub enum CreepCode {
 
 /// The class of cement by its rate of strength development (EN 1992-1-1 §3.1.2(6)); MC2010 uses
 /// the same three groups under the names of the cement strength classes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 pub enum CementClass {
     /// Slow: CEM 32.5 N.
     S,
@@ -163,7 +163,7 @@ impl CementClass {
 }
 
 /// A concrete with its environment: the parameters of creep and shrinkage (immutable data).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct CreepConcrete {
     /// Which code's formulas.
     pub code: CreepCode,
