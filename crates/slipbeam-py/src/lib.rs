@@ -5,7 +5,7 @@ use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::create_exception;
 use pyo3::exceptions::{PyException, PyKeyboardInterrupt};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList};
+use pyo3::types::{PyBytes, PyDict, PyList};
 use slipbeam_core::element::fields::{FIELDS, N_FIELDS};
 use slipbeam_core::element::{ElementGeometry, Transform};
 use slipbeam_core::results::{element_fields, NodeResult, POINT_FIELDS};
@@ -140,15 +140,70 @@ fn position_tolerance(length: f64) -> f64 {
 /// analysis there and the converged steps come back with `interrupted = True`. Any other
 /// exception raised by `progress` stops the analysis and is re-raised.
 #[pyfunction]
-#[pyo3(signature = (spec_json, progress = None))]
-fn run<'py>(py: Python<'py>, spec_json: &str, progress: Option<Bound<'py, PyAny>>) -> PyResult<Bound<'py, PyDict>> {
+#[pyo3(signature = (spec_json, progress = None, save_after = None))]
+fn run<'py>(
+    py: Python<'py>,
+    spec_json: &str,
+    progress: Option<Bound<'py, PyAny>>,
+    save_after: Option<usize>,
+) -> PyResult<Bound<'py, PyDict>> {
     let spec = parse(py, spec_json)?;
+    let ((results, checkpoint), interrupted) = observed(py, progress, |observer| match save_after {
+        Some(k) => slipbeam_core::run_saving(&spec, k, observer),
+        None => slipbeam_core::run_observed(&spec, observer).map(|r| (r, None)),
+    })?;
+    let d = results_dict(py, &results)?;
+    d.set_item("interrupted", interrupted)?;
+    d.set_item("checkpoint", checkpoint.map(|c| PyBytes::new(py, &c.to_bytes())))?;
+    Ok(d)
+}
+
+/// Continues the checkpoint `checkpoint` (the bytes of its file) with the stages after its
+/// stage: of its own model, or of the model `spec_json` (the same up to that stage, on the same
+/// mesh). `progress` as for [`run`].
+#[pyfunction]
+#[pyo3(signature = (checkpoint, spec_json = None, progress = None))]
+fn resume<'py>(
+    py: Python<'py>,
+    checkpoint: &[u8],
+    spec_json: Option<&str>,
+    progress: Option<Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let cp = slipbeam_core::solver::Checkpoint::from_bytes(checkpoint).map_err(|e| {
+        model_error(
+            py,
+            slipbeam_core::ModelError::Invalid {
+                issues: vec![slipbeam_core::Issue::new("checkpoint", e.to_string())],
+            },
+        )
+    })?;
+    let spec = spec_json.map(|s| parse(py, s)).transpose()?;
+    let (results, interrupted) = observed(py, progress, |observer| {
+        slipbeam_core::resume(&cp, spec.as_ref(), observer)
+    })?;
+    let d = results_dict(py, &results)?;
+    d.set_item("interrupted", interrupted)?;
+    d.set_item("spec", &cp.spec)?;
+    d.set_item("after_stage", cp.stage)?;
+    Ok(d)
+}
+
+/// Runs `analysis` without the GIL with an observer that calls `progress(step, load_factor,
+/// iterations, fraction)` after every converged increment and stops at a step boundary on
+/// Ctrl-C; returns what it returns and whether it was interrupted. Any other exception raised
+/// by `progress` stops the analysis and is re-raised.
+fn observed<'py, T: Send>(
+    py: Python<'py>,
+    progress: Option<Bound<'py, PyAny>>,
+    analysis: impl FnOnce(&mut dyn FnMut(&slipbeam_core::solver::Progress) -> Flow) -> Result<T, slipbeam_core::ModelError>
+        + Send,
+) -> PyResult<(T, bool)> {
     let callback: Option<Py<PyAny>> = progress.map(Bound::unbind);
     let mut interrupted = false;
     let mut raised: Option<PyErr> = None;
     let results = py.detach(|| {
         guarded("analysis", || {
-            slipbeam_core::run_observed(&spec, &mut |p| {
+            analysis(&mut |p| {
                 Python::attach(|py| {
                     let outcome = py.check_signals().and_then(|()| match &callback {
                         Some(cb) if p.converged => cb
@@ -184,9 +239,7 @@ fn run<'py>(py: Python<'py>, spec_json: &str, progress: Option<Bound<'py, PyAny>
     if let Some(e) = raised {
         return Err(e);
     }
-    let d = results_dict(py, &results)?;
-    d.set_item("interrupted", interrupted)?;
-    Ok(d)
+    Ok((results, interrupted))
 }
 
 /// Columns of the connector table (statuses as codes of `slipbeam.results.STATUS_NAMES`).
@@ -595,6 +648,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(schema, m)?)?;
     m.add_function(wrap_pyfunction!(check, m)?)?;
     m.add_function(wrap_pyfunction!(run, m)?)?;
+    m.add_function(wrap_pyfunction!(resume, m)?)?;
     m.add_function(wrap_pyfunction!(position_tolerance, m)?)?;
     m.add_function(wrap_pyfunction!(columns, m)?)?;
     m.add_function(wrap_pyfunction!(fields_at, m)?)?;
