@@ -26,8 +26,9 @@
 //!
 //! and h_μ ← β_μ h_μ + λ_μ Δσ/D_μ(t*). The stress σ = σ_law(ε_mech − ε_cr,n − s Δε″ − s c Δσ) is
 //! implicit; each fibre solves it for its law strain x by Newton's method,
-//! r(x) = x − (ε_mech − ε_cr,n − s Δε″) + s c (σ_law(x) − σ_n) = 0, r′ = 1 + s c E_t, exact in one
-//! iteration for a linear law. The fibre's consistent tangent is dσ/dε_mech = E_t/(1 + s c E_t).
+//! r(x) = x − a + s c (σ_law(x) − σ_n) = 0 with a = ε_mech − ε_cr,n − s Δε″, r′ = 1 + s c E_t,
+//! from x = x_n + (a − x_n)/(1 + s c E_law) (x_n the committed law strain; the root of a linear
+//! law). The fibre's consistent tangent is dσ/dε_mech = E_t/(1 + s c E_t).
 //! A fibre on a branch softening so steeply that 1 + s c E_t < 0.1 (an opening crack) takes its
 //! creep from its past stresses only (c = 0 in the step): its stress increment does not creep
 //! within the step.
@@ -165,7 +166,15 @@ impl FiberCreep {
     /// The trial state of fibre `i` of `law` with scale `s` > 0 at the mechanical strain
     /// `eps_mech` from its committed state `c`, in the step `k` ([`LayerCreep::step`]); its `tan`
     /// is the consistent dσ/dε_mech. No allocation.
-    pub fn trial(&mut self, i: usize, law: &UniaxialLaw, s: f64, c: &UniState, eps_mech: f64, k: &CreepStep) -> UniState {
+    pub fn trial(
+        &mut self,
+        i: usize,
+        law: &UniaxialLaw,
+        s: f64,
+        c: &UniState,
+        eps_mech: f64,
+        k: &CreepStep,
+    ) -> UniState {
         let base = i * self.stride;
         let m = self.stride - 1;
         let (eps_cr, h) = (self.committed[base], &self.committed[base + 1..base + 1 + m]);
@@ -178,7 +187,10 @@ impl FiberCreep {
         let mut sc = s * k.compliance;
         let a = eps_mech - eps_cr - history;
         let inc = Increment::STATIC;
-        let mut x = a;
+        // the start: the committed law strain advanced by the step's linear response (exact for
+        // a linear law). Starting at `a` would put a fibre whose past compression creeps in the
+        // step on its tension branch, and a steep softening there would be taken for a crack
+        let mut x = c.eps + (a - c.eps) / (1.0 + sc * law.initial_modulus());
         let mut st = law.trial(c, x, &inc);
         let mut solved = false;
         for _ in 0..30 {
@@ -201,7 +213,10 @@ impl FiberCreep {
             st = law.trial(c, a, &inc);
         }
         let d_sig = st.sig - c.sig;
-        let (committed, trial) = (&self.committed[base..base + self.stride], &mut self.trial[base..base + self.stride]);
+        let (committed, trial) = (
+            &self.committed[base..base + self.stride],
+            &mut self.trial[base..base + self.stride],
+        );
         trial[0] = eps_cr + history + sc * d_sig;
         trial[1..].copy_from_slice(&committed[1..]);
         if k.chained {

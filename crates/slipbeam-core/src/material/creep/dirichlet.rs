@@ -243,7 +243,10 @@ impl DirichletSeries {
             k.modulus
         };
         let d_sig = modulus * (d_eps - d_eps_imposed - d_eps_creep);
-        let mut state = ChainState { sig: c.sig + d_sig, h: c.h };
+        let mut state = ChainState {
+            sig: c.sig + d_sig,
+            h: c.h,
+        };
         k.advance(&mut state.h, d_sig);
         ChainStep {
             d_sig,
