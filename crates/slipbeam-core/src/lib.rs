@@ -84,7 +84,10 @@ pub fn run_saving(
         let message = if stages == 0 {
             "a checkpoint is taken at the end of a construction stage: the model has no `stages`".to_string()
         } else {
-            format!("must name one of the model's {stages} stages (0 to {}), got {save_after}", stages - 1)
+            format!(
+                "must name one of the model's {stages} stages (0 to {}), got {save_after}",
+                stages - 1
+            )
         };
         return Err(ModelError::Invalid {
             issues: vec![Issue::new("save_after", message)],

@@ -327,7 +327,7 @@ fn softening_fibres(s: &Section, committed: &[UniState], layer: &LayerCreep, inc
             continue;
         }
         let law = f.law_of(i);
-        let scale = e_c / law.initial_modulus();
+        let scale = e_c / law.compression_modulus();
         let e_t = law.trial(&committed[i], st.eps, &Increment::STATIC).tan;
         if e_t < 0.0 {
             let d = 1.0 + scale * step_c * e_t;
@@ -369,9 +369,10 @@ fn loaded_slab(law: ConcreteEc2, layer: &Arc<LayerCreep>, e1: Vec2) -> (Section,
 /// and age-adjusted, at time steps with Δt > 0 after an instantaneous loading at 28 d to
 /// ε = −3·10⁻⁴ with a curvature that keeps the section compressed (κ = 2·10⁻⁶ 1/mm) or cracks its
 /// bottom fibre (κ = 6.5·10⁻⁶ 1/mm, ε = 1.4·10⁻⁴ > ε_cr = f_ct/E_cm = 0.88·10⁻⁴) and a committed
-/// 10-day step: in compression, with fibres on the EC2 law's softening (ε_tu = 10 ε_cr; the creep
-/// step stays implicit) and on a steep softening (ε_tu = 2 ε_cr, E_t = −E_cm) where it takes the
-/// fallback (1 + s c E_t < 0.1). Each kind of state is checked to occur.
+/// 10-day step, or in uniform tension to 1.2 ε_cr and pulled to 2.5–3 ε_cr over 100–1000 days:
+/// in compression, with fibres on the EC2 law's softening (ε_tu = 10 ε_cr; the creep step stays
+/// implicit) and on a steep softening (ε_tu = 2 ε_cr, E_t = −E_cm) where it takes the fallback
+/// (1 + s c E_t < 0.1). Each kind of state is checked to occur.
 #[test]
 fn creep_tangent_matches_finite_differences() {
     let base = ConcreteEc2::from_fcm(38.0);
@@ -379,7 +380,7 @@ fn creep_tangent_matches_finite_differences() {
         tension: TensionBranch::Softening { factor: 2.0 },
         ..base
     };
-    let probes: [(Vec2, &[(Vec2, f64)]); 2] = [
+    let probes: [(Vec2, &[(Vec2, f64)]); 3] = [
         (
             [-3e-4, 2e-6],
             &[
@@ -397,6 +398,16 @@ fn creep_tangent_matches_finite_differences() {
                 ([-3e-4, 5e-6], 100.0),
                 ([-2e-4, 6.5e-6], 1.0),
                 ([-2e-4, 6.5e-6], 3000.0),
+            ],
+        ),
+        (
+            // the whole slab cracked in tension (1.2 ε_cr), then pulled further over long steps
+            [1.06e-4, 0.0],
+            &[
+                ([2.2e-4, 0.0], 100.0),
+                ([2.2e-4, 0.0], 300.0),
+                ([2.64e-4, 0.0], 300.0),
+                ([2.64e-4, 0.0], 1000.0),
             ],
         ),
     ];
@@ -439,7 +450,7 @@ fn creep_tangent_matches_finite_differences() {
 /// (concrete.rs) from (ε₀, σ₀) and does not crack, so the tension branch plays no part: the
 /// steep softening gives the same stress as the EC2 one (1e-12). The age-adjusted method keeps it
 /// compressed, at its closed form σ = σ₀ [1 − φ′/(1 + χ φ′)], φ′ = s E₀ C(t, 28) with
-/// C = J(t, 28) − 1/E(28) and s = E_c/E_cm (1e-9; the module doc's equations with the linear
+/// C = J(t, 28) − 1/E(28) and s = E_c/E₀ (1e-9; the module doc's equations with the linear
 /// unloading, which holds while φ′(1 − χ) < 1), for steps up to 50 years; step by step, for single
 /// steps up to 100 d (one step of 1000 d from the loading overshoots into tension, +1.06 MPa,
 /// and one of 10⁴ d cracks the fibre, +2.7 MPa: the exponential algorithm takes σ linear in time
@@ -455,7 +466,7 @@ fn creeping_compression_is_not_taken_for_a_crack() {
     let (eps0, chi) = (-3e-4, 0.8);
     let law = UniaxialLaw::Concrete(base);
     let sigma0 = law.trial(&law.initial_state(), eps0, &Increment::STATIC).sig;
-    let (e0, s) = (1.05 * base.e, c.creep_reference_modulus() / base.e);
+    let (e0, s) = (1.05 * base.e, c.creep_reference_modulus() / (1.05 * base.e));
     let mut worst = 0.0f64;
     for method in [CreepMethod::Step, CreepMethod::AgeAdjusted { chi }] {
         let layer = layer(method);

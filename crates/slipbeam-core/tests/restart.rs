@@ -54,7 +54,12 @@ fn a_continued_run_equals_the_uninterrupted_one_bit_for_bit() {
         assert!(continued.stopped.is_none(), "{:?}", continued.stopped);
         assert_eq!(continued.stages.len(), 4 - (k + 1));
         same_steps(&full, cp.steps, &continued);
-        println!("checkpoint after stage {}: {} bytes, {} steps continued", k + 1, bytes.len(), continued.steps.len());
+        println!(
+            "checkpoint after stage {}: {} bytes, {} steps continued",
+            k + 1,
+            bytes.len(),
+            continued.steps.len()
+        );
     }
 }
 
@@ -72,20 +77,31 @@ fn a_continued_run_may_change_the_later_stages_only() {
     // a change before the checkpoint
     let other = spec(&text.replace("qy = -8.0", "qy = -9.0"));
     let e = resume(&cp, Some(&other), &mut go).expect_err("refused");
-    assert!(e.to_string().contains("stages: the model differs from the checkpoint's up to its stage 3"), "{e}");
+    assert!(
+        e.to_string()
+            .contains("stages: the model differs from the checkpoint's up to its stage 3"),
+        "{e}"
+    );
     // a later load off the mesh's nodes
     let off = spec(&format!(
         "{text}\n[[stages]]\nname = \"point\"\nloads = [{{ type = \"point\", x = 1234.5, fy = -1000.0 }}]\n"
     ));
     let e = resume(&cp, Some(&off), &mut go).expect_err("refused");
-    assert!(e.to_string().contains("stages: the later stages change the mesh"), "{e}");
+    assert!(
+        e.to_string().contains("stages: the later stages change the mesh"),
+        "{e}"
+    );
     // nothing after the checkpoint's stage
     let (_, last) = run_saving(&s, 3, &mut go).expect("runs");
     let e = resume(&last.expect("a checkpoint"), None, &mut go).expect_err("refused");
     assert!(e.to_string().contains("no stage after the checkpoint's stage 4"), "{e}");
     // save_after beyond the stages
     let e = run_saving(&s, 4, &mut go).expect_err("refused");
-    assert!(e.to_string().contains("save_after: must name one of the model's 4 stages (0 to 3), got 4"), "{e}");
+    assert!(
+        e.to_string()
+            .contains("save_after: must name one of the model's 4 stages (0 to 3), got 4"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -96,7 +112,10 @@ fn a_damaged_or_foreign_checkpoint_is_refused() {
     let e = Checkpoint::from_bytes(b"title = \"a model file\"").expect_err("refused");
     assert!(e.to_string().contains("not a slipbeam checkpoint"), "{e}");
     let e = Checkpoint::from_bytes(&bytes[..bytes.len() / 2]).expect_err("refused");
-    assert!(e.to_string().contains("not a slipbeam checkpoint, or a damaged one"), "{e}");
+    assert!(
+        e.to_string().contains("not a slipbeam checkpoint, or a damaged one"),
+        "{e}"
+    );
     let header = slipbeam_core::solver::checkpoint::MAGIC.len();
     let mut other = bytes[..header].to_vec();
     other.extend(b"0.0.1\n");

@@ -192,7 +192,7 @@ impl ConcreteEc2 {
     }
 
     /// Initial slope of the compression curve E₀ = k f_cm/ε_c1.
-    fn e0(&self) -> f64 {
+    pub fn e0(&self) -> f64 {
         self.k() * self.fcm / self.eps_c1
     }
 

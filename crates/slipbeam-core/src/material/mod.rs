@@ -215,6 +215,16 @@ impl UniaxialLaw {
         }
     }
 
+    /// The slope of the law at the origin in compression [MPa]: E₀ = 1.05 E_cm of the EC2
+    /// concrete (its curve's initial slope, EN 1992-1-1 (3.14)), the initial modulus of the
+    /// others. The modulus a creeping fibre's compliance refers to ([`crate::section::creep`]).
+    pub fn compression_modulus(&self) -> f64 {
+        match self {
+            Self::Concrete(l) => l.e0(),
+            other => other.initial_modulus(),
+        }
+    }
+
     /// Initial modulus (tangent at the virgin state).
     pub fn initial_modulus(&self) -> f64 {
         match self {

@@ -5,7 +5,8 @@
 //! # The compliance of a fibre
 //!
 //! A fibre's law (EC2, Popovics, elastic) is the short-term response of the 28-day concrete, of
-//! initial modulus E_law. With the code's modulus E(t′) at the age t′ and its creep compliance
+//! initial modulus E_law (in compression: E₀ = 1.05 E_cm of the EC2 law,
+//! [`UniaxialLaw::compression_modulus`]). With the code's modulus E(t′) at the age t′ and its creep compliance
 //! C(t, t′) = φ(t, t′)/E_c (EN 1992-1-1 Annex B or MC2010, [`crate::material::creep`]), the
 //! fibre follows, in its linear range,
 //!
@@ -116,7 +117,7 @@ impl LayerCreep {
     /// `concrete` false).
     pub fn scale(&self, law: &UniaxialLaw, concrete: bool) -> f64 {
         if concrete {
-            self.series.concrete().creep_reference_modulus() / law.initial_modulus()
+            self.series.concrete().creep_reference_modulus() / law.compression_modulus()
         } else {
             0.0
         }
@@ -190,7 +191,7 @@ impl FiberCreep {
         // the start: the committed law strain advanced by the step's linear response (exact for
         // a linear law). Starting at `a` would put a fibre whose past compression creeps in the
         // step on its tension branch, and a steep softening there would be taken for a crack
-        let mut x = c.eps + (a - c.eps) / (1.0 + sc * law.initial_modulus());
+        let mut x = c.eps + (a - c.eps) / (1.0 + sc * law.compression_modulus());
         let mut st = law.trial(c, x, &inc);
         let mut solved = false;
         for _ in 0..30 {

@@ -58,7 +58,9 @@ pub enum CheckpointError {
     #[error("not a slipbeam checkpoint, or a damaged one: {0}")]
     Unreadable(String),
     /// Written by another version of the program.
-    #[error("the checkpoint was written by slipbeam {found}; this is {expected}: run the model again with this version")]
+    #[error(
+        "the checkpoint was written by slipbeam {found}; this is {expected}: run the model again with this version"
+    )]
     Version {
         /// The checkpoint's version.
         found: String,
@@ -68,7 +70,14 @@ pub enum CheckpointError {
 }
 
 impl Checkpoint {
-    pub(super) fn take(st: &Structure, run: RunState, stage: usize, stage_name: &str, steps: usize, refined: &[usize]) -> Self {
+    pub(super) fn take(
+        st: &Structure,
+        run: RunState,
+        stage: usize,
+        stage_name: &str,
+        steps: usize,
+        refined: &[usize],
+    ) -> Self {
         Self {
             version: env!("CARGO_PKG_VERSION").to_string(),
             spec: String::new(),

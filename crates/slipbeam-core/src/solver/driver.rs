@@ -28,10 +28,10 @@
 //!   the converged steps are kept in every case, and `Results::ended` says why.
 
 use super::assembly::Structure;
+use super::checkpoint::{Checkpoint, RunState};
 use super::control::{At, Compliance, Ended, Energy, First, PathControl};
 use super::newton::Constraint;
 use super::newton::{NewtonSettings, Start, StepReport, Workspace};
-use super::checkpoint::{Checkpoint, RunState};
 use super::uzawa;
 use crate::error::SolveError;
 use crate::material::Increment;
