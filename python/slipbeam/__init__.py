@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Any
 from slipbeam import builder, output, studs, sweep
 from slipbeam._core import InternalError, ModelError, SlipbeamError, __version__
 from slipbeam.builder import Beam, BuilderTypeError
-from slipbeam.model import Model, run
+from slipbeam.model import Model, resume, run
 from slipbeam.results import ConvergenceError, Results
 from slipbeam.sweep import Sweep, SweepError, SweepResult, run_sweep
 
@@ -50,6 +50,7 @@ __all__ = [
     "builder",
     "output",
     "plots",
+    "resume",
     "run",
     "run_sweep",
     "studs",

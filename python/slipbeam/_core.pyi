@@ -18,6 +18,7 @@ __all__ = [
     "json_to_toml",
     "normalize_json",
     "position_tolerance",
+    "resume",
     "run",
     "schema",
     "stud_aashto",
@@ -54,7 +55,14 @@ def fields_at(
     xi: npt.NDArray[np.float64],
 ) -> npt.NDArray[np.float64]: ...
 def run(
-    spec_json: str, progress: Callable[[int, float, int, float], object] | None = None
+    spec_json: str,
+    progress: Callable[[int, float, int, float], object] | None = None,
+    save_after: int | None = None,
+) -> dict[str, Any]: ...
+def resume(
+    checkpoint: bytes,
+    spec_json: str | None = None,
+    progress: Callable[[int, float, int, float], object] | None = None,
 ) -> dict[str, Any]: ...
 def ec2_table_3_1(fcm: float) -> dict[str, float]: ...
 def stud_kim(d: float, fu: float) -> float: ...

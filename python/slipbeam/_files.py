@@ -36,6 +36,13 @@ def read_input_text(path: str | os.PathLike[str]) -> str:
     UnicodeDecodeError
         If the file is not UTF-8 text.
     """
+    return read_input_bytes(path).decode("utf-8").removeprefix(_BOM)
+
+
+def read_input_bytes(path: str | os.PathLike[str], limit: int | None = None) -> bytes:
+    """The bytes of the regular file ``path``, at most ``limit`` (default
+    :data:`MAX_INPUT_BYTES`); :class:`InputFileError` as :func:`read_input_text`."""
+    limit = MAX_INPUT_BYTES if limit is None else limit
     p = Path(path)
     try:
         fd = os.open(p, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_CLOEXEC", 0))
@@ -45,20 +52,20 @@ def read_input_text(path: str | os.PathLike[str]) -> str:
         st = os.fstat(fd)
         if not stat.S_ISREG(st.st_mode):
             raise InputFileError(errno.EINVAL, f"{_kind(st.st_mode)}, not a regular file", os.fspath(p))
-        if st.st_size > MAX_INPUT_BYTES:
+        if st.st_size > limit:
             raise InputFileError(
                 errno.EFBIG,
-                f"the file has {st.st_size} bytes, more than the {MAX_INPUT_BYTES} (64 MiB) an input "
+                f"the file has {st.st_size} bytes, more than the {limit} ({limit / 2**20:.0f} MiB) an input "
                 "file may have",
                 os.fspath(p),
             )
         with os.fdopen(os.dup(fd), "rb") as f:
-            data = f.read(MAX_INPUT_BYTES + 1)
+            data = f.read(limit + 1)
     finally:
         os.close(fd)
-    if len(data) > MAX_INPUT_BYTES:  # it grew while we read it
-        raise InputFileError(errno.EFBIG, f"the file has more than {MAX_INPUT_BYTES} bytes", os.fspath(p))
-    return data.decode("utf-8").removeprefix(_BOM)
+    if len(data) > limit:  # it grew while we read it
+        raise InputFileError(errno.EFBIG, f"the file has more than {limit} bytes", os.fspath(p))
+    return data
 
 
 def _kind(mode: int) -> str:

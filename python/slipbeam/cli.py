@@ -1,4 +1,4 @@
-"""Command line: ``slipbeam run``, ``check``, ``schema``, ``validate`` and ``sweep``.
+"""Command line: ``slipbeam run``, ``resume``, ``check``, ``schema``, ``validate`` and ``sweep``.
 
 Exit codes
 ----------
@@ -26,7 +26,7 @@ import click
 
 from slipbeam import _core
 from slipbeam import outdir as _outdir
-from slipbeam.model import Model
+from slipbeam.model import Model, resume
 from slipbeam.output import OUTPUT_BYTES_PER_RESULT_BYTE, write_results
 from slipbeam.results import Results
 from slipbeam.sweep import sweep_command
@@ -69,6 +69,11 @@ def _report_model_error(exc: _core.ModelError, path: str) -> None:
     elif text.startswith("cannot read"):
         hint = "check the file name and that it is a UTF-8 text file"
         code = EXIT_MODEL if "UTF-8" in text else EXIT_IO
+    elif any(where == "checkpoint" for where, _ in issues):
+        hint = "give a checkpoint written by `slipbeam run --save-after STAGE --checkpoint FILE` of this version"
+        code = EXIT_IO
+    elif any(where in ("stages", "save_after") for where, _ in issues) and "checkpoint" in text:
+        hint = "a continued run keeps the model up to the checkpoint's stage and its mesh"
     else:
         hint = "`slipbeam schema` prints the model format; examples/ has complete models"
     click.echo(f"hint: {hint}", err=True)
@@ -202,7 +207,27 @@ def main() -> None:
 )
 @click.option("--plot", is_flag=True, help="Also write the standard figures (PNG) into OUTPUT/figures.")
 @click.option("-q", "--quiet", is_flag=True, help="Print nothing but errors (no progress bar, no summary).")
-def run(model: str, outdir: str | None, force: bool, fmt: str, plot: bool, quiet: bool) -> None:
+@click.option(
+    "--save-after",
+    "save_after",
+    metavar="STAGE",
+    help="With stages: write a checkpoint at the end of this stage (its number, from 1, or its name).",
+)
+@click.option(
+    "--checkpoint",
+    type=click.Path(dir_okay=False),
+    help="The checkpoint file of --save-after (continue with `slipbeam resume`).",
+)
+def run(
+    model: str,
+    outdir: str | None,
+    force: bool,
+    fmt: str,
+    plot: bool,
+    quiet: bool,
+    save_after: str | None,
+    checkpoint: str | None,
+) -> None:
     """Run MODEL (.toml or .json) and write the results to OUTPUT.
 
     OUTPUT must be a new or empty folder; a previous slipbeam output is replaced with --force;
@@ -212,20 +237,128 @@ def run(model: str, outdir: str | None, force: bool, fmt: str, plot: bool, quiet
     A progress bar on stderr shows the steps, the load factor and the Newton iterations.
     Ctrl-C (or SIGTERM) stops the run at the next step boundary: the converged steps are
     written, marked incomplete in summary.json ("completed": false), and the exit code is 130.
+
+    With --save-after and --checkpoint the state at the end of that stage is written to the
+    checkpoint file (whole or not at all; a file there that is not a checkpoint is refused), to
+    continue from with `slipbeam resume`.
+    """
+    if plot and outdir is None:
+        _fail("--plot needs an output folder", "add -o OUTPUT", EXIT_USAGE)
+    if (save_after is None) != (checkpoint is None):
+        _fail("--save-after and --checkpoint go together", "give both, or neither", EXIT_USAGE)
+    if outdir is not None:
+        _check_output(outdir, "run", force)
+    if checkpoint is not None:
+        _check_checkpoint_target(checkpoint)
+    m = _load(model)
+    stage = None if save_after is None else _stage_of(m, save_after)
+    if outdir is not None:
+        _check_disk(m, model, outdir)
+    try:
+        results = _run_with_progress(m, quiet, stage, checkpoint)
+    except _core.ModelError as exc:
+        _report_model_error(exc, model)
+    except _core.InternalError as exc:
+        _internal(exc)
+    except OSError as exc:
+        _fail(
+            f"cannot write {checkpoint}: {exc.strerror or exc}", "choose a writable checkpoint file", EXIT_IO
+        )
+    if checkpoint is not None and not quiet:
+        if results.checkpoint is not None:
+            click.echo(f"checkpoint written to {checkpoint}")
+        else:
+            click.echo(f"no checkpoint written: the run did not finish stage {save_after}", err=True)
+    _finish(results, outdir, force, fmt, plot, quiet)
+
+
+def _stage_of(m: Model, stage: str) -> int:
+    """The 0-based index of the stage given on the command line by number (from 1) or name."""
+    stages = m.spec.get("stages", [])
+    names = [s.get("name", f"stage {k + 1}") for k, s in enumerate(stages)]
+    if stage.isdigit() and 1 <= int(stage) <= len(stages):
+        return int(stage) - 1
+    if stage in names:
+        return names.index(stage)
+    listed = ", ".join(f"{k + 1} {n!r}" for k, n in enumerate(names)) or "the model has no stages"
+    _fail(f"--save-after: no stage {stage!r}", f"stages: {listed}", EXIT_USAGE)
+    raise AssertionError("unreachable: _fail exits")  # pragma: no cover
+
+
+#: The first bytes of a checkpoint file (the core's checkpoint::MAGIC without its format number).
+CHECKPOINT_HEADER = b"slipbeam checkpoint "
+
+
+def _check_checkpoint_target(path: str) -> None:
+    """Refuses a checkpoint path that holds something else than a checkpoint (exit 4)."""
+    p = Path(path)
+    if not p.exists():
+        if not p.parent.resolve().is_dir():
+            _fail(f"cannot write {path}: its folder does not exist", "nothing was run or written", EXIT_IO)
+        return
+    try:
+        with p.open("rb") as f:
+            head = f.read(len(CHECKPOINT_HEADER))
+    except OSError as exc:
+        _fail(f"cannot write {path}: {exc.strerror or exc}", "nothing was run or written", EXIT_IO)
+    if not p.is_file() or head != CHECKPOINT_HEADER:
+        _fail(
+            f"{path} exists and is not a slipbeam checkpoint",
+            "slipbeam never replaces files it did not write: choose another checkpoint file",
+            EXIT_IO,
+        )
+
+
+@main.command(epilog=EPILOG)
+@click.argument("checkpoint", type=click.Path(dir_okay=False))
+@click.option(
+    "--model",
+    type=click.Path(dir_okay=False),
+    help="Continue with this model's later stages (the same model up to the checkpoint's stage).",
+)
+@click.option("-o", "--output", "outdir", type=click.Path(), help="Folder for the results (new or empty).")
+@click.option("--force", is_flag=True, help="Replace a previous slipbeam output (never other files).")
+@click.option(
+    "--format",
+    "fmt",
+    type=click.Choice(["csv", "json", "both"]),
+    default="both",
+    show_default=True,
+    help="Table format of the results.",
+)
+@click.option("--plot", is_flag=True, help="Also write the standard figures (PNG) into OUTPUT/figures.")
+@click.option("-q", "--quiet", is_flag=True, help="Print nothing but errors (no progress bar, no summary).")
+def resume_command(
+    checkpoint: str, model: str | None, outdir: str | None, force: bool, fmt: str, plot: bool, quiet: bool
+) -> None:
+    """Continue a run from CHECKPOINT (written by `slipbeam run --save-after`) with the stages
+    after the checkpoint's stage, and write their results to OUTPUT (as `slipbeam run`).
+
+    Without --model the checkpoint's own model goes on; with it, that model's later stages (it
+    must be the same model up to the checkpoint's stage, on the same mesh). The results hold the
+    stages run here; they equal those of the uninterrupted run bit for bit.
     """
     if plot and outdir is None:
         _fail("--plot needs an output folder", "add -o OUTPUT", EXIT_USAGE)
     if outdir is not None:
         _check_output(outdir, "run", force)
-    m = _load(model)
-    if outdir is not None:
-        _check_disk(m, model, outdir)
+    m = None if model is None else _load(model)
     try:
-        results = _run_with_progress(m, quiet)
+        results = _with_progress(quiet, lambda progress: resume(checkpoint, m, progress))
     except _core.ModelError as exc:
-        _report_model_error(exc, model)
+        _report_model_error(exc, model or checkpoint)
     except _core.InternalError as exc:
         _internal(exc)
+    except OSError as exc:
+        _fail(f"cannot read {checkpoint}: {exc.strerror or exc}", "give a checkpoint file", EXIT_IO)
+    _finish(results, outdir, force, fmt, plot, quiet)
+
+
+resume_command.name = "resume"
+
+
+def _finish(results: Results, outdir: str | None, force: bool, fmt: str, plot: bool, quiet: bool) -> None:
+    """Writes the results (if asked), prints the summary, and exits as the run ended."""
     if outdir is not None:
         # a signal while writing removes the temporary folder and leaves OUTPUT as it was
         written = _write(results, outdir, force, fmt, plot)
@@ -304,10 +437,19 @@ def _main_thread() -> bool:
     return threading.current_thread() is threading.main_thread()
 
 
-def _run_with_progress(m: Model, quiet: bool) -> Results:
-    """Runs ``m`` with a progress bar on stderr (hidden when stderr is not a terminal)."""
+def _run_with_progress(
+    m: Model, quiet: bool, stage: int | None = None, checkpoint: str | None = None
+) -> Results:
+    """Runs ``m`` with a progress bar on stderr (hidden when stderr is not a terminal), writing
+    the checkpoint at the end of ``stage`` if asked."""
+    return _with_progress(quiet, lambda progress: m.run(progress, save_after=stage, checkpoint=checkpoint))
+
+
+def _with_progress(quiet: bool, go: Callable[[Any], Results]) -> Results:
+    """``go(progress)`` with a progress bar on stderr (``go(None)`` when quiet or when stderr is
+    not a terminal)."""
     if quiet or not _isatty(sys.stderr):
-        return m.run()
+        return go(None)
     status = {"text": ""}
     bar_context: Any = click.progressbar(
         length=1000,
@@ -322,7 +464,7 @@ def _run_with_progress(m: Model, quiet: bool) -> Results:
             status["text"] = f"step {step}  λ = {load_factor:.6g}  {iterations} iterations"
             bar.update(int(1000 * fraction) - bar.pos)
 
-        return m.run(progress=progress)
+        return go(progress)
 
 
 @main.command(epilog=EPILOG)

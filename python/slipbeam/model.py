@@ -9,12 +9,13 @@ from __future__ import annotations
 
 import json
 import math
+import os
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
 from slipbeam import _core
-from slipbeam._files import read_input_text
+from slipbeam._files import read_input_bytes, read_input_text
 from slipbeam.results import Results
 
 
@@ -130,7 +131,13 @@ class Model:
         """
         return _core.check(json.dumps(self._spec))
 
-    def run(self, progress: Callable[[int, float, int, float], object] | None = None) -> Results:
+    def run(
+        self,
+        progress: Callable[[int, float, int, float], object] | None = None,
+        *,
+        save_after: int | str | None = None,
+        checkpoint: str | Path | None = None,
+    ) -> Results:
         """Runs the analysis.
 
         Parameters
@@ -142,6 +149,14 @@ class Model:
             (0–1; the control over its target, for arc length the increments over
             ``max_steps``; with construction stages, over the whole run: (k + that)/n in stage k
             of n). Raising :class:`KeyboardInterrupt` in it stops the run.
+        save_after : int or str, optional
+            With construction stages: the stage (0-based index or name) at whose end the run's
+            state is written to ``checkpoint``, to continue from there later with
+            :func:`slipbeam.resume` (the run goes on through its later stages all the same). No
+            file is written when the run does not finish that stage (``results.checkpoint`` is
+            then None).
+        checkpoint : str or Path, optional
+            The checkpoint file (written whole or not at all); needs ``save_after``.
 
         Returns
         -------
@@ -165,7 +180,28 @@ class Model:
         >>> steps == list(range(1, r.n_steps + 1))
         True
         """
-        return Results(_core.run(json.dumps(self._spec), progress), spec=self.spec)
+        if (save_after is None) != (checkpoint is None):
+            raise TypeError("save_after and checkpoint go together: give both, or neither")
+        k = None if save_after is None else self._stage_index(save_after)
+        raw = _core.run(json.dumps(self._spec), progress, k)
+        results = Results(raw, spec=self.spec)
+        if checkpoint is not None and raw["checkpoint"] is not None:
+            _write_atomic(Path(checkpoint), raw["checkpoint"])
+            results.checkpoint = Path(checkpoint)
+        return results
+
+    def _stage_index(self, stage: int | str) -> int:
+        """The 0-based index of a stage given by index or name (a name not found: ValueError)."""
+        if isinstance(stage, bool) or not isinstance(stage, (int, str)):
+            raise TypeError(f"save_after must be a stage's index or name, got {stage!r}")
+        if isinstance(stage, int):
+            return stage
+        names = [s.get("name", f"stage {k + 1}") for k, s in enumerate(self._spec.get("stages", []))]
+        if stage not in names:
+            raise ValueError(
+                f"save_after: no stage is named {stage!r} (stages: {', '.join(map(repr, names))})"
+            )
+        return names.index(stage)
 
 
 #: Deepest nesting of dicts and lists accepted (a model has about 6 levels); deeper documents
@@ -218,6 +254,47 @@ def _non_finite(obj: Any, path: str) -> tuple[str, float] | None:
         if found is not None:
             return found
     return None
+
+
+def _write_atomic(path: Path, data: bytes) -> None:
+    """Writes ``data`` to ``path`` through a temporary file in the same folder, renamed over it:
+    the file is complete or absent."""
+    tmp = path.with_name(f".{path.name}.tmp")
+    try:
+        tmp.write_bytes(data)
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
+#: The largest checkpoint file read (1 GiB).
+MAX_CHECKPOINT_BYTES = 2**30
+
+
+def resume(
+    checkpoint: str | Path,
+    model: Model | dict[str, Any] | str | Path | None = None,
+    progress: Callable[[int, float, int, float], object] | None = None,
+) -> Results:
+    """Continues a run from a checkpoint (:meth:`Model.run` with ``save_after``) with the
+    stages after the checkpoint's stage: of its own model, or of ``model``, the same model up to
+    and including that stage (only the title and the later stages may differ) on the same mesh.
+
+    The results hold the stages run here (their steps numbered from 1); they equal, bit for bit,
+    the same stages of the uninterrupted run.
+
+    Raises
+    ------
+    slipbeam.ModelError
+        If the file is not a checkpoint of this version, or ``model`` does not match it.
+    """
+    data = read_input_bytes(checkpoint, MAX_CHECKPOINT_BYTES)
+    if model is not None and not isinstance(model, Model):
+        model = Model.from_dict(model) if isinstance(model, dict) else Model.from_file(model)
+    spec_json = None if model is None else json.dumps(model._spec)
+    raw = _core.resume(data, spec_json, progress)
+    spec = json.loads(raw["spec"]) if model is None else model.spec
+    return Results(raw, spec=spec)
 
 
 def run(model: Model | dict[str, Any] | str | Path) -> Results:

@@ -7,6 +7,7 @@ the last converged step.
 from __future__ import annotations
 
 import importlib
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -144,6 +145,9 @@ class Results:
         for e in self.events:
             e["stage"] = self.stages[int(self.stage[e["step"]])]["name"] if self.n_steps else None
         self.derived: list[dict[str, Any]] = [dict(d) for d in raw["derived"]]
+        #: The checkpoint file written by :meth:`~slipbeam.Model.run` with ``save_after``
+        #: (None when none was asked for, or the run did not finish that stage).
+        self.checkpoint: Path | None = None
 
     @property
     def timed(self) -> bool:
