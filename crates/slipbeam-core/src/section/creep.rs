@@ -1,4 +1,4 @@
-//! Creep of the concrete fibres of a layer (theory.md §3.4): the ageing linear viscoelastic
+//! Creep of the concrete fibres of a layer (theory.md §4.1): the ageing linear viscoelastic
 //! compliance of a [`DirichletSeries`] added to each concrete fibre's own law as a stress-free
 //! strain that the fibre's stress history drives.
 //!

@@ -4,7 +4,7 @@ use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 /// Creep and shrinkage of the slab's concrete by a design code, integrated in the stages that
-/// have a `duration` (theory.md §3.4). Times are ages of the concrete in days.
+/// have a `duration` (theory.md §4.1). Times are ages of the concrete in days.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct TimeSpec {
