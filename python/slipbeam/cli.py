@@ -70,7 +70,7 @@ def _report_model_error(exc: _core.ModelError, path: str) -> None:
         hint = "check the file name and that it is a UTF-8 text file"
         code = EXIT_MODEL if "UTF-8" in text else EXIT_IO
     elif any(where == "checkpoint" for where, _ in issues):
-        hint = "give a checkpoint written by `slipbeam run --save-after STAGE --checkpoint FILE` of this version"
+        hint = "give a checkpoint of this version, written by `slipbeam run --save-after S --checkpoint F`"
         code = EXIT_IO
     elif any(where in ("stages", "save_after") for where, _ in issues) and "checkpoint" in text:
         hint = "a continued run keeps the model up to the checkpoint's stage and its mesh"
