@@ -75,7 +75,17 @@ def test_checkpoint_arguments_are_checked(tmp_path):
         m.run(save_after="curing", checkpoint=tmp_path / "c")
     with pytest.raises(slipbeam.ModelError, match="save_after: must name one of the model's 4 stages"):
         m.run(save_after=7, checkpoint=tmp_path / "c")
+    with pytest.raises(ValueError, match="save_after: a stage's index counts from 0, got -1"):
+        m.run(save_after=-1, checkpoint=tmp_path / "c")
     assert not (tmp_path / "c").exists()
+    # checked before the run: a missing folder, a file that is not a checkpoint (kept as it was)
+    with pytest.raises(FileNotFoundError, match="the folder of the checkpoint does not exist"):
+        m.run(save_after=1, checkpoint=tmp_path / "no" / "c")
+    mine = tmp_path / "mine.txt"
+    mine.write_text("mine")
+    with pytest.raises(FileExistsError, match="is not a slipbeam checkpoint"):
+        m.run(save_after=1, checkpoint=mine)
+    assert mine.read_text() == "mine"
     bad = tmp_path / "bad.ckpt"
     bad.write_bytes(b"not a checkpoint")
     with pytest.raises(slipbeam.ModelError, match="not a slipbeam checkpoint"):

@@ -18,6 +18,7 @@ import shutil
 import signal
 import sys
 import threading
+import warnings
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -26,7 +27,7 @@ import click
 
 from slipbeam import _core
 from slipbeam import outdir as _outdir
-from slipbeam.model import Model, resume
+from slipbeam.model import Model, check_checkpoint_target, resume
 from slipbeam.output import OUTPUT_BYTES_PER_RESULT_BYTE, write_results
 from slipbeam.results import Results
 from slipbeam.sweep import sweep_command
@@ -260,16 +261,17 @@ def run(
         _report_model_error(exc, model)
     except _core.InternalError as exc:
         _internal(exc)
-    except OSError as exc:
-        _fail(
-            f"cannot write {checkpoint}: {exc.strerror or exc}", "choose a writable checkpoint file", EXIT_IO
-        )
-    if checkpoint is not None and not quiet:
-        if results.checkpoint is not None:
-            click.echo(f"checkpoint written to {checkpoint}")
-        else:
-            click.echo(f"no checkpoint written: the run did not finish stage {save_after}", err=True)
+    if results.checkpoint is not None and not quiet:
+        click.echo(f"checkpoint written to {checkpoint}")
+    if results.checkpoint_error is not None:
+        click.echo(f"error: no checkpoint written: {results.checkpoint_error}", err=True)
     _finish(results, outdir, force, fmt, plot, quiet)
+    if results.checkpoint_error is not None:
+        _fail(
+            f"the analysis ran, but its checkpoint was not written: {results.checkpoint_error}",
+            "the results are written; run again with a checkpoint file that can be written",
+            EXIT_IO,
+        )
 
 
 def _stage_of(m: Model, stage: str) -> int:
@@ -285,28 +287,12 @@ def _stage_of(m: Model, stage: str) -> int:
     raise AssertionError("unreachable: _fail exits")  # pragma: no cover
 
 
-#: The first bytes of a checkpoint file (the core's checkpoint::MAGIC without its format number).
-CHECKPOINT_HEADER = b"slipbeam checkpoint "
-
-
 def _check_checkpoint_target(path: str) -> None:
-    """Refuses a checkpoint path that holds something else than a checkpoint (exit 4)."""
-    p = Path(path)
-    if not p.exists():
-        if not p.parent.resolve().is_dir():
-            _fail(f"cannot write {path}: its folder does not exist", "nothing was run or written", EXIT_IO)
-        return
+    """Refuses a checkpoint path that cannot be written or holds something else (exit 4)."""
     try:
-        with p.open("rb") as f:
-            head = f.read(len(CHECKPOINT_HEADER))
+        check_checkpoint_target(path)
     except OSError as exc:
         _fail(f"cannot write {path}: {exc.strerror or exc}", "nothing was run or written", EXIT_IO)
-    if not p.is_file() or head != CHECKPOINT_HEADER:
-        _fail(
-            f"{path} exists and is not a slipbeam checkpoint",
-            "slipbeam never replaces files it did not write: choose another checkpoint file",
-            EXIT_IO,
-        )
 
 
 @main.command(epilog=EPILOG)
@@ -442,7 +428,10 @@ def _run_with_progress(
 ) -> Results:
     """Runs ``m`` with a progress bar on stderr (hidden when stderr is not a terminal), writing
     the checkpoint at the end of ``stage`` if asked."""
-    return _with_progress(quiet, lambda progress: m.run(progress, save_after=stage, checkpoint=checkpoint))
+    with warnings.catch_warnings():
+        # a checkpoint that could not be written is reported by the command itself
+        warnings.simplefilter("ignore")
+        return _with_progress(quiet, lambda progress: m.run(progress, save_after=stage, checkpoint=checkpoint))
 
 
 def _with_progress(quiet: bool, go: Callable[[Any], Results]) -> Results:

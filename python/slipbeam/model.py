@@ -7,9 +7,12 @@ validated identically and give identical results.
 
 from __future__ import annotations
 
+import errno
 import json
 import math
 import os
+import tempfile
+import warnings
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -156,7 +159,11 @@ class Model:
             file is written when the run does not finish that stage (``results.checkpoint`` is
             then None).
         checkpoint : str or Path, optional
-            The checkpoint file (written whole or not at all); needs ``save_after``.
+            The checkpoint file (written whole or not at all); needs ``save_after``. Checked
+            before the run: its folder must exist, and a file there must be a checkpoint (a file
+            of anything else is never replaced). If writing it fails after the run, the results
+            are returned all the same with ``results.checkpoint`` None and
+            ``results.checkpoint_error`` saying why (and a warning).
 
         Returns
         -------
@@ -183,11 +190,21 @@ class Model:
         if (save_after is None) != (checkpoint is None):
             raise TypeError("save_after and checkpoint go together: give both, or neither")
         k = None if save_after is None else self._stage_index(save_after)
+        if checkpoint is not None:
+            check_checkpoint_target(checkpoint)
         raw = _core.run(json.dumps(self._spec), progress, k)
         results = Results(raw, spec=self.spec)
-        if checkpoint is not None and raw["checkpoint"] is not None:
-            _write_atomic(Path(checkpoint), raw["checkpoint"])
-            results.checkpoint = Path(checkpoint)
+        if checkpoint is not None:
+            if raw["checkpoint"] is None:
+                results.checkpoint_error = f"the run did not finish stage {save_after!r}"
+            else:
+                try:
+                    _write_atomic(Path(checkpoint), raw["checkpoint"])
+                    results.checkpoint = Path(checkpoint)
+                except OSError as exc:
+                    results.checkpoint_error = f"cannot write {checkpoint}: {exc.strerror or exc}"
+            if results.checkpoint_error is not None:
+                warnings.warn(f"no checkpoint written: {results.checkpoint_error}", stacklevel=2)
         return results
 
     def _stage_index(self, stage: int | str) -> int:
@@ -195,6 +212,8 @@ class Model:
         if isinstance(stage, bool) or not isinstance(stage, (int, str)):
             raise TypeError(f"save_after must be a stage's index or name, got {stage!r}")
         if isinstance(stage, int):
+            if stage < 0:
+                raise ValueError(f"save_after: a stage's index counts from 0, got {stage}")
             return stage
         names = [s.get("name", f"stage {k + 1}") for k, s in enumerate(self._spec.get("stages", []))]
         if stage not in names:
@@ -256,15 +275,43 @@ def _non_finite(obj: Any, path: str) -> tuple[str, float] | None:
     return None
 
 
+#: The first bytes of a checkpoint file (the core's header without its format number).
+CHECKPOINT_HEADER = b"slipbeam checkpoint "
+
+
+def check_checkpoint_target(path: str | Path) -> None:
+    """Refuses a checkpoint path before a run: its folder must exist (FileNotFoundError), and
+    what is there must be a checkpoint (FileExistsError: slipbeam never replaces a file of
+    anything else, nor a folder)."""
+    p = Path(path)
+    if not p.parent.resolve().is_dir():
+        raise FileNotFoundError(errno.ENOENT, "the folder of the checkpoint does not exist", os.fspath(p))
+    if not p.exists():
+        return
+    head = b""
+    if p.is_file():
+        with p.open("rb") as f:
+            head = f.read(len(CHECKPOINT_HEADER))
+    if head != CHECKPOINT_HEADER:
+        raise FileExistsError(
+            errno.EEXIST,
+            "it exists and is not a slipbeam checkpoint (slipbeam never replaces files it did not write)",
+            os.fspath(p),
+        )
+
+
 def _write_atomic(path: Path, data: bytes) -> None:
-    """Writes ``data`` to ``path`` through a temporary file in the same folder, renamed over it:
-    the file is complete or absent."""
-    tmp = path.with_name(f".{path.name}.tmp")
+    """Writes ``data`` to ``path`` through a new temporary file in the same folder, flushed to
+    disk and renamed over it: the file is complete or absent."""
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
-        tmp.write_bytes(data)
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
         os.replace(tmp, path)
     finally:
-        tmp.unlink(missing_ok=True)
+        Path(tmp).unlink(missing_ok=True)
 
 
 #: The largest checkpoint file read (1 GiB).

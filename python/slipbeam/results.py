@@ -148,6 +148,8 @@ class Results:
         #: The checkpoint file written by :meth:`~slipbeam.Model.run` with ``save_after``
         #: (None when none was asked for, or the run did not finish that stage).
         self.checkpoint: Path | None = None
+        #: Why the checkpoint asked for was not written (None when it was, or none was asked for).
+        self.checkpoint_error: str | None = None
 
     @property
     def timed(self) -> bool:

@@ -150,6 +150,26 @@ pub fn resume(
         ));
     }
     let model = Model::from_spec(spec)?;
+    // what the stages up to the checkpoint's are also depends on the later ones (a part that a
+    // later stage activates is absent from the start): the plans must be the same
+    let own_model = Model::from_spec(&own)?;
+    let plans = |m: &Model| {
+        m.staging
+            .as_ref()
+            .map(|s| (s.slab_absent, s.connection_absent.clone(), s.stages[..=k].to_vec()))
+    };
+    if model.mesh.nodes == checkpoint.node_x && (plans(&model) != plans(&own_model) || model.time != own_model.time) {
+        return Err(invalid(
+            "stages",
+            format!(
+                "the later stages change what the stages up to the checkpoint's stage {} (\"{}\") were: a part they \
+                 activate was present there, or absent from the start (give the parts present at the checkpoint \
+                 the same stages of activation)",
+                k + 1,
+                checkpoint.stage_name
+            ),
+        ));
+    }
     if model.mesh.nodes != checkpoint.node_x {
         return Err(invalid(
             "stages",

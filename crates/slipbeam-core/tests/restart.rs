@@ -6,8 +6,9 @@
 //! Reference: the uninterrupted run of the same model; bit for bit (every number of every later
 //! step compared through its shortest round-trip text, which differs when any bit does).
 //! Also: a continued run with other later stages (another duration) equals the uninterrupted
-//! run of that model; a model that differs before the checkpoint, or whose later stages change
-//! the mesh, is refused naming the field; a damaged or foreign file is refused.
+//! run of that model; a model that differs before the checkpoint, whose later stages change what
+//! the earlier ones were (a part activated later that was present), or whose later stages change
+//! the mesh, is refused naming the field; a damaged, extended or foreign file is refused.
 
 use slipbeam_core::solver::{Checkpoint, Flow};
 use slipbeam_core::spec::ModelSpec;
@@ -91,6 +92,18 @@ fn a_continued_run_may_change_the_later_stages_only() {
         e.to_string().contains("stages: the later stages change the mesh"),
         "{e}"
     );
+    // the later stages may not change what the first ones were: here the slab and the studs
+    // were there from the start, and the example activates them in stage 3
+    // (both a day old at the start: the slab present from the start must be)
+    let day_old = text.replace("age = 0.0", "age = 1.0");
+    let present = spec(&day_old.replace("activate = [\"slab\", \"connection\"]\n", ""));
+    let (_, early) = run_saving(&present, 1, &mut go).expect("runs");
+    let e = resume(&early.expect("a checkpoint"), Some(&spec(&day_old)), &mut go).expect_err("refused");
+    assert!(
+        e.to_string()
+            .contains("the later stages change what the stages up to the checkpoint's stage 2"),
+        "{e}"
+    );
     // nothing after the checkpoint's stage
     let (_, last) = run_saving(&s, 3, &mut go).expect("runs");
     let e = resume(&last.expect("a checkpoint"), None, &mut go).expect_err("refused");
@@ -111,6 +124,10 @@ fn a_damaged_or_foreign_checkpoint_is_refused() {
     let bytes = cp.expect("a checkpoint").to_bytes();
     let e = Checkpoint::from_bytes(b"title = \"a model file\"").expect_err("refused");
     assert!(e.to_string().contains("not a slipbeam checkpoint"), "{e}");
+    let mut longer = bytes.clone();
+    longer.push(0);
+    let e = Checkpoint::from_bytes(&longer).expect_err("refused");
+    assert!(e.to_string().contains("1 bytes follow the checkpoint"), "{e}");
     let e = Checkpoint::from_bytes(&bytes[..bytes.len() / 2]).expect_err("refused");
     assert!(
         e.to_string().contains("not a slipbeam checkpoint, or a damaged one"),

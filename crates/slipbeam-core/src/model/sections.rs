@@ -71,8 +71,13 @@ pub(super) fn layer(c: &mut Checker, path: &str, layer: &LayerSpec) -> Option<(S
             (c.issues.len() == before).then(|| {
                 let mut fibers = rectangle(s.width, s.depth, s.layers, 0);
                 fibers.extend(bars);
-                // the rectangle's own material is the slab's concrete, also when it is elastic
-                let section = Section::Fiber(FiberSection::new(fibers, laws.unwrap_or_default()).with_concrete_law(0));
+                let section = FiberSection::new(fibers, laws.unwrap_or_default());
+                // the slab's rectangle's own material is its concrete, also when it is elastic
+                let section = Section::Fiber(if path == "layers.concrete" {
+                    section.with_concrete_law(0)
+                } else {
+                    section
+                });
                 (section, layer.h.unwrap_or(s.depth / 2.0))
             })
         }

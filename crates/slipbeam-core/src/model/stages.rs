@@ -91,11 +91,11 @@ impl Sustain {
     pub const DEFAULT_STEPS: usize = 20;
 
     /// The times τ_k [days] after the stage's start at the end of its steps, k = 1 … n:
-    /// τ_k = τ₁ (D/τ₁)^((k−1)/(n−1)) with τ₁ = min(0.1 day, D), the last exactly the duration D
-    /// (one step: τ₁ = D).
+    /// τ_k = τ₁ (D/τ₁)^((k−1)/(n−1)) with τ₁ = 0.1 day, the last exactly the duration D (one
+    /// step, τ₁ = D, when n = 1 or D ≤ 0.1 day).
     pub fn times(&self) -> impl Iterator<Item = f64> + '_ {
-        let n = self.steps.max(1);
-        let first = self.duration.min(0.1);
+        let first = 0.1;
+        let n = if self.duration <= first { 1 } else { self.steps.max(1) };
         (1..=n).map(move |k| {
             if k == n {
                 self.duration

@@ -98,7 +98,7 @@ impl Checkpoint {
         let mut out = MAGIC.to_vec();
         out.extend(format!("{}\n", self.version).into_bytes());
         // encoding plain data into a vector cannot fail
-        out.extend(postcard::to_stdvec(self).unwrap_or_default());
+        out.extend(postcard::to_stdvec(self).expect("a checkpoint is plain data"));
         out
     }
 
@@ -119,6 +119,14 @@ impl Checkpoint {
                 expected: expected.to_string(),
             });
         }
-        postcard::from_bytes(&rest[end + 1..]).map_err(|e| CheckpointError::Unreadable(e.to_string()))
+        let (c, left) =
+            postcard::take_from_bytes(&rest[end + 1..]).map_err(|e| CheckpointError::Unreadable(e.to_string()))?;
+        if !left.is_empty() {
+            return Err(CheckpointError::Unreadable(format!(
+                "{} bytes follow the checkpoint",
+                left.len()
+            )));
+        }
+        Ok(c)
     }
 }

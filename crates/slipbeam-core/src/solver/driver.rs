@@ -621,17 +621,20 @@ impl Run {
         let start = self.time;
         let times: Vec<f64> = sustain.times().collect();
         let last = sustain.duration;
-        // the elapsed time of the committed state, and of the trial
+        // the elapsed time of the committed state
         let mut done = 0.0_f64;
+        // the size of the next step after a failure (none: to the next output time), and the
+        // halvings since the last output time
+        let mut sub: Option<f64> = None;
         let mut cuts = 0_u32;
         let mut k = 0;
         while k < times.len() {
             let step = results.steps.len() + 1;
-            let reach = if cuts == 0 {
-                times[k]
-            } else {
-                done + (times[k] - done) * 0.5_f64.powi(cuts as i32)
-            };
+            let target = times[k];
+            let mut reach = sub.map_or(target, |h| (done + h).min(target));
+            if target - reach <= 1e-12 * target {
+                reach = target;
+            }
             let (t0, dt) = if from_start {
                 (start, reach)
             } else {
@@ -658,7 +661,7 @@ impl Run {
                 Ok(mut report) => {
                     report.cuts = cuts;
                     let iterations = report.iterations;
-                    let final_step = reach >= last;
+                    let final_step = k + 1 == times.len() && reach == target;
                     if !from_start || final_step {
                         st.commit();
                         done = reach;
@@ -674,9 +677,11 @@ impl Run {
                         st.revert();
                         self.shrinkage = shrinkage;
                     }
-                    if reach >= times[k] {
-                        k += 1;
-                        cuts = 0;
+                    if reach == target {
+                        (k, cuts, sub) = (k + 1, 0, None);
+                    } else {
+                        // grow back after a converged sub-step
+                        sub = sub.map(|h| 2.0 * h);
                     }
                     let progress = Progress {
                         converged: true,
@@ -686,6 +691,7 @@ impl Run {
                         fraction: self.along(reach / last),
                     };
                     if observer(&progress) == Flow::Stop {
+                        self.finish_time(stage, st);
                         return Err(SolveError::Interrupted { step: progress.step });
                     }
                 }
@@ -693,15 +699,21 @@ impl Run {
                     st.revert();
                     self.u = u0;
                     self.shrinkage = shrinkage;
-                    if from_start || cuts >= stage.max_cuts {
+                    if from_start {
+                        // each step goes from the stage's start: there is no shorter one to try
+                        self.finish_time(stage, st);
+                        return Err(e);
+                    }
+                    if cuts >= stage.max_cuts {
                         self.finish_time(stage, st);
                         return Err(SolveError::CutsExhausted {
                             last: Box::new(e),
                             cuts,
-                            fraction: 0.5_f64.powi(cuts as i32),
+                            fraction: (reach - done) / (target - done),
                         });
                     }
                     cuts += 1;
+                    sub = Some(0.5 * (reach - done));
                 }
             }
         }

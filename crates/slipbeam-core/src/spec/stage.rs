@@ -36,11 +36,11 @@ pub struct StageSpec {
     #[serde(default)]
     pub analysis: AnalysisSpec,
     /// Time [days] the stage lasts after its loads are applied: they are held while the
-    /// concrete creeps and shrinks ([`super::TimeSpec`], needed), in `time_steps` steps growing
-    /// logarithmically from 0.1 day (0 < duration ≤ 36 500).
+    /// concrete creeps and shrinks (`layers.concrete.time` needed), in `time_steps` steps growing
+    /// logarithmically from 0.1 day (0 < duration ≤ 36 500; one step when 0.1 day or less).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub duration: Option<f64>,
-    /// Time steps over the duration (default 20, 1 to 1000).
+    /// Time steps over the duration, 1 to 1000 (default 20).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub time_steps: Option<usize>,
     /// Strains the layers undergo without stress during the stage (shrinkage, a temperature

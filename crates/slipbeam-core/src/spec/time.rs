@@ -13,7 +13,7 @@ pub struct TimeSpec {
     /// 2010 §5.1.9).
     #[serde(default)]
     pub code: CodeName,
-    /// Mean cylinder strength f_cm at 28 days [MPa], 12 to 140 (default: the f_cm of the slab's
+    /// Mean cylinder strength f_cm at 28 days [MPa], 12 to 98 (default: the f_cm of the slab's
     /// concrete law).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fcm: Option<f64>,
