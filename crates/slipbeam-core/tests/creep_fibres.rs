@@ -42,11 +42,19 @@ const FIFTY_YEARS: f64 = 50.0 * 365.25;
 const AREA: f64 = 100.0 * 100.0;
 
 fn concrete() -> CreepConcrete {
-    CreepConcrete::new(CreepCode::Ec2AnnexB, 38.0, CementClass::N, 50.0, 150.0, 7.0).expect("valid concrete")
+    concrete_by(CreepCode::Ec2AnnexB)
+}
+
+fn concrete_by(code: CreepCode) -> CreepConcrete {
+    CreepConcrete::new(code, 38.0, CementClass::N, 50.0, 150.0, 7.0).expect("valid concrete")
 }
 
 fn layer(method: CreepMethod) -> Arc<LayerCreep> {
-    let series = DirichletSeries::fit(concrete(), DirichletSpec::default()).expect("fit");
+    layer_by(CreepCode::Ec2AnnexB, method)
+}
+
+fn layer_by(code: CreepCode, method: CreepMethod) -> Arc<LayerCreep> {
+    let series = DirichletSeries::fit(concrete_by(code), DirichletSpec::default()).expect("fit");
     Arc::new(LayerCreep { series, method })
 }
 
@@ -92,11 +100,11 @@ fn hold_force(s: &mut Section, n0: f64, mut eps: f64, inc: &Increment) -> f64 {
 /// σ₀ applied at `t0` (an instantaneous step) and held over steps of 6 per decade from 0.01 d to
 /// 50 years; returns the largest |ε/(s σ₀ J(t, t₀)) − 1| from 1 d to 50 years after loading
 /// (and checks the instantaneous strain s σ₀/E(t₀) to 1e-12).
-fn creep_under_constant_stress(t0: f64, s: f64) -> f64 {
-    let c = concrete();
+fn creep_under_constant_stress(code: CreepCode, t0: f64, s: f64) -> f64 {
+    let c = concrete_by(code);
     let sigma0 = -10.0;
     let n0 = sigma0 * AREA;
-    let mut sec = uniform(c.creep_reference_modulus() / s, layer(CreepMethod::Step));
+    let mut sec = uniform(c.creep_reference_modulus() / s, layer_by(code, CreepMethod::Step));
     let mut eps = hold_force(&mut sec, n0, 0.0, &Increment { t: t0, dt: 0.0 });
     sec.commit();
     let j0 = s * sigma0 * c.compliance(t0, t0);
@@ -123,12 +131,14 @@ fn creep_under_constant_stress(t0: f64, s: f64) -> f64 {
 }
 
 /// (1) Creep under a constant stress: ε(t) = s σ₀ J(t, t₀) of the code within 1 % from 1 day to
-/// 50 years, for s = 1 and 2 at t₀ = 28 d and s = 1 at t₀ = 7 d.
+/// 50 years, for s = 1 and 2 at t₀ = 28 and 7 d, by EN 1992-1-1 Annex B and by fib MC2010.
 #[test]
 fn creep_under_constant_stress_is_the_codes_compliance() {
-    for (t0, s) in [(28.0, 1.0), (28.0, 2.0), (7.0, 1.0), (7.0, 2.0)] {
-        let worst = creep_under_constant_stress(t0, s);
-        eprintln!("constant stress, t0 = {t0} d, s = {s}: largest error of ε/(s σ₀ J) {worst:.3e}");
+    for code in [CreepCode::Ec2AnnexB, CreepCode::FibMc2010] {
+        for (t0, s) in [(28.0, 1.0), (28.0, 2.0), (7.0, 1.0), (7.0, 2.0)] {
+            let worst = creep_under_constant_stress(code, t0, s);
+            eprintln!("{code:?}, constant stress, t0 = {t0} d, s = {s}: largest error of ε/(s σ₀ J) {worst:.3e}");
+        }
     }
 }
 
