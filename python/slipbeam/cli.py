@@ -431,7 +431,9 @@ def _run_with_progress(
     with warnings.catch_warnings():
         # a checkpoint that could not be written is reported by the command itself
         warnings.simplefilter("ignore")
-        return _with_progress(quiet, lambda progress: m.run(progress, save_after=stage, checkpoint=checkpoint))
+        return _with_progress(
+            quiet, lambda progress: m.run(progress, save_after=stage, checkpoint=checkpoint)
+        )
 
 
 def _with_progress(quiet: bool, go: Callable[[Any], Results]) -> Results:
