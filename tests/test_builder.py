@@ -444,7 +444,14 @@ def _kitchen_sinks() -> list[Beam]:
         e.load_control(steps=1)
     with e.stage(activate=[zone(2500.0, 5000.0)], remove=["prop"]):
         e.point_load(2500.0, fy=-1.0)
-    imposed = {"slab_strain": -3e-4, "slab_curvature": 0.0, "steel_strain": 0.0, "steel_curvature": 1e-7}
+    imposed = {
+        "slab_strain": -3e-4,
+        "slab_curvature": 0.0,
+        "slab_thermal_strain": 1e-4,
+        "slab_thermal_curvature": 0.0,
+        "steel_strain": 0.0,
+        "steel_curvature": 1e-7,
+    }
     with e.stage("shrinkage", imposed=imposed):
         pass
     f = newmark()

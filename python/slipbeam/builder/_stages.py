@@ -33,7 +33,14 @@ def _parts(values: Any, where: str) -> list[Any]:
     return out
 
 
-_IMPOSED = ("slab_strain", "slab_curvature", "steel_strain", "steel_curvature")
+_IMPOSED = (
+    "slab_strain",
+    "slab_curvature",
+    "slab_thermal_strain",
+    "slab_thermal_curvature",
+    "steel_strain",
+    "steel_curvature",
+)
 
 
 def _imposed(values: Any, where: str) -> Spec:
@@ -103,8 +110,9 @@ class _Stages:
             reaction, which the stage's load factor releases.
         imposed : dict, optional
             Stress-free strains reached at the end of the stage (load control only):
-            ``slab_strain`` (shrinkage: negative), ``slab_curvature`` [1/mm], ``steel_strain``,
-            ``steel_curvature`` [1/mm].
+            ``slab_strain`` (shrinkage: negative), ``slab_curvature`` [1/mm] (the slab's concrete
+            only), ``slab_thermal_strain``, ``slab_thermal_curvature`` [1/mm] (the whole slab, its
+            rebars too: a temperature change), ``steel_strain``, ``steel_curvature`` [1/mm].
         duration : float, optional
             Days the stage's loads are then held while the concrete creeps and shrinks (needs
             ``time`` of the slab, :func:`time_dependent`).

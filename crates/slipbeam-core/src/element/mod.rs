@@ -186,8 +186,9 @@ impl Element {
         }
     }
 
-    /// Sets the stress-free strains [[ε₀, κ₀] of the steel, of the slab] [–, 1/mm].
-    pub fn set_imposed(&mut self, imposed: [[f64; 2]; 2]) {
+    /// Sets the stress-free strains [[ε₀, κ₀] of the steel, of the slab's concrete, of the whole
+    /// slab] [–, 1/mm].
+    pub fn set_imposed(&mut self, imposed: [[f64; 2]; 3]) {
         match self {
             Self::TwoLayer(e) => e.set_imposed(imposed),
         }

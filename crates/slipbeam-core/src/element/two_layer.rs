@@ -111,9 +111,9 @@ pub struct TwoLayerElement {
     /// [ε_b, κ_b] of the slab at each integration point when it was joined (zero unless joined
     /// in a construction stage): the slab is stress-free there.
     slab_joined_at: Vec<[f64; 2]>,
-    /// Stress-free strains [[ε₀, κ₀] of the steel, of the slab] [–, 1/mm], uniform along the
-    /// element (shrinkage, temperature: [`crate::section::Imposed`]).
-    imposed: [[f64; 2]; 2],
+    /// Stress-free strains [[ε₀, κ₀] of the steel, of the slab's concrete, of the whole slab]
+    /// [–, 1/mm], uniform along the element (shrinkage, temperature: [`crate::section::Imposed`]).
+    imposed: [[f64; 2]; 3],
     /// The time step the trial states belong to (age of the committed state, Δt) [days].
     increment: crate::material::Increment,
     bubble: [f64; 2],
@@ -147,7 +147,7 @@ impl TwoLayerElement {
             connectors,
             slab: true,
             slab_joined_at: vec![[0.0; 2]; points],
-            imposed: [[0.0; 2]; 2],
+            imposed: [[0.0; 2]; 3],
             increment: crate::material::Increment::STATIC,
             bubble: [0.0; 2],
             bubble_committed: [0.0; 2],
@@ -199,7 +199,7 @@ impl TwoLayerElement {
 
     /// Sets the stress-free strains [[ε₀, κ₀] of the steel, of the slab] [–, 1/mm] (the slab's
     /// add to those of its joining).
-    pub fn set_imposed(&mut self, imposed: [[f64; 2]; 2]) {
+    pub fn set_imposed(&mut self, imposed: [[f64; 2]; 3]) {
         self.imposed = imposed;
     }
 
@@ -343,7 +343,7 @@ impl TwoLayerElement {
         for ip in 0..self.quad.len() {
             fill_b(&mut self.b, self.quad.xi[ip], g.length, g.h_a, g.h_b);
             let e = strains(&self.b, q, ncol);
-            let [[eps_a, kappa_a], [eps_b, kappa_b]] = self.imposed;
+            let [[eps_a, kappa_a], [eps_b, kappa_b], [eps_t, kappa_t]] = self.imposed;
             self.sections_a[ip].set_trial(
                 [e[0], e[1]],
                 &crate::section::Imposed {
@@ -372,9 +372,9 @@ impl TwoLayerElement {
             self.sections_b[ip].set_trial(
                 [e[2], e[3]],
                 &crate::section::Imposed {
-                    // joined stress-free: every fibre; shrinkage: the concrete's
-                    eps: eps0,
-                    kappa: kappa0,
+                    // joined stress-free and a temperature: every fibre; shrinkage: the concrete's
+                    eps: eps0 + eps_t,
+                    kappa: kappa0 + kappa_t,
                     concrete: [eps_b, kappa_b],
                 },
                 &self.increment,

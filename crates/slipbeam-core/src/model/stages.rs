@@ -53,8 +53,8 @@ pub(super) struct Draft {
     remove: Vec<usize>,
     loads: Vec<Load>,
     analysis: Option<Analysis>,
-    /// [[ε₀, κ₀] of the steel, of the slab] at λ = 1.
-    imposed: [[f64; 2]; 2],
+    /// [[ε₀, κ₀] of the steel, of the slab's concrete, of the whole slab] at λ = 1.
+    imposed: [[f64; 2]; 3],
     /// How long the stage's loads are held, if they are.
     sustain: Option<Sustain>,
 }
@@ -139,9 +139,9 @@ pub struct Changes {
     pub activate_connection: Vec<(f64, f64)>,
     /// DOFs of the supports removed at the start of the stage (replaced by their reactions).
     pub released: Vec<usize>,
-    /// Stress-free strains [[ε₀, κ₀] of the steel, of the slab] [–, 1/mm] the stage's load factor
-    /// multiplies (held afterwards).
-    pub imposed: [[f64; 2]; 2],
+    /// Stress-free strains [[ε₀, κ₀] of the steel, of the slab's concrete (shrinkage), of the
+    /// whole slab (temperature)] [–, 1/mm] the stage's load factor multiplies (held afterwards).
+    pub imposed: [[f64; 2]; 3],
 }
 
 /// The stages of a model.
@@ -307,11 +307,15 @@ fn sustain(c: &mut Checker, s: &StageSpec) -> Option<Sustain> {
 
 /// The stage's imposed strains, checked: strains (not per mille), finite curvatures, under load
 /// control (λ sets them, so a control that solves for λ cannot).
-fn imposed_strains(c: &mut Checker, s: &StageSpec) -> [[f64; 2]; 2] {
+fn imposed_strains(c: &mut Checker, s: &StageSpec) -> [[f64; 2]; 3] {
     let Some(i) = s.imposed else {
-        return [[0.0; 2]; 2];
+        return [[0.0; 2]; 3];
     };
-    for (key, v) in [("slab_strain", i.slab_strain), ("steel_strain", i.steel_strain)] {
+    for (key, v) in [
+        ("slab_strain", i.slab_strain),
+        ("steel_strain", i.steel_strain),
+        ("slab_thermal_strain", i.slab_thermal_strain),
+    ] {
         if !(v.is_finite() && v.abs() < 0.05) {
             c.push(
                 format!("imposed.{key}"),
@@ -325,6 +329,7 @@ fn imposed_strains(c: &mut Checker, s: &StageSpec) -> [[f64; 2]; 2] {
     for (key, v) in [
         ("slab_curvature", i.slab_curvature),
         ("steel_curvature", i.steel_curvature),
+        ("slab_thermal_curvature", i.slab_thermal_curvature),
     ] {
         if !(v.is_finite() && v.abs() < 1e-2) {
             c.push(
@@ -340,7 +345,11 @@ fn imposed_strains(c: &mut Checker, s: &StageSpec) -> [[f64; 2]; 2] {
              \"load_control\" } (and its loads, if any, there too)",
         );
     }
-    [[i.steel_strain, i.steel_curvature], [i.slab_strain, i.slab_curvature]]
+    [
+        [i.steel_strain, i.steel_curvature],
+        [i.slab_strain, i.slab_curvature],
+        [i.slab_thermal_strain, i.slab_thermal_curvature],
+    ]
 }
 
 fn known(names: &[Option<String>]) -> String {
@@ -607,7 +616,7 @@ pub(super) fn plan(
             };
             issues.push(Issue::new(path, format!("in stage \"{}\" {message}", d.name)));
         }
-        if !slab && d.imposed[1] != [0.0; 2] {
+        if !slab && (d.imposed[1] != [0.0; 2] || d.imposed[2] != [0.0; 2]) {
             issues.push(Issue::new(
                 format!("stages[{k}].imposed"),
                 format!("the slab is absent in stage \"{}\": it has no strain to impose", d.name),

@@ -114,9 +114,9 @@ impl Structure {
         }
     }
 
-    /// Sets the stress-free strains [[ε₀, κ₀] of the steel, of the slab] [–, 1/mm] of every
-    /// element (they enter at the next assembly).
-    pub fn set_imposed(&mut self, imposed: [[f64; 2]; 2]) {
+    /// Sets the stress-free strains [[ε₀, κ₀] of the steel, of the slab's concrete, of the whole
+    /// slab] [–, 1/mm] of every element (they enter at the next assembly).
+    pub fn set_imposed(&mut self, imposed: [[f64; 2]; 3]) {
         self.elements.iter_mut().for_each(|el| el.set_imposed(imposed));
     }
 

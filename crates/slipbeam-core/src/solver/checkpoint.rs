@@ -45,7 +45,7 @@ pub(super) struct RunState {
     pub u: Vec<f64>,
     pub held: Vec<f64>,
     pub slab: bool,
-    pub imposed_held: [[f64; 2]; 2],
+    pub imposed_held: [[f64; 2]; 3],
     pub time: f64,
     pub slab_joined: Option<f64>,
     pub shrinkage: f64,

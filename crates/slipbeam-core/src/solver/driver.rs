@@ -374,7 +374,7 @@ fn analyse_once(
         previous: Vec::new(),
         held: vec![0.0; n],
         slab: true,
-        imposed_held: [[0.0; 2]; 2],
+        imposed_held: [[0.0; 2]; 3],
         stage_of: (0, 1),
         time: model.time.as_ref().map_or(0.0, |t| t.age),
         slab_joined: match &model.staging {
@@ -499,7 +499,7 @@ struct Run {
     /// The slab is present (else it is drawn on the steel before every stored step).
     slab: bool,
     /// Stress-free strains held from the stages before.
-    imposed_held: [[f64; 2]; 2],
+    imposed_held: [[f64; 2]; 3],
     /// (k, n): the run is in construction stage k of n ((0, 1) without construction stages).
     stage_of: (usize, usize),
     /// The time: the age of the slab's concrete [days] at the committed state (0 without

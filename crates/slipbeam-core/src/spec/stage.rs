@@ -63,6 +63,14 @@ pub struct ImposedSpec {
     /// not take it).
     #[serde(default)]
     pub slab_curvature: f64,
+    /// Free strain ε₀ of the whole slab, its concrete and its rebars (a temperature change of
+    /// the slab: α_T ΔT).
+    #[serde(default)]
+    pub slab_thermal_strain: f64,
+    /// Free curvature κ₀ of the whole slab [1/mm] (a temperature gradient over the slab:
+    /// −α_T ΔT/h with ΔT = T_top − T_bottom).
+    #[serde(default)]
+    pub slab_thermal_curvature: f64,
     /// Free strain ε₀ of the steel's reference axis (a temperature change: α_T ΔT).
     #[serde(default)]
     pub steel_strain: f64,
