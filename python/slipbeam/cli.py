@@ -194,20 +194,36 @@ def main() -> None:
     """slipbeam: composite beams in partial interaction (slip and uplift)."""
 
 
+def _output_options(command: Callable[..., None]) -> Callable[..., None]:
+    """The output options of `run` and `resume`: -o, --force, --format, --plot, -q."""
+    options = [
+        click.option(
+            "-o", "--output", "outdir", type=click.Path(), help="Folder for the results (new or empty)."
+        ),
+        click.option("--force", is_flag=True, help="Replace a previous slipbeam output (never other files)."),
+        click.option(
+            "--format",
+            "fmt",
+            type=click.Choice(["csv", "json", "both"]),
+            default="both",
+            show_default=True,
+            help="Table format of the results.",
+        ),
+        click.option(
+            "--plot", is_flag=True, help="Also write the standard figures (PNG) into OUTPUT/figures."
+        ),
+        click.option(
+            "-q", "--quiet", is_flag=True, help="Print nothing but errors (no progress bar, no summary)."
+        ),
+    ]
+    for option in reversed(options):
+        command = option(command)
+    return command
+
+
 @main.command(epilog=EPILOG)
 @click.argument("model", type=click.Path(dir_okay=False))
-@click.option("-o", "--output", "outdir", type=click.Path(), help="Folder for the results (new or empty).")
-@click.option("--force", is_flag=True, help="Replace a previous slipbeam output (never other files).")
-@click.option(
-    "--format",
-    "fmt",
-    type=click.Choice(["csv", "json", "both"]),
-    default="both",
-    show_default=True,
-    help="Table format of the results.",
-)
-@click.option("--plot", is_flag=True, help="Also write the standard figures (PNG) into OUTPUT/figures.")
-@click.option("-q", "--quiet", is_flag=True, help="Print nothing but errors (no progress bar, no summary).")
+@_output_options
 @click.option(
     "--save-after",
     "save_after",
@@ -302,18 +318,7 @@ def _check_checkpoint_target(path: str) -> None:
     type=click.Path(dir_okay=False),
     help="Continue with this model's later stages (the same model up to the checkpoint's stage).",
 )
-@click.option("-o", "--output", "outdir", type=click.Path(), help="Folder for the results (new or empty).")
-@click.option("--force", is_flag=True, help="Replace a previous slipbeam output (never other files).")
-@click.option(
-    "--format",
-    "fmt",
-    type=click.Choice(["csv", "json", "both"]),
-    default="both",
-    show_default=True,
-    help="Table format of the results.",
-)
-@click.option("--plot", is_flag=True, help="Also write the standard figures (PNG) into OUTPUT/figures.")
-@click.option("-q", "--quiet", is_flag=True, help="Print nothing but errors (no progress bar, no summary).")
+@_output_options
 def resume_command(
     checkpoint: str, model: str | None, outdir: str | None, force: bool, fmt: str, plot: bool, quiet: bool
 ) -> None:

@@ -49,7 +49,7 @@ fn a_continued_run_equals_the_uninterrupted_one_bit_for_bit() {
         same_steps(&full, 0, &saving);
         let cp = cp.expect("a checkpoint");
         assert_eq!(cp.stage, k);
-        let bytes = cp.to_bytes();
+        let bytes = cp.to_bytes().expect("encodes");
         let read = Checkpoint::from_bytes(&bytes).expect("reads back");
         let continued = resume(&read, None, &mut go).expect("continues");
         assert!(continued.stopped.is_none(), "{:?}", continued.stopped);
@@ -121,7 +121,7 @@ fn a_continued_run_may_change_the_later_stages_only() {
 fn a_damaged_or_foreign_checkpoint_is_refused() {
     let s = spec(&example());
     let (_, cp) = run_saving(&s, 0, &mut go).expect("runs");
-    let bytes = cp.expect("a checkpoint").to_bytes();
+    let bytes = cp.expect("a checkpoint").to_bytes().expect("encodes");
     let e = Checkpoint::from_bytes(b"title = \"a model file\"").expect_err("refused");
     assert!(e.to_string().contains("not a slipbeam checkpoint"), "{e}");
     let mut longer = bytes.clone();

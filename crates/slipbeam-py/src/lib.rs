@@ -154,7 +154,15 @@ fn run<'py>(
     })?;
     let d = results_dict(py, &results)?;
     d.set_item("interrupted", interrupted)?;
-    d.set_item("checkpoint", checkpoint.map(|c| PyBytes::new(py, &c.to_bytes())))?;
+    let bytes = checkpoint.map(|c| c.to_bytes()).transpose().map_err(|e| {
+        model_error(
+            py,
+            slipbeam_core::ModelError::Invalid {
+                issues: vec![slipbeam_core::Issue::new("checkpoint", e.to_string())],
+            },
+        )
+    })?;
+    d.set_item("checkpoint", bytes.map(|b| PyBytes::new(py, &b)))?;
     Ok(d)
 }
 

@@ -40,7 +40,7 @@ from typing import Any
 import numpy as np
 
 from slipbeam import _core, studs
-from slipbeam.validation.common import Run, run
+from slipbeam.validation.common import Run, i_beam_and_slab, run
 
 #: The six beams.
 BEAMS = ("A1", "A2", "A3", "A4", "A5", "A6")
@@ -303,29 +303,7 @@ def spec(beam: str, rule: Rule = RULE) -> dict[str, Any]:
     model: dict[str, Any] = {
         "title": title,
         "beam": {"spans": [length]},
-        "layers": {
-            "steel": {
-                "section": {
-                    "type": "i_section",
-                    "h": g["d"],
-                    "b": g["bf"],
-                    "tw": g["tw"],
-                    "tf": g["tf"],
-                    "r": rule.fillet_r_mm,
-                    "material": steel,
-                }
-            },
-            "concrete": {
-                "section": {
-                    "type": "rectangle",
-                    "width": g["slab_width"],
-                    "depth": g["slab_depth"],
-                    "layers": rule.concrete_layers,
-                    "material": concrete,
-                    "rebars": rebars,
-                }
-            },
-        },
+        "layers": i_beam_and_slab(g, rule.fillet_r_mm, rule.concrete_layers, steel, concrete, rebars),
         "connection": {
             "shear": {
                 "type": "ollgaard",

@@ -22,6 +22,43 @@ def packaged_model(name: str) -> dict[str, Any]:
     return Model.from_toml(text).to_dict()
 
 
+def i_beam_and_slab(
+    g: dict[str, float],
+    fillet_r: float,
+    concrete_layers: int,
+    steel: dict[str, Any],
+    concrete: dict[str, Any],
+    rebars: list[dict[str, Any]],
+) -> dict[str, Any]:
+    """The ``layers`` table of a test beam: an I-section of the dimensions ``g`` (``d``, ``bf``,
+    ``tw``, ``tf`` [mm]) and fillet radius ``fillet_r`` in ``steel``, under a rectangular slab
+    (``slab_width`` × ``slab_depth``) of ``concrete`` in ``concrete_layers`` fibre layers with
+    ``rebars``."""
+    return {
+        "steel": {
+            "section": {
+                "type": "i_section",
+                "h": g["d"],
+                "b": g["bf"],
+                "tw": g["tw"],
+                "tf": g["tf"],
+                "r": fillet_r,
+                "material": steel,
+            }
+        },
+        "concrete": {
+            "section": {
+                "type": "rectangle",
+                "width": g["slab_width"],
+                "depth": g["slab_depth"],
+                "layers": concrete_layers,
+                "material": concrete,
+                "rebars": rebars,
+            }
+        },
+    }
+
+
 def variant(spec: dict[str, Any], **changes: Any) -> dict[str, Any]:
     """A deep copy of ``spec`` with dotted-path changes, e.g.
     ``variant(s, **{"mesh.elements_per_span": 4})``."""

@@ -81,7 +81,7 @@ from typing import Any
 
 import numpy as np
 
-from slipbeam.validation.common import Run, run
+from slipbeam.validation.common import Run, i_beam_and_slab, run
 
 #: The four beams.
 BEAMS = ("B21W", "B21S", "B24S", "B24W")
@@ -361,31 +361,14 @@ def spec(beam: str, approach: str = "staged", rule: Rule = RULE) -> dict[str, An
     model: dict[str, Any] = {
         "title": title,
         "beam": {"spans": [g["length"]]},
-        "layers": {
-            "steel": {
-                "section": {
-                    "type": "i_section",
-                    "h": g["d"],
-                    "b": g["bf"],
-                    "tw": g["tw"],
-                    "tf": g["tf"],
-                    "r": rule.fillet_r_mm,
-                    "material": steel,
-                }
-            },
-            "concrete": {
-                "section": {
-                    "type": "rectangle",
-                    "width": g["slab_width"],
-                    "depth": g["slab_depth"],
-                    "layers": rule.concrete_layers,
-                    "material": concrete,
-                    "rebars": [
-                        {"area": r["area"], "from_top": r["from_top"], "material": bar} for r in rebars(beam)
-                    ],
-                }
-            },
-        },
+        "layers": i_beam_and_slab(
+            g,
+            rule.fillet_r_mm,
+            rule.concrete_layers,
+            steel,
+            concrete,
+            [{"area": r["area"], "from_top": r["from_top"], "material": bar} for r in rebars(beam)],
+        ),
         "connection": {
             "shear": {"type": "multilinear", "points": connector_points(beam, rule)},
             "uplift": {"type": "linear", "k": rule.uplift_k_n_per_mm},

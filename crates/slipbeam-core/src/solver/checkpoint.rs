@@ -57,6 +57,9 @@ pub enum CheckpointError {
     /// Not a checkpoint, or damaged.
     #[error("not a slipbeam checkpoint, or a damaged one: {0}")]
     Unreadable(String),
+    /// The state could not be encoded.
+    #[error("the checkpoint could not be encoded: {0}")]
+    Unwritable(String),
     /// Written by another version of the program.
     #[error(
         "the checkpoint was written by slipbeam {found}; this is {expected}: run the model again with this version"
@@ -94,12 +97,12 @@ impl Checkpoint {
 
     /// The checkpoint as the bytes of a file: [`MAGIC`], the version and a newline, then the
     /// postcard encoding.
-    pub fn to_bytes(&self) -> Vec<u8> {
+    pub fn to_bytes(&self) -> Result<Vec<u8>, CheckpointError> {
         let mut out = MAGIC.to_vec();
         out.extend(format!("{}\n", self.version).into_bytes());
-        // encoding plain data into a vector cannot fail
-        out.extend(postcard::to_stdvec(self).expect("a checkpoint is plain data"));
-        out
+        let body = postcard::to_stdvec(self).map_err(|e| CheckpointError::Unwritable(e.to_string()))?;
+        out.extend(body);
+        Ok(out)
     }
 
     /// Reads the bytes of a checkpoint file.
