@@ -1,6 +1,7 @@
 //! Benchmark (not a test): the PI4 inputs of `examples/pi4.toml` (12 DB elements, 5 Lobatto
 //! points, displacement control to 50 mm in 100 steps), run several times; prints the median
-//! wall time, the total Newton iterations and the time per iteration.
+//! wall time, the total Newton iterations and the time per iteration, and the work counted by
+//! the run (assemblies, factorisations, solves).
 //!
 //! Run: `cargo run --release -p slipbeam-core --example bench_pi4 [MODEL.toml] [REPEATS]`
 
@@ -32,6 +33,8 @@ fn main() {
     let mut iterations = 0;
     let mut steps = 0;
     let mut peak = 0.0_f64;
+    let mut work = slipbeam_core::solver::Work::default();
+    let mut uzawa = 0;
     for _ in 0..repeats {
         let t0 = Instant::now();
         let r = match slipbeam_core::run(&spec) {
@@ -44,6 +47,8 @@ fn main() {
         times.push(t0.elapsed().as_secs_f64());
         iterations = r.steps.iter().map(|s| s.newton.iterations).sum::<usize>();
         steps = r.steps.len();
+        work = r.work;
+        uzawa = r.steps.iter().map(|s| s.newton.uzawa).sum::<usize>();
         peak = r.steps.iter().map(|s| s.load_factor).fold(0.0, f64::max);
     }
     times.sort_by(f64::total_cmp);
@@ -57,7 +62,15 @@ fn main() {
         times[times.len() - 1] * 1e3
     );
     println!(
-        "Newton iterations: {iterations}, time per iteration: {:.3} ms",
+        "Newton iterations of the stored steps: {iterations}, time per iteration: {:.3} ms",
         median * 1e3 / iterations.max(1) as f64
+    );
+    println!(
+        "work in all (discarded attempts included): {} assemblies, {} factorisations, {} solves; \
+         {uzawa} Uzawa updates in the stored steps; {:.1} µs per assembly",
+        work.assemblies,
+        work.factorisations,
+        work.solves,
+        median * 1e6 / work.assemblies.max(1) as f64
     );
 }

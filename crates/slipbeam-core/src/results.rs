@@ -504,6 +504,9 @@ pub struct Results {
     pub stages: Vec<StageRecord>,
     /// The model has construction stages (`stages` in the model file).
     pub staged: bool,
+    /// Assemblies, factorisations and solves the run took, discarded attempts included (cut
+    /// increments, Uzawa passes, the repetitions with refined contact).
+    pub work: crate::solver::Work,
 }
 
 impl Results {

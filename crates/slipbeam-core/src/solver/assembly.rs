@@ -1,7 +1,7 @@
 //! The structure: elements on the beam line, the map from global DOFs to equations (supports
 //! eliminated), and assembly of the internal force vector and the tangent stiffness.
 
-use super::linear_system::{LinearError, SparseSystem};
+use super::linear_system::{LinearError, LinearSystem};
 use crate::constraint::Contact;
 use crate::element::quadrature::Quadrature;
 use crate::element::shape::{TA, TB, UA, UB, VA, VB};
@@ -32,7 +32,33 @@ pub struct Structure {
     /// Position tolerance [mm].
     tol: f64,
     /// The tangent on the free DOFs.
-    pub system: SparseSystem,
+    pub system: LinearSystem,
+    /// Work done so far (the systems of earlier stages included).
+    work: Work,
+}
+
+/// How much work the solution has taken: every assembly of the structure, every factorisation
+/// of its tangent and every solve with one, discarded attempts (cut increments, Uzawa passes)
+/// included.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Work {
+    /// Evaluations of every element (internal forces, and tangent when asked).
+    pub assemblies: usize,
+    /// Numeric factorisations of the tangent.
+    pub factorisations: usize,
+    /// Solves with a factorisation (one right-hand side each).
+    pub solves: usize,
+}
+
+impl Work {
+    /// The sum of two counts.
+    pub fn plus(self, other: Self) -> Self {
+        Self {
+            assemblies: self.assemblies + other.assemblies,
+            factorisations: self.factorisations + other.factorisations,
+            solves: self.solves + other.solves,
+        }
+    }
 }
 
 /// An element failed during state determination.
@@ -79,6 +105,7 @@ impl Structure {
             d: model.h_a + model.h_b,
             tol: crate::check::tol(model.length()),
             system,
+            work: Work::default(),
         })
     }
 
@@ -86,8 +113,21 @@ impl Structure {
     /// supports): renumbers the equations and rebuilds the system's pattern. A restrained DOF
     /// keeps the value it has.
     pub fn restrain(&mut self, restrained: &[usize]) -> Result<(), LinearError> {
+        let done = self.system.work();
         (self.eq, self.system) = numbering(self.eq.len(), restrained, &self.connectivity)?;
+        self.work.factorisations += done.factorisations;
+        self.work.solves += done.solves;
         Ok(())
+    }
+
+    /// Assemblies, factorisations and solves so far.
+    pub fn work(&self) -> Work {
+        let system = self.system.work();
+        Work {
+            assemblies: self.work.assemblies,
+            factorisations: self.work.factorisations + system.factorisations,
+            solves: self.work.solves + system.solves,
+        }
     }
 
     /// Takes the slab away from every element (before the stage that joins it).
@@ -153,6 +193,7 @@ impl Structure {
     /// Evaluates every element at the global displacements `u`: fills the internal force
     /// `f_int` (all global DOFs) and, if `tangent`, the values of the free-DOF tangent.
     pub fn assemble(&mut self, u: &[f64], f_int: &mut [f64], tangent: bool) -> Result<(), ElementFailure> {
+        self.work.assemblies += 1;
         f_int.iter_mut().for_each(|v| *v = 0.0);
         if tangent {
             self.system.values.iter_mut().for_each(|v| *v = 0.0);
@@ -281,7 +322,7 @@ fn numbering(
     n: usize,
     restrained: &[usize],
     connectivity: &[[usize; 2]],
-) -> Result<(Vec<usize>, SparseSystem), LinearError> {
+) -> Result<(Vec<usize>, LinearSystem), LinearError> {
     let mut eq = vec![0; n];
     for &r in restrained {
         eq[r] = FIXED;
@@ -302,7 +343,7 @@ fn numbering(
             }
         }
     }
-    Ok((eq, SparseSystem::new(neq, &entries)?))
+    Ok((eq, LinearSystem::new(neq, &entries)?))
 }
 
 fn element_dofs([i, j]: [usize; 2]) -> [usize; 12] {

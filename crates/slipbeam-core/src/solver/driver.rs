@@ -274,8 +274,12 @@ pub fn analyse_restarting(
 ) -> (Results, Option<Checkpoint>) {
     let mut refined: Vec<usize> = restart.from.map(|c| c.refined.clone()).unwrap_or_default();
     let mut runs = 1;
+    // the work of the runs repeated with refined contact counts too
+    let mut earlier = crate::solver::Work::default();
     loop {
         let (mut results, st, saved) = analyse_once(model, stages.clone(), &refined, observer, restart);
+        results.work = results.work.plus(earlier);
+        earlier = results.work;
         let Some(st) = st else { return (results, saved) };
         let interrupted = matches!(results.stopped, Some(SolveError::Interrupted { .. }));
         let more = st.contact.to_refine();
@@ -445,6 +449,7 @@ fn analyse_once(
         Ok(ended) => results.ended = ended.reason,
         Err(e) => results.fail(e),
     }
+    results.work = st.work();
     (results, Some(st), saved)
 }
 
@@ -483,6 +488,7 @@ fn empty_results(model: &Model) -> Results {
         derived: model.derived.clone(),
         stages: Vec::new(),
         staged: model.staging.is_some(),
+        work: Default::default(),
     }
 }
 

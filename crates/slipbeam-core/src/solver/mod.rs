@@ -17,6 +17,7 @@ mod newton;
 mod uzawa;
 
 pub(crate) use assembly::Structure;
+pub use assembly::Work;
 pub use checkpoint::{Checkpoint, CheckpointError};
 pub use driver::{
     analyse, analyse_observed, analyse_restarting, analyse_stages, Flow, Progress, Restart, Stage, StageKind,
@@ -27,6 +28,6 @@ pub use newton::{NewtonSettings, StepReport};
 /// the public API; it may change without notice.
 #[doc(hidden)]
 pub mod internals {
-    pub use super::assembly::{ElementFailure, Structure};
-    pub use super::linear_system::LinearError;
+    pub use super::assembly::{ElementFailure, Structure, Work};
+    pub use super::linear_system::{LinearError, LinearSystem, Solver};
 }

@@ -437,7 +437,7 @@ fn singular(st: &Structure, step: usize, e: LinearError) -> SolveError {
         step,
         detail: match e {
             LinearError::Singular(q) => format!("no stiffness against {}", st.describe_equation(q)),
-            LinearError::NonFinite => match st.weakest_equation() {
+            LinearError::NonFinite | LinearError::ZeroPivot(_) => match st.weakest_equation() {
                 Some(w) => format!("numerically singular: the weakest is {w}"),
                 None => "the solution is not finite (a numerically singular tangent)".into(),
             },
