@@ -76,6 +76,17 @@ pub enum Status {
     Fractured = 4,
 }
 
+/// σ = E ε, the history kept as it is.
+#[inline]
+fn elastic_trial(e: f64, c: &UniState, eps: f64) -> UniState {
+    UniState {
+        eps,
+        sig: e * eps,
+        tan: e,
+        v: c.v,
+    }
+}
+
 /// A uniaxial law (parameters only).
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum UniaxialLaw {
@@ -119,17 +130,43 @@ impl UniaxialLaw {
     /// Trial state at strain `eps` from the committed state `c`, over the step `inc`.
     pub fn trial(&self, c: &UniState, eps: f64, inc: &Increment) -> UniState {
         match self {
-            Self::Elastic { e } => UniState {
-                eps,
-                sig: e * eps,
-                tan: *e,
-                v: c.v,
-            },
+            Self::Elastic { e } => elastic_trial(*e, c, eps),
             Self::Bilinear(l) => l.trial(c, eps, inc),
             Self::Backbone(l) => l.trial(c, eps, inc),
             Self::Concrete(l) => l.trial(c, eps, inc),
             Self::Popovics(l) => l.trial(c, eps, inc),
             Self::TensionPlastic(l) => l.trial(c, eps, inc),
+        }
+    }
+
+    /// The trial states of many points of this law at once, as [`UniaxialLaw::trial`] gives
+    /// them: `trial[k]` at the strain `strain(k)` from `committed[k]`, then `visit(k, &trial[k])`.
+    /// The law's kind is matched once for all the points, so that the loop over them runs
+    /// with the law's own code inlined (the fibres of a section that share a law).
+    #[inline]
+    pub fn trial_each(
+        &self,
+        committed: &[UniState],
+        trial: &mut [UniState],
+        inc: &Increment,
+        mut strain: impl FnMut(usize) -> f64,
+        mut visit: impl FnMut(usize, &UniState),
+    ) {
+        macro_rules! each {
+            ($law:expr) => {
+                for (k, (t, c)) in trial.iter_mut().zip(committed).enumerate() {
+                    *t = $law(c, strain(k));
+                    visit(k, t);
+                }
+            };
+        }
+        match self {
+            Self::Elastic { e } => each!(|c: &UniState, eps| elastic_trial(*e, c, eps)),
+            Self::Bilinear(l) => each!(|c, eps| l.trial(c, eps, inc)),
+            Self::Backbone(l) => each!(|c, eps| l.trial(c, eps, inc)),
+            Self::Concrete(l) => each!(|c, eps| l.trial(c, eps, inc)),
+            Self::Popovics(l) => each!(|c, eps| l.trial(c, eps, inc)),
+            Self::TensionPlastic(l) => each!(|c, eps| l.trial(c, eps, inc)),
         }
     }
 

@@ -150,6 +150,10 @@ impl FiberSection {
     }
 
     pub(super) fn set_trial(&mut self, e: Vec2, imposed: &Imposed, inc: &Increment) {
+        if self.creep.is_none() {
+            self.set_trial_by_runs(e, imposed, inc);
+            return;
+        }
         let (eps, kappa) = (e[0] - imposed.eps, e[1] - imposed.kappa);
         let [ec, kc] = imposed.concrete;
         let shrinking = ec != 0.0 || kc != 0.0;
@@ -178,6 +182,50 @@ impl FiberSection {
             };
         }
         self.integrate();
+    }
+
+    /// [`Self::set_trial`] without creep, fused with [`Self::integrate`]: the fibres are taken
+    /// in runs of consecutive fibres of one law (a section's fibres come layer by layer, so a
+    /// rectangle has one run for its concrete and one per rebar layer, an I-section one in
+    /// all), each run by [`UniaxialLaw::trial_each`], and the section sums are accumulated in
+    /// the same loop, fibre by fibre in the same order as [`Self::integrate`]: the same
+    /// arithmetic, bit for bit.
+    fn set_trial_by_runs(&mut self, e: Vec2, imposed: &Imposed, inc: &Increment) {
+        let (eps, kappa) = (e[0] - imposed.eps, e[1] - imposed.kappa);
+        let [ec, kc] = imposed.concrete;
+        let shrinking = ec != 0.0 || kc != 0.0;
+        let (mut n, mut m, mut k00, mut k01, mut k11) = (0.0, 0.0, 0.0, 0.0, 0.0);
+        let fibers = &self.fibers[..];
+        let mut start = 0;
+        while start < fibers.len() {
+            let law = fibers[start].law;
+            let end = start + fibers[start..].iter().take_while(|f| f.law == law).count();
+            let run = &fibers[start..end];
+            // the concrete's own field (shrinkage) is not the rebars'
+            let own = shrinking && self.concrete[law];
+            self.laws[law].trial_each(
+                &self.committed[start..end],
+                &mut self.trial[start..end],
+                inc,
+                |k| {
+                    let y = run[k].y;
+                    let own = if own { ec - y * kc } else { 0.0 };
+                    eps - y * kappa - own
+                },
+                |k, s| {
+                    let f = &run[k];
+                    let (sa, ta) = (s.sig * f.area, s.tan * f.area);
+                    n += sa;
+                    m -= sa * f.y;
+                    k00 += ta;
+                    k01 -= ta * f.y;
+                    k11 += ta * f.y * f.y;
+                },
+            );
+            start = end;
+        }
+        self.force = [n, m];
+        self.tangent = [[k00, k01], [k01, k11]];
     }
 
     fn integrate(&mut self) {
