@@ -7,6 +7,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -31,14 +32,24 @@ def slipbeam(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess:
 
 def test_run_writes_all_outputs(tmp_path):
     out = tmp_path / "out"
-    p = slipbeam("run", "examples/newmark.toml", "-o", str(out))
+    p = slipbeam("run", "examples/newmark.toml", "-o", str(out), "--format", "both")
     assert p.returncode == 0, p.stderr
     assert "max deflection (steel): 4.1297 mm" in p.stdout
     for name in ["nodes.csv", "points.csv", "reactions.csv", "steps.csv", "results.json", "summary.json"]:
         assert (out / name).is_file(), name
     rows = list(csv.DictReader((out / "nodes.csv").open()))
     mid = next(r for r in rows if float(r["x"]) == 2500.0)
+    # 5 q L⁴/(384 EI) of the beam in partial interaction: theory.md §8.4 (Newmark)
     assert -float(mid["v_a"]) == pytest.approx(4.129711, rel=1e-3)
+    # the same number in the Parquet table, and in the results read back
+    import pyarrow.parquet as pq
+
+    from slipbeam.results import Results
+
+    nodes = pq.read_table(out / "tables" / "nodes.parquet").to_pydict()
+    mid_node = int(np.argmin(np.abs(Results.load(out).x - 2500.0)))
+    v_a = [v for n, v in zip(nodes["node"], nodes["v_a"], strict=True) if n == mid_node]
+    assert v_a == [float(mid["v_a"])]
     summary = json.loads((out / "summary.json").read_text())
     assert summary["completed"] is True
     assert summary["end_slips_mm"][0] == pytest.approx(-0.4873976, rel=2e-3)
@@ -48,11 +59,11 @@ def test_run_writes_all_outputs(tmp_path):
 
 def test_rerun_with_force_replaces_the_previous_output(tmp_path):
     out = tmp_path / "out"
-    assert slipbeam("run", "examples/newmark.toml", "-o", str(out), "-q").returncode == 0
-    assert (out / "nodes.csv").exists()
-    p = slipbeam("run", "examples/newmark.toml", "-o", str(out), "--format", "json", "-q", "--force")
+    assert slipbeam("run", "examples/newmark.toml", "-o", str(out), "-q", "--format", "csv").returncode == 0
+    assert (out / "nodes.csv").exists() and not (out / "tables").exists()
+    p = slipbeam("run", "examples/newmark.toml", "-o", str(out), "-q", "--force")
     assert p.returncode == 0, p.stderr
-    assert (out / "results.json").exists() and not (out / "nodes.csv").exists()
+    assert (out / "tables" / "nodes.parquet").exists() and not (out / "nodes.csv").exists()
 
 
 def test_check_and_schema():

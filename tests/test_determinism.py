@@ -17,8 +17,8 @@ MODEL = ROOT / "examples" / "pi4.toml"  # fibre sections, contact with Uzawa upd
 
 def digest(folder: Path) -> dict[str, str]:
     """Hashes of the result files (not of the output marker, which holds the writer's pid)."""
-    files = (f for f in sorted(folder.iterdir()) if f.name != ".slipbeam-output.json")
-    return {f.name: hashlib.sha256(f.read_bytes()).hexdigest() for f in files}
+    files = (f for f in sorted(folder.rglob("*")) if f.is_file() and f.name != ".slipbeam-output.json")
+    return {f.relative_to(folder).as_posix(): hashlib.sha256(f.read_bytes()).hexdigest() for f in files}
 
 
 def test_two_runs_in_one_process_are_bit_identical() -> None:
@@ -40,7 +40,7 @@ def test_output_files_are_byte_identical_across_processes_and_thread_settings(tm
     ):
         out = tmp_path / f"run{i}"
         p = subprocess.run(
-            [sys.executable, "-m", "slipbeam", "run", str(MODEL), "-o", str(out), "-q"],
+            [sys.executable, "-m", "slipbeam", "run", str(MODEL), "-o", str(out), "-q", "--format", "both"],
             env={**os.environ, **env},
             capture_output=True,
             text=True,
@@ -50,3 +50,4 @@ def test_output_files_are_byte_identical_across_processes_and_thread_settings(tm
         digests.append(digest(out))
     assert digests[0] == digests[1]
     assert "fibers.csv" in digests[0] and "results.json" in digests[0]
+    assert "tables/fibers_concrete.parquet" in digests[0]

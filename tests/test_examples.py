@@ -94,7 +94,7 @@ def test_unshored_50_years_example(tmp_path):
     """The times are the stages' (age 0, 28 days, then 28 + τ_k with τ_k = 0.1 (D/0.1)^((k−1)/29),
     D = 18 262.5 days); stage 1 ends at the bare steel's 5 q L⁴/(384 EI_a) and the 28 days of
     hardening, with no slab joined, change nothing; under the sustained load the deflection grows
-    at every step; steps.csv and results.json carry the times."""
+    at every step; steps.csv and the tables read back carry the times."""
     import csv
     import json
     import subprocess
@@ -122,7 +122,7 @@ def test_unshored_50_years_example(tmp_path):
     assert (np.diff(sustained) < 0).all()
     out = tmp_path / "out"
     p = subprocess.run(
-        [sys.executable, "-m", "slipbeam.cli", "run", str(model), "-o", str(out), "-q"],
+        [sys.executable, "-m", "slipbeam.cli", "run", str(model), "-o", str(out), "-q", "--format", "both"],
         capture_output=True,
         text=True,
         check=False,
@@ -132,4 +132,4 @@ def test_unshored_50_years_example(tmp_path):
     assert float(rows[-1]["time"]) == pytest.approx(28.0 + d, rel=1e-12)
     doc = json.loads((out / "results.json").read_text())
     assert doc["units"]["time"] == "days"
-    assert doc["steps"][0]["time"] == 0.0
+    assert np.array_equal(slipbeam.Results.load(out).time, r.time)

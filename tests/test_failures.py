@@ -384,7 +384,7 @@ def test_the_cli_exits_1_and_writes_the_converged_steps(name, tmp_path):
     path = tmp_path / "model.json"
     path.write_text(json.dumps(spec))
     out = tmp_path / "out"
-    p = cli("run", str(path), "-o", str(out))
+    p = cli("run", str(path), "-o", str(out), "--format", "both")
     assert p.returncode == 1, p.stderr
     assert one_error_line(p) == f"error: the analysis stopped early: {r.stopped}"
     assert p.stderr.splitlines()[-1].startswith(f"hint: {r.n_steps} converged steps are kept")
@@ -394,8 +394,12 @@ def test_the_cli_exits_1_and_writes_the_converged_steps(name, tmp_path):
     assert summary["stopped"] == r.stopped and summary["steps"] == r.n_steps
     assert r.stopped in (out / "summary.txt").read_text()
     document = json.loads((out / "results.json").read_text())
-    assert document["completed"] is False and document["stopped"] == r.stopped
-    assert len(document["steps"]) == r.n_steps
+    assert document["summary"]["completed"] is False and document["run"]["stopped"] == r.stopped
+    assert document["tables"]["steps"]["shape"] == [r.n_steps]
+    # the converged part reads back from the tables as it was
+    loaded = slipbeam.Results.load(out)
+    assert loaded.stopped == r.stopped and loaded.n_steps == r.n_steps
+    assert np.array_equal(loaded.history("v_a"), r.history("v_a"))
 
     steps = read_csv(out / "steps.csv")
     assert [int(row["step"]) for row in steps] == list(range(1, r.n_steps + 1))

@@ -64,7 +64,7 @@ def read_table(path: Path) -> list[dict[str, str]]:
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["ctrl-c", "sigterm"])
 def test_an_interrupted_run_writes_the_converged_part_marked_incomplete(tmp_path: Path, sig: int) -> None:
     out = tmp_path / "out"
-    p = start(long_model(tmp_path), out)
+    p = start(long_model(tmp_path), out, "--format", "both")
     wait_until_stepping(p, out)
     p.send_signal(sig)
     _, err = p.communicate(timeout=120)
@@ -83,7 +83,8 @@ def test_an_interrupted_run_writes_the_converged_part_marked_incomplete(tmp_path
     n_nodes = len({row["x"] for row in nodes})
     assert len(nodes) == n * n_nodes
     doc = json.loads((out / "results.json").read_text(encoding="utf-8"))
-    assert doc["stopped"] == summary["stopped"]
+    assert doc["run"]["stopped"] == summary["stopped"]
+    assert slipbeam.Results.load(out).n_steps == n
     assert not list(tmp_path.glob(".out.*")), "a temporary folder was left behind"
 
 
@@ -105,13 +106,13 @@ def test_a_killed_run_leaves_the_previous_output_complete(tmp_path: Path) -> Non
         timeout=120,
     )
     assert first.returncode == 0, first.stderr
-    before = {f.name: f.read_bytes() for f in out.iterdir()}
+    before = {f.relative_to(out): f.read_bytes() for f in out.rglob("*") if f.is_file()}
     p = start(long_model(tmp_path), out, "--force")
     wait_until_stepping(p, out)
     p.kill()
     p.communicate(timeout=60)
     assert p.returncode == -signal.SIGKILL
-    after = {f.name: f.read_bytes() for f in out.iterdir()}
+    after = {f.relative_to(out): f.read_bytes() for f in out.rglob("*") if f.is_file()}
     assert after == before
 
 

@@ -5,13 +5,19 @@ per span and otherwise the same model (the models of the report's study,
 is what objectivity means. Work = the area under the load–deflection curve (the energy
 dissipated plus the small elastic energy left).
 
-What holds (asserted): A3's peaks within 2 % of the finest mesh, and its work within 5 % up to the
-deflection every mesh reaches, which lies past the finest mesh's peak; CTB1, whose reinforced
+What holds (asserted): A3's first peaks (the crushing of its slab: the largest load before the
+load first falls 5 % below its running maximum) within 2 % of the finest mesh, and its work
+within 5 % up to the deflection every mesh reaches, which lies past the finest mesh's first peak
+(the largest loads of the whole paths come later, on the residual branch where the steel
+hardens, and are not compared: past the crushing of the slab through its depth the fine meshes
+do not follow one path, and whether the 128-element mesh goes on to 200 mm, and how high it
+climbs there, depends on the round-off of the linear solver: it stopped at 136 mm with faer's
+sparse LU and reaches 200 mm at 447 kN with the band LU of issue 19); CTB1, whose reinforced
 slab has tension stiffening in tension and the crack band in compression, reaching 60 mm on
 every mesh with its largest load within 2 % and its work within 5 % of the finest mesh. What the
 issue asks and the program does not yet do is asserted as strict expected failures, so that the
-day it holds the tests say so: A3 reaching 200 mm on every mesh (the 64- and 128-element meshes
-stop after their peak, where the slab of one element has crushed through its depth and sits on
+day it holds the tests say so: A3 reaching 200 mm with 64 elements (that mesh stops after its
+peak, where the slab of one element has crushed through its depth and sits on
 its residual plateau at strains of 65–95 %; docs/validation.md says what was tried).
 docs/validation.md gives the numbers, and those of CTB1 with the crack band of plain concrete in
 tension, which stops where the hogging slab cracks.
@@ -23,7 +29,6 @@ from functools import cache
 from importlib import resources
 from typing import Any
 
-import numpy as np
 import pytest
 import tomllib
 
@@ -45,10 +50,12 @@ def reading(name: str, n: int) -> dict[str, Any]:
 def test_a3_peaks_and_work_agree_on_every_mesh() -> None:
     fine = reading("A3", MESHES[-1])
     for n in MESHES:
-        p = reading("A3", n)["peak"]
-        assert abs(p / fine["peak"] - 1.0) <= PEAK_TOL, f"A3, {n}: peak {p:.0f} vs {fine['peak']:.0f} N"
+        p = reading("A3", n)["first_peak"]
+        assert abs(p / fine["first_peak"] - 1.0) <= PEAK_TOL, (
+            f"A3, {n}: first peak {p:.0f} vs {fine['first_peak']:.0f} N"
+        )
     common = min(reading("A3", n)["reached"] for n in MESHES)
-    peak_at = float(fine["deflection"][int(np.argmax(fine["load"]))])
+    peak_at = fine["first_peak_at"]
     assert common > peak_at, f"all reach {common:.1f} mm, before the finest mesh's peak at {peak_at:.1f} mm"
     reference = objectivity.work_to(fine, common)
     for n in MESHES:
@@ -56,8 +63,10 @@ def test_a3_peaks_and_work_agree_on_every_mesh() -> None:
         assert abs(w / reference - 1.0) <= WORK_TOL, f"A3, {n}: work {w:.0f} vs {reference:.0f} N·mm"
 
 
-@pytest.mark.parametrize("n", [64, 128])
-@pytest.mark.xfail(strict=True, reason="issue 17: fine meshes stop after the peak (module documentation)")
+@pytest.mark.parametrize("n", [64])
+@pytest.mark.xfail(
+    strict=True, reason="issue 17: the 64-element mesh stops after the peak (module documentation)"
+)
 def test_a3_fine_meshes_reach_the_target(n: int) -> None:
     r = reading("A3", n)
     assert r["completed"], f"stopped at {r['reached']:.1f} mm: {r['ended']}"

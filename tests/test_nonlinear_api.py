@@ -58,7 +58,7 @@ def test_connector_values(pi4):
 def test_outputs_of_a_nonlinear_run(tmp_path, request):
     root = request.config.rootpath
     r = slipbeam.run(root / "examples" / "pi4.toml")
-    slipbeam.output.write_results(r, tmp_path / "out")
+    slipbeam.output.write_results(r, tmp_path / "out", formats=("csv",))
     for name in ("connectors.csv", "fibers.csv", "steps.csv"):
         assert (tmp_path / "out" / name).is_file()
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
@@ -79,7 +79,7 @@ def test_contact_results(newmark_spec, tmp_path):
     assert r.max_penetration[-1] < 0.05 and r.uzawa[-1] >= 1
     status = r.contact_status()
     assert status == ["closed" if f > 0 else "open" for f in force] and "open" in status
-    slipbeam.output.write_results(r, tmp_path / "out")
+    slipbeam.output.write_results(r, tmp_path / "out", formats=("csv",))
     with (tmp_path / "out" / "contact.csv").open() as f:
         rows = list(csv.DictReader(f))
     last = [row for row in rows if int(row["step"]) == r.n_steps]

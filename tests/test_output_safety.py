@@ -25,7 +25,7 @@ from slipbeam import outdir
 from slipbeam.output import write_results
 
 ROOT = Path(__file__).resolve().parent.parent
-WRITTEN = {"nodes.csv", "points.csv", "results.json", "summary.json", "summary.txt", outdir.MARKER}
+WRITTEN = {"tables", "results.json", "summary.json", "summary.txt", outdir.MARKER}
 
 
 @pytest.fixture(scope="module")

@@ -100,10 +100,21 @@ def cli(*args: str) -> subprocess.CompletedProcess[str]:
 
 def test_the_command_line_saves_and_resumes(full, tmp_path):
     cp = tmp_path / "cp.ckpt"
-    p = cli("run", str(MODEL), "--save-after", "3", "--checkpoint", str(cp), "-o", str(tmp_path / "a"))
+    p = cli(
+        "run",
+        str(MODEL),
+        "--save-after",
+        "3",
+        "--checkpoint",
+        str(cp),
+        "-o",
+        str(tmp_path / "a"),
+        "--format",
+        "csv",
+    )
     assert p.returncode == 0, p.stderr
     assert f"checkpoint written to {cp}" in p.stdout
-    p = cli("resume", str(cp), "-o", str(tmp_path / "b"), "-q")
+    p = cli("resume", str(cp), "-o", str(tmp_path / "b"), "-q", "--format", "csv")
     assert p.returncode == 0, p.stderr
     rows = list(csv.DictReader((tmp_path / "b" / "steps.csv").open()))
     assert [float(r["time"]) for r in rows] == full.time[-len(rows) :].tolist()

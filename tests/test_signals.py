@@ -74,11 +74,12 @@ def previous(tmp_path: Path) -> dict[str, bytes]:
         text=True,
     )
     assert p.returncode == 0, p.stderr
-    return {f.name: f.read_bytes() for f in (tmp_path / "out").iterdir()}
+    return files(tmp_path / "out")
 
 
 def files(folder: Path) -> dict[str, bytes]:
-    return {f.name: f.read_bytes() for f in folder.iterdir()}
+    """Every file under ``folder`` (the tables in ``tables/`` too) by its relative path."""
+    return {f.relative_to(folder).as_posix(): f.read_bytes() for f in folder.rglob("*") if f.is_file()}
 
 
 @SIGNALS
@@ -102,7 +103,7 @@ def test_while_reading_the_model(tmp_path, previous, sig):
 
 @SIGNALS
 def test_while_writing(tmp_path, previous, sig):
-    """PI4 (fibre sections, 100 steps): solved in a fraction of a second, written in seconds."""
+    """PI4 (fibre sections, 100 steps): the signal arrives once the temporary folder exists."""
     p = start(tmp_path, ROOT / "examples" / "pi4.toml", "--force")
     wait_for(p, lambda: temporary_folders(tmp_path) != [], "writing started")
     p.send_signal(sig)

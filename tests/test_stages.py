@@ -160,7 +160,7 @@ def test_the_command_line_writes_the_stages(tmp_path):
     model = tmp_path / "staged.toml"
     unshored_beam().save(model)
     p = subprocess.run(
-        [sys.executable, "-m", "slipbeam.cli", "run", str(model), "-o", str(out), "-q"],
+        [sys.executable, "-m", "slipbeam.cli", "run", str(model), "-o", str(out), "-q", "--format", "both"],
         capture_output=True,
         text=True,
         check=False,
@@ -168,9 +168,10 @@ def test_the_command_line_writes_the_stages(tmp_path):
     assert p.returncode == 0, p.stderr
     rows = list(csv.DictReader((out / "steps.csv").open()))
     assert [int(r["stage"]) for r in rows] == [1, 2, 3, 3, 4]
+    # results.json and the tables count from 0, as the Python API does
     doc = json.loads((out / "results.json").read_text())
-    assert [s["first_step"] for s in doc["stages"]] == [1, 2, 3, 5]
-    assert [s["stage"] for s in doc["steps"]] == [1, 2, 3, 3, 4]
+    assert [s["first_step"] for s in doc["run"]["stages"]] == [0, 1, 2, 4]
+    assert slipbeam.Results.load(out).stage.tolist() == [0, 1, 2, 2, 3]
     summary = json.loads((out / "summary.json").read_text())
     assert summary["stages"][2]["name"] == "prop removed"
     assert 'stage 3 "prop removed": 2 steps' in (out / "summary.txt").read_text()

@@ -7,7 +7,9 @@ Where the reconstructed inputs make the paper's qualitative claim quantitatively
 bound here is the measured one and the report says so: the 2-element DB mesh is 2.8 % stiffer in
 the elastic range (slip locking; the locking-free element with 2 elements is within 1 %; the
 2.8 % is checked against Newmark's closed form below), and 12 DB elements stay within 2.2 % (16
-within 2 %). The issue's bounds (1 % and 2 %) are not met there; docs/validation.md says why."""
+within 2 %) up to the first crushing of the reference's slab (beyond it the unregularised law
+makes the path depend on the mesh and on round-off, and the curves are not compared). The
+issue's bounds (1 % and 2 %) are not met there; docs/validation.md says why."""
 
 import math
 

@@ -204,10 +204,11 @@ def _output_options(command: Callable[..., None]) -> Callable[..., None]:
         click.option(
             "--format",
             "fmt",
-            type=click.Choice(["csv", "json", "both"]),
-            default="both",
+            type=click.Choice(["parquet", "csv", "both"]),
+            default="parquet",
             show_default=True,
-            help="Table format of the results.",
+            help="Table format of the results: Parquet (read back by slipbeam.Results.load), the CSV "
+            "export, or both; results.json and the summaries are always written.",
         ),
         click.option(
             "--plot", is_flag=True, help="Also write the standard figures (PNG) into OUTPUT/figures."
@@ -401,7 +402,7 @@ def _check_disk(m: Model, model: str, outdir: str) -> None:
 
 
 def _write(results: Results, outdir: str, force: bool, fmt: str, plot: bool) -> Path:
-    formats = ("csv", "json") if fmt == "both" else (fmt,)
+    formats = ("parquet", "csv") if fmt == "both" else (fmt,)
     try:
         return write_results(results, outdir, formats, plots=plot, force=force)
     except _outdir.OutputFolderError as exc:

@@ -1,17 +1,18 @@
-"""Writing results to disk: CSV tables, JSON and a text summary, moved into place atomically.
+"""Writing results to disk: Parquet tables (or CSV), JSON and a text summary, moved into place
+atomically.
 
 Files (``OUTDIR/``):
 
-* ``nodes.csv`` — per step and node: x, displacements of both layers, slip, gap;
-* ``points.csv`` — per step and integration point: generalised strains and stresses;
-* ``reactions.csv`` — per step and restrained DOF;
-* ``steps.csv`` — load factor, Newton iterations, cuts and final residual of every step;
-* ``contact.csv`` — per step and contact point: x, gap, contact force per unit length, status
-  closed/open (with contact only);
-* ``connectors.csv`` — per step and connector: x, slip, gap, forces, statuses;
-* ``fibers.csv`` — per step, integration point and fibre: strain, stress, status (fibre
-  sections only);
-* ``results.json`` — all of the above in one document;
+* ``tables/*.parquet`` (format ``parquet``, the default) — every result array of the run, one
+  long table each (:mod:`slipbeam.store`): steps, nodes, points, connectors, contact, reactions,
+  bubbles and the fibres of both layers; read back with :meth:`slipbeam.Results.load`;
+* ``results.json`` — always: the summary, the model, what the run is besides its arrays (stages,
+  events, notes, layouts, the work counts) and the index of the tables (not their numbers);
+* the CSV export (format ``csv``): ``nodes.csv`` (per step and node: x, displacements of both
+  layers, slip, gap), ``points.csv`` (per step and integration point: generalised strains and
+  stresses), ``reactions.csv``, ``steps.csv`` (load factor, Newton iterations, cuts and final
+  residual of every step), ``contact.csv`` (with contact only), ``connectors.csv`` and
+  ``fibers.csv`` (fibre sections only); steps and elements counted from 1;
 * ``summary.json`` and ``summary.txt`` — key numbers and whether the run completed.
 
 ``OUTDIR`` follows the rules of :mod:`slipbeam.outdir`: a new or empty folder is filled, a previous
@@ -32,18 +33,21 @@ from typing import Any
 import numpy as np
 
 from slipbeam import outdir as _outdir
+from slipbeam import store as _store
 from slipbeam.results import CONNECTOR_FIELDS, NODE_FIELDS, POINT_FIELDS, STATUS_NAMES, STEP_FIELDS, Results
 
-#: Bytes written per byte of stored results (``Model.check()["result_bytes"]``), CSV and JSON
-#: together: measured 5.66 for PI4 (fibre sections, 100 steps), 3.9 for Newmark's elastic beam;
-#: CSV alone 5.4, JSON alone 0.3–1.7. An estimate for the disk check of ``slipbeam run``.
+#: Bytes written per byte of stored results (``Model.check()["result_bytes"]``) at most, for
+#: the CSV export (measured 5.4 for PI4, fibre sections, 100 steps); the Parquet tables take
+#: about a third of the stored bytes. An estimate for the disk check of ``slipbeam run``.
 OUTPUT_BYTES_PER_RESULT_BYTE = 6.0
+#: The table formats ``write_results`` knows.
+FORMATS = ("parquet", "csv")
 
 
 def write_results(
     results: Results,
     outdir: str | Path,
-    formats: tuple[str, ...] = ("csv", "json"),
+    formats: tuple[str, ...] = ("parquet",),
     plots: bool = False,
     force: bool = False,
 ) -> Path:
@@ -56,8 +60,10 @@ def write_results(
     outdir : str or Path
         Target folder: a new or empty folder, or (with ``force``) a previous slipbeam output;
         the rules are those of :mod:`slipbeam.outdir`.
-    formats : tuple of {"csv", "json"}
-        Which table formats to write (the summary files are always written).
+    formats : tuple of {"parquet", "csv"}
+        Which table formats to write: ``parquet``, the columnar store that
+        :meth:`~slipbeam.Results.load` reads back; ``csv``, the export of the tables
+        (``results.json`` and the summary files are always written).
     plots : bool
         Also write the standard figures (:func:`slipbeam.plots.standard_figures`) into
         ``outdir/figures``.
@@ -74,11 +80,14 @@ def write_results(
     slipbeam.outdir.OutputFolderError
         When ``outdir`` is refused (nothing is written then).
     """
+    unknown = [f for f in formats if f not in FORMATS]
+    if unknown:
+        raise ValueError(f"unknown table format {unknown[0]!r}: expected one of {', '.join(FORMATS)}")
     with _outdir.writing(outdir, "run", force) as tmp:
+        index = _store.write(results._raw, tmp) if "parquet" in formats else {}
         if "csv" in formats:
             _write_csv(results, tmp)
-        if "json" in formats:
-            _write_results_json(results, tmp / "results.json")
+        _write_results_json(results, tmp / "results.json", index)
         _dump(tmp / "summary.json", summary_document(results))
         (tmp / "summary.txt").write_text(results.summary() + "\n", encoding="utf-8")
         if plots:
@@ -163,41 +172,18 @@ def _write_csv(r: Results, folder: Path) -> None:
                     )
 
 
-def _write_results_json(r: Results, path: Path) -> None:
-    """Writes results.json one step at a time (the same document as one ``json.dump``)."""
-    head = {
-        "title": r.title,
-        "notes": r.notes,
+def _write_results_json(r: Results, path: Path, tables: dict[str, Any]) -> None:
+    """Writes results.json: the summary, the model, the run besides its arrays and the index of
+    the ``tables`` written (:mod:`slipbeam.store`)."""
+    doc = {
+        "slipbeam_results": _store.FORMAT,
         "units": {"length": "mm", "force": "N", "moment": "N*mm", "stress": "MPa", "time": "days"},
-        "x": r.x.tolist(),
-        "point_x": r.point_x.tolist(),
-        "point_element": (r.point_element + 1).tolist(),
+        "summary": r.summary_dict(),
+        "model": r.spec,
+        "run": _store.run_document(r._raw),
+        "tables": tables,
     }
-    tail = {
-        "completed": r.completed,
-        "stopped": r.stopped,
-        "ended": r.ended,
-        "events": r.events,
-        "stages": [{**st, "first_step": st["first_step"] + 1} for st in r.stages],
-    }
-    with path.open("w", encoding="utf-8") as f:
-        f.write(json.dumps(head, indent=1, allow_nan=False)[:-2] + ',\n "steps": [')
-        for s in range(r.n_steps):
-            step = {
-                "step": s + 1,
-                "load_factor": float(r.load_factor[s]),
-                "bridge": bool(r.bridge[s]),
-                "snap_back": bool(r.snap_back[s]),
-                "stage": int(r.stage[s]) + 1,
-                "time": None if np.isnan(r.time[s]) else float(r.time[s]),
-                "iterations": int(r.iterations[s]),
-                "residuals": r.residuals[s].tolist(),
-                "nodes": {f: r.node_values(f, s).tolist() for f in NODE_FIELDS},
-                "points": {f: r.point_values(f, s).tolist() for f in POINT_FIELDS},
-                "reactions": r.reactions(s),
-            }
-            f.write(("," if s else "") + "\n  " + json.dumps(step, allow_nan=False))
-        f.write("\n ],\n" + json.dumps(tail, indent=1, allow_nan=False)[2:] + "\n")
+    _dump(path, doc)
 
 
 def summary_document(r: Results) -> dict[str, Any]:

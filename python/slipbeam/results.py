@@ -150,6 +150,102 @@ class Results:
         self.checkpoint: Path | None = None
         #: Why the checkpoint asked for was not written (None when it was, or none was asked for).
         self.checkpoint_error: str | None = None
+        #: The work the run took, discarded attempts included (cut increments, Uzawa passes,
+        #: repetitions with refined contact): ``assemblies`` (evaluations of every element),
+        #: ``factorisations`` of the tangent and ``solves`` with one.
+        self.work: dict[str, int] = {k: int(v) for k, v in dict(raw.get("work", {})).items()}
+
+    @classmethod
+    def load(cls, outdir: str | Path) -> Results:
+        """The results of a run written to ``outdir`` (``slipbeam run -o OUTDIR``,
+        :func:`slipbeam.output.write_results`), read back from its Parquet tables without
+        solving: the same arrays as the live results (bit for bit), the same spec, stages,
+        events and notes.
+
+        Raises
+        ------
+        ValueError
+            When ``outdir`` holds no slipbeam results, results of another format, or no
+            Parquet tables (written with ``--format csv`` only).
+
+        Examples
+        --------
+        >>> import slipbeam, tempfile, pathlib
+        >>> from slipbeam.output import write_results
+        >>> r = slipbeam.run("examples/newmark.toml")
+        >>> out = write_results(r, pathlib.Path(tempfile.mkdtemp()) / "out")
+        >>> bool((slipbeam.Results.load(out).node_values("slip") == r.node_values("slip")).all())
+        True
+        """
+        from slipbeam import store
+
+        raw, spec = store.read(outdir)
+        return cls(raw, spec=spec)
+
+    def to_xarray(self) -> Any:
+        """The results as an ``xarray.Dataset`` (all converged steps).
+
+        Dimensions: ``step``; ``node``, ``point`` (integration points, element by element),
+        ``connector``, ``contact_point``, ``restraint``, ``element``, ``fiber_steel`` and
+        ``fiber_concrete``. Variables: every :data:`NODE_FIELDS` (step, node), every
+        :data:`POINT_FIELDS` (step, point; ``slip`` and ``gap`` there as ``point_slip``,
+        ``point_gap``), the connectors' ``connector_x, connector_slip, connector_gap,
+        connector_shear, connector_normal, connector_element, shear_status, uplift_status``,
+        the contact points' ``contact_x, contact_gap, contact_force, contact_weight,
+        contact_element``, ``reaction`` (step, restraint), ``bubble_a, bubble_b`` (step,
+        element), the fibres' ``strain_steel, stress_steel, status_steel`` (step, point,
+        fiber_steel) and the same for the concrete, and the per-step columns of
+        :data:`STEP_FIELDS`. Coordinates: ``x`` (node), ``point_x`` and ``point_element``
+        (point), ``y_steel``/``y_concrete`` and ``area_*`` of the fibres, and ``load_factor``,
+        ``time`` and ``stage`` (step). Status codes index :data:`STATUS_NAMES`. Attributes: the
+        title, ``units`` (a JSON string of :data:`UNITS`) and ``completed``. Write it with
+        ``to_netcdf`` (needs a NetCDF engine: scipy or netCDF4).
+
+        Raises
+        ------
+        ImportError
+            If xarray is not installed (an optional dependency: ``pip install xarray``).
+        """
+        try:
+            xr = importlib.import_module("xarray")
+        except ImportError:
+            raise ImportError("to_xarray needs xarray: pip install xarray") from None
+        import json
+
+        raw = self._raw
+        data: dict[str, Any] = {}
+        for k, f in enumerate(NODE_FIELDS):
+            data[f] = (("step", "node"), raw["nodes"][:, :, k])
+        for k, f in enumerate(POINT_FIELDS):
+            name = f"point_{f}" if f in NODE_FIELDS else f
+            data[name] = (("step", "point"), raw["points"][:, :, k])
+        for k, f in enumerate(_COLUMNS["connectors"]):
+            name = f if f.endswith("_status") else f"connector_{f}"
+            data[name] = (("step", "connector"), raw["connectors"][:, :, k])
+        for k, f in enumerate(CONTACT_FIELDS):
+            data[f"contact_{f}"] = (("step", "contact_point"), raw["contact"][:, :, k])
+        data["reaction"] = (("step", "restraint"), raw["reactions"])
+        data["bubble_a"] = (("step", "element"), raw["bubbles"][:, :, 0])
+        data["bubble_b"] = (("step", "element"), raw["bubbles"][:, :, 1])
+        coords: dict[str, Any] = {
+            "x": ("node", self.x),
+            "point_x": ("point", self.point_x),
+            "point_element": ("point", self.point_element),
+            "load_factor": ("step", self.load_factor),
+            "time": ("step", self.time),
+            "stage": ("step", self.stage),
+        }
+        for layer, key in (("steel", "fibers_a"), ("concrete", "fibers_b")):
+            dims = ("step", "point", f"fiber_{layer}")
+            for f in ("strain", "stress", "status"):
+                data[f"{f}_{layer}"] = (dims, raw[f"{key}_{f}"])
+            coords[f"y_{layer}"] = (f"fiber_{layer}", raw[f"{key}_y"])
+            coords[f"area_{layer}"] = (f"fiber_{layer}", raw[f"{key}_area"])
+        for f in STEP_FIELDS:
+            if f not in ("load_factor", "time", "stage"):
+                data[f] = (("step",), self._step_columns(f))
+        attrs = {"title": self.title, "units": json.dumps(UNITS), "completed": int(self.completed)}
+        return xr.Dataset(data, coords=coords, attrs=attrs)
 
     @property
     def timed(self) -> bool:
@@ -668,7 +764,8 @@ class Results:
     def summary_dict(self) -> dict[str, Any]:
         """Key numbers of the analysis as a JSON-ready dict (also ``summary.json``).
 
-        Keys: ``title, notes, completed, stopped, ended, steps, events``; with converged steps
+        Keys: ``title, notes, completed, stopped, ended, steps, events, work`` (:attr:`work`:
+        assemblies, factorisations and solves, discarded attempts included); with converged steps
         also, at the last step: ``load_factor``, ``newton_iterations`` (whole path),
         ``max_deflection_mm`` (steel, downward) and its ``max_deflection_x_mm``,
         ``max_abs_slip_mm``, ``end_slips_mm``, ``gap_range_mm`` (nodal), ``total_load_N`` (sum
@@ -701,6 +798,7 @@ class Results:
             "ended": self.ended,
             "steps": self.n_steps,
             "events": self.events,
+            "work": self.work,
         }
         if not self.n_steps:
             return doc

@@ -10,7 +10,7 @@
 //! two solutions differ by at most 10 ε κ∞(K), the forward error that round-off allows (κ∞
 //! computed exactly from K⁻¹). A relative 1e-12 on the solutions themselves is not attainable
 //! for these systems: κ∞ is 1e10 to 1e13 (mm and rad, stiff connectors), and the two
-//! factorisations' solutions differ by 3e-13 (PI4) to 1e-8 (two-span) of ‖x‖∞, the same with a
+//! factorisations' solutions differ by 5e-13 (PI4) to 8e-9 (two-span) of ‖x‖∞, the same with a
 //! symmetric diagonal scaling.
 
 use slipbeam_core::element::shape::{TA, TB, UA, UB, VA, VB};

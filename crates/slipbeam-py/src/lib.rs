@@ -444,6 +444,11 @@ fn results_dict<'py>(py: Python<'py>, r: &Results) -> PyResult<Bound<'py, PyDict
     }
     d.set_item("stages", stages)?;
     d.set_item("staged", r.staged)?;
+    let work = PyDict::new(py);
+    work.set_item("assemblies", r.work.assemblies)?;
+    work.set_item("factorisations", r.work.factorisations)?;
+    work.set_item("solves", r.work.solves)?;
+    d.set_item("work", work)?;
     d.set_item(
         "cuts",
         PyArray1::from_vec(py, r.steps.iter().map(|s| s.newton.cuts as f64).collect()),

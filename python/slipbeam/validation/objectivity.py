@@ -37,6 +37,10 @@ else:  # pragma: no cover
 
 #: Elements per span of the study.
 MESHES = (8, 16, 32, 64, 128)
+#: The drop below its running maximum at which the load has passed its first peak (A3: every mesh
+#: falls 8–10 % within a few mm once its slab crushes, where the steel's hardening makes it rise
+#: again later).
+FIRST_PEAK_DROP = 0.05
 #: Targets [mm].
 A3_TARGET_MM = 200.0
 CTB1_TARGET_MM = 60.0
@@ -112,16 +116,22 @@ def work_to(reading: dict[str, Any], deflection: float) -> float:
 
 
 def reading(rn: Run) -> dict[str, Any]:
-    """``peak`` (largest load [N]), ``work`` (to the end of the path [N·mm]), ``reached`` (the
-    deflection at the end [mm]), ``completed`` (the target was reached), ``ended`` (why the run
-    ended), ``why`` (its first clause, for tables), ``deflection`` and ``load`` (the path from 0,
-    [mm] and [N])."""
+    """``peak`` (largest load [N]), ``first_peak`` (the largest load before the load first falls
+    :data:`FIRST_PEAK_DROP` below its running maximum [N]: where the beam first softens, the
+    crushing of A3's slab) and ``first_peak_at`` (its deflection [mm]), ``work`` (to the end of
+    the path [N·mm]), ``reached`` (the deflection at the end [mm]), ``completed`` (the target was
+    reached), ``ended`` (why the run ended), ``why`` (its first clause, for tables),
+    ``deflection`` and ``load`` (the path from 0, [mm] and [N])."""
     r = rn.results
     x, _ = r.control_point()
     w = np.concatenate([[0.0], [r.deflection(x, s) for s in range(r.n_steps)]])
     p = np.concatenate([[0.0], r.total_load()])
+    below = np.nonzero(p < (1.0 - FIRST_PEAK_DROP) * np.maximum.accumulate(p))[0]
+    first = int(np.argmax(p[: below[0] if len(below) else len(p)]))
     return {
         "peak": float(p.max()),
+        "first_peak": float(p[first]),
+        "first_peak_at": float(w[first]),
         "work": float(np.sum(0.5 * (p[1:] + p[:-1]) * np.diff(w))),
         "reached": float(w[-1]),
         "completed": bool(r.completed),

@@ -51,6 +51,17 @@ def _event_load(rn: Run, kinds: Sequence[str] = (), layer: str | None = None) ->
     return min(hits) if hits else float("inf")
 
 
+def _event_deflection(rn: Run, x: float, kinds: Sequence[str]) -> float:
+    """The deflection under ``x`` [mm] at the step of the first event of one of ``kinds`` (+∞
+    when none occurs): read at the step, so it holds past a peak where the load is not
+    monotonic."""
+    steps = [e["step"] for e in rn.results.events if any(e["kind"].startswith(k) for k in kinds)]
+    if not steps:
+        return float("inf")
+    w, _ = common.load_deflection(rn.results, x)
+    return float(w[min(steps) + 1])
+
+
 def _deflection_at(rn: Run, x: float, load: float) -> float:
     w, lam = common.load_deflection(rn.results, x)
     return float(np.interp(load, lam, w))
@@ -81,6 +92,7 @@ MEASURES: dict[str, Callable[..., Any]] = {
     "load_at": lambda rn, x, w: common.load_at(rn.results, x, w),
     "first_event": _event_load,
     "deflection_at": _deflection_at,
+    "event_deflection": _event_deflection,
     "load_factor": lambda rn: rn.results.load_factor,
     "peak_step": lambda rn: int(np.argmax(rn.results.load_factor)),
     "node_values": lambda rn, field, step=-1: rn.results.node_values(field, step),

@@ -224,6 +224,11 @@ impl Contact {
         &mut self.elements[e]
     }
 
+    /// The points of every element, element by element (to evaluate the elements in parallel).
+    pub fn per_element_mut(&mut self) -> &mut [ElementContact] {
+        &mut self.elements
+    }
+
     /// The points of element `e`.
     pub fn points(&self, e: usize) -> &[ContactPoint] {
         &self.elements[e].points

@@ -1,5 +1,13 @@
 //! The structure: elements on the beam line, the map from global DOFs to equations (supports
 //! eliminated), and assembly of the internal force vector and the tangent stiffness.
+//!
+//! **Parallel evaluation, deterministic sums.** From [`PARALLEL_FROM`] elements on, the
+//! elements are evaluated on rayon's thread pool (each into its own force and tangent buffers,
+//! allocated once), and their contributions are then added into the global vector and matrix
+//! by one thread, element by element in beam order: the same additions in the same order as
+//! the serial loop, so the results are bit-identical whatever the number of threads
+//! (`RAYON_NUM_THREADS`). Below that size the serial loop is used (the pool's overhead would
+//! cost more than it saves).
 
 use super::linear_system::{LinearError, LinearSystem};
 use crate::constraint::Contact;
@@ -11,7 +19,12 @@ use crate::element::{
 use crate::model::connection::Layout;
 use crate::model::dofs::PER_NODE;
 use crate::model::Model;
+use rayon::prelude::*;
 use std::sync::Arc;
+
+/// Elements from which an assembly evaluates them in parallel (measured, docs/performance.md:
+/// on the 2-core machine the pool pays from about this size).
+pub const PARALLEL_FROM: usize = 64;
 
 /// Marks a restrained DOF in the equation map.
 const FIXED: usize = usize::MAX;
@@ -35,6 +48,9 @@ pub struct Structure {
     pub system: LinearSystem,
     /// Work done so far (the systems of earlier stages included).
     work: Work,
+    /// Force and tangent of every element in the last parallel assembly (empty below
+    /// [`PARALLEL_FROM`] elements).
+    evaluated: Vec<(Vec12, Mat12)>,
 }
 
 /// How much work the solution has taken: every assembly of the structure, every factorisation
@@ -106,6 +122,7 @@ impl Structure {
             tol: crate::check::tol(model.length()),
             system,
             work: Work::default(),
+            evaluated: Vec::new(),
         })
     }
 
@@ -198,38 +215,68 @@ impl Structure {
         if tangent {
             self.system.values.iter_mut().for_each(|v| *v = 0.0);
         }
+        if self.elements.len() >= PARALLEL_FROM && rayon::current_num_threads() > 1 {
+            return self.assemble_parallel(u, f_int, tangent);
+        }
         let mut slot = 0;
-        let mut p: Vec12 = [0.0; 12];
-        let mut fe: Vec12 = [0.0; 12];
-        let mut ke: Mat12 = [[0.0; 12]; 12];
-        for (e, el) in self.elements.iter_mut().enumerate() {
+        let (mut fe, mut ke): (Vec12, Mat12) = ([0.0; 12], [[0.0; 12]; 12]);
+        for e in 0..self.elements.len() {
             let dofs = element_dofs(self.connectivity[e]);
-            for (pk, &d) in p.iter_mut().zip(&dofs) {
-                *pk = u[d];
-            }
-            // the contact acts between present layers only
-            let evaluated = if el.slab_present() {
-                el.evaluate(&p, self.contact.of_element(e), &mut fe, &mut ke)
-            } else {
-                el.evaluate(&p, &mut (), &mut fe, &mut ke)
-            };
-            evaluated.map_err(|error| ElementFailure { element: e, error })?;
-            for (r, &dr) in dofs.iter().enumerate() {
-                f_int[dr] += fe[r];
-            }
-            if tangent {
-                for (r, &dr) in dofs.iter().enumerate() {
-                    if self.eq[dr] == FIXED {
-                        continue;
-                    }
-                    for (c, &dc) in dofs.iter().enumerate() {
-                        if self.eq[dc] != FIXED {
-                            self.system.values[slot] += ke[r][c];
-                            slot += 1;
-                        }
-                    }
-                }
-            }
+            evaluate(
+                &mut self.elements[e],
+                self.contact.of_element(e),
+                u,
+                &dofs,
+                &mut fe,
+                &mut ke,
+            )
+            .map_err(|error| ElementFailure { element: e, error })?;
+            add_element(
+                &dofs,
+                &self.eq,
+                (&fe, &ke),
+                f_int,
+                tangent.then_some(&mut self.system.values),
+                &mut slot,
+            );
+        }
+        Ok(())
+    }
+
+    /// [`Self::assemble`] with the elements evaluated in parallel, then added in beam order.
+    fn assemble_parallel(&mut self, u: &[f64], f_int: &mut [f64], tangent: bool) -> Result<(), ElementFailure> {
+        let n = self.elements.len();
+        self.evaluated.resize(n, ([0.0; 12], [[0.0; 12]; 12]));
+        let connectivity = &self.connectivity;
+        let failures: Vec<Option<ElementFailure>> = self
+            .elements
+            .par_iter_mut()
+            .zip(self.contact.per_element_mut().par_iter_mut())
+            .zip(self.evaluated.par_iter_mut())
+            .enumerate()
+            .with_min_len(8)
+            .map(|(e, ((el, contact), (fe, ke)))| {
+                let dofs = element_dofs(connectivity[e]);
+                evaluate(el, contact, u, &dofs, fe, ke)
+                    .err()
+                    .map(|error| ElementFailure { element: e, error })
+            })
+            .collect();
+        // the first failing element in beam order, whatever the thread that met it
+        if let Some(failure) = failures.into_iter().flatten().next() {
+            return Err(failure);
+        }
+        let mut slot = 0;
+        for (e, (fe, ke)) in self.evaluated.iter().enumerate() {
+            let dofs = element_dofs(self.connectivity[e]);
+            add_element(
+                &dofs,
+                &self.eq,
+                (fe, ke),
+                f_int,
+                tangent.then_some(&mut self.system.values),
+                &mut slot,
+            );
         }
         Ok(())
     }
@@ -292,6 +339,51 @@ impl Structure {
     /// contact stores none).
     pub fn stored_energy(&self) -> f64 {
         self.elements.iter().map(Element::stored_energy).sum()
+    }
+}
+
+/// Evaluates element `el` with global DOFs `dofs` at the global displacements `u` into its
+/// force `fe` and tangent `ke`; the contact `contact` acts between present layers only.
+fn evaluate(
+    el: &mut Element,
+    contact: &mut crate::constraint::ElementContact,
+    u: &[f64],
+    dofs: &[usize; 12],
+    fe: &mut Vec12,
+    ke: &mut Mat12,
+) -> Result<(), ElementError> {
+    let p: Vec12 = std::array::from_fn(|k| u[dofs[k]]);
+    if el.slab_present() {
+        el.evaluate(&p, contact, fe, ke)
+    } else {
+        el.evaluate(&p, &mut (), fe, ke)
+    }
+}
+
+/// Adds an element's force `fe` into `f_int` and, with `values`, its tangent `ke` into the
+/// free-DOF values from position `slot` on (the assembly order of [`numbering`]'s pattern).
+fn add_element(
+    dofs: &[usize; 12],
+    eq: &[usize],
+    (fe, ke): (&Vec12, &Mat12),
+    f_int: &mut [f64],
+    values: Option<&mut Vec<f64>>,
+    slot: &mut usize,
+) {
+    for (r, &dr) in dofs.iter().enumerate() {
+        f_int[dr] += fe[r];
+    }
+    let Some(values) = values else { return };
+    for (r, &dr) in dofs.iter().enumerate() {
+        if eq[dr] == FIXED {
+            continue;
+        }
+        for (c, &dc) in dofs.iter().enumerate() {
+            if eq[dc] != FIXED {
+                values[*slot] += ke[r][c];
+                *slot += 1;
+            }
+        }
     }
 }
 

@@ -28,6 +28,6 @@ pub use newton::{NewtonSettings, StepReport};
 /// the public API; it may change without notice.
 #[doc(hidden)]
 pub mod internals {
-    pub use super::assembly::{ElementFailure, Structure, Work};
+    pub use super::assembly::{ElementFailure, Structure, Work, PARALLEL_FROM};
     pub use super::linear_system::{LinearError, LinearSystem, Solver};
 }

@@ -6,7 +6,11 @@
 //! Two factorisations, both LU with partial pivoting (the tangent may become indefinite once
 //! materials soften), chosen from the pattern ([`Solver::for_pattern`]):
 //! * **banded** ([`band`]): DOFs numbered node by node give half-bandwidths kl = ku ≤ 11 on a
-//!   beam line whatever its length; LAPACK's `dgbtf2` in band storage, no symbolic work;
+//!   beam line whatever its length; LAPACK's `dgbtf2` in band storage, no symbolic work, and
+//!   every solve followed by one step of iterative refinement, x ← x + A⁻¹(b − A x) (Higham,
+//!   *Accuracy and Stability of Numerical Algorithms*, 2nd ed., §12.1): without it the Newton
+//!   iterations of A3 on 128 elements stalled at the onset of crushing (residual 1.8 N against
+//!   a tolerance of 0.28 N at 26 mm), with it they reach 200 mm;
 //! * **sparse** ([`sparse`]): faer's sparse LU with a COLAMD ordering computed once per pattern,
 //!   for patterns whose band would be wide (entries coupling far-apart equations, as a tie
 //!   between the two ends of a beam would). No element of the model library does that today;
@@ -90,6 +94,8 @@ pub struct LinearSystem {
     factors: Factors,
     factored: bool,
     work: Work,
+    /// The residual of the refinement step of the band path (allocated once).
+    refinement: Vec<f64>,
     /// Values in the order of the entries given to [`LinearSystem::new`] (duplicates summed).
     pub values: Vec<f64>,
 }
@@ -139,6 +145,7 @@ impl LinearSystem {
             factors,
             factored: false,
             work: Work::default(),
+            refinement: vec![0.0; n],
             values: vec![0.0; entries.len()],
         })
     }
@@ -216,7 +223,20 @@ impl LinearSystem {
         }
         self.work.solves += 1;
         match &mut self.factors {
-            Factors::Banded(lu) => lu.solve_in_place(rhs),
+            Factors::Banded(lu) => {
+                // one step of iterative refinement: x += A⁻¹ (b − A x)
+                let r = &mut self.refinement;
+                r.copy_from_slice(rhs);
+                lu.solve_in_place(rhs);
+                let (col_ptr, row_idx) = (self.pattern.col_ptr(), self.pattern.row_idx());
+                for (c, &x) in rhs.iter().enumerate() {
+                    for k in col_ptr[c]..col_ptr[c + 1] {
+                        r[row_idx[k]] -= self.csc[k] * x;
+                    }
+                }
+                lu.solve_in_place(r);
+                rhs.iter_mut().zip(r.iter()).for_each(|(x, d)| *x += d);
+            }
             Factors::Sparse(lu) => lu.solve_in_place(rhs),
         }
         if rhs.iter().all(|v| v.is_finite()) {
