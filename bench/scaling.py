@@ -6,12 +6,14 @@ of the first load point to 20 mm in 20 steps. The number of elements runs from a
 for each size the script prints the wall time, the Newton iterations and the time per iteration
 and per element-iteration. Linear scaling means a constant time per element-iteration.
 
-Run: ``python bench/scaling.py [--max-elements 10000] [--plot docs/scaling.png]``.
+Run: ``python bench/scaling.py [--max-elements 10000] [--plot docs/scaling.png]``; with
+``RAYON_NUM_THREADS=1`` (or 2, …) to set the threads that evaluate the elements.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import time
 
 import slipbeam
@@ -43,7 +45,12 @@ def main() -> None:
     args = parser.parse_args()
     rows = []
     spans = 1
-    print(f"{'elements':>9} {'DOFs':>7} {'time s':>8} {'iters':>6} {'ms/iter':>9} {'µs/(el·iter)':>13}")
+    threads = os.environ.get("RAYON_NUM_THREADS", "all")
+    print(f"threads: {threads} (RAYON_NUM_THREADS; elements are evaluated in parallel from 64 on)")
+    print(
+        f"{'elements':>9} {'DOFs':>7} {'time s':>8} {'iters':>6} {'assemblies':>10} {'ms/iter':>9} "
+        f"{'µs/(el·iter)':>13} {'µs/(el·asm)':>12}"
+    )
     while 12 * spans <= args.max_elements:
         spec = model(spans, 12)
         t0 = time.perf_counter()
@@ -51,10 +58,12 @@ def main() -> None:
         dt = time.perf_counter() - t0
         n_el = len(r.elements)
         iters = int(r.iterations.sum())
+        asm = r.work["assemblies"]
         rows.append((n_el, dt, iters))
         print(
-            f"{n_el:9d} {6 * len(r.x):7d} {dt:8.3f} {iters:6d} {1e3 * dt / iters:9.3f} "
-            f"{1e6 * dt / iters / n_el:13.2f}" + ("" if r.completed else f"  stopped: {r.stopped}")
+            f"{n_el:9d} {6 * len(r.x):7d} {dt:8.3f} {iters:6d} {asm:10d} {1e3 * dt / iters:9.3f} "
+            f"{1e6 * dt / iters / n_el:13.2f} {1e6 * dt / asm / n_el:12.2f}"
+            + ("" if r.completed else f"  stopped: {r.stopped}")
         )
         spans = spans * 2 if spans < 8 else int(spans * 2.5)
     if args.plot:

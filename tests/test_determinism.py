@@ -1,5 +1,6 @@
 """Determinism (issue 9, point 5): the same model gives bit-identical results across runs, processes
-and thread settings (the core is single-threaded: faer runs with `Par::Seq`)."""
+and thread settings (faer runs with `Par::Seq`; the elements of large models are evaluated in
+parallel and added in beam order, bit-identical whatever the thread count)."""
 
 from __future__ import annotations
 
@@ -51,3 +52,45 @@ def test_output_files_are_byte_identical_across_processes_and_thread_settings(tm
     assert digests[0] == digests[1]
     assert "fibers.csv" in digests[0] and "results.json" in digests[0]
     assert "tables/fibers_concrete.parquet" in digests[0]
+
+
+def _fine_pi4() -> slipbeam.Model:
+    """PI4 on 96 elements (more than the core's 64 from which it evaluates the elements in
+    parallel), to 10 mm in 10 steps."""
+    spec = slipbeam.Model.from_file(MODEL).to_dict()
+    spec["mesh"]["elements_per_span"] = 96
+    spec["analysis"].update(target=-10.0, steps=10)
+    return slipbeam.Model.from_dict(spec)
+
+
+def _run_in_child(conn) -> None:  # type: ignore[no-untyped-def]
+    r = _fine_pi4().run()
+    conn.send(r.history("v_a").tobytes())
+    conn.close()
+
+
+def test_a_process_forked_after_a_parallel_run_is_not_stuck() -> None:
+    """The parent's run starts the core's thread pool (2 threads); a process forked from it (a
+    sweep worker) has the pool's memory but not its threads: the core sees that and evaluates
+    the elements serially there, with the same results (without the check the child would wait
+    forever for threads that do not exist)."""
+    parent = subprocess.run(  # the parent side in its own process, so that its pool has 2 threads
+        [
+            sys.executable,
+            "-c",
+            "import multiprocessing as mp, sys; sys.path.insert(0, 'tests');"
+            "import test_determinism as t;"
+            "a = t._fine_pi4().run().history('v_a').tobytes();"
+            "ctx = mp.get_context('fork'); r, w = ctx.Pipe(False);"
+            "p = ctx.Process(target=t._run_in_child, args=(w,), daemon=True); p.start();"
+            "ok = r.poll(120); b = r.recv() if ok else None; p.join(5);"
+            "print('same' if b == a else ('timeout' if not ok else 'different'))",
+        ],
+        cwd=ROOT,
+        env={**os.environ, "RAYON_NUM_THREADS": "2"},
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert parent.returncode == 0, parent.stderr
+    assert parent.stdout.strip() == "same", parent.stdout + parent.stderr

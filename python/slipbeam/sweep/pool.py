@@ -85,6 +85,10 @@ def _worker_main(conn: Any, job: _Job, driver_pid: int) -> None:
     if hasattr(signal, "pthread_sigmask"):
         signal.pthread_sigmask(signal.SIG_UNBLOCK, _outdir.INTERRUPTS)  # held while the pool started us
     _watch_parent(driver_pid)
+    # the workers are the sweep's parallelism: each analysis on one thread (the core evaluates
+    # the elements of large models on RAYON_NUM_THREADS threads; a forked worker runs serially
+    # anyway, the core does not use a thread pool it did not start in this process)
+    os.environ.setdefault("RAYON_NUM_THREADS", "1")
     none = tuple(None for _ in job.outputs)
     while True:
         try:

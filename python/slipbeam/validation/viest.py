@@ -63,7 +63,8 @@ points are drawn, not compared).
 * the applied load at the largest measured deflection against the measured load there.
 
 Run ``python -m slipbeam.validation.viest`` to write ``docs/validation-viest.md`` and
-``docs/validation/viest_curves.png``.
+``docs/validation-viest/viest_curves.png`` (beside, not in, ``docs/validation/``, which
+``slipbeam validate`` writes whole).
 """
 
 from __future__ import annotations
@@ -624,7 +625,7 @@ end of the dead load (subtracted from the curves).
 
 {table(rows)}
 
-![Load–deflection, both approaches and the tests](validation/viest_curves.png)
+![Load–deflection, both approaches and the tests](validation-viest/viest_curves.png)
 
 Crosses: the model's first yield; dotted line: the measured first-yield load.
 
@@ -800,13 +801,13 @@ def write(
     outdir: str | Path = "docs", beams: tuple[str, ...] = BEAMS
 ) -> tuple[Path, Path, list[dict[str, Any]]]:
     """Runs the study and writes ``outdir/validation-viest.md`` and
-    ``outdir/validation/viest_curves.png``; returns both paths and the rows."""
+    ``outdir/validation-viest/viest_curves.png``; returns both paths and the rows."""
     t0 = time.perf_counter()
     rows = compare(beams=beams)
     mesh = mesh_check()
     seconds = time.perf_counter() - t0
     out = Path(outdir)
-    png = figure(rows, out / "validation" / "viest_curves.png")
+    png = figure(rows, out / "validation-viest" / "viest_curves.png")
     md = out / "validation-viest.md"
     md.write_text(report(rows, seconds, mesh), encoding="utf-8")
     return md, png, rows

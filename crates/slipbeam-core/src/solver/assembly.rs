@@ -7,7 +7,8 @@
 //! by one thread, element by element in beam order: the same additions in the same order as
 //! the serial loop, so the results are bit-identical whatever the number of threads
 //! (`RAYON_NUM_THREADS`). Below that size the serial loop is used (the pool's overhead would
-//! cost more than it saves).
+//! cost more than it saves), and also in a process forked after the pool started (a sweep
+//! worker: [`process_pool`]).
 
 use super::linear_system::{LinearError, LinearSystem};
 use crate::constraint::Contact;
@@ -215,8 +216,15 @@ impl Structure {
         if tangent {
             self.system.values.iter_mut().for_each(|v| *v = 0.0);
         }
-        if self.elements.len() >= PARALLEL_FROM && rayon::current_num_threads() > 1 {
-            return self.assemble_parallel(u, f_int, tangent);
+        if self.elements.len() >= PARALLEL_FROM {
+            // inside a pool (a caller's `install`) the elements use it; else the process's own
+            if rayon::current_thread_index().is_some() {
+                if rayon::current_num_threads() > 1 {
+                    return self.assemble_parallel(u, f_int, tangent);
+                }
+            } else if let Some(pool) = process_pool().filter(|p| p.current_num_threads() > 1) {
+                return pool.install(|| self.assemble_parallel(u, f_int, tangent));
+            }
         }
         let mut slot = 0;
         let (mut fe, mut ke): (Vec12, Mat12) = ([0.0; 12], [[0.0; 12]; 12]);
@@ -339,6 +347,20 @@ impl Structure {
     /// contact stores none).
     pub fn stored_energy(&self) -> f64 {
         self.elements.iter().map(Element::stored_energy).sum()
+    }
+}
+
+/// The thread pool of the element evaluations (`RAYON_NUM_THREADS` threads, else one per core),
+/// started on first use; `None` in a process forked after it started (its threads are not
+/// there: a forked sweep worker), or if it cannot be started. Not rayon's global pool, which a
+/// fork would leave unusable with no way to tell.
+fn process_pool() -> Option<&'static rayon::ThreadPool> {
+    static POOL: std::sync::OnceLock<(u32, Option<rayon::ThreadPool>)> = std::sync::OnceLock::new();
+    let (pid, pool) = POOL.get_or_init(|| (std::process::id(), rayon::ThreadPoolBuilder::new().build().ok()));
+    if *pid == std::process::id() {
+        pool.as_ref()
+    } else {
+        None
     }
 }
 
