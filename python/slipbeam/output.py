@@ -38,7 +38,8 @@ from slipbeam.results import CONNECTOR_FIELDS, NODE_FIELDS, POINT_FIELDS, STATUS
 
 #: Bytes written per byte of stored results (``Model.check()["result_bytes"]``) at most, for
 #: the CSV export (measured 5.4 for PI4, fibre sections, 100 steps); the Parquet tables take
-#: about a third of the stored bytes. An estimate for the disk check of ``slipbeam run``.
+#: less than the stored bytes (PI4: 5.1 MB for 6.2 MB stored). An estimate for the disk check of
+#: ``slipbeam run``.
 OUTPUT_BYTES_PER_RESULT_BYTE = 6.0
 #: The table formats ``write_results`` knows.
 FORMATS = ("parquet", "csv")

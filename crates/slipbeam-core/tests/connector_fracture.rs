@@ -246,7 +246,8 @@ fn the_whole_fracture_sequence_matches_the_hand_calculation() {
 /// The coupled model breaks on ρ = √(s² + ⟨g⟩²): with stiff uplift springs the gap is tiny, so a
 /// coupled beam (k_s = 100 kN/mm, D_u = 23.5 kN, k_v = 1e5 N/mm, V_u = 1e6 N: the shear
 /// strength governs) is in pure shear and follows the uncoupled one: the same peak within
-/// 0.5 %, and its path stops where ρ at the inner rows reaches s_u, as |s| does uncoupled.
+/// 0.5 %, and its path stops where ρ at the inner rows reaches s_u (to the resolution of its
+/// steps: measured 3.987 mm after an increment of 0.033 mm), as |s| does uncoupled.
 #[test]
 fn coupled_model_reaches_fracture_on_its_combined_measure_like_the_uncoupled_in_pure_shear() {
     let coupled = r#"model = "coupled"
@@ -267,7 +268,17 @@ fracture = { slip = 4.0, drop = 0.2 }"#;
         peak(&u)
     );
     let (s, rho) = last_slip(&c, 1000.0);
-    assert!((3.99..4.2).contains(&rho), "ρ = {rho} (|s| = {s})");
+    // the path stops at s_u = 4 mm to the resolution of its steps: the last converged ρ is
+    // below it, and one more increment like the last would have passed it
+    let before = {
+        let mut shorter = c.clone();
+        shorter.steps.pop();
+        last_slip(&shorter, 1000.0).1
+    };
+    assert!(
+        rho < 4.2 && rho + (rho - before) >= 4.0,
+        "ρ = {rho} after {before} (|s| = {s})"
+    );
     assert!(
         (last_slip(&u, 1000.0).0 - rho).abs() < 0.02,
         "{} vs {rho}",
