@@ -30,6 +30,36 @@ pub struct Fiber {
     pub law: usize,
 }
 
+/// The section's resultants summed fibre by fibre: N = Σ σA, M = −Σ σyA and the tangent
+/// k = [[Σ E_t A, −Σ E_t y A], [−Σ E_t y A, Σ E_t y² A]] (module notes).
+#[derive(Default)]
+struct Resultants {
+    n: f64,
+    m: f64,
+    k00: f64,
+    k01: f64,
+    k11: f64,
+}
+
+impl Resultants {
+    /// Adds fibre `f` at state `s`.
+    #[inline]
+    fn add(&mut self, s: &UniState, f: &Fiber) {
+        let (sa, ta) = (s.sig * f.area, s.tan * f.area);
+        self.n += sa;
+        self.m -= sa * f.y;
+        self.k00 += ta;
+        self.k01 -= ta * f.y;
+        self.k11 += ta * f.y * f.y;
+    }
+}
+
+impl From<Resultants> for (Vec2, Mat2) {
+    fn from(r: Resultants) -> Self {
+        ([r.n, r.m], [[r.k00, r.k01], [r.k01, r.k11]])
+    }
+}
+
 /// A fibre section with its history.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct FiberSection {
@@ -194,7 +224,7 @@ impl FiberSection {
         let (eps, kappa) = (e[0] - imposed.eps, e[1] - imposed.kappa);
         let [ec, kc] = imposed.concrete;
         let shrinking = ec != 0.0 || kc != 0.0;
-        let (mut n, mut m, mut k00, mut k01, mut k11) = (0.0, 0.0, 0.0, 0.0, 0.0);
+        let mut sums = Resultants::default();
         let fibers = &self.fibers[..];
         let mut start = 0;
         while start < fibers.len() {
@@ -212,34 +242,19 @@ impl FiberSection {
                     let own = if own { ec - y * kc } else { 0.0 };
                     eps - y * kappa - own
                 },
-                |k, s| {
-                    let f = &run[k];
-                    let (sa, ta) = (s.sig * f.area, s.tan * f.area);
-                    n += sa;
-                    m -= sa * f.y;
-                    k00 += ta;
-                    k01 -= ta * f.y;
-                    k11 += ta * f.y * f.y;
-                },
+                |k, s| sums.add(s, &run[k]),
             );
             start = end;
         }
-        self.force = [n, m];
-        self.tangent = [[k00, k01], [k01, k11]];
+        (self.force, self.tangent) = sums.into();
     }
 
     fn integrate(&mut self) {
-        let (mut n, mut m, mut k00, mut k01, mut k11) = (0.0, 0.0, 0.0, 0.0, 0.0);
+        let mut sums = Resultants::default();
         for (s, f) in self.trial.iter().zip(self.fibers.iter()) {
-            let (sa, ta) = (s.sig * f.area, s.tan * f.area);
-            n += sa;
-            m -= sa * f.y;
-            k00 += ta;
-            k01 -= ta * f.y;
-            k11 += ta * f.y * f.y;
+            sums.add(s, f);
         }
-        self.force = [n, m];
-        self.tangent = [[k00, k01], [k01, k11]];
+        (self.force, self.tangent) = sums.into();
     }
 
     pub(super) fn force(&self) -> Vec2 {
