@@ -5,9 +5,11 @@ A two-span continuous PI4-like fibre beam (the inputs of ``examples/pi4.toml`` o
 to 40 mm in ``--steps`` steps) is solved once; then its results are written with every table
 format, each to a fresh folder, ``--repeats`` times: the Parquet tables (the default), the CSV
 export, and both. For each the script prints the median time, its ratio to the solve time and
-the size on disk; then the time to read the Parquet run back (``Results.load``).
+the size on disk; then the time to read the Parquet run back (``Results.load``). ``--every``
+and ``--fields`` set the model's ``[output]`` (the field tables kept, and at which steps).
 
-Run: ``python bench/writing.py [--per-span 40] [--steps 200] [--repeats 3]``.
+Run: ``python bench/writing.py [--per-span 40] [--steps 200] [--repeats 3] [--every 1]
+[--fields points,connectors,contact,fibers]``.
 """
 
 from __future__ import annotations
@@ -51,13 +53,19 @@ def main() -> None:
     parser.add_argument("--per-span", type=int, default=40)
     parser.add_argument("--steps", type=int, default=200)
     parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--every", type=int, default=1)
+    parser.add_argument("--fields", default="points,connectors,contact,fibers")
     args = parser.parse_args()
     spec = model(args.per_span, args.steps)
+    fields = [f for f in args.fields.split(",") if f]
+    if args.every != 1 or fields != ["points", "connectors", "contact", "fibers"]:
+        spec["output"] = {"fields": fields, "every": args.every}
+        spec["title"] += f", [output] fields = {fields}, every = {args.every}"
     t0 = time.perf_counter()
     r = slipbeam.run(spec)
     solve = time.perf_counter() - t0
     print(spec["title"])
-    print(f"solve: {solve:.2f} s, {r.n_steps} steps, {r.work}")
+    print(f"solve: {solve:.2f} s, {r.n_steps} steps ({len(r.field_steps)} with field tables), {r.work}")
     root = Path(tempfile.mkdtemp(prefix="slipbeam-bench-"))
     try:
         for formats in (("parquet",), ("csv",), ("parquet", "csv")):

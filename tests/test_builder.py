@@ -384,6 +384,7 @@ def _kitchen_sinks() -> list[Beam]:
         hardening=isotropic_hardening(0.8, 5.0),
     )
     a.contact(method="penalty", penalty=1e5, tolerance=1e-3, max_updates=25, points="integration_points")
+    a.output(fields=["points", "connectors", "contact", "fibers"], every=2)
     a.fixed(0.0, layer="both")
     a.uniform_load(-1.0, from_=0.0, to=5000.0, layer="steel", constant=True)
     a.point_load(2500.0, fx=1.0, fy=-1.0, m=1.0, layer="concrete")

@@ -8,6 +8,7 @@ over 50 years (construction stages, times)."""
 
 from __future__ import annotations
 
+import importlib.util
 import json
 from pathlib import Path
 
@@ -124,3 +125,46 @@ def test_load_says_what_is_wrong_with_a_folder(pi4, tmp_path):
     with pytest.raises(ValueError, match="unknown table format 'xlsx'"):
         write_results(pi4, tmp_path / "x", formats=("xlsx",))
     assert not (tmp_path / "x").exists()
+
+
+def test_a_run_that_stores_less_reads_back_and_says_what_it_lacks(pi4, tmp_path):
+    """``[output] fields = ["points", "fibers"], every = 7``: the kept steps hold the numbers of
+    the complete run (the live ``pi4``), the others none; the tables, the CSV export, the
+    loaded results and the xarray view hold the same rows."""
+    text = (ROOT / "examples" / "pi4.toml").read_text()
+    thin = slipbeam.Model.from_toml(f'{text}\n[output]\nfields = ["points", "fibers"]\nevery = 7\n').run()
+    keep = thin.field_steps
+    peak = int(np.argmax(pi4.load_factor))
+    events = {e["step"] for e in pi4.events}
+    assert {0, 7, 98, peak, pi4.n_steps - 1} | events <= set(keep.tolist())
+    assert len(keep) < pi4.n_steps // 3 and thin.tables == ("points", "fibers")
+    assert thin.events == pi4.events
+    assert np.array_equal(thin.history("v_b"), pi4.history("v_b"))
+    assert np.array_equal(thin.history("M_a", "points"), pi4.history("M_a", "points")[keep])
+    stress = thin.fiber_values("concrete", "stress", peak)
+    assert np.array_equal(stress, pi4.fiber_values("concrete", "stress", peak))
+    with pytest.raises(slipbeam.NotStoredError, match=r"step 8 did not keep its field tables.*every = 7"):
+        thin.point_values("N_a", 8)
+    with pytest.raises(slipbeam.NotStoredError, match="the connectors table was not stored"):
+        thin.connector_values("shear")
+    out = write_results(thin, tmp_path / "out", formats=("parquet", "csv"))
+    loaded = slipbeam.Results.load(out)
+    assert same_raw(thin._raw, loaded._raw) == []
+    assert np.array_equal(loaded.field_steps, keep) and loaded.tables == thin.tables
+    points = pq.read_table(out / "tables" / "points.parquet").to_pydict()
+    assert sorted(set(points["step"])) == keep.tolist()
+    assert pq.read_table(out / "tables" / "connectors.parquet").num_rows == 0
+    assert not (out / "connectors.csv").exists() and not (out / "contact.csv").exists()
+    csv_steps = {int(line.split(",")[0]) - 1 for line in (out / "points.csv").read_text().splitlines()[1:]}
+    assert csv_steps == set(keep.tolist())
+    if importlib.util.find_spec("xarray") is not None:
+        ds = thin.to_xarray()
+        assert np.array_equal(ds["field_step"].values, keep) and ds.sizes["step"] == pi4.n_steps
+        assert np.array_equal(ds["M_a"].values, thin.history("M_a", "points"))
+        assert "connector_shear" not in ds and "contact_force" not in ds
+    assert thin.summary_dict()["peak_step"] == pi4.summary_dict()["peak_step"]
+    # the standard figures are drawn from the tables there are
+    from slipbeam import plots
+
+    names = {p.stem for p in plots.standard_figures(thin, tmp_path / "figures")}
+    assert {"moments", "section_profile", "slip"} <= names and "connector_shear" not in names

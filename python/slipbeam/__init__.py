@@ -18,7 +18,7 @@ from slipbeam import builder, output, studs, sweep
 from slipbeam._core import InternalError, ModelError, SlipbeamError, __version__
 from slipbeam.builder import Beam, BuilderTypeError
 from slipbeam.model import Model, resume, run
-from slipbeam.results import ConvergenceError, Results
+from slipbeam.results import ConvergenceError, NotStoredError, Results
 from slipbeam.sweep import Sweep, SweepError, SweepResult, run_sweep
 
 if TYPE_CHECKING:
@@ -41,6 +41,7 @@ __all__ = [
     "InternalError",
     "Model",
     "ModelError",
+    "NotStoredError",
     "Results",
     "SlipbeamError",
     "Sweep",

@@ -12,7 +12,9 @@ Files (``OUTDIR/``):
   layers, slip, gap), ``points.csv`` (per step and integration point: generalised strains and
   stresses), ``reactions.csv``, ``steps.csv`` (load factor, Newton iterations, cuts and final
   residual of every step), ``contact.csv`` (with contact only), ``connectors.csv`` and
-  ``fibers.csv`` (fibre sections only); steps and elements counted from 1;
+  ``fibers.csv`` (fibre sections only); steps and elements counted from 1; the field tables
+  (points, connectors, contact, fibres) only as the model's ``[output]`` stores them: a table
+  left out has no file, and their rows are those of the steps that keep them;
 * ``summary.json`` and ``summary.txt`` — key numbers and whether the run completed.
 
 ``OUTDIR`` follows the rules of :mod:`slipbeam.outdir`: a new or empty folder is filled, a previous
@@ -104,19 +106,23 @@ def _dump(path: Path, doc: Any) -> None:
 
 def _write_csv(r: Results, folder: Path) -> None:
     """Writes the tables step by step (memory stays at one step's rows whatever the run length)."""
+    # the field tables the run stored (the model's [output]), with rows at its field steps
+    stored, keeps = set(r.tables), set(r.field_steps.tolist())
     tables = {
         "nodes": ["step", "load_factor", "x", *NODE_FIELDS],
-        "points": ["step", "load_factor", "element", "x", *POINT_FIELDS],
         "reactions": ["step", "load_factor", "x", "layer", "dof", "value"],
         # the per-step columns of Results but the total load (the reactions table has it)
         "steps": ["step", *(f for f in STEP_FIELDS if f != "total_load")],
-        "connectors": ["step", "load_factor", *CONNECTOR_FIELDS, "shear_status", "uplift_status"],
     }
-    has_contact = r.n_steps > 0 and len(r.contact_values("x", 0)) > 0
+    if "points" in stored:
+        tables["points"] = ["step", "load_factor", "element", "x", *POINT_FIELDS]
+    if "connectors" in stored:
+        tables["connectors"] = ["step", "load_factor", *CONNECTOR_FIELDS, "shear_status", "uplift_status"]
+    has_contact = "contact" in stored and len(keeps) > 0 and len(r.contact_values("x", min(keeps))) > 0
     if has_contact:
         tables["contact"] = ["step", "load_factor", "x", "gap", "force", "status"]
     fiber_layers = [(layer, r.fiber_layout(layer)["y"].tolist()) for layer in ("steel", "concrete")]
-    fiber_layers = [(layer, y) for layer, y in fiber_layers if y]
+    fiber_layers = [(layer, y) for layer, y in fiber_layers if y and "fibers" in stored]
     if fiber_layers:
         tables["fibers"] = ["step", "load_factor", "x", "layer", "y", "strain", "stress", "status"]
     with ExitStack() as stack:
@@ -131,10 +137,12 @@ def _write_csv(r: Results, folder: Path) -> None:
             step, lam = s + 1, float(r.load_factor[s])
             nodes = np.column_stack([r.node_values(f, s) for f in NODE_FIELDS]).tolist()
             writers["nodes"].writerows([step, lam, xi, *row] for xi, row in zip(x, nodes, strict=True))
-            pts = np.column_stack([r.point_values(f, s) for f in POINT_FIELDS]).tolist()
-            writers["points"].writerows(
-                [step, lam, e, xi, *row] for e, xi, row in zip(pe, px, pts, strict=True)
-            )
+            fields = s in keeps
+            if fields and "points" in writers:
+                pts = np.column_stack([r.point_values(f, s) for f in POINT_FIELDS]).tolist()
+                writers["points"].writerows(
+                    [step, lam, e, xi, *row] for e, xi, row in zip(pe, px, pts, strict=True)
+                )
             writers["reactions"].writerows(
                 [step, lam, q["x"], q["layer"], q["dof"], q["value"]] for q in r.reactions(s)
             )
@@ -152,16 +160,19 @@ def _write_csv(r: Results, folder: Path) -> None:
                     "" if np.isnan(r.time[s]) else float(r.time[s]),
                 ]
             )
+            if not fields:
+                continue
             if has_contact:
                 cx, cg, cf = (r.contact_values(f, s).tolist() for f in ("x", "gap", "force"))
                 writers["contact"].writerows(
                     [step, lam, *row] for row in zip(cx, cg, cf, r.contact_status(s), strict=True)
                 )
-            conn = np.column_stack([r.connector_values(f, s) for f in CONNECTOR_FIELDS]).tolist()
-            writers["connectors"].writerows(
-                [step, lam, *row[:5], int(row[5]) + 1, a, b]
-                for row, (a, b) in zip(conn, r.connector_status(s), strict=True)
-            )
+            if "connectors" in writers:
+                conn = np.column_stack([r.connector_values(f, s) for f in CONNECTOR_FIELDS]).tolist()
+                writers["connectors"].writerows(
+                    [step, lam, *row[:5], int(row[5]) + 1, a, b]
+                    for row, (a, b) in zip(conn, r.connector_status(s), strict=True)
+                )
             for layer, y in fiber_layers:
                 eps = r.fiber_values(layer, "strain", s).tolist()
                 sig = r.fiber_values(layer, "stress", s).tolist()

@@ -711,7 +711,9 @@ def standard_figures(results: Results, folder: str | Path) -> list[Path]:
 
     ``load_displacement.png`` (at :meth:`Results.control_point`), ``deformed_shape.png``,
     ``slip.png``, ``gap.png``, ``connector_shear.png``, ``connector_tension.png``,
-    ``axial_forces.png``, ``moments.png``, and when they apply ``contact.png`` (with contact),
+    ``axial_forces.png``, ``moments.png`` (the last four and the figures below only from the
+    field tables the run stored, the model's ``[output]``), and when they apply ``contact.png``
+    (with contact),
     ``section_profile.png`` (fibre sections; at the control point, last step) and
     ``interaction.png`` (connector strengths known), ``deflection_time.png`` and
     ``slip_time.png`` (at the control point and the left end, against the age of the concrete:
@@ -735,22 +737,26 @@ def standard_figures(results: Results, folder: str | Path) -> list[Path]:
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     xc, _ = results.control_point()
+    # the field tables the run stored (the model's [output])
+    tables = set(results.tables)
     jobs: list[tuple[str, Any]] = [
         ("load_displacement", lambda: load_displacement(results)),
         ("deformed_shape", lambda: deformed_shape(results)),
         ("slip", lambda: distribution(results, "slip")),
         ("gap", lambda: distribution(results, "gap")),
-        ("connector_shear", lambda: distribution(results, "shear")),
-        ("connector_tension", lambda: distribution(results, "tension")),
-        ("axial_forces", lambda: distribution(results, "N")),
-        ("moments", lambda: distribution(results, "M")),
     ]
-    if len(results.contact_values("x")):
+    if "connectors" in tables:
+        jobs.append(("connector_shear", lambda: distribution(results, "shear")))
+        jobs.append(("connector_tension", lambda: distribution(results, "tension")))
+    if "points" in tables:
+        jobs.append(("axial_forces", lambda: distribution(results, "N")))
+        jobs.append(("moments", lambda: distribution(results, "M")))
+    if "contact" in tables and len(results.contact_values("x")):
         jobs.append(("contact", lambda: distribution(results, "contact")))
     fibres = any(len(results.fiber_layout(layer)["y"]) for layer in ("steel", "concrete"))
-    if fibres:
+    if fibres and {"fibers", "points"} <= tables:
         jobs.append(("section_profile", lambda: section_profile(results, xc)))
-    if results.connector_strength() is not None:
+    if results.connector_strength() is not None and "connectors" in tables:
         jobs.append(("interaction", lambda: interaction_diagram(results)))
     if results.timed:
         jobs.append(("deflection_time", lambda: time_history(results)))

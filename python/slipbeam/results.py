@@ -62,6 +62,16 @@ class ConvergenceError(SlipbeamError):
     """The analysis stopped before reaching its target (the converged steps are kept)."""
 
 
+class NotStoredError(SlipbeamError, LookupError):
+    """A field table that the run did not store at the step asked for: the model's ``[output]``
+    leaves it out (``fields``) or keeps it at fewer steps (``every``, :attr:`Results.field_steps`)."""
+
+
+#: The field tables of a step that ``[output]`` selects (the nodal values, reactions and step
+#: columns are stored at every step).
+TABLES = ("points", "connectors", "contact", "fibers")
+
+
 class Results:
     """Converged steps of an analysis.
 
@@ -154,6 +164,15 @@ class Results:
         #: repetitions with refined contact): ``assemblies`` (evaluations of every element),
         #: ``factorisations`` of the tangent and ``solves`` with one.
         self.work: dict[str, int] = {k: int(v) for k, v in dict(raw.get("work", {})).items()}
+        #: The steps (0-based, increasing) that keep their field tables (points, connectors,
+        #: contact, fibres): every step by default; with the model's ``[output] every = n``,
+        #: every n-th step of each stage from its first, each stage's last step and peak
+        #: (largest load factor) and every step of :attr:`events`. The rows of the field
+        #: tables in :meth:`history`, :meth:`to_dataframe` and :meth:`to_xarray`.
+        self.field_steps: np.ndarray = np.asarray(raw.get("field_steps", np.arange(self.n_steps)), dtype=int)
+        #: The field tables stored (:data:`TABLES`; the model's ``[output] fields``).
+        self.tables: tuple[str, ...] = tuple(raw.get("tables", TABLES))
+        self._field_row = {int(k): i for i, k in enumerate(self.field_steps)}
 
     @classmethod
     def load(cls, outdir: str | Path) -> Results:
@@ -185,21 +204,25 @@ class Results:
     def to_xarray(self) -> Any:
         """The results as an ``xarray.Dataset`` (all converged steps).
 
-        Dimensions: ``step``; ``node``, ``point`` (integration points, element by element),
-        ``connector``, ``contact_point``, ``restraint``, ``element``, ``fiber_steel`` and
-        ``fiber_concrete``. Variables: every :data:`NODE_FIELDS` (step, node), every
-        :data:`POINT_FIELDS` (step, point; ``slip`` and ``gap`` there as ``point_slip``,
-        ``point_gap``), the connectors' ``connector_x, connector_slip, connector_gap,
-        connector_shear, connector_normal, connector_element, shear_status, uplift_status``,
-        the contact points' ``contact_x, contact_gap, contact_force, contact_weight,
-        contact_element``, ``reaction`` (step, restraint), ``bubble_a, bubble_b`` (step,
-        element), the fibres' ``strain_steel, stress_steel, status_steel`` (step, point,
-        fiber_steel) and the same for the concrete, and the per-step columns of
-        :data:`STEP_FIELDS`. Coordinates: ``x`` (node), ``point_x`` and ``point_element``
-        (point), ``y_steel``/``y_concrete`` and ``area_*`` of the fibres, and ``load_factor``,
-        ``time`` and ``stage`` (step). Status codes index :data:`STATUS_NAMES`. Attributes: the
-        title, ``units`` (a JSON string of :data:`UNITS`) and ``completed``. Write it with
-        ``to_netcdf`` (needs a NetCDF engine: scipy or netCDF4).
+        Dimensions: ``step`` (every converged step), ``field_step`` (the steps that keep their
+        field tables, :attr:`field_steps`: every step unless the model's ``[output]`` thins
+        them; its coordinate holds their step numbers); ``node``, ``point`` (integration
+        points, element by element), ``connector``, ``contact_point``, ``restraint``,
+        ``element``, ``fiber_steel`` and ``fiber_concrete``. Variables: every
+        :data:`NODE_FIELDS` (step, node), every :data:`POINT_FIELDS` (field_step, point;
+        ``slip`` and ``gap`` there as ``point_slip``, ``point_gap``), the connectors'
+        ``connector_x, connector_slip, connector_gap, connector_shear, connector_normal,
+        connector_element, shear_status, uplift_status`` (field_step, connector), the contact
+        points' ``contact_x, contact_gap, contact_force, contact_weight, contact_element``
+        (field_step, contact_point), ``reaction`` (step, restraint), ``bubble_a, bubble_b``
+        (step, element), the fibres' ``strain_steel, stress_steel, status_steel`` (field_step,
+        point, fiber_steel) and the same for the concrete, and the per-step columns of
+        :data:`STEP_FIELDS`. A table that ``[output]`` leaves out has no variables.
+        Coordinates: ``x`` (node), ``point_x`` and ``point_element`` (point),
+        ``y_steel``/``y_concrete`` and ``area_*`` of the fibres, ``load_factor``, ``time`` and
+        ``stage`` (step), ``field_step``. Status codes index :data:`STATUS_NAMES`.
+        Attributes: the title, ``units`` (a JSON string of :data:`UNITS`) and ``completed``.
+        Write it with ``to_netcdf`` (needs a NetCDF engine: scipy or netCDF4).
 
         Raises
         ------
@@ -216,14 +239,18 @@ class Results:
         data: dict[str, Any] = {}
         for k, f in enumerate(NODE_FIELDS):
             data[f] = (("step", "node"), raw["nodes"][:, :, k])
-        for k, f in enumerate(POINT_FIELDS):
-            name = f"point_{f}" if f in NODE_FIELDS else f
-            data[name] = (("step", "point"), raw["points"][:, :, k])
-        for k, f in enumerate(_COLUMNS["connectors"]):
-            name = f if f.endswith("_status") else f"connector_{f}"
-            data[name] = (("step", "connector"), raw["connectors"][:, :, k])
-        for k, f in enumerate(CONTACT_FIELDS):
-            data[f"contact_{f}"] = (("step", "contact_point"), raw["contact"][:, :, k])
+        stored = set(self.tables)
+        if "points" in stored:
+            for k, f in enumerate(POINT_FIELDS):
+                name = f"point_{f}" if f in NODE_FIELDS else f
+                data[name] = (("field_step", "point"), raw["points"][:, :, k])
+        if "connectors" in stored:
+            for k, f in enumerate(_COLUMNS["connectors"]):
+                name = f if f.endswith("_status") else f"connector_{f}"
+                data[name] = (("field_step", "connector"), raw["connectors"][:, :, k])
+        if "contact" in stored:
+            for k, f in enumerate(CONTACT_FIELDS):
+                data[f"contact_{f}"] = (("field_step", "contact_point"), raw["contact"][:, :, k])
         data["reaction"] = (("step", "restraint"), raw["reactions"])
         data["bubble_a"] = (("step", "element"), raw["bubbles"][:, :, 0])
         data["bubble_b"] = (("step", "element"), raw["bubbles"][:, :, 1])
@@ -234,11 +261,13 @@ class Results:
             "load_factor": ("step", self.load_factor),
             "time": ("step", self.time),
             "stage": ("step", self.stage),
+            "field_step": ("field_step", self.field_steps),
         }
         for layer, key in (("steel", "fibers_a"), ("concrete", "fibers_b")):
-            dims = ("step", "point", f"fiber_{layer}")
-            for f in ("strain", "stress", "status"):
-                data[f"{f}_{layer}"] = (dims, raw[f"{key}_{f}"])
+            dims = ("field_step", "point", f"fiber_{layer}")
+            if "fibers" in stored:
+                for f in ("strain", "stress", "status"):
+                    data[f"{f}_{layer}"] = (dims, raw[f"{key}_{f}"])
             coords[f"y_{layer}"] = (f"fiber_{layer}", raw[f"{key}_y"])
             coords[f"area_{layer}"] = (f"fiber_{layer}", raw[f"{key}_area"])
         for f in STEP_FIELDS:
@@ -304,6 +333,32 @@ class Results:
             raise IndexError(f"step {step} out of range: {self.n_steps} converged steps")
         return step % self.n_steps
 
+    def _table_row(self, table: str, step: int) -> int:
+        """The row of step ``step`` in the field table ``table`` (:attr:`field_steps`)."""
+        s = self._step(step)
+        if table not in self.tables:
+            stored = ", ".join(self.tables) or "none"
+            raise NotStoredError(
+                f"the {table} table was not stored: the model's [output] fields are {stored}"
+            )
+        if s not in self._field_row:
+            every = self._raw.get("every", 1)
+            raise NotStoredError(
+                f"step {s} did not keep its field tables ([output] every = {every}: they are kept at "
+                "every n-th step of each stage, its last step, its peak and the steps of events; "
+                "Results.field_steps lists them)"
+            )
+        return self._field_row[s]
+
+    def _table(self, table: str, key: str) -> np.ndarray:
+        """The whole field table ``key`` (rows :attr:`field_steps`), if ``table`` was stored."""
+        if table not in self.tables:
+            stored = ", ".join(self.tables) or "none"
+            raise NotStoredError(
+                f"the {table} table was not stored: the model's [output] fields are {stored}"
+            )
+        return self._raw[key]
+
     def node_values(self, field: str, step: int = -1) -> np.ndarray:
         """Values of a nodal field at every node, shape (n_nodes,).
 
@@ -330,7 +385,7 @@ class Results:
         """
         if field not in POINT_FIELDS:
             raise KeyError(f"unknown point field {field!r}: expected one of {', '.join(POINT_FIELDS)}")
-        return self._raw["points"][self._step(step), :, POINT_FIELDS.index(field)].copy()
+        return self._raw["points"][self._table_row("points", step), :, POINT_FIELDS.index(field)].copy()
 
     def connector_values(self, field: str, step: int = -1) -> np.ndarray:
         """Connector states, shape (n_connectors,): ``x`` [mm], ``slip``, ``gap`` [mm],
@@ -339,11 +394,12 @@ class Results:
             raise KeyError(
                 f"unknown connector field {field!r}: expected one of {', '.join(CONNECTOR_FIELDS)}"
             )
-        return self._raw["connectors"][self._step(step), :, CONNECTOR_FIELDS.index(field)].copy()
+        row = self._table_row("connectors", step)
+        return self._raw["connectors"][row, :, CONNECTOR_FIELDS.index(field)].copy()
 
     def connector_status(self, step: int = -1) -> list[tuple[str, str]]:
         """(shear status, uplift status) of every connector: elastic or yielded."""
-        c = self._raw["connectors"][self._step(step)]
+        c = self._raw["connectors"][self._table_row("connectors", step)]
         return [(STATUS_NAMES[int(a)], STATUS_NAMES[int(b)]) for a, b in zip(c[:, 6], c[:, 7], strict=True)]
 
     def contact_values(self, field: str, step: int = -1) -> np.ndarray:
@@ -352,7 +408,7 @@ class Results:
         ``element``."""
         if field not in CONTACT_FIELDS:
             raise KeyError(f"unknown contact field {field!r}: expected one of {', '.join(CONTACT_FIELDS)}")
-        return self._raw["contact"][self._step(step), :, CONTACT_FIELDS.index(field)].copy()
+        return self._raw["contact"][self._table_row("contact", step), :, CONTACT_FIELDS.index(field)].copy()
 
     def contact_status(self, step: int = -1) -> list[str]:
         """``"closed"`` (the contact carries a force) or ``"open"`` at every contact point."""
@@ -374,7 +430,7 @@ class Results:
         if field not in ("strain", "stress", "status"):
             raise KeyError(f"unknown fibre field {field!r}: expected strain, stress or status")
         k = self._layer_key(layer)
-        return self._raw[f"fibers_{k}_{field}"][self._step(step)].copy()
+        return self._raw[f"fibers_{k}_{field}"][self._table_row("fibers", step)].copy()
 
     @staticmethod
     def _layer_key(layer: str) -> str:
@@ -450,7 +506,7 @@ class Results:
         if kind == "points":
             return {**points, "point": self.point_index, "xi": self.point_xi}
         if kind in ("connectors", "contact"):
-            table = self._raw[kind]
+            table = self._table(kind, kind)
             cols = CONNECTOR_FIELDS if kind == "connectors" else CONTACT_FIELDS
             first = table[0] if len(table) else np.zeros((0, len(cols)))
             out = {
@@ -468,7 +524,9 @@ class Results:
 
     def history(self, field: str, kind: str = "nodes", layer: str | None = None) -> np.ndarray:
         """A field at every converged step: shape (n_steps, n_locations), or
-        (n_steps, n_points, n_fibres) for fibres; the locations are :meth:`coordinates`.
+        (n_steps, n_points, n_fibres) for fibres; the locations are :meth:`coordinates`. The
+        field tables (points, connectors, contact, fibres) have a row for each of
+        :attr:`field_steps` (every step unless the model's ``[output]`` thins them).
 
         Parameters
         ----------
@@ -498,7 +556,9 @@ class Results:
             key, cols = tables[kind]
             if field not in cols:
                 raise KeyError(f"unknown {kind} field {field!r}: expected one of {', '.join(cols)}")
-            return self._raw[key][:, :, cols.index(field)].copy()
+            if kind == "nodes":
+                return self._raw[key][:, :, cols.index(field)].copy()
+            return self._table(kind, key)[:, :, cols.index(field)].copy()
         if kind == "steps":
             return self._step_columns(field)
         if kind == "fibers":
@@ -506,7 +566,7 @@ class Results:
                 raise KeyError(f"unknown fibre field {field!r}: expected strain, stress or status")
             if layer is None:
                 raise ValueError("history(..., kind='fibers') needs layer='steel' or layer='concrete'")
-            return self._raw[f"fibers_{self._layer_key(layer)}_{field}"].copy()
+            return self._table("fibers", f"fibers_{self._layer_key(layer)}_{field}").copy()
         raise ValueError(
             f"unknown kind {kind!r}: expected nodes, points, connectors, contact, steps or fibers"
         )
@@ -659,7 +719,7 @@ class Results:
         )
 
     def _point_field(self, field: str, s: int, e: np.ndarray, xi: np.ndarray) -> np.ndarray:
-        values = self._raw["points"][s, :, POINT_FIELDS.index(field)]
+        values = self._raw["points"][self._table_row("points", s), :, POINT_FIELDS.index(field)]
         pxi = self.point_xi
         out = np.empty_like(xi)
         for el in np.unique(e):
@@ -818,7 +878,7 @@ class Results:
             max_penetration_mm=float(self.max_penetration.max()),
         )
         contact = (self.spec or {}).get("contact")
-        if contact is not None and self._raw["contact"].shape[1]:
+        if contact is not None:
             tol = float(contact.get("tolerance", 1e-3))
             doc.update(
                 penetration_tolerance_mm=tol,
@@ -922,11 +982,13 @@ class Results:
             pd = importlib.import_module("pandas")
         except ImportError:
             raise ImportError("to_dataframe needs pandas: pip install pandas") from None
-        n_s = self.n_steps
-        steps = np.arange(n_s)
+        every = np.arange(self.n_steps)
+        # the field tables have rows for the steps that keep them
+        steps = self.field_steps if kind in ("points", "connectors", "contact", "fibers") else every
+        n_s = len(steps)
 
         def frame(n: int, columns: dict[str, Any]) -> Any:
-            head = {"step": np.repeat(steps, n), "load_factor": np.repeat(self.load_factor, n)}
+            head = {"step": np.repeat(steps, n), "load_factor": np.repeat(self.load_factor[steps], n)}
             return pd.DataFrame({**head, **columns})
 
         def per_step(a: np.ndarray) -> np.ndarray:
@@ -942,7 +1004,7 @@ class Results:
             cols["point"] = per_step(self.point_index)
             return frame(n, {**cols, **{f: self.history(f, "points").reshape(-1) for f in POINT_FIELDS}})
         if kind == "connectors":
-            raw = self._raw["connectors"]
+            raw = self._table("connectors", "connectors")
             n = raw.shape[1]
             cols = {"x": raw[:, :, 0].reshape(-1), "connector": per_step(np.arange(n))}
             cols["element"] = raw[:, :, 5].reshape(-1).astype(int)
@@ -952,7 +1014,7 @@ class Results:
             cols["uplift_status"] = names[raw[:, :, 7].reshape(-1).astype(int)]
             return frame(n, cols)
         if kind == "contact":
-            raw = self._raw["contact"]
+            raw = self._table("contact", "contact")
             n = raw.shape[1]
             get = {f: raw[:, :, k].reshape(-1) for k, f in enumerate(CONTACT_FIELDS)}
             cols = {"x": get["x"], "element": get["element"].astype(int), "weight": get["weight"]}
@@ -963,6 +1025,7 @@ class Results:
         if kind == "steps":
             return frame(1, {f: self._step_columns(f) for f in STEP_FIELDS if f != "load_factor"})
         if kind == "fibers":
+            self._table("fibers", "fibers_a_strain")
             parts = []
             for layer in ("steel", "concrete"):
                 lay = self.fiber_layout(layer)
@@ -1030,7 +1093,7 @@ class Results:
             f"gap range: {d['gap_range_mm'][0]:.6g} to {d['gap_range_mm'][1]:.6g} mm",
             f"sum of vertical reactions: {d['total_load_N']:.6g} N",
         ]
-        if self._raw["contact"].shape[1]:
+        if "penetration_tolerance_mm" in d:
             lines.append(
                 f"max penetration: {d['max_penetration_mm']:.3g} mm, Uzawa updates {int(self.uzawa.sum())}"
             )

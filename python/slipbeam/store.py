@@ -29,6 +29,9 @@ A run written by :func:`slipbeam.output.write_results` (``slipbeam run -o OUT``)
 
   Steps, points, elements and fibres count from 0 as in the Python API; the values are the
   float64 numbers of the run, bit for bit (status codes and element indices as integers).
+  The field tables (``points``, ``connectors``, ``contact``, the fibres) have rows only for
+  the steps that keep them (the model's ``[output]``: ``field_steps`` in ``results.json``,
+  every step by default), and a table not asked for has no rows.
 * ``OUT/results.json``: the format tag ``"slipbeam_results": 1``, the units, the summary
   (:meth:`~slipbeam.results.Results.summary_dict`), the model (the normalised spec), what the
   run is besides its arrays (title, notes, stages, events, restraints, layouts, why it ended)
@@ -91,13 +94,15 @@ def _fields(array: str, width: int) -> list[str]:
     return columns
 
 
-#: (table, result array, name of the location index) of the (steps, locations, fields) arrays.
+#: (table, result array, name of the location index, a field table of ``[output]``) of the
+#: (steps, locations, fields) arrays. The field tables hold the steps that keep them
+#: (``field_steps``), the others every step.
 _PER_LOCATION = (
-    ("nodes", "nodes", "node"),
-    ("points", "points", "point"),
-    ("connectors", "connectors", "connector"),
-    ("contact", "contact", "point"),
-    ("bubbles", "bubbles", "element"),
+    ("nodes", "nodes", "node", False),
+    ("points", "points", "point", True),
+    ("connectors", "connectors", "connector", True),
+    ("contact", "contact", "point", True),
+    ("bubbles", "bubbles", "element", False),
 )
 _FIBERS = (("fibers_steel", "fibers_a"), ("fibers_concrete", "fibers_b"))
 
@@ -168,19 +173,28 @@ def write(raw: dict[str, Any], folder: Path) -> dict[str, Any]:
     index["steps"] = {"file": "tables/steps.parquet", "arrays": list(STEP_ARRAYS), "shape": [n_s]}
     index["residuals"] = {"file": "tables/residuals.parquet", "arrays": ["residuals"], "shape": [n_s]}
 
-    for table, key, location in _PER_LOCATION:
+    every_step = np.arange(n_s)
+    field_steps = np.asarray(raw.get("field_steps", every_step)).astype(np.int64)
+    for table, key, location, thinned in _PER_LOCATION:
         a = np.asarray(raw[key], dtype=float)
-        _, n, width = a.shape
+        rows, n, width = a.shape
         fields = _fields(key, width)
+        numbers = field_steps if thinned else every_step
 
         def block(
-            s0: int, s1: int, a: np.ndarray = a, n: int = n, fields: list[str] = fields, at: str = location
+            s0: int,
+            s1: int,
+            a: np.ndarray = a,
+            n: int = n,
+            fields: list[str] = fields,
+            at: str = location,
+            numbers: np.ndarray = numbers,
         ) -> dict[str, np.ndarray]:
-            out = {"step": np.repeat(np.arange(s0, s1), n), at: np.tile(np.arange(n), s1 - s0)}
+            out = {"step": np.repeat(numbers[s0:s1], n), at: np.tile(np.arange(n), s1 - s0)}
             out.update({f: a[s0:s1, :, k].reshape(-1) for k, f in enumerate(fields)})
             return out
 
-        _write_blocks(tables / f"{table}.parquet", n_s, n, block)
+        _write_blocks(tables / f"{table}.parquet", rows, n, block)
         index[table] = {"file": f"tables/{table}.parquet", "arrays": [key], "shape": list(a.shape)}
 
     reactions = np.asarray(raw["reactions"], dtype=float)
@@ -200,7 +214,7 @@ def write(raw: dict[str, Any], folder: Path) -> dict[str, Any]:
         strain = np.asarray(raw[f"{key}_strain"], dtype=float)
         stress = np.asarray(raw[f"{key}_stress"], dtype=float)
         status = np.asarray(raw[f"{key}_status"], dtype=float)
-        _, n_p, n_f = strain.shape
+        rows, n_p, n_f = strain.shape
 
         def fibers_block(
             s0: int,
@@ -213,7 +227,7 @@ def write(raw: dict[str, Any], folder: Path) -> dict[str, Any]:
         ) -> dict[str, np.ndarray]:
             n = n_p * n_f
             return {
-                "step": np.repeat(np.arange(s0, s1), n),
+                "step": np.repeat(field_steps[s0:s1], n),
                 "point": np.tile(np.repeat(np.arange(n_p), n_f), s1 - s0),
                 "fiber": np.tile(np.arange(n_f), (s1 - s0) * n_p),
                 "strain": e[s0:s1].reshape(-1),
@@ -221,11 +235,11 @@ def write(raw: dict[str, Any], folder: Path) -> dict[str, Any]:
                 "status": st[s0:s1].reshape(-1),
             }
 
-        _write_blocks(tables / f"{table}.parquet", n_s, n_p * n_f, fibers_block)
+        _write_blocks(tables / f"{table}.parquet", rows, n_p * n_f, fibers_block)
         index[table] = {
             "file": f"tables/{table}.parquet",
             "arrays": [f"{key}_strain", f"{key}_stress", f"{key}_status"],
-            "shape": [n_s, n_p, n_f],
+            "shape": [rows, n_p, n_f],
         }
     return index
 
@@ -244,6 +258,7 @@ LAYOUT_ARRAYS = (
     "fibers_b_area",
     "fibers_b_concrete",
     "element_geometry",
+    "field_steps",
 )
 #: Keys held in the tables.
 TABLE_ARRAYS = (

@@ -14,9 +14,11 @@ use crate::element::{ConnectorOutput, ElementGeometry, PointState, Transform, Ve
 use crate::error::SolveError;
 use crate::material::Status;
 use crate::model::dofs::PER_NODE;
+use crate::model::output::Output;
 use crate::model::studs::Derived;
 use crate::section::Section;
 use crate::solver::{StepReport, Structure};
+use crate::spec::FieldTable;
 
 /// Names of the integration-point values: the generalised strains
 /// ([`PointState::strain`]), then the stresses ([`PointState::force`]).
@@ -215,6 +217,10 @@ pub struct StepResult {
     /// The time of the step: the age of the slab's concrete [days] (none without time-dependent
     /// concrete).
     pub time: Option<f64>,
+    /// The step keeps its field tables (those `[output]` asks for: [`Self::points`],
+    /// [`Self::connectors`], [`Self::contact`], the fibres); else they are empty
+    /// ([`Results::record`]).
+    pub fields: bool,
 }
 
 impl StepResult {
@@ -303,6 +309,26 @@ impl StepResult {
             fibers_b,
             stage: 0,
             time: None,
+            fields: true,
+        }
+    }
+
+    /// Drops the field tables not in `output` (all of them with `all`).
+    fn drop_tables(&mut self, output: &Output, all: bool) {
+        if all || !output.stores(FieldTable::Points) {
+            self.points = Vec::new();
+        }
+        if all || !output.stores(FieldTable::Connectors) {
+            self.connectors = Vec::new();
+        }
+        if all || !output.stores(FieldTable::Contact) {
+            self.contact = Vec::new();
+        }
+        if all || !output.stores(FieldTable::Fibers) {
+            (self.fibers_a, self.fibers_b) = (FiberField::default(), FiberField::default());
+        }
+        if all {
+            self.fields = false;
         }
     }
 }
@@ -481,6 +507,9 @@ pub struct Results {
     pub fibers_b: Vec<FiberInfo>,
     /// Integration points per element.
     pub points_per_element: usize,
+    /// (element, x [mm]) of every integration point, element by element: the rows of
+    /// [`StepResult::points`] and of the fibre tables, also when no step stores them.
+    pub point_positions: Vec<(usize, f64)>,
     /// Whether the connection is smeared (a connector at every integration point) rather than
     /// discrete stud rows.
     pub smeared: bool,
@@ -507,6 +536,19 @@ pub struct Results {
     /// Assemblies, factorisations and solves the run took, discarded attempts included (cut
     /// increments, Uzawa passes, the repetitions with refined contact).
     pub work: crate::solver::Work,
+    /// What the run stores (`[output]`).
+    pub output: Output,
+    /// The events found so far ([`Self::events`]).
+    pub(crate) events: Vec<Event>,
+    /// The connectors broken so far (for the fracture events).
+    pub(crate) broken: Vec<bool>,
+    /// Whether each step keeps its tables for a reason that does not change (the stride, an
+    /// event, the end of a stage).
+    pub(crate) keep: Vec<bool>,
+    /// The first step of the current stage.
+    pub(crate) stage_start: usize,
+    /// The step of the largest load factor of the current stage so far.
+    pub(crate) peak: Option<usize>,
 }
 
 impl Results {
@@ -524,82 +566,57 @@ impl Results {
     /// point, [`Results::smeared_connection`]) one event per contiguous zone of points that
     /// break at that step (no unbroken-before point between them), at its first position `x`,
     /// with its last `x_end`, the number of points `count` and the slip of largest magnitude.
-    pub fn events(&self) -> Vec<Event> {
-        let mut out: Vec<Event> = Vec::new();
-        let mut broken: Vec<bool> = Vec::new();
-        let smeared = self.smeared_connection();
-        for (k, s) in self.steps.iter().enumerate() {
-            let mut note = |kind: EventKind, x: f64| {
-                if !out.iter().any(|e| e.kind == kind) {
-                    out.push(Event {
-                        step: k,
-                        load_factor: s.load_factor,
-                        kind,
-                        x,
-                        slip: None,
-                        count: None,
-                        x_end: None,
-                    });
-                }
-            };
-            for (field, info, layer) in [(&s.fibers_a, &self.fibers_a, 0), (&s.fibers_b, &self.fibers_b, 1)] {
-                let nf = info.len().max(1);
-                for (i, st) in field.status.iter().enumerate() {
-                    let (point, fiber) = (i / nf, i % nf);
-                    let x = s.points.get(point).map_or(0.0, |p| p.state.x);
-                    let concrete = info[fiber].concrete;
-                    match (st, concrete, layer) {
-                        (Status::Yielded, false, 0) => note(EventKind::SteelYields, x),
-                        (Status::Yielded, false, _) => note(EventKind::ReinforcementYields, x),
-                        (Status::Cracked, true, _) => note(EventKind::ConcreteCracks, x),
-                        (Status::Crushed, true, _) => note(EventKind::ConcreteCrushes, x),
-                        _ => {}
-                    }
-                }
-            }
-            for c in s.connectors.iter().map(|c| &c.state) {
-                if c.shear_status == Status::Yielded {
-                    note(EventKind::ConnectorsYieldInShear, c.x);
-                }
-                if c.uplift_status == Status::Yielded {
-                    note(EventKind::ConnectorsYieldInUplift, c.x);
-                }
-            }
-            broken.resize(s.connectors.len(), false);
-            // connectors newly broken at this step, in the order of x (element by element)
-            let mut fresh: Vec<usize> = Vec::new();
-            for (i, (c, was)) in s.connectors.iter().map(|c| &c.state).zip(broken.iter_mut()).enumerate() {
-                if c.shear_status == Status::Fractured && !*was {
-                    *was = true;
-                    fresh.push(i);
-                }
-            }
-            let mut zones: Vec<Vec<usize>> = Vec::new();
-            for i in fresh {
-                match zones.last_mut() {
-                    Some(z) if smeared && z.last() == Some(&(i - 1)) => z.push(i),
-                    _ => zones.push(vec![i]),
-                }
-            }
-            for z in zones {
-                let states: Vec<_> = z.iter().map(|&i| &s.connectors[i].state).collect();
-                let slip = states
-                    .iter()
-                    .map(|c| c.slip)
-                    .fold(0.0, |m: f64, v| if v.abs() > m.abs() { v } else { m });
-                let (first, last) = (states[0].x, states[states.len() - 1].x);
-                out.push(Event {
-                    step: k,
-                    load_factor: s.load_factor,
-                    kind: EventKind::ConnectorsFracture,
-                    x: first,
-                    slip: Some(slip),
-                    count: Some(z.len()),
-                    x_end: smeared.then_some(last),
-                });
+    /// Found from every step's complete state as it is recorded ([`Self::record`]), whatever
+    /// the tables the steps keep.
+    pub fn events(&self) -> &[Event] {
+        &self.events
+    }
+
+    /// Starts a stage: the step recorded last (the end of the stage before) keeps its tables,
+    /// and the stride and the peak of `[output]` count from the next step.
+    pub fn begin_stage(&mut self) {
+        if let Some(last) = self.keep.last_mut() {
+            *last = true;
+        }
+        self.stage_start = self.steps.len();
+        self.peak = None;
+    }
+
+    /// Stores a converged step: finds its events, drops the tables `[output]` does not ask for,
+    /// and settles which earlier steps keep theirs. A step keeps its tables when it is on the
+    /// stride (`output.every` from the stage's first step), has an event, is the stage's peak
+    /// (largest load factor, the first of equal ones) or is the last one recorded (the end of
+    /// the stage, or of the run, so far).
+    pub fn record(&mut self, mut step: StepResult) {
+        let k = self.steps.len();
+        let event = find_events(
+            k,
+            &step,
+            (&self.fibers_a, &self.fibers_b),
+            self.smeared,
+            &mut self.broken,
+            &mut self.events,
+        );
+        step.drop_tables(&self.output, false);
+        let peak = match self.peak {
+            Some(p) if self.steps[p].load_factor >= step.load_factor => p,
+            _ => k,
+        };
+        let fixed = event || self.output.on_stride(k - self.stage_start);
+        // the step before is no longer the last one, and the old peak may no longer be one
+        for j in [k.checked_sub(1), self.peak].into_iter().flatten() {
+            if j >= self.stage_start && j != peak && !self.keep[j] && self.steps[j].fields {
+                self.steps[j].drop_tables(&self.output, true);
             }
         }
-        out
+        self.peak = Some(peak);
+        self.keep.push(fixed);
+        self.steps.push(step);
+    }
+
+    /// The steps (0-based) that keep their field tables, in order.
+    pub fn field_steps(&self) -> Vec<usize> {
+        (0..self.steps.len()).filter(|&k| self.steps[k].fields).collect()
     }
 
     /// The fields [u_a, v_a, θ_a, u_b, v_b, θ_b, s, g] of converged step `step` at ξ ∈ [0, 1]
@@ -626,4 +643,88 @@ impl Results {
     pub fn last(&self) -> Option<&StepResult> {
         self.steps.last()
     }
+}
+
+/// Finds the events of step `k` ([`Results::events`]) and appends them to `out`: the first
+/// occurrence of each kind not in `out` yet, and the fractures of the connectors not `broken`
+/// before (marked now); whether any was found.
+fn find_events(
+    k: usize,
+    s: &StepResult,
+    (layout_a, layout_b): (&[FiberInfo], &[FiberInfo]),
+    smeared: bool,
+    broken: &mut Vec<bool>,
+    out: &mut Vec<Event>,
+) -> bool {
+    let before = out.len();
+    let mut note = |kind: EventKind, x: f64| {
+        if !out.iter().any(|e| e.kind == kind) {
+            out.push(Event {
+                step: k,
+                load_factor: s.load_factor,
+                kind,
+                x,
+                slip: None,
+                count: None,
+                x_end: None,
+            });
+        }
+    };
+    for (field, info, layer) in [(&s.fibers_a, layout_a, 0), (&s.fibers_b, layout_b, 1)] {
+        let nf = info.len().max(1);
+        for (i, st) in field.status.iter().enumerate() {
+            let (point, fiber) = (i / nf, i % nf);
+            let x = s.points.get(point).map_or(0.0, |p| p.state.x);
+            let concrete = info[fiber].concrete;
+            match (st, concrete, layer) {
+                (Status::Yielded, false, 0) => note(EventKind::SteelYields, x),
+                (Status::Yielded, false, _) => note(EventKind::ReinforcementYields, x),
+                (Status::Cracked, true, _) => note(EventKind::ConcreteCracks, x),
+                (Status::Crushed, true, _) => note(EventKind::ConcreteCrushes, x),
+                _ => {}
+            }
+        }
+    }
+    for c in s.connectors.iter().map(|c| &c.state) {
+        if c.shear_status == Status::Yielded {
+            note(EventKind::ConnectorsYieldInShear, c.x);
+        }
+        if c.uplift_status == Status::Yielded {
+            note(EventKind::ConnectorsYieldInUplift, c.x);
+        }
+    }
+    broken.resize(s.connectors.len(), false);
+    // connectors newly broken at this step, in the order of x (element by element)
+    let mut fresh: Vec<usize> = Vec::new();
+    for (i, (c, was)) in s.connectors.iter().map(|c| &c.state).zip(broken.iter_mut()).enumerate() {
+        if c.shear_status == Status::Fractured && !*was {
+            *was = true;
+            fresh.push(i);
+        }
+    }
+    let mut zones: Vec<Vec<usize>> = Vec::new();
+    for i in fresh {
+        match zones.last_mut() {
+            Some(z) if smeared && z.last() == Some(&(i - 1)) => z.push(i),
+            _ => zones.push(vec![i]),
+        }
+    }
+    for z in zones {
+        let states: Vec<_> = z.iter().map(|&i| &s.connectors[i].state).collect();
+        let slip = states
+            .iter()
+            .map(|c| c.slip)
+            .fold(0.0, |m: f64, v| if v.abs() > m.abs() { v } else { m });
+        let (first, last) = (states[0].x, states[states.len() - 1].x);
+        out.push(Event {
+            step: k,
+            load_factor: s.load_factor,
+            kind: EventKind::ConnectorsFracture,
+            x: first,
+            slip: Some(slip),
+            count: Some(z.len()),
+            x_end: smeared.then_some(last),
+        });
+    }
+    out.len() > before
 }

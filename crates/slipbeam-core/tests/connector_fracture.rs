@@ -196,7 +196,7 @@ fn the_whole_fracture_sequence_matches_the_hand_calculation() {
     within("peak Q1", peak, HAND_PEAK);
     let events: Vec<_> = r
         .events()
-        .into_iter()
+        .iter()
         .filter(|e| e.kind == EventKind::ConnectorsFracture)
         .collect();
     let xs: Vec<f64> = events.iter().map(|e| e.x).collect();
@@ -304,7 +304,7 @@ fracture = { slip = 4.0, drop = 4.0, residual = 0.5 }"#;
     assert!(r.smeared_connection());
     let events: Vec<_> = r
         .events()
-        .into_iter()
+        .iter()
         .filter(|e| e.kind == EventKind::ConnectorsFracture)
         .collect();
     let last = r.steps.last().expect("steps");

@@ -10,7 +10,7 @@ use slipbeam_core::element::fields::{FIELDS, N_FIELDS};
 use slipbeam_core::element::{ElementGeometry, Transform};
 use slipbeam_core::results::{element_fields, NodeResult, POINT_FIELDS};
 use slipbeam_core::solver::Flow;
-use slipbeam_core::spec::ModelSpec;
+use slipbeam_core::spec::{FieldTable, ModelSpec};
 use slipbeam_core::{Model, ModelError as CoreModelError, Results};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
@@ -357,7 +357,14 @@ fn array3<'py>(py: Python<'py>, flat: Vec<f64>, a: usize, b: usize, c: usize) ->
 fn results_dict<'py>(py: Python<'py>, r: &Results) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     let (ns, nn) = (r.steps.len(), r.node_x.len());
-    let np = r.steps.first().map_or(0, |s| s.points.len());
+    // the field tables: only the steps that keep them (`[output]`), rows `field_steps`
+    let kept: Vec<&slipbeam_core::results::StepResult> = r.steps.iter().filter(|s| s.fields).collect();
+    let nk = kept.len();
+    let field_steps: Vec<f64> = r.field_steps().into_iter().map(|k| k as f64).collect();
+    d.set_item("field_steps", PyArray1::from_vec(py, field_steps))?;
+    d.set_item("tables", PyList::new(py, r.output.tables().iter().map(|t| t.name()))?)?;
+    d.set_item("every", r.output.every)?;
+    let np = r.point_positions.len();
     d.set_item("title", &r.title)?;
     d.set_item("notes", PyList::new(py, &r.notes)?)?;
     d.set_item("node_x", PyArray1::from_vec(py, r.node_x.clone()))?;
@@ -396,23 +403,15 @@ fn results_dict<'py>(py: Python<'py>, r: &Results) -> PyResult<Bound<'py, PyDict
         })
         .collect();
     d.set_item("nodes", array3(py, nodes, ns, nn, 8)?)?;
-    let first = r.steps.first();
     d.set_item(
         "point_x",
-        PyArray1::from_vec(
-            py,
-            first.map_or(vec![], |s| s.points.iter().map(|p| p.state.x).collect()),
-        ),
+        PyArray1::from_vec(py, r.point_positions.iter().map(|p| p.1).collect()),
     )?;
     d.set_item(
         "point_element",
-        PyArray1::from_vec(
-            py,
-            first.map_or(vec![], |s| s.points.iter().map(|p| p.element as f64).collect()),
-        ),
+        PyArray1::from_vec(py, r.point_positions.iter().map(|p| p.0 as f64).collect()),
     )?;
-    let points: Vec<f64> = r
-        .steps
+    let points: Vec<f64> = kept
         .iter()
         .flat_map(|s| {
             s.points
@@ -420,7 +419,8 @@ fn results_dict<'py>(py: Python<'py>, r: &Results) -> PyResult<Bound<'py, PyDict
                 .flat_map(|p| p.state.strain.into_iter().chain(p.state.force))
         })
         .collect();
-    d.set_item("points", array3(py, points, ns, np, 12)?)?;
+    let npk = kept.first().map_or(0, |s| s.points.len());
+    d.set_item("points", array3(py, points, nk, npk, 12)?)?;
     let reactions: Vec<f64> = r.steps.iter().flat_map(|s| s.reactions.iter().copied()).collect();
     d.set_item("reactions", array2(py, reactions, ns, r.restraints.len())?)?;
     d.set_item("stopped", r.stopped.as_ref().map(|e| e.to_string()))?;
@@ -453,9 +453,8 @@ fn results_dict<'py>(py: Python<'py>, r: &Results) -> PyResult<Bound<'py, PyDict
         "cuts",
         PyArray1::from_vec(py, r.steps.iter().map(|s| s.newton.cuts as f64).collect()),
     )?;
-    let nc = r.steps.first().map_or(0, |s| s.connectors.len());
-    let conn: Vec<f64> = r
-        .steps
+    let nc = kept.first().map_or(0, |s| s.connectors.len());
+    let conn: Vec<f64> = kept
         .iter()
         .flat_map(|s| {
             s.connectors.iter().flat_map(|r| {
@@ -473,18 +472,10 @@ fn results_dict<'py>(py: Python<'py>, r: &Results) -> PyResult<Bound<'py, PyDict
             })
         })
         .collect();
-    d.set_item("connectors", array3(py, conn, ns, nc, 8)?)?;
+    d.set_item("connectors", array3(py, conn, nk, nc, 8)?)?;
     for (name, layout, field) in [
-        (
-            "a",
-            &r.fibers_a,
-            r.steps.iter().map(|s| &s.fibers_a).collect::<Vec<_>>(),
-        ),
-        (
-            "b",
-            &r.fibers_b,
-            r.steps.iter().map(|s| &s.fibers_b).collect::<Vec<_>>(),
-        ),
+        ("a", &r.fibers_a, kept.iter().map(|s| &s.fibers_a).collect::<Vec<_>>()),
+        ("b", &r.fibers_b, kept.iter().map(|s| &s.fibers_b).collect::<Vec<_>>()),
     ] {
         let nf = layout.len();
         d.set_item(
@@ -499,20 +490,23 @@ fn results_dict<'py>(py: Python<'py>, r: &Results) -> PyResult<Bound<'py, PyDict
             format!("fibers_{name}_concrete"),
             PyArray1::from_vec(py, layout.iter().map(|f| f64::from(u8::from(f.concrete))).collect()),
         )?;
-        let per_step = if nf == 0 { 0 } else { np };
+        let per_step = if nf == 0 || !r.output.stores(FieldTable::Fibers) {
+            0
+        } else {
+            np
+        };
         let strain: Vec<f64> = field.iter().flat_map(|f| f.strain.iter().copied()).collect();
         let stress: Vec<f64> = field.iter().flat_map(|f| f.stress.iter().copied()).collect();
         let status: Vec<f64> = field
             .iter()
             .flat_map(|f| f.status.iter().map(|s| *s as u8 as f64))
             .collect();
-        d.set_item(format!("fibers_{name}_strain"), array3(py, strain, ns, per_step, nf)?)?;
-        d.set_item(format!("fibers_{name}_stress"), array3(py, stress, ns, per_step, nf)?)?;
-        d.set_item(format!("fibers_{name}_status"), array3(py, status, ns, per_step, nf)?)?;
+        d.set_item(format!("fibers_{name}_strain"), array3(py, strain, nk, per_step, nf)?)?;
+        d.set_item(format!("fibers_{name}_stress"), array3(py, stress, nk, per_step, nf)?)?;
+        d.set_item(format!("fibers_{name}_status"), array3(py, status, nk, per_step, nf)?)?;
     }
-    let nct = r.steps.first().map_or(0, |s| s.contact.len());
-    let contact: Vec<f64> = r
-        .steps
+    let nct = kept.first().map_or(0, |s| s.contact.len());
+    let contact: Vec<f64> = kept
         .iter()
         .flat_map(|s| {
             s.contact
@@ -520,7 +514,7 @@ fn results_dict<'py>(py: Python<'py>, r: &Results) -> PyResult<Bound<'py, PyDict
                 .flat_map(|c| [c.x, c.gap, c.force, c.weight, c.element as f64])
         })
         .collect();
-    d.set_item("contact", array3(py, contact, ns, nct, 5)?)?;
+    d.set_item("contact", array3(py, contact, nk, nct, 5)?)?;
     d.set_item(
         "max_penetration",
         PyArray1::from_vec(py, r.steps.iter().map(|s| s.max_penetration).collect()),

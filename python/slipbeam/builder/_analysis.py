@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from typing import Literal
 
-from slipbeam.builder._checks import Dof, LayerName, Spec, _int, _num, _str, _Table
+from slipbeam.builder._checks import Dof, LayerName, Spec, _int, _num, _str, _strs, _Table
 
 
 class _Analysis:
@@ -42,6 +42,36 @@ class _Analysis:
         """
         t = _Table("mesh").add("elements_per_span", elements_per_span, _int)
         self._spec["mesh"] = t.add("element_length", element_length, _num).spec
+
+    def output(
+        self,
+        *,
+        fields: list[Literal["points", "connectors", "contact", "fibers"]] | None = None,
+        every: int | None = None,
+    ) -> None:
+        """What the run stores: ``output`` (everything at every step unless this is called).
+
+        Every step keeps its load factor, nodal values, reactions and Newton report; the field
+        tables are kept at every ``every``-th step of each stage from its first, and always at
+        each stage's last step and peak and at the steps of events (found from every step's
+        complete state while the run goes).
+
+        Parameters
+        ----------
+        fields : list of {"points", "connectors", "contact", "fibers"}, optional
+            The field tables to store; model-file default all four, ``[]`` none.
+        every : int, optional
+            Keep the tables at every n-th step (1 to 1e6); model-file default 1.
+
+        Examples
+        --------
+        >>> beam = Beam(5000.0)
+        >>> beam.output(fields=["points"], every=10)
+        >>> beam.to_dict()["output"]
+        {'fields': ['points'], 'every': 10}
+        """
+        t = _Table("output").add("fields", fields, _strs)
+        self._spec["output"] = t.add("every", every, _int).spec
 
     def element(
         self,

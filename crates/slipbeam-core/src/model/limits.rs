@@ -63,8 +63,8 @@ pub fn result_memory_issue(steps: usize, bytes_per_step: usize, available: f64) 
     (needed > available).then(|| {
         format!(
             "the results of {steps} steps would need about {} of memory ({} per step, held about {COPIES} \
-             times), more than the {} available: use fewer steps (at most about {}) or a coarser mesh \
-             ({MEMORY_LIMIT_VAR} overrides the available memory)",
+             times), more than the {} available: use fewer steps (at most about {}), a coarser mesh or fewer \
+             field tables (`[output]`: `fields`, `every`; {MEMORY_LIMIT_VAR} overrides the available memory)",
             size(needed),
             size(bytes_per_step as f64),
             size(available),

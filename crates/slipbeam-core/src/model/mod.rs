@@ -9,6 +9,7 @@ pub mod limits;
 pub mod loads;
 pub mod mechanism;
 pub mod mesh;
+pub mod output;
 pub mod sections;
 pub mod stages;
 pub mod studs;
@@ -76,6 +77,8 @@ pub struct Model {
     pub staging: Option<stages::Staging>,
     /// The slab's time-dependent concrete (with stages that have a duration).
     pub time: Option<time::TimeModel>,
+    /// What the run stores (`[output]`).
+    pub output: output::Output,
 }
 
 impl Model {
@@ -120,6 +123,7 @@ impl Model {
         let quadrature = Quadrature::checked(&mut c, integration.rule, integration.points);
         let analysis = analysis::build(&mut c, &spec.analysis, length);
         let contact = contact::build(&mut c, spec.contact.as_ref(), layout.as_ref(), length);
+        let output = output::build(&mut c, &spec.output);
         // a strength that could not be derived is already reported at the stud geometry
         let derived = ["connection.shear.du", "connection.uplift.vu"];
         let underived = !stud_issues.is_empty();
@@ -182,6 +186,7 @@ impl Model {
             connector_strength: connection::strengths(&spec.connection),
             staging,
             time,
+            output,
         };
         let mut model = model;
         let lengths: Vec<f64> = model.element_geometry().iter().map(|g| g.length).collect();
@@ -214,11 +219,14 @@ impl Model {
         dofs::index(self.mesh.node_at(d.x).unwrap_or(0), d.layer, d.dof)
     }
 
-    /// Bytes of one stored converged step (nodes, integration points, connectors, contact points,
-    /// fibres and reactions; at most: adaptive contact points counted as if every element were
-    /// refined), for the memory limit ([`limits::result_memory_issue`]).
+    /// Bytes of one stored converged step, on average: the nodal values and reactions of every
+    /// step, and the field tables asked for (`[output]`: integration points, connectors, contact
+    /// points, fibres) of one step in `output.every` (the peak, the events and the stage ends
+    /// that keep them besides are few). At most: adaptive contact points are counted as if
+    /// every element were refined. For the memory limit ([`limits::result_memory_issue`]).
     pub fn result_bytes_per_step(&self) -> usize {
         use crate::results::{ConnectorResult, ContactResult, NodeResult, PointResult};
+        use crate::spec::FieldTable;
         use std::mem::size_of;
         let points = self.mesh.elements.len() * self.quadrature.len();
         let fibres = |s: &Section| match s {
@@ -239,11 +247,17 @@ impl Model {
             ContactPoints::Adaptive => (PENETRATION_SAMPLES + 1) * elements,
         });
         let nodes = self.mesh.nodes.len();
-        nodes * (size_of::<NodeResult>() + dofs::PER_NODE * size_of::<f64>())
-            + contact * size_of::<ContactResult>()
-            + points * (size_of::<PointResult>() + fibre_bytes * (fibres(&self.section_a) + fibres(&self.section_b)))
-            + connectors * size_of::<ConnectorResult>()
-            + self.mesh.elements.len() * size_of::<[f64; 2]>()
+        let every_step = nodes * (size_of::<NodeResult>() + dofs::PER_NODE * size_of::<f64>())
+            + self.mesh.elements.len() * size_of::<[f64; 2]>();
+        let stored = |t: FieldTable, bytes: usize| if self.output.stores(t) { bytes } else { 0 };
+        let tables = stored(FieldTable::Contact, contact * size_of::<ContactResult>())
+            + stored(FieldTable::Points, points * size_of::<PointResult>())
+            + stored(
+                FieldTable::Fibers,
+                points * fibre_bytes * (fibres(&self.section_a) + fibres(&self.section_b)),
+            )
+            + stored(FieldTable::Connectors, connectors * size_of::<ConnectorResult>());
+        every_step + tables.div_ceil(self.output.every)
     }
 
     /// Converged steps the analysis stores at most (every stage's, with stages:

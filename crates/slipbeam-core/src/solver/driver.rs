@@ -408,6 +408,7 @@ fn analyse_once(
     for (k, stage) in stages.iter_mut().enumerate().skip(skip) {
         last = Some(k);
         let first = results.steps.len();
+        results.begin_stage();
         if model.staging.is_some() {
             run.stage_of = (k, stages_len);
         }
@@ -479,6 +480,18 @@ fn empty_results(model: &Model) -> Results {
         fibers_a: fiber_layout(&model.section_a),
         fibers_b: fiber_layout(&model.section_b),
         points_per_element: model.quadrature.len(),
+        point_positions: model
+            .element_geometry()
+            .iter()
+            .enumerate()
+            .flat_map(|(e, g)| {
+                model
+                    .quadrature
+                    .xi
+                    .iter()
+                    .map(move |&xi| (e, g.x_start + xi * g.length))
+            })
+            .collect(),
         smeared: matches!(model.connection, crate::model::connection::Layout::Smeared(_)),
         notes: model.notes.clone(),
         geometry: model.element_geometry(),
@@ -489,6 +502,12 @@ fn empty_results(model: &Model) -> Results {
         stages: Vec::new(),
         staged: model.staging.is_some(),
         work: Default::default(),
+        output: model.output,
+        events: Vec::new(),
+        broken: Vec::new(),
+        keep: Vec::new(),
+        stage_start: 0,
+        peak: None,
     }
 }
 
@@ -992,7 +1011,7 @@ impl Run {
             .zip(self.ws.fixed_load())
             .map(|(f, fc)| self.lambda * f + fc)
             .collect();
-        results.steps.push(StepResult::capture(
+        results.record(StepResult::capture(
             st,
             self.lambda,
             report,
@@ -1034,7 +1053,7 @@ impl Run {
         total: StepReport,
         increments: usize,
     ) {
-        results.steps.push(StepResult::capture(
+        results.record(StepResult::capture(
             st,
             0.0,
             total,

@@ -12,6 +12,7 @@ mod layer;
 mod load;
 mod material;
 mod mesh;
+mod output;
 mod precheck;
 mod stage;
 mod support;
@@ -43,6 +44,7 @@ pub use material::{
     ConcreteEc2Spec, ElasticMaterialSpec, MaterialSpec, MultilinearSpec, SteelBilinearSpec, SteelTrilinearSpec,
 };
 pub use mesh::MeshSpec;
+pub use output::{FieldTable, OutputSpec};
 pub use stage::{ImposedSpec, PartSpec, StageSpec, ZoneSpec};
 pub use support::{LayerSelection, SupportPreset, SupportSpec};
 pub use time::{CementName, CodeName, CreepMethodName, TimeSpec};
@@ -90,6 +92,10 @@ pub struct ModelSpec {
     /// and `analysis` are not given: every load belongs to a stage.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub stages: Vec<StageSpec>,
+    /// What the run stores: the field tables, and at which steps (default: everything at
+    /// every step).
+    #[serde(default, skip_serializing_if = "OutputSpec::is_default")]
+    pub output: OutputSpec,
 }
 
 /// Kinematic theory.
