@@ -333,14 +333,18 @@ class Results:
             raise IndexError(f"step {step} out of range: {self.n_steps} converged steps")
         return step % self.n_steps
 
-    def _table_row(self, table: str, step: int) -> int:
-        """The row of step ``step`` in the field table ``table`` (:attr:`field_steps`)."""
-        s = self._step(step)
+    def _require(self, table: str) -> None:
+        """Raises :class:`NotStoredError` if the field table ``table`` was not stored."""
         if table not in self.tables:
             stored = ", ".join(self.tables) or "none"
             raise NotStoredError(
                 f"the {table} table was not stored: the model's [output] fields are {stored}"
             )
+
+    def _table_row(self, table: str, step: int) -> int:
+        """The row of step ``step`` in the field table ``table`` (:attr:`field_steps`)."""
+        s = self._step(step)
+        self._require(table)
         if s not in self._field_row:
             every = self._raw.get("every", 1)
             raise NotStoredError(
@@ -352,11 +356,7 @@ class Results:
 
     def _table(self, table: str, key: str) -> np.ndarray:
         """The whole field table ``key`` (rows :attr:`field_steps`), if ``table`` was stored."""
-        if table not in self.tables:
-            stored = ", ".join(self.tables) or "none"
-            raise NotStoredError(
-                f"the {table} table was not stored: the model's [output] fields are {stored}"
-            )
+        self._require(table)
         return self._raw[key]
 
     def node_values(self, field: str, step: int = -1) -> np.ndarray:
