@@ -14,7 +14,7 @@ Examples
 
 from typing import TYPE_CHECKING, Any
 
-from slipbeam import builder, output, sections, studs, sweep, units
+from slipbeam import builder, design, output, sections, studs, sweep, units
 from slipbeam._core import InternalError, ModelError, SlipbeamError, __version__
 from slipbeam.builder import Beam, BuilderTypeError
 from slipbeam.model import Model, resume, run
@@ -49,6 +49,7 @@ __all__ = [
     "SweepResult",
     "__version__",
     "builder",
+    "design",
     "output",
     "plots",
     "resume",

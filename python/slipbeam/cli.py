@@ -25,7 +25,7 @@ from typing import Any
 
 import click
 
-from slipbeam import _core
+from slipbeam import _core, design
 from slipbeam import outdir as _outdir
 from slipbeam.model import Model, check_checkpoint_target, resume
 from slipbeam.output import OUTPUT_BYTES_PER_RESULT_BYTE, write_results
@@ -483,6 +483,8 @@ def check(model: str) -> None:
         click.echo(f"construction stages: {', '.join(repr(s) for s in info['stages'])}")
     for note in info["notes"]:
         click.echo(f"derived: {note}")
+    for line in design.report(design.check_model(m)):
+        click.echo(line)
 
 
 @main.command(epilog=EPILOG)

@@ -146,6 +146,7 @@ def load_displacement(
     load: str = "total",
     events: bool = True,
     test_label: str = "test",
+    design: bool = False,
 ) -> Figure:
     """Load against a displacement along the path, from the origin.
 
@@ -177,6 +178,11 @@ def load_displacement(
         Mark the first occurrence of each event (cracking, yielding, …) on the curve.
     test_label : str
         Legend entry of ``test_data``.
+    design : bool
+        Draw the EN 1994 resistances of the section (:meth:`Results.design_check`, every γ = 1)
+        as the loads at which the FE moment at the section of largest sagging moment reaches
+        M_pl,Rd and M_Rd (partial connection), scaled from the peak: dashed lines (``load``
+        ``"total"`` only; nothing when the model's section cannot be checked).
 
     Returns
     -------
@@ -207,6 +213,8 @@ def load_displacement(
                 color=curve.get_color(),
                 label=f"{ev['what']} (λ = {ev['load_factor']:.4g})",
             )
+    if design and to_plot != 1.0:
+        _design_lines(ax, results, to_plot)
     if test_data is not None:
         data = np.asarray(test_data, dtype=float).reshape(-1, 2)
         ax.plot(data[:, 0], data[:, 1] * to_plot, "k.", ls="none", label=test_label)
@@ -512,11 +520,8 @@ def distribution(results: Results, field: str, step: int = -1, ax: Axes | None =
         for layer, sfx in (("steel", "a"), ("concrete", "b")):
             xs_, ys_ = _by_element(results, results.point_values(f"{field}_{sfx}", step) * scale)
             ax.plot(xs_, ys_, color=_COLOURS[layer], label=f"{_LAYER_WORD[layer]} {field}_{sfx}")
-        offsets = results.layer_offsets()
         if field == "M":
-            m = results.point_values("M_a", step) + results.point_values("M_b", step)
-            m = m - results.point_values("N_b", step) * (offsets[0] + offsets[1])
-            xs_, ys_ = _by_element(results, m * scale)
+            xs_, ys_ = _by_element(results, results.composite_moment(step) * scale)
             ax.plot(xs_, ys_, color="k", label="composite M_a + M_b − N_b d")
         ax.axhline(0.0, color="k", lw=0.5)
         ax.set_ylabel(f"{'axial force N' if field == 'N' else 'bending moment M'} [{unit}]")
@@ -706,10 +711,28 @@ def interaction_diagram(
     return fig
 
 
+def _design_lines(ax: Axes, results: Results, to_plot: float) -> None:
+    """The loads of M_pl,Rd and M_Rd on a load axis in N × ``to_plot``."""
+    check = results.design_check()
+    fe = check.get("fe") if check is not None and check["available"] else None
+    if not fe:
+        return
+    for key, name, style in (("load_at_m_pl_rd", "M_pl,Rd", "--"), ("load_at_m_rd", "M_Rd (η)", ":")):
+        if fe.get(key):
+            ax.axhline(
+                fe[key] * to_plot,
+                color="0.35",
+                ls=style,
+                lw=1.0,
+                label=f"P at {name}, EN 1994 (γ = 1) = {fe[key] / 1e3:.4g} kN",
+            )
+
+
 def standard_figures(results: Results, folder: str | Path) -> list[Path]:
     """Writes the standard figures as PNG files into ``folder`` (and nowhere else).
 
-    ``load_displacement.png`` (at :meth:`Results.control_point`), ``deformed_shape.png``,
+    ``load_displacement.png`` (at :meth:`Results.control_point`, with the EN 1994 resistances
+    where the section can be checked), ``deformed_shape.png``,
     ``slip.png``, ``gap.png``, ``connector_shear.png``, ``connector_tension.png``,
     ``axial_forces.png``, ``moments.png`` (the last four and the figures below only from the
     field tables the run stored, the model's ``[output]``), and when they apply ``contact.png``
@@ -740,7 +763,7 @@ def standard_figures(results: Results, folder: str | Path) -> list[Path]:
     # the field tables the run stored (the model's [output])
     tables = set(results.tables)
     jobs: list[tuple[str, Any]] = [
-        ("load_displacement", lambda: load_displacement(results)),
+        ("load_displacement", lambda: load_displacement(results, design=True)),
         ("deformed_shape", lambda: deformed_shape(results)),
         ("slip", lambda: distribution(results, "slip")),
         ("gap", lambda: distribution(results, "gap")),

@@ -110,6 +110,7 @@ class Results:
     def __init__(self, raw: dict[str, Any], spec: dict[str, Any] | None = None) -> None:
         self._raw = raw
         self.spec: dict[str, Any] | None = spec
+        self._design: Any = None
         self.title: str = raw["title"]
         #: Notes, one sentence each: values derived from the input (e.g. stud strengths), the
         #: constant-load stage and the snap-back bridges of the path.
@@ -809,6 +810,16 @@ class Results:
         h_a, h_b = self._raw["h"]
         return float(h_a), float(h_b)
 
+    def composite_moment(self, step: int = -1) -> np.ndarray:
+        """Bending moment of the composite section at the integration points [N·mm] (sagging
+        positive), shape (n_points,), at :attr:`point_x`: M = M_a + M_b − N_b (h_a + h_b), the
+        layers' moments and the couple of their axial forces about the steel's reference axis
+        (theory.md §8: M = M_a + M_b + F d with F = N_a = −N_b). Needs the point table at
+        ``step`` (:class:`NotStoredError` otherwise)."""
+        h_a, h_b = self.layer_offsets()
+        m = self.point_values("M_a", step) + self.point_values("M_b", step)
+        return m - self.point_values("N_b", step) * (h_a + h_b)
+
     def connector_strength(self) -> tuple[float, float] | None:
         """(D_u, V_u): shear and tensile strengths of the connection in the units of the
         connector outputs (per unit length [N/mm] for a smeared connection, per stud [N] for
@@ -820,6 +831,18 @@ class Results:
         return float(du), float(vu)
 
     # ------------------------------------------------------------------ summaries and tables
+
+    def design_check(self) -> Any:
+        """:func:`slipbeam.design.check_model` of the model with these results (the FE peak beside
+        the EN 1994 resistances), or None without the model's spec or a converged step;
+        computed once."""
+        if self.spec is None or not self.n_steps:
+            return None
+        if self._design is None:
+            from slipbeam import design
+
+            self._design = design.check_model(self.spec, self)
+        return self._design
 
     def summary_dict(self) -> dict[str, Any]:
         """Key numbers of the analysis as a JSON-ready dict (also ``summary.json``).
@@ -848,7 +871,8 @@ class Results:
         ``total_load_N``, ``max_deflection_mm`` with ``max_deflection_x_mm`` and
         ``end_slips_mm`` (and ``age_days``, the concrete's age, with a time-dependent concrete);
         the peak keys then compare load factors of different stages, so read
-        ``total_load_N`` across stages.
+        ``total_load_N`` across stages. With the model's spec also ``design``: the EN 1994
+        resistances of the section beside the FE peak (:func:`slipbeam.design.summary`).
         """
         doc: dict[str, Any] = {
             "title": self.title,
@@ -910,6 +934,11 @@ class Results:
         )
         if self.staged:
             doc["stages"] = [self._stage_summary(k) for k in range(len(self.stages))]
+        check = self.design_check()
+        if check is not None:
+            from slipbeam import design
+
+            doc["design"] = design.summary(check)
         return doc
 
     def _stage_summary(self, k: int) -> dict[str, Any]:
@@ -1124,6 +1153,11 @@ class Results:
             f"{e['load_factor']:.6g}" + (f' (stage "{e["stage"]}")' if self.staged else "")
             for e in self.events
         ]
+        check = self.design_check()
+        if check is not None:
+            from slipbeam import design
+
+            lines += design.report(check)
         lines.append(f"ended: {self.ended}" if self.completed else f"status: stopped early: {self.stopped}")
         return "\n".join(lines)
 

@@ -208,3 +208,81 @@ fn flexure_inputs() {
         .map_err(|e| e.to_string());
     assert!(e.is_err_and(|m| m.starts_with("steel.tw:") && m.contains("I3.2a(b)")));
 }
+
+/// W24×76 (AISC Manual Table 1-1): d = 23.9, b_f = 8.99, t_f = 0.680, t_w = 0.440 in,
+/// k_des = 1.18 in, r = k_des − t_f = 0.50 in; with the fillets
+/// A = 2·8.99·0.680 + 22.54·0.440 + (4 − π)·0.25 = 12.2264 + 9.9176 + 0.2146 = 22.3586 in²
+/// (tabulated 22.4: the Manual's A is of the exact, unrounded section).
+fn w24x76() -> SteelSection {
+    SteelSection {
+        h: 23.9 * IN,
+        b: 8.99 * IN,
+        tw: 0.440 * IN,
+        tf: 0.680 * IN,
+        r: (1.18 - 0.680) * IN,
+        fy: 50.0 * KSI,
+    }
+}
+
+/// Example I.2's slab: b = 2 × 30/8 = 7.5 ft = 90 in (L/8 each side governs over half the 45 ft
+/// spacing), 4.5 in of concrete above a 3 in deck (ribs parallel to the girder: the example counts
+/// the ribs in A_c, which only matters once a > 4.5 in; here a < 2 in).
+fn slab_i2() -> Slab {
+    Slab {
+        b_eff: 90.0 * IN,
+        h_c: 4.5 * IN,
+        gap: 3.0 * IN,
+        fc: 4.0 * KSI,
+    }
+}
+
+/// AISC Design Examples (v16) Example I.2, composite girder W24×76, 30 ft span, beams at the
+/// third points; source: a secondary transcription of the example (the AISC PDF itself was not
+/// read), every number confirmed by the hand calculation here (kips, in).
+///
+/// Method 2 (direct), ΣQ_n = 560 kips (50 % of A_s F_y): a = 560/(0.85·4·90) = 1.830065 in
+/// (printed 1.83), Y2 = d_1 = 7.5 − a/2 = 6.584967 in (printed 6.59); C_s = (22.3586·50 − 560)/2 =
+/// 278.965 kips < b_f t_f F_y = 305.66: PNA in the flange at Y1 = 278.965/(8.99·50) = 0.620612 in
+/// (printed x = 0.623 with A = 22.4: 0.4 %); M_n = 560 (11.95 + 6.584967) + 2·278.965
+/// (11.95 − 0.310306) = 10 379.58 + 6 494.10 = 16 873.68 kip-in. The printed M_n = 17 000 kip-in
+/// (1420 kip-ft) rounds d_3 = d/2 to 12.0 in: its own terms with d_3 = 11.95, 560 (6.59 + 0.312) +
+/// 1120 (11.95 − 0.312) = 16 899.7 kip-in, are what is compared (0.5 %).
+///
+/// Method 1 (Manual Table 3-19), PNA location 5 (bottom of the top flange), ΣQ_n = 509 kips:
+/// C_s = (1117.93 − 509)/2 = 304.465 kips (just inside the flange), a = 509/306 = 1.663399 in;
+/// M_n = 509 (11.95 + 6.668301) + 2·304.465 (11.95 − 0.338672) = 16 547.2 kip-in: φ_b M_n =
+/// 1241.04 kip-ft (printed 1240, with the table's Y2 = 6.59 from the trial a), M_n/Ω_b =
+/// 825.70 kip-ft (printed 823): both within 0.5 %.
+#[test]
+fn example_i2_composite_girder() {
+    let s = w24x76();
+    close("I.2 A_s [in2]", s.area() / (IN * IN), 22.3586, 1e-5);
+    close("I.2 A_s [in2] (tabulated)", s.area() / (IN * IN), 22.4, 5e-3);
+    let r = aisc_flexure(&s, &slab_i2(), Some(560.0 * KIP)).expect("valid");
+    assert_eq!((r.governs, r.block.case), (Governs::Anchors, PnaCase::TopFlange));
+    close("I.2 a [in] (printed)", r.a / IN, 1.83, 5e-3);
+    close("I.2 a [in] (hand)", r.a / IN, 1.830065, 1e-6);
+    close("I.2 Y2 [in] (printed d1)", r.y2 / IN, 6.59, 5e-3);
+    close("I.2 Y1 [in] (printed x)", r.y1 / IN, 0.623, 5e-3);
+    close("I.2 Y1 [in] (hand)", r.y1 / IN, 0.620612, 1e-5);
+    close("I.2 M_n [kip-in] (hand)", r.mn / (KIP * IN), 16_873.68, 1e-5);
+    close("I.2 M_n [kip-in] (printed terms)", r.mn / (KIP * IN), 16_899.7, 5e-3);
+    let t1 = aisc_flexure(&s, &slab_i2(), Some(509.0 * KIP)).expect("valid");
+    assert_eq!(t1.block.case, PnaCase::TopFlange);
+    close("I.2 method 1 Y1 [in] (≈ t_f)", t1.y1 / IN, 0.680, 5e-3);
+    close("I.2 method 1 M_n [kip-in] (hand)", t1.mn / (KIP * IN), 16_547.2, 1e-5);
+    close("I.2 method 1 φ_b M_n [kip-ft]", t1.phi_mn / KIP_FT, 1240.0, 5e-3);
+    close("I.2 method 1 M_n/Ω_b [kip-ft]", t1.mn_over_omega / KIP_FT, 823.0, 5e-3);
+    close(
+        "I.2 method 1 φ_b M_n [kip-ft] (hand)",
+        t1.phi_mn / KIP_FT,
+        PHI_B * 16_547.2 / 12.0,
+        1e-5,
+    );
+    close(
+        "I.2 method 1 M_n/Ω_b (hand)",
+        t1.mn_over_omega / KIP_FT,
+        16_547.2 / 12.0 / OMEGA_B,
+        1e-5,
+    );
+}

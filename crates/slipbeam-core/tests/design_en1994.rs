@@ -836,3 +836,52 @@ fn sagging_inputs() {
     let json = serde_json::to_string(&web).expect("serialises");
     assert!(json.contains("\"case\":\"web\"") && json.contains("\"eta\""), "{json}");
 }
+
+/// §6.6.1.2(3), 19 mm studs through transverse decking: η_min = 1 − (355/f_y)(1.0 − 0.04 L_e) ≥ 0.4
+/// for L_e ≤ 25 m, 1 above. f_y = 355: 25 m → 1.0 (formula), 25.001 m → 1 (long span); 15 m →
+/// 1 − 0.40 = 0.60; the floor at 1 − 1.0 + 0.04 L_e = 0.4, L_e = 10 m → 0.4 (formula), 9 m → 0.36
+/// → 0.4. f_y = 275, 20 m: 1 − 1.290909·0.2 = 0.741818. Each condition at its edge: h_sc = 76 /
+/// 75.9, b_0/h_p = 2 / 1.99, h_p = 60 / 60.1, d = 19 / 22, one / two studs per rib; when one
+/// fails, (1) applies (15 m: 1 − 0.30 = 0.70).
+#[test]
+fn minimum_degree_of_connection_on_transverse_decking() {
+    use slipbeam_core::design::connection::EtaMinRule::{Floor, Formula, LongSpan};
+    use slipbeam_core::design::minimum_degree_of_connection_on_deck as deck;
+    let ok = |fy: f64, l: f64| deck(fy, l, 19.0, 100.0, 150.0, 58.0, 1).expect("valid");
+    let r = ok(355.0, 25_000.0);
+    assert!(r.applies);
+    assert_eq!(
+        (r.deck.eta_min, r.deck.rule, r.deck.clause.as_str()),
+        (1.0, Formula, "6.6.1.2(3)")
+    );
+    assert_eq!(
+        (ok(355.0, 25_001.0).eta_min, ok(355.0, 25_001.0).deck.rule),
+        (1.0, LongSpan)
+    );
+    close("deck 15 m", ok(355.0, 15_000.0).eta_min, 0.60, 1e-12);
+    close("deck 10 m", ok(355.0, 10_000.0).eta_min, 0.40, 1e-12);
+    assert_eq!(ok(355.0, 10_000.0).deck.rule, Formula);
+    assert_eq!((ok(355.0, 9000.0).eta_min, ok(355.0, 9000.0).deck.rule), (0.4, Floor));
+    close("deck S275 20 m", ok(275.0, 20_000.0).eta_min, 0.741818, 1e-6);
+    let with =
+        |d: f64, h_sc: f64, b_0: f64, h_p: f64, n: u32| deck(355.0, 15_000.0, d, h_sc, b_0, h_p, n).expect("valid");
+    assert!(with(19.0, 76.0, 120.0, 60.0, 1).applies);
+    for (failing, r) in [
+        ("h_sc", with(19.0, 75.9, 150.0, 58.0, 1)),
+        ("b_0/h_p", with(19.0, 100.0, 119.4, 60.0, 1)),
+        ("h_p", with(19.0, 100.0, 150.0, 60.1, 1)),
+        ("d", with(22.0, 100.0, 150.0, 58.0, 1)),
+        ("per rib", with(19.0, 100.0, 150.0, 58.0, 2)),
+    ] {
+        assert!(!r.applies, "{failing}");
+        assert_eq!(r.conditions.iter().filter(|c| !c.pass).count(), 1, "{failing}");
+        close(&format!("(1) governs when {failing} fails"), r.eta_min, 0.70, 1e-12);
+        assert_eq!(r.general.clause, "6.6.1.2(1)");
+    }
+    assert_eq!(
+        deck(355.0, 15_000.0, 19.0, 100.0, 0.0, 58.0, 1)
+            .map(|_| ())
+            .map_err(|e| e.field),
+        Err("b_0")
+    );
+}

@@ -694,6 +694,33 @@ fn stud_aci_pullout(d: f64, dh: f64, fc: f64, psi: f64) -> PyResult<f64> {
     stud(slipbeam_core::analytical::studs::aci_pullout(d, dh, fc, psi))
 }
 
+/// Runs one design check (`slipbeam_core::design::request`): JSON in, JSON out; a bad input
+/// raises `ValueError(field, message)`.
+#[pyfunction]
+fn design_check(request: &str) -> PyResult<String> {
+    guarded("design check", || slipbeam_core::design::request::run(request))?
+        .map_err(|e| pyo3::exceptions::PyValueError::new_err((e.field, e.message)))
+}
+
+/// The design checks of a model (`slipbeam_core::model::design`) as JSON: with `region` =
+/// (x, x_zero_left, x_zero_right) of the section of largest sagging moment also the degree of
+/// connection there. A model whose section cannot be read gives `{"field", "message"}`.
+#[pyfunction]
+#[pyo3(signature = (spec_json, region = None))]
+fn model_design(py: Python<'_>, spec_json: &str, region: Option<(f64, f64, f64)>) -> PyResult<String> {
+    use slipbeam_core::model::design::{model_checks, model_design, SaggingRegion};
+    let spec = parse(py, spec_json)?;
+    guarded("model building", || Model::from_spec(&spec))?.map_err(|e| model_error(py, e))?;
+    let region = region.map(|(x, a, b)| SaggingRegion { x, zero: [a, b] });
+    let out = guarded("design checks", || {
+        model_design(&spec).and_then(|d| model_checks(&d, region))
+    })?;
+    Ok(match out {
+        Ok(checks) => serde_json::to_string(&checks).unwrap_or_default(),
+        Err(e) => serde_json::json!({ "field": e.field, "message": e.message }).to_string(),
+    })
+}
+
 /// The extension module.
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -718,6 +745,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(catalogue_key, m)?)?;
     m.add_function(wrap_pyfunction!(catalogue_rows, m)?)?;
     m.add_function(wrap_pyfunction!(catalogue_section, m)?)?;
+    m.add_function(wrap_pyfunction!(design_check, m)?)?;
+    m.add_function(wrap_pyfunction!(model_design, m)?)?;
     m.add_function(wrap_pyfunction!(stud_kim, m)?)?;
     m.add_function(wrap_pyfunction!(stud_ec4, m)?)?;
     m.add_function(wrap_pyfunction!(stud_aashto, m)?)?;

@@ -207,11 +207,11 @@ pub fn stud_resistance(
     })
 }
 
-/// Which rule of §6.6.1.2(1) gives η_min.
+/// Which rule of §6.6.1.2 gives η_min.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum EtaMinRule {
-    /// 1 − (355/f_y)(0.75 − 0.03 L_e) for L_e ≤ 25 m.
+    /// 1 − (355/f_y)(a − b L_e) for L_e ≤ 25 m: (0.75, 0.03) in (1), (1.0, 0.04) in (3).
     Formula,
     /// The floor 0.4.
     Floor,
@@ -220,13 +220,16 @@ pub enum EtaMinRule {
 }
 
 /// Minimum degree of shear connection (equal flanges).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct EtaMin {
     /// f_y [MPa] (input).
     pub fy: f64,
     /// L_e [mm] (input).
     pub l_e: f64,
-    /// 1 − (355/f_y)(0.75 − 0.03 L_e[m]) (for L_e ≤ 25 m; 1 above).
+    /// The clause: `6.6.1.2(1)` (any ductile studs) or `6.6.1.2(3)` (19 mm studs on transverse
+    /// decking, [`minimum_degree_of_connection_on_deck`]).
+    pub clause: String,
+    /// 1 − (355/f_y)(a − b L_e[m]) (for L_e ≤ 25 m; 1 above).
     pub formula: f64,
     /// η_min.
     pub eta_min: f64,
@@ -234,15 +237,15 @@ pub struct EtaMin {
     pub rule: EtaMinRule,
 }
 
-/// §6.6.1.2(1), equal flanges: `fy` [MPa], `l_e` [mm].
-pub fn minimum_degree_of_connection(fy: f64, l_e: f64) -> Result<EtaMin, DesignError> {
+/// η_min = max(0.4, 1 − (355/f_y)(a − b L_e[m])) for L_e ≤ 25 m, else 1.
+fn eta_min_rule(fy: f64, l_e: f64, clause: &'static str, a: f64, b: f64) -> Result<EtaMin, DesignError> {
     positive("fy", fy)?;
     positive("l_e", l_e)?;
     let l_m = l_e / 1000.0;
     let (formula, eta_min, rule) = if l_m > 25.0 {
         (1.0, 1.0, EtaMinRule::LongSpan)
     } else {
-        let v = 1.0 - (355.0 / fy) * (0.75 - 0.03 * l_m);
+        let v = 1.0 - (355.0 / fy) * (a - b * l_m);
         if v >= 0.4 {
             (v, v, EtaMinRule::Formula)
         } else {
@@ -252,9 +255,92 @@ pub fn minimum_degree_of_connection(fy: f64, l_e: f64) -> Result<EtaMin, DesignE
     Ok(EtaMin {
         fy,
         l_e,
+        clause: clause.into(),
         formula,
         eta_min,
         rule,
+    })
+}
+
+/// §6.6.1.2(1), equal flanges: `fy` [MPa], `l_e` [mm]:
+/// η_min = 1 − (355/f_y)(0.75 − 0.03 L_e) ≥ 0.4 for L_e ≤ 25 m, 1 above. (§6.6.1.2(2), for unequal
+/// flanges, does not arise: the steel sections here are doubly symmetric.)
+pub fn minimum_degree_of_connection(fy: f64, l_e: f64) -> Result<EtaMin, DesignError> {
+    eta_min_rule(fy, l_e, "6.6.1.2(1)", 0.75, 0.03)
+}
+
+/// η_min by §6.6.1.2(3), with the conditions under which it may replace (1).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct DeckEtaMin {
+    /// 1 − (355/f_y)(1.0 − 0.04 L_e) ≥ 0.4 for L_e ≤ 25 m, 1 above.
+    pub deck: EtaMin,
+    /// §6.6.1.2(1), which governs when a condition is not met.
+    pub general: EtaMin,
+    /// The conditions of (3) that can be checked from the inputs, each with its result.
+    pub conditions: Vec<Condition>,
+    /// Every condition met: `deck` applies.
+    pub applies: bool,
+    /// The η_min that applies: `deck` when `applies`, else `general`.
+    pub eta_min: f64,
+    /// What (3) also requires and the inputs cannot show.
+    pub notes: Vec<String>,
+}
+
+/// §6.6.1.2(3): headed studs of shank `d` and height `h_sc` [mm] through profiled sheeting
+/// spanning perpendicular to the beam, ribs of width `b_0` and depth `h_p` [mm], `studs_per_rib`;
+/// `fy` [MPa], `l_e` [mm]. The conditions: d = 19 mm, h_sc ≥ 76 mm, one stud per rib,
+/// b_0/h_p ≥ 2, h_p ≤ 60 mm; (3) also asks for a rolled or welded I with equal flanges (as
+/// here), ribs continuous across the beam, the studs central or alternating in the ribs, and N_c
+/// by the linear method of Figure 6.5 (`m_rd_linear`): said in the notes.
+pub fn minimum_degree_of_connection_on_deck(
+    fy: f64,
+    l_e: f64,
+    d: f64,
+    h_sc: f64,
+    b_0: f64,
+    h_p: f64,
+    studs_per_rib: u32,
+) -> Result<DeckEtaMin, DesignError> {
+    positive("d", d)?;
+    positive("h_sc", h_sc)?;
+    positive("b_0", b_0)?;
+    positive("h_p", h_p)?;
+    let deck = eta_min_rule(fy, l_e, "6.6.1.2(3)", 1.0, 0.04)?;
+    let general = minimum_degree_of_connection(fy, l_e)?;
+    let condition = |requirement: &str, pass: bool, detail: String| Condition {
+        clause: "6.6.1.2(3)".into(),
+        requirement: requirement.into(),
+        pass,
+        detail,
+    };
+    let conditions = vec![
+        condition("shank diameter d = 19 mm", d == 19.0, format!("d = {d} mm")),
+        condition(
+            "overall length after welding h_sc ≥ 76 mm",
+            h_sc >= 76.0,
+            format!("h_sc = {h_sc} mm"),
+        ),
+        condition(
+            "one stud per rib",
+            studs_per_rib == 1,
+            format!("{studs_per_rib} per rib"),
+        ),
+        condition("b_0/h_p ≥ 2", b_0 >= 2.0 * h_p, format!("b_0/h_p = {:.4}", b_0 / h_p)),
+        condition("h_p ≤ 60 mm", h_p <= 60.0, format!("h_p = {h_p} mm")),
+    ];
+    let applies = conditions.iter().all(|c| c.pass);
+    Ok(DeckEtaMin {
+        eta_min: if applies { deck.eta_min } else { general.eta_min },
+        deck,
+        general,
+        conditions,
+        applies,
+        notes: vec![
+            "§6.6.1.2(3) also requires: sheeting spanning perpendicular to the beam with the ribs continuous \
+             across it, the studs central in the ribs or alternating left and right along the span, and N_c by \
+             the linear method of Figure 6.5 (use m_rd_linear)"
+                .into(),
+        ],
     })
 }
 

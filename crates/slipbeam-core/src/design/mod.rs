@@ -15,7 +15,8 @@
 //!   minimum degree of connection and ductility of studs (§6.6.1);
 //! * [`class`]: cross-section class of the steel (EN 1993-1-1 Table 5.2, EN 1994 §5.5.2);
 //! * [`elastic`]: modular ratios (§5.4.2.2) and the transformed section, uncracked and cracked;
-//! * [`aisc`]: AISC 360-22 I3.2a plastic flexural strength, I8.2a studs, I8.2b channels.
+//! * [`aisc`]: AISC 360-22 I3.2a plastic flexural strength, I8.2a studs, I8.2b channels;
+//! * [`request`]: every check behind one JSON entry point (for the Python module).
 //!
 //! Units: N, mm, MPa; moments N·mm. Where a code formula is written in other units (L_e in m
 //! for η_min) the conversion is made inside and stated. Every check returns one
@@ -28,6 +29,7 @@ pub mod connection;
 pub mod elastic;
 pub mod factors;
 pub mod hogging;
+pub mod request;
 pub mod sagging;
 pub mod section;
 pub mod shear;
@@ -36,8 +38,8 @@ pub mod stress_block;
 pub use aisc::{aisc_flexure, channel_anchor_strength, stud_strength, AiscFlexure};
 pub use class::{classify, Bending, ElementClass, SectionClass};
 pub use connection::{
-    effective_width, minimum_degree_of_connection, stud_ductility, stud_resistance, Deck, DuctilityCheck,
-    EffectiveWidth, EtaMin, StudResistance,
+    effective_width, minimum_degree_of_connection, minimum_degree_of_connection_on_deck, stud_ductility,
+    stud_resistance, Deck, DeckEtaMin, DuctilityCheck, EffectiveWidth, EtaMin, StudResistance,
 };
 pub use elastic::{elastic_section, modular_ratio, Cracking, ElasticSection, Loading, ModularRatio};
 pub use factors::PartialFactors;

@@ -173,6 +173,12 @@ impl BackbonePlasticity {
         self.sy
     }
 
+    /// The stress of the backbone at [`BackbonePlasticity::elastic_limit`] (f_y of trilinear
+    /// steel).
+    pub fn elastic_limit_stress(&self) -> f64 {
+        self.curve.eval(self.sy).0
+    }
+
     /// k₀: the unloading stiffness, the steepest slope of the curve (its first slope for a
     /// concave curve).
     pub fn initial_stiffness(&self) -> f64 {

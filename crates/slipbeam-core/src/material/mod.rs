@@ -212,6 +212,16 @@ impl UniaxialLaw {
         }
     }
 
+    /// The stress at which the law stops being elastic, where [`UniaxialLaw::yield_strain`] is
+    /// given: f_y of steel, the stress of the backbone's first point [MPa].
+    pub fn yield_stress(&self) -> Option<f64> {
+        match self {
+            Self::Bilinear(b) => Some(b.fy),
+            Self::Backbone(b) => Some(b.elastic_limit_stress()).filter(|_| b.elastic_limit() > 0.0),
+            Self::Elastic { .. } | Self::Concrete(_) | Self::Popovics(_) | Self::TensionPlastic(_) => None,
+        }
+    }
+
     /// The branch of a concrete law after cracking and its cracking strain ε_cr = f_ct/E;
     /// `None` for the other laws.
     pub fn tension_branch(&self) -> Option<(TensionBranch, f64)> {

@@ -4,6 +4,7 @@ pub mod analysis;
 mod beam;
 pub mod connection;
 mod contact;
+pub mod design;
 pub mod dofs;
 pub mod limits;
 pub mod loads;
