@@ -175,7 +175,8 @@ def test_the_checks_of_a_model_before_the_run():
     assert c.design.beam.reinforcement.to_dict() == {"area": 1256.0, "depth": 50.0, "fsk": 500.0}
     assert c.sagging.m_pl_rd == pytest.approx(h["m_pl"], rel=1e-12)
     crit = c.critical
-    assert crit.region.to_dict() == {"x": 2500.0, "zero": [0.0, 5000.0]}
+    assert crit.region.to_dict() == {"span": [2500.0, 2500.0], "zero": [0.0, 5000.0]}
+    assert crit.x == 2500.0
     assert crit.n_c == pytest.approx(h["n_c"], rel=1e-12)
     assert crit.sagging.eta == pytest.approx(h["n_c"] / h["n_pl"], rel=1e-12)
     assert crit.l_e == 5000.0 and crit.eta_min.eta_min == 0.4
@@ -273,10 +274,19 @@ def test_a_cantilever_hogs_by_p_l():
     spec.pop("contact")
     r = slipbeam.Model.from_dict(spec).run()
     fe = r.design_check().fe
-    assert fe.m_sagging == pytest.approx(0.0, abs=1e-6 * 2000.0 * 5000.0)
+    assert fe.m_sagging == 0.0 and fe.load_at_m_pl_rd is None and fe.ratio_m_pl_rd == 0.0
     assert fe.x_hogging == 0.0
     assert fe.m_hogging == pytest.approx(2000.0 * 5000.0, rel=1e-9)
     assert r.design_check().critical is None
+    # fixed at the right end, the load at the left: the largest |M| at x = L (the limit from the left)
+    spec["supports"] = [{"x": 5000.0, "type": "fixed"}]
+    spec["loads"] = [{"type": "point", "x": 0.0, "fy": -2000.0}]
+    fe = slipbeam.Model.from_dict(spec).run().design_check().fe
+    assert (fe.x_hogging, fe.m_sagging) == (5000.0, 0.0)
+    assert fe.m_hogging == pytest.approx(2000.0 * 5000.0, rel=1e-9)
+    # before the run, statics of the cantilever: no sagging region, and no note about indeterminacy
+    before = design.check_model(slipbeam.Model.from_dict(spec))
+    assert before.critical is None and before.region_from is None and not before.notes
 
 
 def test_a_continuous_beam_finds_its_zero_moment_point():
@@ -290,7 +300,7 @@ def test_a_continuous_beam_finds_its_zero_moment_point():
     p = -sum(ld["fy"] for ld in r.spec["loads"]) * r.load_factor[peak]
     x0 = 2000.0 * p / (p - r_a)
     assert c.region_from == "results"
-    assert c.critical.region.x == 2000.0
+    assert c.critical.x == 2000.0 and c.fe.method == "statics"
     assert c.critical.region.zero[0] == 0.0
     assert c.critical.region.zero[1] == pytest.approx(x0, rel=1e-6)
     assert c.critical.l_e == pytest.approx(x0, rel=1e-6)
@@ -323,3 +333,78 @@ def test_the_docs_example_runs_as_printed(capsys):
     exec(compile(code, "docs/design.md", "exec"), {})
     out = capsys.readouterr().out.splitlines()
     assert out == printed.splitlines()
+
+
+def test_staged_and_upward_reference_loads_take_the_peak_of_the_total_load():
+    """examples/unshored.toml: stage 1 puts q = 2.65 N/mm on the steel (λ = 1), stage 2 a point
+    load P = λ at mid-span; λ restarts in each stage, so the peak is that of the total load, and
+    M = q L²/8 + P L/4 (statics of both stages' loads with the FE reactions). PI4 with an upward
+    reference load and a downward target: λ < 0, M = |P| L/4."""
+    r = slipbeam.run(ROOT / "examples" / "unshored.toml")
+    fe = r.design_check().fe
+    peak = int(np.argmax(np.abs(r.total_load())))
+    assert fe.peak_step == peak and r.stage[peak] == 1 and fe.method == "statics"
+    p = -r.load_factor[peak] * -1.0
+    assert fe.m_sagging == pytest.approx(2.65 * 5000.0**2 / 8 + p * 5000.0 / 4, rel=1e-9)
+    assert r.design_check().critical.l_e == 5000.0
+    spec = pi4_spec(ROOT)
+    spec["loads"][0]["fy"] = 1.0
+    up = slipbeam.Model.from_dict(spec).run()
+    fe = up.design_check().fe
+    assert up.load_factor[fe.peak_step] < 0
+    assert fe.m_sagging == pytest.approx(-up.load_factor[fe.peak_step] * 5000.0 / 4, rel=1e-9)
+
+
+def test_where_the_largest_moment_lies_before_the_run():
+    """Statics of the model's loads: a uniform load peaks at mid-span; four-point bending has a
+    span of equal moments whose weaker shear span governs (N_c = q_c × 1600 mm each side); a
+    constant load does not move the section of the growing one (a point load at 1000 mm); a θ
+    restraint given on its own makes the beam indeterminate, and axial loads leave the region to
+    the results."""
+    spec = pi4_spec(ROOT)
+    spec["loads"] = [{"type": "uniform", "qy": -10.0}]
+    c = design.check_model(slipbeam.Model.from_dict(spec))
+    assert c.critical.x == 2500.0 and c.region_from == "statics"
+    spec["loads"] = [{"type": "point", "x": x, "fy": -1.0} for x in (1600.0, 3400.0)]
+    c = design.check_model(slipbeam.Model.from_dict(spec))
+    assert c.critical.region.span == [1600.0, 3400.0]
+    assert c.critical.x == 1600.0
+    assert c.critical.n_c == pytest.approx(102e3 / 400.0 * 1600.0, rel=1e-12)
+    spec["loads"] = [
+        {"type": "point", "x": 1000.0, "fy": -1.0},
+        {"type": "uniform", "qy": -10.0, "constant": True},
+    ]
+    assert design.check_model(slipbeam.Model.from_dict(spec)).critical.x == 1000.0
+    spec["supports"].append({"x": 0.0, "restrain": ["theta"]})
+    c = design.check_model(slipbeam.Model.from_dict(spec))
+    assert c.critical is None and "not found before the run" in " ".join(c.notes)
+    spec = pi4_spec(ROOT)
+    spec["loads"].append({"type": "point", "x": 5000.0, "fx": -1000.0})
+    assert design.check_model(slipbeam.Model.from_dict(spec)).critical is None
+
+
+def test_an_axial_load_on_the_slab_is_a_couple():
+    """A pin–roller beam pulled by F along the slab's axis at the roller end, the pull taken by the
+    pin on the steel: the two horizontal forces make the couple −F e (e = h_a + h_b), which the
+    vertical reactions ∓F e/L balance, so M(x) = −F e x/L (hogging, largest at x = L); the FE
+    moment by statics equals it."""
+    spec = pi4_spec(ROOT)
+    spec["loads"] = [{"type": "point", "x": 5000.0, "fx": 10e3, "layer": "concrete"}]
+    spec["analysis"] = {"type": "load_control", "steps": 1}
+    spec["kinematics"] = "linear"
+    spec.pop("contact")
+    r = slipbeam.Model.from_dict(spec).run()
+    h_a, h_b = r.layer_offsets()
+    fe = r.design_check().fe
+    assert fe.method == "statics" and fe.m_sagging == 0.0
+    assert fe.x_hogging == 5000.0
+    assert fe.m_hogging == pytest.approx(10e3 * (h_a + h_b), rel=1e-9)
+
+
+def test_bars_without_a_yield_stress_are_left_out():
+    spec = pi4_spec(ROOT)
+    for bar in spec["layers"]["concrete"]["section"]["rebars"]:
+        bar["material"] = {"type": "elastic", "E": 200000.0}
+    c = design.check_model(slipbeam.Model.from_dict(spec))
+    assert c.available and c.hogging is None and c.design.beam.reinforcement is None
+    assert any("left out" in n for n in c.design.notes)

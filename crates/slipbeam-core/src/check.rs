@@ -162,6 +162,15 @@ impl Checker {
 
 /// A number for a message: as given within 1e-3 ≤ |v| < 1e7, else in exponent form (1e308 would
 /// print 309 digits, 5e-324 330); NaN and infinities as Rust prints them.
+/// `v` to 4 significant digits, for messages and notes (`40.39`, `0.3145`).
+pub(crate) fn significant(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return format!("{v}");
+    }
+    let scale = 10f64.powi(3 - v.abs().log10().floor() as i32);
+    format!("{}", (v * scale).round() / scale)
+}
+
 pub(crate) fn short(v: f64) -> String {
     if v == 0.0 || (1e-3..1e7).contains(&v.abs()) {
         format!("{v}")

@@ -703,15 +703,18 @@ fn design_check(request: &str) -> PyResult<String> {
 }
 
 /// The design checks of a model (`slipbeam_core::model::design`) as JSON: with `region` =
-/// (x, x_zero_left, x_zero_right) of the section of largest sagging moment also the degree of
+/// (x_from, x_to, x_zero_left, x_zero_right) of the largest sagging moment also the degree of
 /// connection there. A model whose section cannot be read gives `{"field", "message"}`.
 #[pyfunction]
 #[pyo3(signature = (spec_json, region = None))]
-fn model_design(py: Python<'_>, spec_json: &str, region: Option<(f64, f64, f64)>) -> PyResult<String> {
+fn model_design(py: Python<'_>, spec_json: &str, region: Option<(f64, f64, f64, f64)>) -> PyResult<String> {
     use slipbeam_core::model::design::{model_checks, model_design, SaggingRegion};
     let spec = parse(py, spec_json)?;
     guarded("model building", || Model::from_spec(&spec))?.map_err(|e| model_error(py, e))?;
-    let region = region.map(|(x, a, b)| SaggingRegion { x, zero: [a, b] });
+    let region = region.map(|(a, b, z0, z1)| SaggingRegion {
+        span: [a, b],
+        zero: [z0, z1],
+    });
     let out = guarded("design checks", || {
         model_design(&spec).and_then(|d| model_checks(&d, region))
     })?;

@@ -125,20 +125,11 @@ impl Backbone {
              [{steepest}]); read as measured: first loading follows the points, unloading and \
              reloading use the steepest slope {}, and the law is plastic from the first load (a \
              part of every slip or strain is permanent; the points report yielded)",
-            significant(pts[0].1 / pts[0].0),
-            significant(k0),
-            significant(k0)
+            crate::check::significant(pts[0].1 / pts[0].0),
+            crate::check::significant(k0),
+            crate::check::significant(k0)
         ))
     }
-}
-
-/// `v` to four significant digits, for a message.
-fn significant(v: f64) -> String {
-    if v == 0.0 || !v.is_finite() {
-        return format!("{v}");
-    }
-    let scale = 10f64.powi(3 - v.abs().log10().floor() as i32);
-    format!("{}", (v * scale).round() / scale)
 }
 
 /// A backbone law with its initial stiffness.

@@ -5,14 +5,15 @@
 //! How the model is read (docs/design.md "The checks of a model"):
 //! * steel (layer a): an `i_section` or a `catalogue` section: h, b, t_w, t_f, r as the fibres
 //!   are built; f_y = the yield stress of its law ([`crate::material::UniaxialLaw::yield_stress`]:
-//!   f_y of `steel_bilinear` and `steel_trilinear`); with separate flange and web materials the smaller f_y (the design
+//!   f_y of `steel_bilinear` and `steel_trilinear`, the first point of a `multilinear` curve); with separate flange and web materials the smaller f_y (the design
 //!   section has one f_y; said in a note); E_a of the flange law;
 //! * slab (layer b): a `rectangle` with a concrete law: b_eff = its width (the slab of the model
 //!   is the effective width), h_c = its depth, f_c = the law's compressive strength (f_cm of
 //!   `concrete_ec2`: the mean strength the analysis uses, not f_ck), E_cm its secant modulus; the
 //!   slab underside lies (h_a − h/2) + (h_b − h_c/2) above the steel top (a haunch or the ribs);
 //! * reinforcement: the rebars of the rectangle as one layer, A_s = Σ A_i at the area-weighted
-//!   depth, f_sk = the smallest yield stress of their laws;
+//!   depth, f_sk = the smallest yield stress of their laws (bars whose law has none are left out,
+//!   with a note: no hogging resistance then);
 //! * the connection: the shear strength D_u of the connector law (as the analysis uses it,
 //!   [`crate::model::connection::strengths`]), smeared (N/mm) or per row of studs (N).
 //!
@@ -117,7 +118,7 @@ fn steel_yield(field: &str, m: &MaterialSpec, thickness: f64) -> Result<(f64, f6
         _ => Err(not_checkable(
             field,
             format!(
-                "the law `{}` has no yield stress; the design checks need steel_bilinear or steel_trilinear",
+                "the law `{}` has no yield stress; the design checks need steel_bilinear, steel_trilinear or a multilinear curve (f_y: its first point)",
                 law.name()
             ),
         )),
@@ -254,23 +255,35 @@ fn slab(
         let area: f64 = rect.rebars.iter().map(|r| r.area).sum();
         let depth = rect.rebars.iter().map(|r| r.area * r.from_top).sum::<f64>() / area;
         let mut fsk = f64::INFINITY;
+        let mut unyielding = Vec::new();
         for (k, bar) in rect.rebars.iter().enumerate() {
             match bar.material.law().yield_stress() {
                 Some(f) => fsk = fsk.min(f),
-                None => {
-                    return Err(not_checkable(
-                        &format!("{p}.rebars[{k}].material"),
-                        "a law without a yield stress; the hogging check needs steel_bilinear or steel_trilinear bars",
-                    ))
-                }
+                None => unyielding.push(k),
             }
+        }
+        if !unyielding.is_empty() {
+            notes.push(format!(
+                "{p}.rebars{unyielding:?}: a law without a yield stress; the bars are left out of the checks (no \
+                 hogging resistance)"
+            ));
+            return Ok((
+                Slab {
+                    b_eff: rect.width,
+                    h_c: rect.depth,
+                    gap: gap.max(0.0),
+                    fc,
+                },
+                e_cm,
+                None,
+            ));
         }
         if rect.rebars.len() > 1 {
             notes.push(format!(
                 "reinforcement: {} layers read as one, A_s = {area} mm² at {} mm below the slab top, f_sk = {fsk} \
                  MPa (the smallest)",
                 rect.rebars.len(),
-                crate::check::short(depth)
+                crate::check::significant(depth)
             ));
         }
         reinforcement = Some(Reinforcement { area, depth, fsk });
@@ -332,11 +345,12 @@ pub fn model_design(spec: &ModelSpec) -> Result<ModelDesign, NotCheckable> {
     })
 }
 
-/// A section of largest sagging moment and the points of zero moment either side of it [mm].
+/// Where the sagging moment is largest and the points of zero moment either side [mm].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SaggingRegion {
-    /// Position of the section [mm].
-    pub x: f64,
+    /// The sections of the largest moment, from and to: one section (both equal) under a point
+    /// load, the span between the loads of four-point bending [mm].
+    pub span: [f64; 2],
     /// The nearest points of zero moment (or the beam's ends) on its left and right [mm].
     pub zero: [f64; 2],
 }
@@ -344,9 +358,13 @@ pub struct SaggingRegion {
 /// The degree of connection at a section of largest sagging moment.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CriticalSection {
-    /// Where (input).
+    /// Where the moment is largest (input).
     pub region: SaggingRegion,
-    /// N_c = the smaller of the connectors' strengths between the section and each zero point [N].
+    /// The section checked [mm]: the end of `region.span` whose shear span has the weaker
+    /// connectors.
+    pub x: f64,
+    /// N_c = the smaller of the connectors' strengths between the zero point left and the span's
+    /// start and between its end and the zero point right [N].
     pub n_c: f64,
     /// L_e = the distance between the zero points [mm] (§6.6.1.2).
     pub l_e: f64,
@@ -400,10 +418,10 @@ pub fn model_checks(design: &ModelDesign, region: Option<SaggingRegion>) -> Resu
             None
         }
         (Some(region), connectors) => {
-            let [z0, z1] = region.zero;
-            let left = connectors.between(z0, region.x).unwrap_or(0.0);
-            let right = connectors.between(region.x, z1).unwrap_or(0.0);
-            let n_c = left.min(right);
+            let ([z0, z1], [a, b]) = (region.zero, region.span);
+            let left = connectors.between(z0, a).unwrap_or(0.0);
+            let right = connectors.between(b, z1).unwrap_or(0.0);
+            let (n_c, x) = if left <= right { (left, a) } else { (right, b) };
             let l_e = (z1 - z0).abs();
             if n_c > 0.0 && l_e > 0.0 {
                 let partial = sagging_resistance(beam, &f, Connection::Partial { n_c }, 0.0).map_err(design_error)?;
@@ -414,8 +432,17 @@ pub fn model_checks(design: &ModelDesign, region: Option<SaggingRegion>) -> Resu
                     }
                     _ => None,
                 };
+                if partial.eta < eta_min.eta_min {
+                    notes.push(format!(
+                        "η = {} < η_min = {} (§6.6.1.2): the code allows neither plastic theory nor the linear rule \
+                         with this partial connection (the studs do not count as ductile); M_Rd is given for comparison",
+                        crate::check::significant(partial.eta),
+                        crate::check::significant(eta_min.eta_min)
+                    ));
+                }
                 Some(CriticalSection {
                     region,
+                    x,
                     n_c,
                     l_e,
                     sagging: partial,
@@ -426,7 +453,7 @@ pub fn model_checks(design: &ModelDesign, region: Option<SaggingRegion>) -> Resu
                 notes.push(format!(
                     "no connectors between the section at x = {} mm and a point of zero moment: the degree of \
                      connection is 0",
-                    region.x
+                    x
                 ));
                 None
             }
@@ -561,7 +588,7 @@ mod tests {
         let smeared = ConnectorStrength::Smeared { strength: 255.0 };
         assert_eq!(smeared.between(1000.0, 0.0), Some(255e3));
         let region = SaggingRegion {
-            x: 2500.0,
+            span: [2500.0, 2500.0],
             zero: [0.0, 5000.0],
         };
         let c = model_checks(&d, Some(region)).expect("checks");

@@ -1,0 +1,217 @@
+"""The bending-moment diagram of a model by statics: from its loads alone on a statically
+determinate beam (before the run), or from its loads and the FE reactions at a step (after it).
+
+Statics, not the integration-point moments, because the moments of a displacement-based element
+are in equilibrium only on average: under PI4's point load they are 537 kN·m at mid-span where
+statics (P L/4) give 504 kN·m.
+
+Conventions (the model file's): x along the beam [mm], forces upward positive [N], couples
+counter-clockwise positive [N·mm], the moment sagging positive about the steel's reference axis
+(as :meth:`slipbeam.Results.composite_moment`). From the free body left of the cut,
+
+    M(x) = Σ_{x_k ≤ x} F_k (x − x_k) + Σ q_j (s − a_j)(x − (a_j + s)/2) − Σ_{x_k ≤ x} C_k,
+
+with s = min(x, b_j) for a uniform load q_j over [a_j, b_j] and x > a_j; a horizontal force H
+(an axial load ``fx``, a horizontal reaction) at the height e of its layer above the steel's
+axis (0 for the steel, h_a + h_b for the slab) is the couple C = −e H. At the right end the value
+is the limit from the left (a fixed end's reaction couple closes the diagram to zero there).
+The geometry is the undeformed one.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+if TYPE_CHECKING:
+    from slipbeam.results import Results
+
+#: The loads and reactions of a beam in equilibrium: the sum of the vertical forces closes to
+#: this fraction of their magnitudes, or the diagram is not trusted (see :func:`fe_moments`).
+CLOSURE = 1e-6
+
+
+@dataclass
+class Loads:
+    """Point forces (x, F), couples (x, C) and uniform loads (a, b, q) [mm, N, N·mm, N/mm]."""
+
+    forces: list[tuple[float, float]] = field(default_factory=list)
+    couples: list[tuple[float, float]] = field(default_factory=list)
+    uniforms: list[tuple[float, float, float]] = field(default_factory=list)
+
+    def vertical_sum(self) -> tuple[float, float]:
+        """(Σ vertical forces, Σ of their magnitudes) [N]."""
+        parts = [f for _, f in self.forces] + [q * (b - a) for a, b, q in self.uniforms]
+        return float(sum(parts)), float(sum(abs(p) for p in parts))
+
+    def moment_about(self, x0: float) -> float:
+        """Σ of the counter-clockwise moments about x0 [N·mm]."""
+        m = sum(f * (x - x0) for x, f in self.forces) + sum(c for _, c in self.couples)
+        return float(m + sum(q * (b - a) * ((a + b) / 2 - x0) for a, b, q in self.uniforms))
+
+
+def layer_lever(lever: float, layer: str) -> float:
+    """Height of a layer's reference axis above the steel's [mm]: 0, or ``lever`` = h_a + h_b."""
+    return lever if layer in ("concrete", "b", "slab") else 0.0
+
+
+def add_loads(
+    out: Loads, items: list[dict[str, Any]], factor: float, spec: dict[str, Any], lever: float
+) -> None:
+    """The load entries ``items`` of the model times ``factor`` added to ``out``."""
+    length = float(sum(spec["beam"]["spans"]))
+    for ld in items:
+        if ld["type"] == "point":
+            x = float(ld["x"])
+            out.forces.append((x, factor * float(ld.get("fy", 0.0))))
+            e = layer_lever(lever, ld.get("layer", "concrete"))
+            c = float(ld.get("m", 0.0)) - e * float(ld.get("fx", 0.0))
+            out.couples.append((x, factor * c))
+        else:
+            b = float(ld["to"]) if ld.get("to") is not None else length
+            out.uniforms.append((float(ld.get("from", 0.0)), b, factor * float(ld["qy"])))
+
+
+def moments(x: np.ndarray, loads: Loads, end: float) -> np.ndarray:
+    """M(x) [N·mm] of a beam in equilibrium under ``loads`` (reactions included), x ≤ ``end``
+    (the right end of the beam, where the value is the limit from the left)."""
+    x = np.asarray(x, dtype=float)
+    m = np.zeros_like(x)
+
+    def left_of(xp: float) -> np.ndarray:
+        return (x > xp) | ((x == xp) & (xp < end))
+
+    for xp, f in loads.forces:
+        m += np.where(left_of(xp), (x - xp) * f, 0.0)
+    for a, b, q in loads.uniforms:
+        s = np.clip(x, a, b)
+        m += np.where(x > a, q * (s - a) * (x - (a + s) / 2), 0.0)
+    for xp, c in loads.couples:
+        m -= np.where(left_of(xp), c, 0.0)
+    return m
+
+
+#: The DOFs a support preset restrains (the model file's `type`).
+PRESETS = {"pin": ["u", "v"], "roller": ["v"], "fixed": ["u", "v", "theta"]}
+
+
+def _restrains(s: dict[str, Any]) -> list[str]:
+    return list(s.get("restrain") or PRESETS[s["type"]])
+
+
+def static_moments(spec: dict[str, Any], x: np.ndarray, lever: float) -> np.ndarray | None:
+    """M(x) of the model's growing loads (λ = 1; its constant loads when it has no other) with
+    the reactions by statics, on a statically determinate beam: two supports restraining v and
+    none θ, or one support restraining v and θ (a cantilever); None on another beam, with stages
+    or with axial loads (whose horizontal reactions statics cannot place)."""
+    if spec.get("stages"):
+        return None
+    supports = spec["supports"]
+    v_at = sorted({float(s["x"]) for s in supports if "v" in _restrains(s)})
+    theta_at = sorted({float(s["x"]) for s in supports if "theta" in _restrains(s)})
+    growing = [ld for ld in spec.get("loads", []) if not ld.get("constant")]
+    items = growing or list(spec.get("loads", []))
+    if any(ld["type"] == "point" and float(ld.get("fx", 0.0)) != 0.0 for ld in items):
+        return None
+    loads = Loads()
+    add_loads(loads, items, 1.0, spec, lever)
+    total, _ = loads.vertical_sum()
+    if len(v_at) == 2 and not theta_at:
+        x1, x2 = v_at
+        r2 = -loads.moment_about(x1) / (x2 - x1)
+        loads.forces += [(x1, -total - r2), (x2, r2)]
+    elif len(v_at) == 1 and theta_at == v_at:
+        (x0,) = v_at
+        loads.forces.append((x0, -total))
+        loads.couples.append((x0, -loads.moment_about(x0)))
+    else:
+        return None
+    return moments(x, loads, float(sum(spec["beam"]["spans"])))
+
+
+def applied_at(spec: dict[str, Any], results: Results, step: int, lever: float) -> Loads:
+    """The loads acting at ``step``: without stages the constant loads and the others times λ;
+    with stages those of the stages before at their final λ and the current stage's times λ."""
+    loads = Loads()
+    lam = float(results.load_factor[step])
+    if not spec.get("stages"):
+        for ld in spec.get("loads", []):
+            add_loads(loads, [ld], 1.0 if ld.get("constant") else lam, spec, lever)
+        return loads
+    k = int(results.stage[step])
+    for j in range(k):
+        end = results.stages[j]
+        if end["steps"]:
+            final = float(results.load_factor[end["first_step"] + end["steps"] - 1])
+            add_loads(loads, spec["stages"][j].get("loads", []), final, spec, lever)
+    add_loads(loads, spec["stages"][k].get("loads", []), lam, spec, lever)
+    return loads
+
+
+def fe_moments(spec: dict[str, Any], results: Results, step: int, x: np.ndarray) -> tuple[np.ndarray, str]:
+    """M(x) at ``step`` and how it was found: ``"statics"`` from the applied loads and the FE
+    reactions (vertical, moment, and the horizontal ones at their layer's height) when their
+    vertical sum closes within :data:`CLOSURE`; else ``"integration points"``
+    (:meth:`Results.composite_moment`, interpolated), e.g. while a stage releases a removed
+    support (its released force is not a reaction)."""
+    h_a, h_b = results.layer_offsets()
+    lever = h_a + h_b
+    loads = applied_at(spec, results, step, lever)
+    for r in results.reactions(step):
+        xr, value = float(r["x"]), float(r["value"])
+        if r["dof"] == "v":
+            loads.forces.append((xr, value))
+        elif r["dof"] == "theta":
+            loads.couples.append((xr, value))
+        elif r["dof"] == "u":
+            loads.couples.append((xr, -layer_lever(lever, r["layer"]) * value))
+    total, size = loads.vertical_sum()
+    if abs(total) <= CLOSURE * max(size, 1.0):
+        return moments(x, loads, float(sum(spec["beam"]["spans"]))), "statics"
+    order = np.argsort(results.point_x, kind="stable")
+    return np.interp(x, results.point_x[order], results.composite_moment(step)[order]), "integration points"
+
+
+def grid(spec: dict[str, Any]) -> np.ndarray:
+    """Where the diagram is evaluated: 2001 points along the beam, the supports and the ends of
+    the loads (where the extremes of M lie)."""
+    length = float(sum(spec["beam"]["spans"]))
+    at = [float(s["x"]) for s in spec["supports"]]
+    for ld in [*spec.get("loads", []), *(ld for st in spec.get("stages", []) for ld in st.get("loads", []))]:
+        if ld["type"] == "point":
+            at.append(float(ld["x"]))
+        else:
+            at += [float(ld.get("from", 0.0)), float(ld["to"]) if ld.get("to") is not None else length]
+    return np.unique(np.concatenate([np.linspace(0.0, length, 2001), np.clip(at, 0.0, length)]))
+
+
+#: M below this fraction of max |M| is round-off, not a moment.
+ROUND_OFF = 1e-9
+
+
+def sagging_region(x: np.ndarray, m: np.ndarray) -> tuple[float, float, float, float] | None:
+    """(from, to, zero left, zero right): the sections of the largest sagging moment (one under a
+    point load; the span between the loads of four-point bending, within 1e-12 of the top) and the
+    nearest zero points either side, interpolated where M changes sign, else the ends of ``x``;
+    None without a sagging moment above :data:`ROUND_OFF`."""
+    top = float(np.max(m))
+    if top <= ROUND_OFF * float(np.max(np.abs(m))):
+        return None
+    k = int(np.argmax(m))
+    k0, k1 = k, k
+    while k0 > 0 and m[k0 - 1] >= top * (1.0 - 1e-12):
+        k0 -= 1
+    while k1 < len(x) - 1 and m[k1 + 1] >= top * (1.0 - 1e-12):
+        k1 += 1
+    left, right = float(x[0]), float(x[-1])
+    for i in range(k0, 0, -1):
+        if m[i - 1] <= 0.0:
+            left = float(x[i - 1] + (x[i] - x[i - 1]) * (-m[i - 1]) / (m[i] - m[i - 1]))
+            break
+    for i in range(k1, len(x) - 1):
+        if m[i + 1] <= 0.0:
+            right = float(x[i] + (x[i + 1] - x[i]) * m[i] / (m[i] - m[i + 1]))
+            break
+    return float(x[k0]), float(x[k1]), left, right
