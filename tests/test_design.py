@@ -351,6 +351,9 @@ def test_staged_and_upward_reference_loads_take_the_peak_of_the_total_load():
     spec["loads"][0]["fy"] = 1.0
     up = slipbeam.Model.from_dict(spec).run()
     fe = up.design_check().fe
+    # to 20 mm the load still rises (the knee is near 10 mm, the curve hardens): the peak is the
+    # last step, in the design check and in the summary alike
+    assert fe.peak_step == up.n_steps - 1 == up.summary_dict()["peak_step"]
     assert up.load_factor[fe.peak_step] < 0
     assert fe.m_sagging == pytest.approx(-up.load_factor[fe.peak_step] * 5000.0 / 4, rel=1e-9)
 
@@ -370,6 +373,13 @@ def test_where_the_largest_moment_lies_before_the_run():
     assert c.critical.region.span == [1600.0, 3400.0]
     assert c.critical.x == 1600.0
     assert c.critical.n_c == pytest.approx(102e3 / 400.0 * 1600.0, rel=1e-12)
+    # unequal shear spans: 3 N at 2000 mm and 5 N at 3800 mm give the reactions 3 and 5 N and
+    # M = 6000 N·mm all between the loads; the shorter span, 1200 mm on the right, governs
+    spec["loads"] = [{"type": "point", "x": x, "fy": -f} for x, f in ((2000.0, 3.0), (3800.0, 5.0))]
+    c = design.check_model(slipbeam.Model.from_dict(spec))
+    assert c.critical.region.span == [2000.0, 3800.0]
+    assert c.critical.x == 3800.0
+    assert c.critical.n_c == pytest.approx(102e3 / 400.0 * 1200.0, rel=1e-12)
     spec["loads"] = [
         {"type": "point", "x": 1000.0, "fy": -1.0},
         {"type": "uniform", "qy": -10.0, "constant": True},
@@ -403,8 +413,54 @@ def test_an_axial_load_on_the_slab_is_a_couple():
 
 def test_bars_without_a_yield_stress_are_left_out():
     spec = pi4_spec(ROOT)
-    for bar in spec["layers"]["concrete"]["section"]["rebars"]:
-        bar["material"] = {"type": "elastic", "E": 200000.0}
+    bars = spec["layers"]["concrete"]["section"]["rebars"]
+    bars[0]["material"] = {"type": "elastic", "E": 200000.0}
+    c = design.check_model(slipbeam.Model.from_dict(spec))
+    # the other layer (628 mm² at 75 mm, f_y = 500) is the reinforcement
+    assert c.design.beam.reinforcement.to_dict() == {"area": 628.0, "depth": 75.0, "fsk": 500.0}
+    assert any("rebars[0]" in n and "left out" in n for n in c.design.notes)
+    bars[1]["material"] = {"type": "elastic", "E": 200000.0}
     c = design.check_model(slipbeam.Model.from_dict(spec))
     assert c.available and c.hogging is None and c.design.beam.reinforcement is None
-    assert any("left out" in n for n in c.design.notes)
+
+
+def test_a_stage_with_a_duration_holds_its_loads():
+    """examples/unshored_50_years.toml with its composite stage held for 100 days (λ = 0 on the
+    held steps) and a point load P after it instead of the 50 years: the stages' loads stand at
+    q = 0.65 + 2.0 + 8.0 N/mm, so M = q L²/8 + P L/4 by statics of the FE reactions."""
+    spec = slipbeam.Model.from_file(ROOT / "examples" / "unshored_50_years.toml").to_dict()
+    spec["stages"][2].update(duration=100.0, time_steps=2)
+    spec["stages"][3] = {
+        "name": "point load",
+        "loads": [{"type": "point", "x": 2500.0, "fy": -20e3}],
+        "analysis": {"type": "load_control", "steps": 2},
+    }
+    r = slipbeam.Model.from_dict(spec).run()
+    fe = r.design_check().fe
+    assert fe.method == "statics" and r.stage[fe.peak_step] == 3
+    assert fe.m_sagging == pytest.approx(10.65 * 5000.0**2 / 8 + 20e3 * 5000.0 / 4, rel=1e-9)
+
+
+def test_a_resumed_run_takes_the_integration_points(tmp_path):
+    """A run resumed after the first stage does not hold the loads before its checkpoint: its
+    moment comes from the integration points, and says so."""
+    spec = slipbeam.Model.from_file(ROOT / "examples" / "unshored.toml").to_dict()
+    spec["stages"][1]["analysis"].update(target=-10.0, steps=10)
+    cp = tmp_path / "after.ckpt"
+    slipbeam.Model.from_dict(spec).run(save_after=0, checkpoint=cp)
+    r = slipbeam.resume(cp)
+    fe = r.design_check().fe
+    assert fe.method == "integration points"
+    assert "M by integration points" in r.summary()
+
+
+def test_an_axial_load_alone_has_no_moment_to_compare():
+    """A pull along the steel's axis: the moment is zero everywhere (round-off only), so there is
+    no sagging region and no load at M_pl,Rd."""
+    spec = pi4_spec(ROOT)
+    spec["loads"] = [{"type": "point", "x": 5000.0, "fx": 300e3, "layer": "steel"}]
+    spec["analysis"] = {"type": "load_control", "steps": 1}
+    spec.pop("contact")
+    c = slipbeam.Model.from_dict(spec).run().design_check()
+    assert c.fe.m_sagging == 0.0 and c.fe.m_hogging == 0.0
+    assert c.critical is None and c.region_from is None and c.fe.load_at_m_pl_rd is None

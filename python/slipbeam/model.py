@@ -134,6 +134,37 @@ class Model:
         """
         return _core.check(json.dumps(self._spec))
 
+    def _facts(self) -> list[tuple[str, str]]:
+        """What :meth:`__repr__` and the notebook display show."""
+        s = self._spec
+        spans = " + ".join(f"{x:g}" for x in s["beam"]["spans"])
+        layers = {k: v["section"]["type"] for k, v in s["layers"].items()}
+        conn = s["connection"]
+        loads = len(s.get("loads", [])) + sum(len(st.get("loads", [])) for st in s.get("stages", []))
+        facts = [
+            ("spans [mm]", spans),
+            ("steel, slab", f"{layers['steel']}, {layers['concrete']}"),
+            ("connection", f"{conn['shear']['type']} shear, {conn['uplift']['type']} uplift"),
+            ("supports, loads", f"{len(s['supports'])}, {loads}"),
+        ]
+        if s.get("stages"):
+            facts.append(
+                ("stages", ", ".join(st.get("name") or f"stage {k + 1}" for k, st in enumerate(s["stages"])))
+            )
+        else:
+            facts.append(("analysis", s["analysis"]["type"]))
+        return facts
+
+    def __repr__(self) -> str:
+        facts = "; ".join(f"{k} {v}" for k, v in self._facts())
+        return f"Model({self._spec.get('title') or 'untitled'!r}; {facts})"
+
+    def _repr_html_(self) -> str:
+        """The notebook display: title, spans, sections, connection, supports and loads."""
+        from slipbeam import _html
+
+        return _html.table("slipbeam model", self._spec.get("title", ""), self._facts())
+
     def run(
         self,
         progress: Callable[[int, float, int, float], object] | None = None,

@@ -774,7 +774,7 @@ class Results:
                 return float(big["x"]), _layer_name(big.get("layer", "concrete"))
         if self.n_steps == 0:
             return float(self.x[len(self.x) // 2]), "steel"
-        peak = int(np.argmax(self.load_factor))
+        peak = self.peak_step()
         return float(self.x[int(np.argmax(np.abs(self.node_values("v_a", peak))))]), "steel"
 
     def controlled_response(self) -> tuple[np.ndarray, np.ndarray]:
@@ -832,6 +832,47 @@ class Results:
 
     # ------------------------------------------------------------------ summaries and tables
 
+    def peak_step(self) -> int:
+        """The step of the largest total vertical load in magnitude (:meth:`total_load`; of the
+        largest |λ| without a vertical load): the peak of a staged run, where λ restarts in each
+        stage, and of a run under an upward reference load (λ < 0) too."""
+        total = np.abs(self.total_load())
+        # a vertical load, not the round-off of the vertical reactions under axial loads alone
+        scale = float(np.abs(self._raw["reactions"]).max(initial=0.0))
+        if total.max(initial=0.0) > 1e-9 * scale:
+            return int(np.argmax(total))
+        return int(np.argmax(np.abs(self.load_factor)))
+
+    def _facts(self) -> list[tuple[str, str]]:
+        """What :meth:`__repr__` and the notebook display show."""
+        if not self.n_steps:
+            return [("status", f"no converged step: {self.stopped}")]
+        total = self.total_load()
+        peak = self.peak_step()
+        xc, layer = self.control_point()
+        field = "v_a" if layer == "steel" else "v_b"
+        facts = [
+            ("status", f"completed: {self.ended}" if self.completed else f"stopped early: {self.stopped}"),
+            ("steps", f"{self.n_steps}"),
+            (
+                "peak",
+                f"{total[peak] / 1e3:.4g} kN at step {peak}, deflection "
+                f"{-self.value_at(field, xc, peak):.4g} mm at x = {xc:g} mm ({layer})",
+            ),
+        ]
+        facts += [(e["what"], f"λ = {e['load_factor']:.4g} (step {e['step']})") for e in self.events]
+        return facts
+
+    def __repr__(self) -> str:
+        facts = "; ".join(f"{k}: {v}" for k, v in self._facts())
+        return f"Results({self.title or 'untitled'!r}; {facts})"
+
+    def _repr_html_(self) -> str:
+        """The notebook display: title, completed or why not, the peak and the events."""
+        from slipbeam import _html
+
+        return _html.table("slipbeam results", self.title, self._facts())
+
     def design_check(self) -> Any:
         """:func:`slipbeam.design.check_model` of the model with these results (the FE peak beside
         the EN 1994 resistances), or None without the model's spec or a converged step;
@@ -852,9 +893,10 @@ class Results:
         also, at the last step: ``load_factor``, ``newton_iterations`` (whole path),
         ``max_deflection_mm`` (steel, downward) and its ``max_deflection_x_mm``,
         ``max_abs_slip_mm``, ``end_slips_mm``, ``gap_range_mm`` (nodal), ``total_load_N`` (sum
-        of the vertical reactions); over the whole path: ``peak_load_factor``, ``peak_step``,
-        ``peak_total_load_N``, ``deflection_at_peak_mm`` (downward, at ``control_x_mm`` on
-        ``control_layer``: :meth:`control_point`), ``max_abs_slip_all_steps_mm``,
+        of the vertical reactions); over the whole path: ``peak_load_factor``, ``peak_step``
+        (:meth:`peak_step`: the largest total load), ``peak_total_load_N``,
+        ``deflection_at_peak_mm`` (downward, at ``control_x_mm`` on ``control_layer``:
+        :meth:`control_point`), ``max_abs_slip_all_steps_mm``,
         ``max_uplift_mm`` (largest positive nodal gap; 0 if none) with ``max_uplift_x_mm`` and
         ``max_uplift_step`` (None if none), ``max_nodal_penetration_mm`` (largest negative nodal gap, as a
         positive depth; 0 if none), ``bridge_steps`` (0-based steps taken by a snap-back bridge:
@@ -909,7 +951,7 @@ class Results:
                 penetration_within_tolerance=bool(doc["max_penetration_mm"] <= tol),
             )
         total = self.total_load()
-        peak = int(np.argmax(self.load_factor))
+        peak = self.peak_step()
         xc, layer = self.control_point()
         gaps = self.history("gap")
         up = np.unravel_index(int(np.argmax(gaps)), gaps.shape)

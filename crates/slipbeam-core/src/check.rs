@@ -160,8 +160,6 @@ impl Checker {
     }
 }
 
-/// A number for a message: as given within 1e-3 ≤ |v| < 1e7, else in exponent form (1e308 would
-/// print 309 digits, 5e-324 330); NaN and infinities as Rust prints them.
 /// `v` to 4 significant digits, for messages and notes (`40.39`, `0.3145`).
 pub(crate) fn significant(v: f64) -> String {
     if v == 0.0 || !v.is_finite() {
@@ -171,6 +169,8 @@ pub(crate) fn significant(v: f64) -> String {
     format!("{}", (v * scale).round() / scale)
 }
 
+/// A number for a message: as given within 1e-3 ≤ |v| < 1e7, else in exponent form (1e308 would
+/// print 309 digits, 5e-324 330); NaN and infinities as Rust prints them.
 pub(crate) fn short(v: f64) -> String {
     if v == 0.0 || (1e-3..1e7).contains(&v.abs()) {
         format!("{v}")

@@ -23,15 +23,6 @@ if TYPE_CHECKING:
 HOGGING_REPORTED = 0.01
 
 
-def peak_step(results: Results) -> int:
-    """The step of the largest total vertical load in magnitude (of the largest |λ| without a
-    vertical load): the FE peak the resistances are set beside."""
-    total = np.abs(results.total_load())
-    if total.max(initial=0.0) > 0.0:
-        return int(np.argmax(total))
-    return int(np.argmax(np.abs(results.load_factor)))
-
-
 def check_model(model: Model | dict[str, Any], results: Results | None = None) -> Check:
     """The EN 1994-1-1 checks of ``model``'s section (a :class:`Model` or its normalised spec,
     :attr:`Results.spec`) with the strengths its analysis uses and every γ = 1.
@@ -44,7 +35,7 @@ def check_model(model: Model | dict[str, Any], results: Results | None = None) -
     ``shear``, ``class_sagging``, ``class_hogging``, ``elastic`` (uncracked, n₀),
     ``elastic_cracked``, ``notes``, ``region_from`` (``"results"``, ``"statics"`` or None).
 
-    With ``results`` also ``fe``, the moment diagram at the FE peak (:func:`peak_step`):
+    With ``results`` also ``fe``, the moment diagram at the FE peak (:meth:`Results.peak_step`):
     ``peak_step``, ``peak_total_load_N``, ``method`` (``"statics"``: from the applied loads and
     the FE reactions; ``"integration points"`` where those do not close, e.g. while a stage
     releases a removed support: :func:`slipbeam.design.statics.fe_moments`), ``m_sagging``
@@ -73,15 +64,15 @@ def check_model(model: Model | dict[str, Any], results: Results | None = None) -
     if results is not None and results.n_steps:
         from slipbeam.results import NotStoredError
 
-        peak = peak_step(results)
+        peak = results.peak_step()
         try:
-            m, method = st.fe_moments(spec, results, peak, x)
+            m, method, scale = st.fe_moments(spec, results, peak, x)
         except NotStoredError as exc:  # the integration points were needed and not stored
             notes.append(f"the FE moment is not compared: {exc}")
         else:
-            region = st.sagging_region(x, m)
+            region = st.sagging_region(x, m, scale)
             region_from = "results" if region else None
-            tiny = st.ROUND_OFF * float(np.max(np.abs(m)))
+            tiny = st.ROUND_OFF * scale
             ks, kh = int(np.argmax(m)), int(np.argmin(m))
             fe = {
                 "peak_step": peak,
@@ -93,9 +84,9 @@ def check_model(model: Model | dict[str, Any], results: Results | None = None) -
                 "x_hogging": float(x[kh]),
             }
     else:
-        m_static = st.static_moments(spec, x, lever)
-        if m_static is not None:
-            region = st.sagging_region(x, m_static)
+        found = st.static_moments(spec, x, lever)
+        if found is not None:
+            region = st.sagging_region(x, *found)
             region_from = "statics" if region else None
         else:
             notes.append(

@@ -35,16 +35,25 @@ CLOSURE = 1e-6
 
 @dataclass
 class Loads:
-    """Point forces (x, F), couples (x, C) and uniform loads (a, b, q) [mm, N, N·mm, N/mm]."""
+    """Point forces (x, F), couples (x, C) and uniform loads (a, b, q) [mm, N, N·mm, N/mm]; the
+    horizontal forces enter as couples, and their magnitudes are summed in ``horizontal`` [N]
+    for the moment scale."""
 
     forces: list[tuple[float, float]] = field(default_factory=list)
     couples: list[tuple[float, float]] = field(default_factory=list)
     uniforms: list[tuple[float, float, float]] = field(default_factory=list)
+    horizontal: float = 0.0
 
     def vertical_sum(self) -> tuple[float, float]:
         """(Σ vertical forces, Σ of their magnitudes) [N]."""
         parts = [f for _, f in self.forces] + [q * (b - a) for a, b, q in self.uniforms]
         return float(sum(parts)), float(sum(abs(p) for p in parts))
+
+    def moment_scale(self, length: float) -> float:
+        """(Σ|F| + Σ|H|) L + Σ|C| [N·mm]: the size of the moments these loads can make on a
+        beam of ``length``, against which a moment is round-off (:data:`ROUND_OFF`)."""
+        forces = sum(abs(f) for _, f in self.forces) + sum(abs(q) * (b - a) for a, b, q in self.uniforms)
+        return float((forces + self.horizontal) * length + sum(abs(c) for _, c in self.couples))
 
     def moment_about(self, x0: float) -> float:
         """Σ of the counter-clockwise moments about x0 [N·mm]."""
@@ -69,6 +78,7 @@ def add_loads(
             e = layer_lever(lever, ld.get("layer", "concrete"))
             c = float(ld.get("m", 0.0)) - e * float(ld.get("fx", 0.0))
             out.couples.append((x, factor * c))
+            out.horizontal += abs(factor * float(ld.get("fx", 0.0)))
         else:
             b = float(ld["to"]) if ld.get("to") is not None else length
             out.uniforms.append((float(ld.get("from", 0.0)), b, factor * float(ld["qy"])))
@@ -101,11 +111,12 @@ def _restrains(s: dict[str, Any]) -> list[str]:
     return list(s.get("restrain") or PRESETS[s["type"]])
 
 
-def static_moments(spec: dict[str, Any], x: np.ndarray, lever: float) -> np.ndarray | None:
+def static_moments(spec: dict[str, Any], x: np.ndarray, lever: float) -> tuple[np.ndarray, float] | None:
     """M(x) of the model's growing loads (λ = 1; its constant loads when it has no other) with
     the reactions by statics, on a statically determinate beam: two supports restraining v and
-    none θ, or one support restraining v and θ (a cantilever); None on another beam, with stages
-    or with axial loads (whose horizontal reactions statics cannot place)."""
+    none θ, or one support restraining v and θ (a cantilever), with the moment scale of the loads
+    (:meth:`Loads.moment_scale`); None on another beam, with stages or with axial loads (whose
+    horizontal reactions statics cannot place)."""
     if spec.get("stages"):
         return None
     supports = spec["supports"]
@@ -128,50 +139,72 @@ def static_moments(spec: dict[str, Any], x: np.ndarray, lever: float) -> np.ndar
         loads.couples.append((x0, -loads.moment_about(x0)))
     else:
         return None
-    return moments(x, loads, float(sum(spec["beam"]["spans"])))
+    length = float(sum(spec["beam"]["spans"]))
+    return moments(x, loads, length), loads.moment_scale(length)
 
 
-def applied_at(spec: dict[str, Any], results: Results, step: int, lever: float) -> Loads:
+def held_factor(results: Results, first: int, last: int) -> float:
+    """The load factor at which a stage's loads stand over its steps ``first`` to ``last``: the
+    last nonzero λ among them (a stage with a ``duration`` holds its loads while the concrete
+    creeps, and its held steps report λ = 0), 0 if none."""
+    lam = results.load_factor[first : last + 1]
+    nonzero = np.flatnonzero(lam != 0.0)
+    return float(lam[nonzero[-1]]) if len(nonzero) else 0.0
+
+
+def applied_at(spec: dict[str, Any], results: Results, step: int, lever: float) -> Loads | None:
     """The loads acting at ``step``: without stages the constant loads and the others times λ;
-    with stages those of the stages before at their final λ and the current stage's times λ."""
+    with stages those of the stages before at the λ they were held at and the current stage's at
+    its λ (:func:`held_factor`). None for a resumed run, which does not hold the stages before
+    its checkpoint."""
     loads = Loads()
-    lam = float(results.load_factor[step])
     if not spec.get("stages"):
+        lam = float(results.load_factor[step])
         for ld in spec.get("loads", []):
             add_loads(loads, [ld], 1.0 if ld.get("constant") else lam, spec, lever)
         return loads
+    if len(results.stages) != len(spec["stages"]):
+        return None
     k = int(results.stage[step])
     for j in range(k):
-        end = results.stages[j]
-        if end["steps"]:
-            final = float(results.load_factor[end["first_step"] + end["steps"] - 1])
+        st = results.stages[j]
+        if st["steps"]:
+            final = held_factor(results, st["first_step"], st["first_step"] + st["steps"] - 1)
             add_loads(loads, spec["stages"][j].get("loads", []), final, spec, lever)
-    add_loads(loads, spec["stages"][k].get("loads", []), lam, spec, lever)
+    current = held_factor(results, results.stages[k]["first_step"], step)
+    add_loads(loads, spec["stages"][k].get("loads", []), current, spec, lever)
     return loads
 
 
-def fe_moments(spec: dict[str, Any], results: Results, step: int, x: np.ndarray) -> tuple[np.ndarray, str]:
-    """M(x) at ``step`` and how it was found: ``"statics"`` from the applied loads and the FE
-    reactions (vertical, moment, and the horizontal ones at their layer's height) when their
-    vertical sum closes within :data:`CLOSURE`; else ``"integration points"``
-    (:meth:`Results.composite_moment`, interpolated), e.g. while a stage releases a removed
-    support (its released force is not a reaction)."""
+def fe_moments(
+    spec: dict[str, Any], results: Results, step: int, x: np.ndarray
+) -> tuple[np.ndarray, str, float]:
+    """M(x) at ``step``, how it was found and the moment scale (:meth:`Loads.moment_scale`):
+    ``"statics"`` from the applied loads and the FE reactions (vertical, moment, and the
+    horizontal ones at their layer's height) when their vertical sum closes within
+    :data:`CLOSURE`; else ``"integration points"`` (:meth:`Results.composite_moment`,
+    interpolated), e.g. while a stage releases a removed support (its released force is not a
+    reaction) or for a resumed run (:func:`applied_at`)."""
     h_a, h_b = results.layer_offsets()
     lever = h_a + h_b
+    length = float(sum(spec["beam"]["spans"]))
     loads = applied_at(spec, results, step, lever)
-    for r in results.reactions(step):
-        xr, value = float(r["x"]), float(r["value"])
-        if r["dof"] == "v":
-            loads.forces.append((xr, value))
-        elif r["dof"] == "theta":
-            loads.couples.append((xr, value))
-        elif r["dof"] == "u":
-            loads.couples.append((xr, -layer_lever(lever, r["layer"]) * value))
-    total, size = loads.vertical_sum()
-    if abs(total) <= CLOSURE * max(size, 1.0):
-        return moments(x, loads, float(sum(spec["beam"]["spans"]))), "statics"
+    if loads is not None:
+        for r in results.reactions(step):
+            xr, value = float(r["x"]), float(r["value"])
+            if r["dof"] == "v":
+                loads.forces.append((xr, value))
+            elif r["dof"] == "theta":
+                loads.couples.append((xr, value))
+            elif r["dof"] == "u":
+                loads.couples.append((xr, -layer_lever(lever, r["layer"]) * value))
+                loads.horizontal += abs(value)
+        total, size = loads.vertical_sum()
+        if abs(total) <= CLOSURE * max(size, 1.0):
+            return moments(x, loads, length), "statics", loads.moment_scale(length)
     order = np.argsort(results.point_x, kind="stable")
-    return np.interp(x, results.point_x[order], results.composite_moment(step)[order]), "integration points"
+    m = np.interp(x, results.point_x[order], results.composite_moment(step)[order])
+    return m, "integration points", float(np.max(np.abs(m)))
 
 
 def grid(spec: dict[str, Any]) -> np.ndarray:
@@ -187,31 +220,39 @@ def grid(spec: dict[str, Any]) -> np.ndarray:
     return np.unique(np.concatenate([np.linspace(0.0, length, 2001), np.clip(at, 0.0, length)]))
 
 
-#: M below this fraction of max |M| is round-off, not a moment.
+#: A moment below this fraction of the loads' moment scale (:meth:`Loads.moment_scale`) is
+#: round-off, not a moment.
 ROUND_OFF = 1e-9
+#: Sections within this fraction of the largest moment share it (a span of equal moments: the
+#: FE reactions scatter by about 1e-13).
+PLATEAU = 1e-9
 
 
-def sagging_region(x: np.ndarray, m: np.ndarray) -> tuple[float, float, float, float] | None:
+def sagging_region(x: np.ndarray, m: np.ndarray, scale: float) -> tuple[float, float, float, float] | None:
     """(from, to, zero left, zero right): the sections of the largest sagging moment (one under a
-    point load; the span between the loads of four-point bending, within 1e-12 of the top) and the
-    nearest zero points either side, interpolated where M changes sign, else the ends of ``x``;
-    None without a sagging moment above :data:`ROUND_OFF`."""
+    point load; the span between the loads of four-point bending, within :data:`PLATEAU` of the
+    top) and the nearest zero points either side, interpolated where M changes sign, else the
+    ends of ``x`` (also where M is round-off there); None without a sagging moment above
+    :data:`ROUND_OFF` × ``scale``."""
+    tiny = ROUND_OFF * scale
     top = float(np.max(m))
-    if top <= ROUND_OFF * float(np.max(np.abs(m))):
+    if top <= tiny:
         return None
     k = int(np.argmax(m))
     k0, k1 = k, k
-    while k0 > 0 and m[k0 - 1] >= top * (1.0 - 1e-12):
+    while k0 > 0 and m[k0 - 1] >= top * (1.0 - PLATEAU):
         k0 -= 1
-    while k1 < len(x) - 1 and m[k1 + 1] >= top * (1.0 - 1e-12):
+    while k1 < len(x) - 1 and m[k1 + 1] >= top * (1.0 - PLATEAU):
         k1 += 1
     left, right = float(x[0]), float(x[-1])
     for i in range(k0, 0, -1):
-        if m[i - 1] <= 0.0:
-            left = float(x[i - 1] + (x[i] - x[i - 1]) * (-m[i - 1]) / (m[i] - m[i - 1]))
+        if m[i - 1] <= tiny:
+            left = float(x[i - 1] + (x[i] - x[i - 1]) * max(-m[i - 1], 0.0) / (m[i] - m[i - 1]))
+            left = float(x[0]) if i - 1 == 0 and abs(m[0]) <= tiny else left
             break
     for i in range(k1, len(x) - 1):
-        if m[i + 1] <= 0.0:
-            right = float(x[i] + (x[i + 1] - x[i]) * m[i] / (m[i] - m[i + 1]))
+        if m[i + 1] <= tiny:
+            right = float(x[i] + (x[i + 1] - x[i]) * m[i] / (m[i] - min(m[i + 1], 0.0)))
+            right = float(x[-1]) if i + 1 == len(x) - 1 and abs(m[-1]) <= tiny else right
             break
     return float(x[k0]), float(x[k1]), left, right

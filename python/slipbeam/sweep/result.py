@@ -278,6 +278,18 @@ class SweepResult:
             f"{c['failed']} failed{not_run}; {self.backend})"
         )
 
+    def _repr_html_(self) -> str:
+        """The notebook display: the runs by status, the backend and the wall time."""
+        from slipbeam import _html
+
+        c = self.counts()
+        rows = [(k.replace("_", " "), str(v)) for k, v in c.items()]
+        rows += [
+            ("backend", f"{self.backend}, {self.workers} workers"),
+            ("wall time", f"{self.wall_time:.3g} s"),
+        ]
+        return _html.table("slipbeam sweep", f"{len(self.rows)} runs", rows)
+
 
 def _write_csv(
     path: Path, rows: Sequence[Mapping[str, Any]], names: Sequence[str], parameters: Sequence[str]

@@ -13,7 +13,7 @@
 //!   slab underside lies (h_a − h/2) + (h_b − h_c/2) above the steel top (a haunch or the ribs);
 //! * reinforcement: the rebars of the rectangle as one layer, A_s = Σ A_i at the area-weighted
 //!   depth, f_sk = the smallest yield stress of their laws (bars whose law has none are left out,
-//!   with a note: no hogging resistance then);
+//!   with a note);
 //! * the connection: the shear strength D_u of the connector law (as the analysis uses it,
 //!   [`crate::model::connection::strengths`]), smeared (N/mm) or per row of studs (N).
 //!
@@ -250,39 +250,29 @@ fn slab(
          of the analysis' concrete law; for a concrete_ec2 law its mean f_cm, not f_ck)",
         rect.width, rect.depth
     ));
+    // the bars whose law yields, as one layer
+    let (mut bars, mut left_out) = (Vec::new(), Vec::new());
+    for (k, bar) in rect.rebars.iter().enumerate() {
+        match bar.material.law().yield_stress() {
+            Some(f) => bars.push((bar.area, bar.from_top, f)),
+            None => left_out.push(k),
+        }
+    }
+    if !left_out.is_empty() {
+        notes.push(format!(
+            "{p}.rebars{left_out:?}: a law without a yield stress; these bars are left out of the checks"
+        ));
+    }
     let mut reinforcement = None;
-    if !rect.rebars.is_empty() {
-        let area: f64 = rect.rebars.iter().map(|r| r.area).sum();
-        let depth = rect.rebars.iter().map(|r| r.area * r.from_top).sum::<f64>() / area;
-        let mut fsk = f64::INFINITY;
-        let mut unyielding = Vec::new();
-        for (k, bar) in rect.rebars.iter().enumerate() {
-            match bar.material.law().yield_stress() {
-                Some(f) => fsk = fsk.min(f),
-                None => unyielding.push(k),
-            }
-        }
-        if !unyielding.is_empty() {
-            notes.push(format!(
-                "{p}.rebars{unyielding:?}: a law without a yield stress; the bars are left out of the checks (no \
-                 hogging resistance)"
-            ));
-            return Ok((
-                Slab {
-                    b_eff: rect.width,
-                    h_c: rect.depth,
-                    gap: gap.max(0.0),
-                    fc,
-                },
-                e_cm,
-                None,
-            ));
-        }
-        if rect.rebars.len() > 1 {
+    if !bars.is_empty() {
+        let area: f64 = bars.iter().map(|b| b.0).sum();
+        let depth = bars.iter().map(|b| b.0 * b.1).sum::<f64>() / area;
+        let fsk = bars.iter().map(|b| b.2).fold(f64::INFINITY, f64::min);
+        if bars.len() > 1 {
             notes.push(format!(
                 "reinforcement: {} layers read as one, A_s = {area} mm² at {} mm below the slab top, f_sk = {fsk} \
                  MPa (the smallest)",
-                rect.rebars.len(),
+                bars.len(),
                 crate::check::significant(depth)
             ));
         }
