@@ -132,8 +132,14 @@ def test_distribution_of_forces(pi4):
     assert np.nanmin(ax.lines[1].get_ydata()) == pytest.approx(pi4.point_values("N_b").min() / 1e3)
     ax = plots.distribution(pi4, "M").axes[0]
     assert "[kN·m]" in ax.get_ylabel() and len(data_lines(ax)) == 3  # steel, slab, composite
+    # the composite moment by statics: P L/4 under the mid-span load P (the sum of the reactions)
+    assert "statics" in ax.lines[2].get_label()
+    assert np.nanmax(ax.lines[2].get_ydata()) == pytest.approx(
+        pi4.total_load()[-1] * 5000.0 / 4 / 1e6, rel=1e-9
+    )
+    # at the integration points, M_a + M_b − N_b d (d = h_a + h_b = 250 mm) is only so on average
     m = pi4.point_values("M_a") + pi4.point_values("M_b") - 250.0 * pi4.point_values("N_b")
-    assert np.nanmax(ax.lines[2].get_ydata()) == pytest.approx(m.max() / 1e6)
+    assert np.array_equal(pi4.composite_moment(), m)
     ax = plots.distribution(pi4, "kappa_a").axes[0]
     assert "[1/mm]" in ax.get_ylabel()
     with pytest.raises(KeyError, match="unknown distribution"):
@@ -198,12 +204,28 @@ def test_interaction_diagram_needs_strengths(newmark):
         plots.interaction_diagram(newmark)  # linear connector laws: no strength
 
 
+def test_shear_force_is_the_static_shear(newmark):
+    """Simply supported, P = 100 kN at mid-span: V = +P/2 left of the load, −P/2 right of it; the
+    figure draws Results.shear_diagram, and the moment diagram is its integral (P x/2)."""
+    v = newmark.shear_diagram()
+    x = v["x"]
+    expected = np.where(x < 2500.0, 50e3, -50e3)
+    assert np.allclose(v["V"], expected, rtol=1e-9, atol=1e-6)
+    ax = plots.distribution(newmark, "shear_force").axes[0]
+    assert np.array_equal(ax.lines[0].get_ydata(), v["V"] * 1e-3) and "[kN]" in ax.get_ylabel()
+    m = newmark.moment_diagram()
+    assert m["method"] == "statics"
+    assert np.allclose(m["M"], 50e3 * np.minimum(m["x"], 5000 - m["x"]), rtol=1e-9, atol=1e-9 * 125e6)
+
+
 def test_standard_figures(pi4, coupled, newmark, tmp_path):
     folder = tmp_path / "figures"
     files = plots.standard_figures(pi4, folder)
     names = [f.name for f in files]
     assert names[:2] == ["load_displacement.png", "deformed_shape.png"]
-    assert {"contact.png", "section_profile.png", "interaction.png", "moments.png"} <= set(names)
+    assert {"contact.png", "section_profile.png", "interaction.png", "moments.png", "shear_force.png"} <= set(
+        names
+    )
     assert sorted(p.name for p in tmp_path.iterdir()) == ["figures"]  # nothing beside the folder
     assert sorted(p.name for p in folder.iterdir()) == sorted(names)  # no leftovers
     assert all(f.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for f in files)

@@ -49,7 +49,7 @@ _LAYER_SUFFIX = {"steel": "a", "concrete": "b"}
 _LAYER_WORD = {"steel": "steel", "concrete": "slab"}
 _COLOURS = {"steel": "tab:blue", "concrete": "tab:gray", "rebar": "tab:red", "gap": "tab:orange"}
 #: Quantities of :func:`distribution` beyond the nodal and integration-point fields.
-DISTRIBUTIONS = ("slip", "gap", "uplift", "contact", "shear", "tension", "N", "M")
+DISTRIBUTIONS = ("slip", "gap", "uplift", "contact", "shear", "tension", "N", "M", "shear_force")
 
 
 def _root(ax: Axes) -> Figure:
@@ -466,9 +466,14 @@ def distribution(results: Results, field: str, step: int = -1, ax: Axes | None =
           at the contact points (models with a ``[contact]`` table);
         * ``"shear"``, ``"tension"``: connector shear and normal force (N/mm when smeared,
           kN per stud when discrete) at the connectors, yielded ones marked;
-        * ``"N"``: axial force of both layers [kN]; ``"M"``: bending moment of both layers
-          and of the composite section M_a + M_b − N_b (h_a + h_b) [kN·m] (sagging positive),
-          at the integration points, element by element;
+        * ``"N"``: axial force of both layers [kN]; ``"M"``: bending moment of both layers at
+          the integration points, element by element, and of the composite section [kN·m]
+          (sagging positive) by statics of the loads and reactions
+          (:meth:`Results.moment_diagram`; where they do not close, M_a + M_b − N_b (h_a + h_b)
+          at the integration points);
+        * ``"shear_force"``: the transverse shear force of the composite section [kN] by statics
+          (:meth:`Results.shear_diagram`; V of the connectors' normal force is the point field
+          ``V``);
         * any other nodal field (``u_a``, ``v_b``, ``theta_a``, …) sampled along the elements,
           or integration-point field (``N_a``, ``M_b``, ``kappa_a``, ``D``, ``V``, …) at the
           integration points (forces in kN, moments in kN·m).
@@ -521,11 +526,36 @@ def distribution(results: Results, field: str, step: int = -1, ax: Axes | None =
             xs_, ys_ = _by_element(results, results.point_values(f"{field}_{sfx}", step) * scale)
             ax.plot(xs_, ys_, color=_COLOURS[layer], label=f"{_LAYER_WORD[layer]} {field}_{sfx}")
         if field == "M":
-            xs_, ys_ = _by_element(results, results.composite_moment(step) * scale)
-            ax.plot(xs_, ys_, color="k", label="composite M_a + M_b − N_b d")
+            diagram = results.moment_diagram(step) if results.spec is not None else None
+            if diagram is not None and diagram["method"] == "statics":
+                ax.plot(
+                    diagram["x"],
+                    diagram["M"] * scale,
+                    color="k",
+                    label="composite M (statics of loads and reactions)",
+                )
+            else:
+                xs_, ys_ = _by_element(results, results.composite_moment(step) * scale)
+                ax.plot(xs_, ys_, color="k", label="composite M_a + M_b − N_b d")
         ax.axhline(0.0, color="k", lw=0.5)
         ax.set_ylabel(f"{'axial force N' if field == 'N' else 'bending moment M'} [{unit}]")
         text = "layer axial forces" if field == "N" else "bending moments"
+    elif field == "shear_force":
+        diagram = results.shear_diagram(step) if results.spec is not None else None
+        if diagram is None:
+            raise ValueError(
+                "the shear-force diagram needs the model (Results.spec) and loads and reactions in "
+                "equilibrium at the step (not while a stage releases a support, nor for a resumed run)"
+            )
+        ax.plot(
+            diagram["x"],
+            diagram["V"] * 1e-3,
+            color="k",
+            label="shear force V (statics of loads and reactions)",
+        )
+        ax.axhline(0.0, color="k", lw=0.5)
+        ax.set_ylabel("shear force V [kN] (forces left of the section, upward positive)")
+        text = "shear force"
     elif field in POINT_FIELDS:
         unit, scale = _POINT_UNITS.get(UNITS[field], (UNITS[field], 1.0))
         xs_, ys_ = _by_element(results, results.point_values(field, step) * scale)
@@ -735,7 +765,8 @@ def standard_figures(results: Results, folder: str | Path) -> list[Path]:
     where the section can be checked), ``deformed_shape.png``,
     ``slip.png``, ``gap.png``, ``connector_shear.png``, ``connector_tension.png``,
     ``axial_forces.png``, ``moments.png`` (the last four and the figures below only from the
-    field tables the run stored, the model's ``[output]``), and when they apply ``contact.png``
+    field tables the run stored, the model's ``[output]``), ``shear_force.png`` (by statics,
+    where the loads and reactions close), and when they apply ``contact.png``
     (with contact),
     ``section_profile.png`` (fibre sections; at the control point, last step) and
     ``interaction.png`` (connector strengths known), ``deflection_time.png`` and
@@ -774,6 +805,8 @@ def standard_figures(results: Results, folder: str | Path) -> list[Path]:
     if "points" in tables:
         jobs.append(("axial_forces", lambda: distribution(results, "N")))
         jobs.append(("moments", lambda: distribution(results, "M")))
+    if results.spec is not None and results.shear_diagram() is not None:
+        jobs.append(("shear_force", lambda: distribution(results, "shear_force")))
     if "contact" in tables and len(results.contact_values("x")):
         jobs.append(("contact", lambda: distribution(results, "contact")))
     fibres = any(len(results.fiber_layout(layer)["y"]) for layer in ("steel", "concrete"))

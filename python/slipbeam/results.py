@@ -810,6 +810,44 @@ class Results:
         h_a, h_b = self._raw["h"]
         return float(h_a), float(h_b)
 
+    def _diagram(self, step: int) -> tuple[np.ndarray, Any, float]:
+        from slipbeam.design import statics
+
+        if self.spec is None:
+            raise ValueError("the moment and shear diagrams need the model (Results.spec)")
+        k = self._step(step)
+        x = statics.grid(self.spec)
+        return x, statics.fe_loads(self.spec, self, k), float(sum(self.spec["beam"]["spans"]))
+
+    def moment_diagram(self, step: int = -1) -> dict[str, Any]:
+        """Bending moment of the composite section along the beam at ``step``, by statics of
+        the loads and the FE reactions (:func:`slipbeam.design.statics.fe_loads`; exact
+        equilibrium, where the integration-point moments of a displacement-based element are
+        only so on average): ``x`` [mm] (2001 points, the supports and the loads' ends), ``M``
+        [N·mm] (sagging positive, about the steel's axis) and ``method`` (``"statics"``, or
+        ``"integration points"``: :meth:`composite_moment` interpolated, where the loads and
+        reactions do not close — a stage releasing a support, a resumed run)."""
+        from slipbeam.design import statics
+
+        x, loads, length = self._diagram(step)
+        if loads is not None:
+            return {"x": x, "M": statics.moments(x, loads, length), "method": "statics"}
+        order = np.argsort(self.point_x, kind="stable")
+        m = np.interp(x, self.point_x[order], self.composite_moment(step)[order])
+        return {"x": x, "M": m, "method": "integration points"}
+
+    def shear_diagram(self, step: int = -1) -> dict[str, Any] | None:
+        """Transverse shear force of the composite section along the beam at ``step``, V = dM/dx
+        by statics (the forces left of the cut, upward positive; :meth:`moment_diagram`): ``x``,
+        ``V`` [N]; None where the loads and reactions do not close (no element shear is stored
+        to fall back on)."""
+        from slipbeam.design import statics
+
+        x, loads, length = self._diagram(step)
+        if loads is None:
+            return None
+        return {"x": x, "V": statics.shears(x, loads, length), "method": "statics"}
+
     def composite_moment(self, step: int = -1) -> np.ndarray:
         """Bending moment of the composite section at the integration points [N·mm] (sagging
         positive), shape (n_points,), at :attr:`point_x`: M = M_a + M_b − N_b (h_a + h_b), the

@@ -107,6 +107,19 @@ def moments(x: np.ndarray, loads: Loads, end: float) -> np.ndarray:
 PRESETS = {"pin": ["u", "v"], "roller": ["v"], "fixed": ["u", "v", "theta"]}
 
 
+def shears(x: np.ndarray, loads: Loads, end: float) -> np.ndarray:
+    """V(x) = dM/dx [N] of a beam in equilibrium under ``loads``: the sum of the transverse forces
+    left of the cut, upward positive (V(x) = Σ_{x_k ≤ x} F_k + Σ q_j (s − a_j)); at a point force
+    the value just right of it, at the right end the limit from the left."""
+    x = np.asarray(x, dtype=float)
+    v = np.zeros_like(x)
+    for xp, f in loads.forces:
+        v += np.where((x > xp) | ((x == xp) & (xp < end)), f, 0.0)
+    for a, b, q in loads.uniforms:
+        v += np.where(x > a, q * (np.clip(x, a, b) - a), 0.0)
+    return v
+
+
 def _restrains(s: dict[str, Any]) -> list[str]:
     return list(s.get("restrain") or PRESETS[s["type"]])
 
@@ -176,32 +189,40 @@ def applied_at(spec: dict[str, Any], results: Results, step: int, lever: float) 
     return loads
 
 
+def fe_loads(spec: dict[str, Any], results: Results, step: int) -> Loads | None:
+    """The applied loads at ``step`` with the FE reactions (vertical, moment, and the horizontal
+    ones at their layer's height) when their vertical sum closes within :data:`CLOSURE`; None
+    where it does not (while a stage releases a removed support, whose released force is not a
+    reaction) or for a resumed run (:func:`applied_at`)."""
+    h_a, h_b = results.layer_offsets()
+    lever = h_a + h_b
+    loads = applied_at(spec, results, step, lever)
+    if loads is None:
+        return None
+    for r in results.reactions(step):
+        xr, value = float(r["x"]), float(r["value"])
+        if r["dof"] == "v":
+            loads.forces.append((xr, value))
+        elif r["dof"] == "theta":
+            loads.couples.append((xr, value))
+        elif r["dof"] == "u":
+            loads.couples.append((xr, -layer_lever(lever, r["layer"]) * value))
+            loads.horizontal += abs(value)
+    total, size = loads.vertical_sum()
+    return loads if abs(total) <= CLOSURE * max(size, 1.0) else None
+
+
 def fe_moments(
     spec: dict[str, Any], results: Results, step: int, x: np.ndarray
 ) -> tuple[np.ndarray, str, float]:
     """M(x) at ``step``, how it was found and the moment scale (:meth:`Loads.moment_scale`):
-    ``"statics"`` from the applied loads and the FE reactions (vertical, moment, and the
-    horizontal ones at their layer's height) when their vertical sum closes within
-    :data:`CLOSURE`; else ``"integration points"`` (:meth:`Results.composite_moment`,
-    interpolated), e.g. while a stage releases a removed support (its released force is not a
-    reaction) or for a resumed run (:func:`applied_at`)."""
-    h_a, h_b = results.layer_offsets()
-    lever = h_a + h_b
+    ``"statics"`` from :func:`fe_loads`; where those are None, ``"integration points"``
+    (:meth:`Results.composite_moment`, interpolated; it raises :class:`NotStoredError` when the
+    point table is not stored at ``step``)."""
     length = float(sum(spec["beam"]["spans"]))
-    loads = applied_at(spec, results, step, lever)
+    loads = fe_loads(spec, results, step)
     if loads is not None:
-        for r in results.reactions(step):
-            xr, value = float(r["x"]), float(r["value"])
-            if r["dof"] == "v":
-                loads.forces.append((xr, value))
-            elif r["dof"] == "theta":
-                loads.couples.append((xr, value))
-            elif r["dof"] == "u":
-                loads.couples.append((xr, -layer_lever(lever, r["layer"]) * value))
-                loads.horizontal += abs(value)
-        total, size = loads.vertical_sum()
-        if abs(total) <= CLOSURE * max(size, 1.0):
-            return moments(x, loads, length), "statics", loads.moment_scale(length)
+        return moments(x, loads, length), "statics", loads.moment_scale(length)
     order = np.argsort(results.point_x, kind="stable")
     m = np.interp(x, results.point_x[order], results.composite_moment(step)[order])
     return m, "integration points", float(np.max(np.abs(m)))
