@@ -107,9 +107,9 @@ def check_model(model: Model | dict[str, Any], results: Results | None = None) -
         if fe["m_hogging"] < HOGGING_REPORTED * fe["m_sagging"]:
             fe["m_hogging"] = 0.0
         fe["ratio_hogging"] = fe["m_hogging"] / hog["m_pl_rd"] if hog and fe["m_hogging"] > 0 else None
-        scale = fe["peak_total_load_N"] / fe["m_sagging"] if fe["m_sagging"] > 0 else None
-        fe["load_at_m_pl_rd"] = m_pl * scale if scale else None
-        fe["load_at_m_rd"] = m_rd * scale if scale and m_rd else None
+        per_moment = fe["peak_total_load_N"] / fe["m_sagging"] if fe["m_sagging"] > 0 else None
+        fe["load_at_m_pl_rd"] = m_pl * per_moment if per_moment else None
+        fe["load_at_m_rd"] = m_rd * per_moment if per_moment and m_rd else None
         out["fe"] = fe
     return Check(out)
 
