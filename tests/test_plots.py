@@ -254,3 +254,18 @@ def test_time_history(request, newmark, tmp_path):
         plots.time_history(newmark)
     names = [p.name for p in plots.standard_figures(r, tmp_path)]
     assert names[-2:] == ["deflection_time.png", "slip_time.png"]
+
+
+def test_figures_default_to_the_peak(request):
+    """examples/ctb1.toml stops once the load has dropped 0.5 % below its peak: the figures show
+    the peak (the step of the largest total load) unless told otherwise."""
+    r = slipbeam.run(request.config.rootpath / "examples" / "ctb1.toml")
+    total = r.total_load()
+    peak = int(np.argmax(total))
+    assert peak < r.n_steps - 1 and total[-1] < total[peak]
+    assert f"step {peak}," in plots.distribution(r, "slip").axes[0].get_title()
+    assert f"step {r.n_steps - 1}," in plots.distribution(r, "slip", step="last").axes[0].get_title()
+    assert f"step {peak}," in plots.deformed_shape(r).axes[0].get_title()
+    with pytest.raises(ValueError, match="'peak' or 'last'"):
+        plots.distribution(r, "slip", step="first")
+    plt.close("all")

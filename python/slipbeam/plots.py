@@ -77,6 +77,22 @@ def _finish(ax: Axes, title: str | None = None, outside: bool = False) -> None:
             ax.legend(fontsize=8)
 
 
+def _step(results: Results, step: int | str) -> int:
+    """A converged step from ``step``: an index (negative from the end), ``"last"``, or
+    ``"peak"`` — :meth:`Results.peak_step`, the step of the largest total load, where the run kept
+    its field tables (with ``[output] every`` it keeps each stage's peak of λ; else the last
+    step)."""
+    _check_steps(results)
+    if step == "last":
+        return results.n_steps - 1
+    if step == "peak":
+        k = results.peak_step()
+        return k if k in results.field_steps else results.n_steps - 1
+    if isinstance(step, str):
+        raise ValueError(f"step must be a step index, 'peak' or 'last', got {step!r}")
+    return int(step) % results.n_steps
+
+
 def _step_text(results: Results, step: int) -> str:
     s = step % results.n_steps if results.n_steps else step
     return f"step {s}, λ = {results.load_factor[s]:.4g}"
@@ -314,7 +330,7 @@ def _depths(results: Results) -> tuple[float, float]:
 
 def deformed_shape(
     results: Results,
-    step: int = -1,
+    step: int | str = "peak",
     scale: float | None = None,
     uplift_scale: float | None = None,
     ax: Axes | None = None,
@@ -332,8 +348,10 @@ def deformed_shape(
     ----------
     results : Results
         The analysis.
-    step : int
-        Converged step (default: the last).
+    step : int or {"peak", "last"}
+        Converged step: an index (negative from the end), ``"last"``, or ``"peak"`` (the
+        default: the step of the largest total load, :meth:`Results.peak_step`, where the run
+        kept its field tables, else the last).
     scale : float, optional
         Exaggeration of the deflection (default: a round number drawing the largest deflection
         at about 1.5 × the depth of the composite section, at least 1).
@@ -348,7 +366,7 @@ def deformed_shape(
     -------
     matplotlib.figure.Figure
     """
-    _check_steps(results)
+    step = _step(results, step)
     xs = _samples(results)
     v_a = results.value_at("v_a", xs, step)
     gap = results.value_at("gap", xs, step)
@@ -452,7 +470,7 @@ def _by_element(results: Results, values: np.ndarray) -> tuple[np.ndarray, np.nd
 _POINT_UNITS = {"N": ("kN", 1e-3), "N·mm": ("kN·m", 1e-6)}
 
 
-def distribution(results: Results, field: str, step: int = -1, ax: Axes | None = None) -> Figure:
+def distribution(results: Results, field: str, step: int | str = "peak", ax: Axes | None = None) -> Figure:
     """A quantity along the beam at one step.
 
     Parameters
@@ -477,8 +495,10 @@ def distribution(results: Results, field: str, step: int = -1, ax: Axes | None =
         * any other nodal field (``u_a``, ``v_b``, ``theta_a``, …) sampled along the elements,
           or integration-point field (``N_a``, ``M_b``, ``kappa_a``, ``D``, ``V``, …) at the
           integration points (forces in kN, moments in kN·m).
-    step : int
-        Converged step (default: the last).
+    step : int or {"peak", "last"}
+        Converged step: an index (negative from the end), ``"last"``, or ``"peak"`` (the
+        default: the step of the largest total load, :meth:`Results.peak_step`, where the run
+        kept its field tables, else the last).
     ax : matplotlib.axes.Axes, optional
         Where to draw.
 
@@ -486,7 +506,7 @@ def distribution(results: Results, field: str, step: int = -1, ax: Axes | None =
     -------
     matplotlib.figure.Figure
     """
-    _check_steps(results)
+    step = _step(results, step)
     fig, ax = _figure(ax)
     title = f"{{}} along the beam, {_step_text(results, step)}"
     if field in ("slip", "gap", "uplift") or (field in NODE_FIELDS):
@@ -585,7 +605,9 @@ def _layer_profile(results: Results, layer: str, k: int, s: int) -> dict[str, np
     }
 
 
-def section_profile(results: Results, x: float, step: int = -1, ax: Sequence[Axes] | None = None) -> Figure:
+def section_profile(
+    results: Results, x: float, step: int | str = "peak", ax: Sequence[Axes] | None = None
+) -> Figure:
     """Strain and stress through the depth of both layers at the integration point nearest x.
 
     Two panels from the fibre states: strain [‰] and stress [MPa] (tension positive) against
@@ -600,8 +622,10 @@ def section_profile(results: Results, x: float, step: int = -1, ax: Sequence[Axe
         with no stress).
     x : float
         Position [mm]; the nearest integration point is used (:meth:`Results.nearest_point`).
-    step : int
-        Converged step (default: the last).
+    step : int or {"peak", "last"}
+        Converged step: an index (negative from the end), ``"last"``, or ``"peak"`` (the
+        default: the step of the largest total load, :meth:`Results.peak_step`, where the run
+        kept its field tables, else the last).
     ax : pair of matplotlib.axes.Axes, optional
         Where to draw the strain and the stress panels.
 
@@ -609,7 +633,7 @@ def section_profile(results: Results, x: float, step: int = -1, ax: Sequence[Axe
     -------
     matplotlib.figure.Figure
     """
-    _check_steps(results)
+    step = _step(results, step)
     offsets = results.layer_offsets()
     s = step % results.n_steps
     k = results.nearest_point(x)
@@ -658,7 +682,7 @@ def section_profile(results: Results, x: float, step: int = -1, ax: Sequence[Axe
 
 def interaction_diagram(
     results: Results,
-    step: int = -1,
+    step: int | str = "peak",
     du: float | None = None,
     vu: float | None = None,
     ax: Axes | None = None,
@@ -674,8 +698,10 @@ def interaction_diagram(
     ----------
     results : Results
         The analysis.
-    step : int
-        Converged step (default: the last).
+    step : int or {"peak", "last"}
+        Converged step: an index (negative from the end), ``"last"``, or ``"peak"`` (the
+        default: the step of the largest total load, :meth:`Results.peak_step`, where the run
+        kept its field tables, else the last).
     du, vu : float, optional
         Shear and tensile strengths in the units of the connector outputs (N/mm smeared, N per
         stud discrete); default :meth:`Results.connector_strength` (from the model).
@@ -691,7 +717,7 @@ def interaction_diagram(
     ValueError
         If the strengths are neither given nor known from the model.
     """
-    _check_steps(results)
+    step = _step(results, step)
     if du is None or vu is None:
         known = results.connector_strength()
         if known is None:
