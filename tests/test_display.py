@@ -55,3 +55,13 @@ def test_sweep_result_counts_its_runs():
         "2 runs" in page
         and "<th style='text-align:left'>completed</th><td style='text-align:left'>2</td>" in page
     )
+
+
+def test_the_summary_speaks_kn():
+    """Loads in kN beside the load factor: Newmark's 100 kN; PI4's reference load is 1 N, so an
+    event's P is its load factor in N (P [kN] = λ/1000)."""
+    assert "sum of vertical reactions: 100 kN" in slipbeam.run(NEWMARK).summary()
+    r = slipbeam.run(ROOT / "examples" / "pi4.toml")
+    text = r.summary()
+    for e in r.events:
+        assert f"P = {e['load_factor'] / 1e3:.4g} kN (load factor {e['load_factor']:.6g})" in text

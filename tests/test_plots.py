@@ -103,14 +103,33 @@ def test_deformed_shape(pi4):
     assert "w ×100, gap ×100" in fig.axes[0].get_ylabel() and "step 5" in fig.axes[0].get_title()
 
 
-@pytest.mark.parametrize("field", ["slip", "gap", "uplift", "v_a"])
-def test_distribution_of_element_fields(pi4, field):
+@pytest.mark.parametrize("field", ["gap", "uplift"])
+def test_gap_with_contact_is_drawn_at_the_contact_points(pi4, field):
+    """PI4 has contact at the nodes: the gap line is the contact points' gaps (where
+    non-penetration holds); the field between them only with ``sampled``."""
     ax = plots.distribution(pi4, field, step=12).axes[0]
+    labels_have_units(ax)
+    (line,) = data_lines(ax)
+    assert np.array_equal(line.get_xdata(), pi4.contact_values("x", 12))
+    assert np.array_equal(line.get_ydata(), pi4.contact_values("gap", 12))
+    ax = plots.distribution(pi4, field, step=12, sampled=True).axes[0]
+    points, between = data_lines(ax)
+    assert np.array_equal(points.get_ydata(), pi4.contact_values("gap", 12))
+    assert np.allclose(between.get_ydata(), pi4.value_at("gap", between.get_xdata(), 12))
+    plt.close("all")
+
+
+@pytest.mark.parametrize("field", ["slip", "gap", "uplift", "v_a"])
+def test_distribution_of_element_fields(pi4, newmark, field):
+    # the gap as a field where there is no contact (Newmark's bilateral uplift spring)
+    r = newmark if field in ("gap", "uplift") else pi4
+    step = 12 if r.n_steps > 12 else -1
+    ax = plots.distribution(r, field, step=step).axes[0]
     labels_have_units(ax)
     name = "gap" if field == "uplift" else field
     line, nodes = ax.lines[0], ax.lines[1]
-    assert np.allclose(line.get_ydata(), pi4.value_at(name, line.get_xdata(), 12))
-    assert np.array_equal(nodes.get_ydata(), pi4.node_values(name, 12))
+    assert np.allclose(line.get_ydata(), r.value_at(name, line.get_xdata(), step))
+    assert np.array_equal(nodes.get_ydata(), r.node_values(name, step))
     assert line.get_xdata().min() == 0.0 and line.get_xdata().max() == 5000.0
 
 

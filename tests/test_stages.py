@@ -106,7 +106,7 @@ def test_an_absent_slab_is_a_load_on_the_bare_steel():
     assert [s["name"] for s in d["stages"]] == ["wet concrete", "composite"]
     assert d["stages"][0]["max_deflection_mm"] == pytest.approx(w, rel=1e-12)
     text = r.summary()
-    assert 'stage 1 "wet concrete": 1 step (steps 0–0), at its end: sum of vertical reactions 30000 N' in text
+    assert 'stage 1 "wet concrete": 1 step (steps 0–0), at its end: sum of vertical reactions 30 kN' in text
 
 
 def test_zones_of_the_connection_join_where_they_are():

@@ -470,7 +470,9 @@ def _by_element(results: Results, values: np.ndarray) -> tuple[np.ndarray, np.nd
 _POINT_UNITS = {"N": ("kN", 1e-3), "N·mm": ("kN·m", 1e-6)}
 
 
-def distribution(results: Results, field: str, step: int | str = "peak", ax: Axes | None = None) -> Figure:
+def distribution(
+    results: Results, field: str, step: int | str = "peak", ax: Axes | None = None, sampled: bool = False
+) -> Figure:
     """A quantity along the beam at one step.
 
     Parameters
@@ -479,7 +481,9 @@ def distribution(results: Results, field: str, step: int | str = "peak", ax: Axe
         The analysis.
     field : str
         * ``"slip"`` [mm], ``"gap"`` (alias ``"uplift"``; > 0 separation) [mm]: the element
-          fields (:meth:`Results.value_at`, 20 samples per element);
+          fields (:meth:`Results.value_at`, 20 samples per element) with the nodal values; with
+          contact the gap at the contact points, where non-penetration holds (``sampled``: also
+          the field between them, where the interpolation may overlap the layers);
         * ``"contact"``: contact force per unit length [N/mm] (compression, > 0 where closed)
           at the contact points (models with a ``[contact]`` table);
         * ``"shear"``, ``"tension"``: connector shear and normal force (N/mm when smeared,
@@ -501,6 +505,8 @@ def distribution(results: Results, field: str, step: int | str = "peak", ax: Axe
         kept its field tables, else the last).
     ax : matplotlib.axes.Axes, optional
         Where to draw.
+    sampled : bool
+        With contact, also draw the gap between the contact points (dashed).
 
     Returns
     -------
@@ -509,7 +515,21 @@ def distribution(results: Results, field: str, step: int | str = "peak", ax: Axe
     step = _step(results, step)
     fig, ax = _figure(ax)
     title = f"{{}} along the beam, {_step_text(results, step)}"
-    if field in ("slip", "gap", "uplift") or (field in NODE_FIELDS):
+    contact = (
+        field in ("gap", "uplift") and "contact" in results.tables and len(results.contact_values("x", step))
+    )
+    if contact:
+        # non-penetration holds at the contact points: the gap there, and between them (where the
+        # layers may overlap by the element's interpolation) only when asked for
+        cx, gap = results.contact_values("x", step), results.contact_values("gap", step)
+        ax.plot(cx, gap, "o-", ms=3, label="gap at the contact points")
+        if sampled:
+            xs = _samples(results)
+            ax.plot(xs, results.value_at("gap", xs, step), "--", lw=0.8, label="gap between them (sampled)")
+        ax.axhline(0.0, color="k", lw=0.5)
+        ax.set_ylabel("gap g [mm] (> 0: uplift)")
+        text = "gap (uplift)"
+    elif field in ("slip", "gap", "uplift") or (field in NODE_FIELDS):
         name = "gap" if field == "uplift" else field
         xs = _samples(results)
         labels = {"slip": "slip s [mm]", "gap": "gap g [mm] (> 0: uplift)"}

@@ -1173,7 +1173,9 @@ class Results:
         )
 
     def summary(self) -> str:
-        """A short text summary of the last converged step."""
+        """A short text summary of the last converged step, in engineering units: loads in kN
+        (the sum of the vertical reactions, beside the load factor), moments in kN·m, lengths in
+        mm."""
         lines = [self.title or "slipbeam results"]
         lines += [f"note: {n}" for n in self.notes]
         if self.n_steps == 0:
@@ -1185,8 +1187,9 @@ class Results:
             if st["steps"]:
                 head += (
                     f" (steps {st['first_step']}–{st['end_step']}), at its end: sum of vertical reactions "
-                    f"{st['total_load_N']:.6g} N, max deflection (steel) {st['max_deflection_mm']:.6g} mm at "
-                    f"x = {st['max_deflection_x_mm']:.6g} mm, end slips {st['end_slips_mm'][0]:.6g} / "
+                    f"{st['total_load_N'] / 1e3:.4g} kN, max deflection (steel) "
+                    f"{st['max_deflection_mm']:.6g} mm at x = {st['max_deflection_x_mm']:.6g} mm, "
+                    f"end slips {st['end_slips_mm'][0]:.6g} / "
                     f"{st['end_slips_mm'][1]:.6g} mm"
                 )
                 if "age_days" in st:
@@ -1200,7 +1203,7 @@ class Results:
             f"max |slip|: {d['max_abs_slip_mm']:.6g} mm, "
             f"slip at ends: {d['end_slips_mm'][0]:.6g} / {d['end_slips_mm'][1]:.6g} mm",
             f"gap range: {d['gap_range_mm'][0]:.6g} to {d['gap_range_mm'][1]:.6g} mm",
-            f"sum of vertical reactions: {d['total_load_N']:.6g} N",
+            f"sum of vertical reactions: {d['total_load_N'] / 1e3:.4g} kN",
         ]
         if "penetration_tolerance_mm" in d:
             lines.append(
@@ -1228,9 +1231,11 @@ class Results:
                 + (f"; a displacement-controlled test drops {'; '.join(drops)}" if drops else "")
             )
         # the other kinds are first occurrences; a fracture event is one row (or smeared zone) breaking
+        total = self.total_load()
         lines += [
-            f"{e['what']} {'at' if e['kind'] == 'connectors_fracture' else 'first at'} load factor "
-            f"{e['load_factor']:.6g}" + (f' (stage "{e["stage"]}")' if self.staged else "")
+            f"{e['what']} {'at' if e['kind'] == 'connectors_fracture' else 'first at'} "
+            f"P = {total[e['step']] / 1e3:.4g} kN (load factor {e['load_factor']:.6g})"
+            + (f' (stage "{e["stage"]}")' if self.staged else "")
             for e in self.events
         ]
         check = self.design_check()
