@@ -87,20 +87,26 @@ def test_load_displacement_overlay_and_other_dofs(pi4):
 
 
 def test_deformed_shape(pi4):
+    """One scale for both layers (the steel's top is scale × v_a, the slab's underside scale ×
+    v_b), and the gap in its own panel at the contact points."""
     fig = plots.deformed_shape(pi4)
-    ax = fig.axes[0]
-    labels_have_units(ax)
-    scale = float(re.search(r"w ×(\S+),", ax.get_ylabel()).group(1))
-    uplift = float(re.search(r"gap ×(\S+)\)", ax.get_ylabel()).group(1))
+    ax, ax_g = fig.axes[:2]
+    assert UNIT.search(ax_g.get_xlabel()) and UNIT.search(ax_g.get_ylabel())
+    assert UNIT.search(ax.get_ylabel()) and ax.get_title()
+    scale = float(re.search(r"w ×(\S+)\)", ax.get_ylabel()).group(1))
+    peak = pi4.peak_step()
     assert scale == 20.0  # 1.5 × 500 mm / 20 mm rounded down to 1-2-5
-    assert scale < uplift <= 1000 * scale
-    labels = [t.get_text() for t in ax.get_legend().get_texts()]
-    assert any(t.startswith("uplift g > 0") for t in labels) and "steel (a)" in labels
-    # the steel's top line is the magnified deflection
-    top = next(line for line in ax.lines if len(line.get_xdata()) > 100)
-    assert np.allclose(top.get_ydata(), scale * pi4.value_at("v_a", top.get_xdata()))
-    fig = plots.deformed_shape(pi4, step=5, scale=100.0, uplift_scale=100.0)
-    assert "w ×100, gap ×100" in fig.axes[0].get_ylabel() and "step 5" in fig.axes[0].get_title()
+    long = [line for line in ax.lines if len(line.get_xdata()) > 100]
+    steel_top, slab_bottom = long[0], long[1]
+    assert np.allclose(steel_top.get_ydata(), scale * pi4.value_at("v_a", steel_top.get_xdata(), peak))
+    assert np.allclose(slab_bottom.get_ydata(), scale * pi4.value_at("v_b", slab_bottom.get_xdata(), peak))
+    labels = [t.get_text() for t in ax_g.get_legend().get_texts()]
+    assert any(t.startswith("uplift g > 0") for t in labels)
+    (gap,) = data_lines(ax_g)[:1]
+    assert np.array_equal(gap.get_ydata(), pi4.contact_values("gap", peak))
+    fig = plots.deformed_shape(pi4, step=5, scale=100.0)
+    assert "w ×100)" in fig.axes[0].get_ylabel() and "step 5" in fig.axes[0].get_title()
+    plt.close("all")
 
 
 @pytest.mark.parametrize("field", ["gap", "uplift"])

@@ -332,17 +332,17 @@ def deformed_shape(
     results: Results,
     step: int | str = "peak",
     scale: float | None = None,
-    uplift_scale: float | None = None,
-    ax: Axes | None = None,
+    ax: Sequence[Axes] | None = None,
 ) -> Figure:
-    """Elevation of both layers, deformed, with the uplift magnified separately.
+    """Elevation of both layers deformed at one scale, and the gap between them in a panel of
+    its own below.
 
-    The steel is drawn below the interface and the slab above it at their depths (2 h_a and
-    2 h_b, from the core), both moved by ``scale`` × v_a(x). The slab
-    is moved further by ``uplift_scale`` × g(x), g = v_b − v_a, so the gap opens visibly where
-    the slab lifts off (shaded) and the layers overlap where they penetrate (shaded red): a
-    deflection of tens of millimetres and an uplift of hundredths of a millimetre are both
-    readable, as an engineer would sketch them.
+    Top: the steel drawn below the interface and the slab above it at their depths (2 h_a and
+    2 h_b, from the core), each moved by ``scale`` × its own deflection (v_a, v_b = v_a + g):
+    one scale for both, so a deflection of tens of millimetres reads as it is and an uplift of
+    hundredths stays as small as it is. Bottom: the gap g = v_b − v_a [mm] along the beam (> 0
+    uplift, shaded; < 0 penetration, red), at the contact points where the model has contact
+    (where non-penetration holds), else the element field.
 
     Parameters
     ----------
@@ -355,12 +355,8 @@ def deformed_shape(
     scale : float, optional
         Exaggeration of the deflection (default: a round number drawing the largest deflection
         at about 1.5 × the depth of the composite section, at least 1).
-    uplift_scale : float, optional
-        Exaggeration of the gap (default: a round number drawing the largest |gap| at about
-        0.3 × the depth, between ``scale`` and 1000 × ``scale`` so that round-off gaps of a
-        practically rigid uplift connection stay invisible).
-    ax : matplotlib.axes.Axes, optional
-        Where to draw.
+    ax : pair of matplotlib.axes.Axes, optional
+        Where to draw the elevation and the gap panel.
 
     Returns
     -------
@@ -369,21 +365,21 @@ def deformed_shape(
     step = _step(results, step)
     xs = _samples(results)
     v_a = results.value_at("v_a", xs, step)
-    gap = results.value_at("gap", xs, step)
+    v_b = results.value_at("v_b", xs, step)
     d_a, d_b = _depths(results)
     depth = d_a + d_b
-    vmax, gmax = float(np.abs(v_a).max()), float(np.abs(gap).max())
+    vmax = float(max(np.abs(v_a).max(), np.abs(v_b).max()))
     if scale is None:
         scale = max(1.0, _nice_floor(1.5 * depth / vmax)) if vmax > 0.0 else 1.0
-    if uplift_scale is None:
-        big = _nice_floor(0.3 * depth / gmax) if gmax > 0.0 else scale
-        uplift_scale = min(max(scale, big), 1000.0 * scale)
-    steel_top = scale * v_a
-    slab_bottom = steel_top + uplift_scale * gap
-    fig, ax = _figure(ax, figsize=(9.0, 4.2))
+    if ax is None:
+        fig = Figure(figsize=(9.0, 5.6), dpi=DPI, layout="constrained")
+        ax_e, ax_g = fig.subplots(2, 1, sharex=True, gridspec_kw={"height_ratios": [3, 1.3]})
+    else:
+        ax_e, ax_g = ax
+        fig = _root(ax_e)
     ends = [results.x[0], results.x[-1]]
     for lo, hi in ((-d_a, 0.0), (0.0, d_b)):
-        ax.plot(
+        ax_e.plot(
             [ends[0], ends[1], ends[1], ends[0], ends[0]],
             [lo, lo, hi, hi, lo],
             color="0.6",
@@ -391,60 +387,66 @@ def deformed_shape(
             ls="--",
             label="undeformed" if lo < 0 else None,
         )
-    ax.fill_between(xs, steel_top - d_a, steel_top, color=_COLOURS["steel"], alpha=0.35, label="steel (a)")
-    ax.fill_between(
+    steel_top, slab_bottom = scale * v_a, scale * v_b
+    ax_e.fill_between(xs, steel_top - d_a, steel_top, color=_COLOURS["steel"], alpha=0.35, label="steel (a)")
+    ax_e.fill_between(
         xs, slab_bottom, slab_bottom + d_b, color=_COLOURS["concrete"], alpha=0.45, label="slab (b)"
     )
-    ax.plot(xs, steel_top, color=_COLOURS["steel"], lw=0.8)
-    ax.plot(xs, slab_bottom, color="0.3", lw=0.8)
-    if (gap > 0).any():
-        ax.fill_between(
-            xs,
-            steel_top,
-            slab_bottom,
-            where=gap > 0,
-            color=_COLOURS["gap"],
-            alpha=0.8,
-            interpolate=True,
-            label=f"uplift g > 0 (max {gap.max():.3g} mm)",
-        )
-    if (gap < 0).any():
-        ax.fill_between(
-            xs,
-            slab_bottom,
-            steel_top,
-            where=gap < 0,
-            color="red",
-            alpha=0.8,
-            interpolate=True,
-            label=f"penetration g < 0 (max {-gap.min():.3g} mm)",
-        )
+    ax_e.plot(xs, steel_top, color=_COLOURS["steel"], lw=0.8)
+    ax_e.plot(xs, slab_bottom, color="0.3", lw=0.8)
     seen: set[tuple[float, str]] = set()
     for r in results.restraints:
         key = (float(r["x"]), r["layer"])
         if r["dof"] != "v" or key in seen:
             continue
         seen.add(key)
-        v = scale * results.value_at("v_a", key[0], step)
-        if r["layer"] == "steel":
-            ax.plot(
-                key[0], v - d_a, "^", color="k", ms=8, ls="none", label="support" if len(seen) == 1 else None
-            )
-        else:
-            g = uplift_scale * results.value_at("gap", key[0], step)
-            ax.plot(
-                key[0],
-                v + g + d_b,
-                "v",
-                color="k",
-                ms=8,
-                ls="none",
-                label="support" if len(seen) == 1 else None,
-            )
-    ax.set_xlabel("x [mm]")
-    ax.set_ylabel(f"y [mm] (section depths 2 h_a, 2 h_b; w ×{scale:g}, gap ×{uplift_scale:g})")
-    title = f"deformed shape, {_step_text(results, step)}: max w = {vmax:.3g} mm, max |g| = {gmax:.3g} mm"
-    _finish(ax, title, outside=True)
+        steel = r["layer"] == "steel"
+        v = scale * results.value_at("v_a" if steel else "v_b", key[0], step)
+        ax_e.plot(
+            key[0],
+            v - d_a if steel else v + d_b,
+            "^" if steel else "v",
+            color="k",
+            ms=8,
+            ls="none",
+            label="support" if len(seen) == 1 else None,
+        )
+    ax_e.set_ylabel(f"y [mm] (depths 2 h_a, 2 h_b; w ×{scale:g})")
+    title = f"deformed shape, {_step_text(results, step)}: max w = {vmax:.3g} mm"
+    _finish(ax_e, title, outside=True)
+    contact = "contact" in results.tables and len(results.contact_values("x", step))
+    if contact:
+        gx, g = results.contact_values("x", step), results.contact_values("gap", step)
+        ax_g.plot(gx, g, "o-", ms=2.5, color="0.2", lw=0.8, label="gap at the contact points")
+    else:
+        gx, g = xs, results.value_at("gap", xs, step)
+        ax_g.plot(gx, g, color="0.2", lw=0.8, label="gap g")
+    if (g > 0).any():
+        ax_g.fill_between(
+            gx,
+            0.0,
+            g,
+            where=g > 0,
+            color=_COLOURS["gap"],
+            alpha=0.8,
+            interpolate=True,
+            label=f"uplift g > 0 (max {g.max():.3g} mm)",
+        )
+    if (g < 0).any():
+        ax_g.fill_between(
+            gx,
+            g,
+            0.0,
+            where=g < 0,
+            color="red",
+            alpha=0.8,
+            interpolate=True,
+            label=f"penetration g < 0 (max {-g.min():.3g} mm)",
+        )
+    ax_g.axhline(0.0, color="k", lw=0.5)
+    ax_g.set_xlabel("x [mm]")
+    ax_g.set_ylabel("gap g [mm]")
+    _finish(ax_g, None, outside=True)
     return fig
 
 
