@@ -294,3 +294,16 @@ def test_figures_default_to_the_peak(request):
     with pytest.raises(ValueError, match="'peak' or 'last'"):
         plots.distribution(r, "slip", step="first")
     plt.close("all")
+
+
+def test_extremes_are_annotated(pi4):
+    """The moment figure names its largest value, P L/4 at mid-span; the slip figure both ends of
+    its range, ± the largest slip (antisymmetric)."""
+    texts = [t.get_text() for t in plots.distribution(pi4, "M").axes[0].texts]
+    assert texts == [f"max {pi4.total_load()[-1] * 5000.0 / 4 / 1e6:.4g} kN·m at x = 2500 mm"]
+    ax = plots.distribution(pi4, "slip").axes[0]
+    y = ax.lines[0].get_ydata()
+    texts = [t.get_text() for t in ax.texts]
+    assert texts[0].startswith(f"max {y.max():.4g} mm") and texts[1].startswith(f"min {y.min():.4g} mm")
+    assert y.max() == pytest.approx(-y.min(), rel=1e-6)
+    plt.close("all")

@@ -510,6 +510,9 @@ def distribution(
     sampled : bool
         With contact, also draw the gap between the contact points (dashed).
 
+    The largest and the smallest value of the main curve (the labelled line of the largest
+    magnitude) are marked with their value and position.
+
     Returns
     -------
     matplotlib.figure.Figure
@@ -611,8 +614,32 @@ def distribution(
             "or integration-point field"
         )
     ax.set_xlabel("x [mm]")
+    _annotate_extremes(ax)
     _finish(ax, title.format(text))
     return fig
+
+
+def _annotate_extremes(ax: Axes) -> None:
+    """Marks the largest and the smallest value of the main curve (the labelled line of the
+    largest magnitude) with its value and position, in the units of the y label."""
+    lines = [ln for ln in ax.lines if not str(ln.get_label()).startswith("_")]
+    data = [(np.asarray(ln.get_xdata(), float), np.asarray(ln.get_ydata(), float)) for ln in lines]
+    data = [(x, y) for x, y in data if np.isfinite(y).any()]
+    if not data:
+        return
+    x, y = max(data, key=lambda d: float(np.nanmax(np.abs(d[1]))))
+    unit = ax.get_ylabel().split("[")[-1].split("]")[0] if "[" in ax.get_ylabel() else ""
+    tiny = 1e-9 * float(np.nanmax(np.abs(y)))  # round-off is no extreme
+    for k, word, offset in ((int(np.nanargmax(y)), "max", 8), (int(np.nanargmin(y)), "min", -14)):
+        if (word == "max" and y[k] > tiny) or (word == "min" and y[k] < -tiny):
+            ax.plot(x[k], y[k], "o", mfc="none", color="k", ms=6, ls="none")
+            ax.annotate(
+                f"{word} {y[k]:.4g} {unit} at x = {x[k]:.0f} mm",
+                (x[k], y[k]),
+                xytext=(4, offset),
+                textcoords="offset points",
+                fontsize=7,
+            )
 
 
 def _layer_profile(results: Results, layer: str, k: int, s: int) -> dict[str, np.ndarray] | None:
