@@ -6,7 +6,7 @@ import html
 
 import slipbeam
 from slipbeam import Sweep, run_sweep
-from tests.conftest import ROOT, newmark_dict
+from tests.conftest import ROOT, newmark_dict, pi4_spec
 
 NEWMARK = ROOT / "examples" / "newmark.toml"
 
@@ -58,10 +58,20 @@ def test_sweep_result_counts_its_runs():
 
 
 def test_the_summary_speaks_kn():
-    """Loads in kN beside the load factor: Newmark's 100 kN; PI4's reference load is 1 N, so an
-    event's P is its load factor in N (P [kN] = λ/1000)."""
+    """Loads in kN beside the load factor: Newmark's 100 kN; PI4 with a constant 10 N/mm over its
+    5 m besides the 1 N reference load, so an event's total load is P = λ · 1 N + 50 kN; a model
+    without a vertical load prints 0 kN, not the round-off of its reactions."""
     assert "sum of vertical reactions: 100 kN" in slipbeam.run(NEWMARK).summary()
-    r = slipbeam.run(ROOT / "examples" / "pi4.toml")
+    spec = pi4_spec(ROOT)
+    spec["loads"].append({"type": "uniform", "qy": -10.0, "constant": True})
+    r = slipbeam.Model.from_dict(spec).run()
     text = r.summary()
+    assert r.events
     for e in r.events:
-        assert f"P = {e['load_factor'] / 1e3:.4g} kN (load factor {e['load_factor']:.6g})" in text
+        p = (e["load_factor"] * 1.0 + 50e3) / 1e3
+        assert f"P = {p:.4g} kN (load factor {e['load_factor']:.6g})" in text
+    spec = pi4_spec(ROOT)
+    spec["loads"] = [{"type": "point", "x": 5000.0, "fx": 300e3, "layer": "steel"}]
+    spec["analysis"] = {"type": "load_control", "steps": 1}
+    spec.pop("contact")
+    assert "sum of vertical reactions: 0 kN" in slipbeam.Model.from_dict(spec).run().summary()

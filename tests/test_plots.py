@@ -300,10 +300,38 @@ def test_extremes_are_annotated(pi4):
     """The moment figure names its largest value, P L/4 at mid-span; the slip figure both ends of
     its range, ± the largest slip (antisymmetric)."""
     texts = [t.get_text() for t in plots.distribution(pi4, "M").axes[0].texts]
-    assert texts == [f"max {pi4.total_load()[-1] * 5000.0 / 4 / 1e6:.4g} kN·m at x = 2500 mm"]
+    assert texts == [f"max {pi4.total_load()[pi4.peak_step()] * 5000.0 / 4 / 1e6:.4g} kN·m at x = 2500 mm"]
     ax = plots.distribution(pi4, "slip").axes[0]
     y = ax.lines[0].get_ydata()
     texts = [t.get_text() for t in ax.texts]
     assert texts[0].startswith(f"max {y.max():.4g} mm") and texts[1].startswith(f"min {y.min():.4g} mm")
     assert y.max() == pytest.approx(-y.min(), rel=1e-6)
+    plt.close("all")
+
+
+def test_thinned_output_and_overlays(request):
+    """With ``[output] every = 10`` a step between the kept ones has no contact table: the gap
+    and the deformed shape fall back to the nodal field. Two curves on one axes: each call marks
+    its own curve. A single axes for the two-panel deformed shape is refused clearly."""
+    spec = pi4_spec(request.config.rootpath)
+    spec["output"] = {"every": 10}
+    r = run_with_spec(spec)
+    assert 3 not in r.field_steps
+    ax = plots.distribution(r, "gap", step=3).axes[0]
+    assert np.allclose(ax.lines[0].get_ydata(), r.value_at("gap", ax.lines[0].get_xdata(), 3))
+    plots.deformed_shape(r, step=3)
+    fig = plots.distribution(r, "slip", step=10)
+    plots.distribution(r, "slip", step=19, ax=fig.axes[0])
+    ax = fig.axes[0]
+    first, second = [ln for ln in ax.lines if ln.get_label() == "slip"]
+    expected = []
+    for line in (first, second):
+        y = line.get_ydata()
+        expected += [f"max {y.max():.4g}", f"min {y.min():.4g}"]
+    assert [t.get_text().split(" mm")[0] for t in ax.texts] == expected
+    assert first.get_ydata().max() != second.get_ydata().max()
+    with pytest.raises(ValueError, match="pair of axes"):
+        plots.deformed_shape(r, ax=fig.axes[0])
+    with pytest.raises(IndexError, match="out of range"):
+        plots.distribution(r, "slip", step=20)
     plt.close("all")

@@ -90,6 +90,8 @@ def _step(results: Results, step: int | str) -> int:
         return k if k in results.field_steps else results.n_steps - 1
     if isinstance(step, str):
         raise ValueError(f"step must be a step index, 'peak' or 'last', got {step!r}")
+    if not -results.n_steps <= int(step) < results.n_steps:
+        raise IndexError(f"step {step} out of range: {results.n_steps} converged steps")
     return int(step) % results.n_steps
 
 
@@ -375,6 +377,8 @@ def deformed_shape(
         fig = Figure(figsize=(9.0, 5.6), dpi=DPI, layout="constrained")
         ax_e, ax_g = fig.subplots(2, 1, sharex=True, gridspec_kw={"height_ratios": [3, 1.3]})
     else:
+        if not isinstance(ax, Sequence) or len(ax) != 2:
+            raise ValueError("deformed_shape draws two panels: give ax as a pair of axes (elevation, gap)")
         ax_e, ax_g = ax
         fig = _root(ax_e)
     ends = [results.x[0], results.x[-1]]
@@ -414,7 +418,7 @@ def deformed_shape(
     ax_e.set_ylabel(f"y [mm] (depths 2 h_a, 2 h_b; w ×{scale:g})")
     title = f"deformed shape, {_step_text(results, step)}: max w = {vmax:.3g} mm"
     _finish(ax_e, title, outside=True)
-    contact = "contact" in results.tables and len(results.contact_values("x", step))
+    contact = _has_contact_points(results, step)
     if contact:
         gx, g = results.contact_values("x", step), results.contact_values("gap", step)
         ax_g.plot(gx, g, "o-", ms=2.5, color="0.2", lw=0.8, label="gap at the contact points")
@@ -510,8 +514,8 @@ def distribution(
     sampled : bool
         With contact, also draw the gap between the contact points (dashed).
 
-    The largest and the smallest value of the main curve (the labelled line of the largest
-    magnitude) are marked with their value and position.
+    The largest positive and the most negative value of the main curve (the first drawn; the
+    composite line of ``"M"``) are marked with their value and position.
 
     Returns
     -------
@@ -520,9 +524,8 @@ def distribution(
     step = _step(results, step)
     fig, ax = _figure(ax)
     title = f"{{}} along the beam, {_step_text(results, step)}"
-    contact = (
-        field in ("gap", "uplift") and "contact" in results.tables and len(results.contact_values("x", step))
-    )
+    contact = field in ("gap", "uplift") and _has_contact_points(results, step)
+    n0 = len(ax.lines)
     if contact:
         # non-penetration holds at the contact points: the gap there, and between them (where the
         # layers may overlap by the element's interpolation) only when asked for
@@ -614,20 +617,31 @@ def distribution(
             "or integration-point field"
         )
     ax.set_xlabel("x [mm]")
-    _annotate_extremes(ax)
+    # the main curve: the first this call drew (the composite line of the moments)
+    drawn = ax.lines[n0:]
+    if drawn:
+        _annotate_extremes(ax, drawn[min(2, len(drawn) - 1)] if field == "M" else drawn[0])
     _finish(ax, title.format(text))
     return fig
 
 
-def _annotate_extremes(ax: Axes) -> None:
-    """Marks the largest and the smallest value of the main curve (the labelled line of the
-    largest magnitude) with its value and position, in the units of the y label."""
-    lines = [ln for ln in ax.lines if not str(ln.get_label()).startswith("_")]
-    data = [(np.asarray(ln.get_xdata(), float), np.asarray(ln.get_ydata(), float)) for ln in lines]
-    data = [(x, y) for x, y in data if np.isfinite(y).any()]
-    if not data:
+def _has_contact_points(results: Results, step: int) -> bool:
+    """Whether ``step`` kept the contact table of a model with contact points."""
+    return (
+        "contact" in results.tables
+        and step in results.field_steps
+        and bool(len(results.contact_values("x", step)))
+    )
+
+
+def _annotate_extremes(ax: Axes, line: Any) -> None:
+    """Marks the largest positive and the most negative value of ``line`` (either where there is
+    one beyond round-off, 1e-9 of its largest magnitude) with its value and position, in the units
+    of the y label."""
+    x = np.asarray(line.get_xdata(), float)
+    y = np.asarray(line.get_ydata(), float)
+    if not np.isfinite(y).any():
         return
-    x, y = max(data, key=lambda d: float(np.nanmax(np.abs(d[1]))))
     unit = ax.get_ylabel().split("[")[-1].split("]")[0] if "[" in ax.get_ylabel() else ""
     tiny = 1e-9 * float(np.nanmax(np.abs(y)))  # round-off is no extreme
     for k, word, offset in ((int(np.nanargmax(y)), "max", 8), (int(np.nanargmin(y)), "min", -14)):

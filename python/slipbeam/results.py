@@ -1182,12 +1182,18 @@ class Results:
             lines.append(f"no converged step: {self.stopped}")
             return "\n".join(lines)
         d = self.summary_dict()
+        # a load in kN, 0 where it is the round-off of the reactions (no vertical load)
+        noise = 1e-9 * float(np.abs(self._raw["reactions"]).max(initial=0.0))
+
+        def kn(v: float) -> str:
+            return f"{(v if abs(v) > noise else 0.0) / 1e3:.4g}"
+
         for k, st in enumerate(d.get("stages", [])):
             head = f'stage {k + 1} "{st["name"]}": {st["steps"]} step{"s" if st["steps"] != 1 else ""}'
             if st["steps"]:
                 head += (
                     f" (steps {st['first_step']}–{st['end_step']}), at its end: sum of vertical reactions "
-                    f"{st['total_load_N'] / 1e3:.4g} kN, max deflection (steel) "
+                    f"{kn(st['total_load_N'])} kN, max deflection (steel) "
                     f"{st['max_deflection_mm']:.6g} mm at x = {st['max_deflection_x_mm']:.6g} mm, "
                     f"end slips {st['end_slips_mm'][0]:.6g} / "
                     f"{st['end_slips_mm'][1]:.6g} mm"
@@ -1203,7 +1209,7 @@ class Results:
             f"max |slip|: {d['max_abs_slip_mm']:.6g} mm, "
             f"slip at ends: {d['end_slips_mm'][0]:.6g} / {d['end_slips_mm'][1]:.6g} mm",
             f"gap range: {d['gap_range_mm'][0]:.6g} to {d['gap_range_mm'][1]:.6g} mm",
-            f"sum of vertical reactions: {d['total_load_N'] / 1e3:.4g} kN",
+            f"sum of vertical reactions: {kn(d['total_load_N'])} kN",
         ]
         if "penetration_tolerance_mm" in d:
             lines.append(
@@ -1234,7 +1240,7 @@ class Results:
         total = self.total_load()
         lines += [
             f"{e['what']} {'at' if e['kind'] == 'connectors_fracture' else 'first at'} "
-            f"P = {total[e['step']] / 1e3:.4g} kN (load factor {e['load_factor']:.6g})"
+            f"P = {kn(total[e['step']])} kN (load factor {e['load_factor']:.6g})"
             + (f' (stage "{e["stage"]}")' if self.staged else "")
             for e in self.events
         ]
