@@ -483,7 +483,11 @@ def check(model: str) -> None:
         click.echo(f"construction stages: {', '.join(repr(s) for s in info['stages'])}")
     for note in info["notes"]:
         click.echo(f"derived: {note}")
-    for line in design.report(design.check_model(m)):
+    try:
+        lines = design.report(design.check_model(m))
+    except _core.InternalError as exc:
+        _internal(exc)
+    for line in lines:
         click.echo(line)
 
 
