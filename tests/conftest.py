@@ -7,6 +7,8 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
+EXAMPLES = ROOT / "python" / "slipbeam" / "examples"
+"""The example models installed with the package (``slipbeam examples DIR`` copies them)."""
 
 
 @pytest.fixture
@@ -43,7 +45,7 @@ def pi4_spec(root: Path, **connection: object) -> dict:
     """examples/pi4.toml to 20 mm in 20 steps, with ``connection`` keys changed."""
     import slipbeam
 
-    spec = slipbeam.Model.from_file(root / "examples" / "pi4.toml").to_dict()
+    spec = slipbeam.Model.from_file(root / "python" / "slipbeam" / "examples" / "pi4.toml").to_dict()
     spec["analysis"].update(steps=20, target=-20.0)
     spec["connection"].update(connection)
     return spec

@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import EXAMPLES
 
 import slipbeam
 from slipbeam import builder
@@ -48,7 +49,6 @@ from slipbeam.builder import (
 from slipbeam.results import NODE_FIELDS, POINT_FIELDS
 
 ROOT = Path(__file__).resolve().parent.parent
-EXAMPLES = ROOT / "examples"
 
 
 def newmark() -> Beam:

@@ -9,6 +9,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import EXAMPLES
+
+import slipbeam as slipbeam_module
 
 ROOT = Path(__file__).resolve().parent.parent
 BAD = sorted(p for p in (ROOT / "tests" / "bad_inputs").iterdir() if p.suffix in {".toml", ".json"})
@@ -32,7 +35,7 @@ def slipbeam(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess:
 
 def test_run_writes_all_outputs(tmp_path):
     out = tmp_path / "out"
-    p = slipbeam("run", "examples/newmark.toml", "-o", str(out), "--format", "both")
+    p = slipbeam("run", "python/slipbeam/examples/newmark.toml", "-o", str(out), "--format", "both")
     assert p.returncode == 0, p.stderr
     assert "max deflection (steel): 4.1297 mm" in p.stdout
     for name in ["nodes.csv", "points.csv", "reactions.csv", "steps.csv", "results.json", "summary.json"]:
@@ -59,15 +62,20 @@ def test_run_writes_all_outputs(tmp_path):
 
 def test_rerun_with_force_replaces_the_previous_output(tmp_path):
     out = tmp_path / "out"
-    assert slipbeam("run", "examples/newmark.toml", "-o", str(out), "-q", "--format", "csv").returncode == 0
+    assert (
+        slipbeam(
+            "run", "python/slipbeam/examples/newmark.toml", "-o", str(out), "-q", "--format", "csv"
+        ).returncode
+        == 0
+    )
     assert (out / "nodes.csv").exists() and not (out / "tables").exists()
-    p = slipbeam("run", "examples/newmark.toml", "-o", str(out), "-q", "--force")
+    p = slipbeam("run", "python/slipbeam/examples/newmark.toml", "-o", str(out), "-q", "--force")
     assert p.returncode == 0, p.stderr
     assert (out / "tables" / "nodes.parquet").exists() and not (out / "nodes.csv").exists()
 
 
 def test_check_and_schema():
-    p = slipbeam("check", "examples/newmark.toml")
+    p = slipbeam("check", "python/slipbeam/examples/newmark.toml")
     assert p.returncode == 0 and "valid; 17 nodes, 16 elements" in p.stdout
     p = slipbeam("schema")
     assert p.returncode == 0 and json.loads(p.stdout)["title"] == "ModelSpec"
@@ -80,7 +88,7 @@ def test_help_has_examples():
 
 def test_stopped_run_exits_1_and_keeps_output(tmp_path):
     model = tmp_path / "m.toml"
-    text = (ROOT / "examples" / "newmark.toml").read_text()
+    text = (EXAMPLES / "newmark.toml").read_text()
     newton = (
         "newton = { max_iterations = 1, tolerance = 1e-300, displacement_tolerance = 1e-300, max_cuts = 1 }"
     )
@@ -94,7 +102,7 @@ def test_stopped_run_exits_1_and_keeps_output(tmp_path):
 def test_unwritable_output_is_a_clean_error(tmp_path):
     blocker = tmp_path / "file"
     blocker.write_text("x")
-    p = slipbeam("run", "examples/newmark.toml", "-o", str(blocker / "sub"))
+    p = slipbeam("run", "python/slipbeam/examples/newmark.toml", "-o", str(blocker / "sub"))
     assert p.returncode == 4 and "error: cannot create" in p.stderr and "Traceback" not in p.stderr
 
 
@@ -120,3 +128,29 @@ def test_a_missing_file_is_a_file_error_named_once(tmp_path):
     assert first.startswith(f"error: cannot read {missing}")
     assert first.count(str(missing)) == 1
     assert "Traceback" not in p.stderr
+
+
+def test_examples_copies_the_installed_models_and_they_run(tmp_path):
+    """``slipbeam examples DIR`` writes every example as a plain file, the copy runs (Newmark's
+    closed form 4.129711 mm at mid-span, theory.md §8.4), and a second copy into the same
+    folder is refused unless --force; a folder with a file of the user's is never replaced."""
+    p = slipbeam("examples", "ex", cwd=tmp_path)
+    assert p.returncode == 0, p.stderr
+    assert "7 example models written to ex:" in p.stdout and "  newmark.toml" in p.stdout
+    names = sorted(f.name for f in (tmp_path / "ex").glob("*.toml"))
+    assert names == sorted(f.name for f in EXAMPLES.glob("*.toml"))
+    assert not [f for f in (tmp_path / "ex").iterdir() if f.is_symlink()]
+    assert (tmp_path / "ex" / "pi4.toml").read_text() == (EXAMPLES / "pi4.toml").read_text()
+    assert slipbeam("run", "ex/newmark.toml", "-o", "out", "-q", cwd=tmp_path).returncode == 0
+    r = slipbeam_module.Results.load(tmp_path / "out")
+    assert r.deflection(2500.0) == pytest.approx(4.129711, rel=1e-4)
+    again = slipbeam("examples", "ex", cwd=tmp_path)
+    assert again.returncode == 4 and "previous slipbeam examples output: add --force" in again.stderr
+    assert slipbeam("examples", "ex", "--force", cwd=tmp_path).returncode == 0
+    (tmp_path / "ex" / "mine.toml").write_text("# the user's\n")
+    refused = slipbeam("examples", "ex", "--force", cwd=tmp_path)
+    assert refused.returncode == 4 and "other files were added (mine.toml)" in refused.stderr
+    assert (tmp_path / "ex" / "mine.toml").exists()
+    (tmp_path / "file").write_text("x")
+    p = slipbeam("examples", "file", cwd=tmp_path)
+    assert p.returncode == 4 and "error: " in p.stderr and "Traceback" not in p.stderr

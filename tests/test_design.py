@@ -12,6 +12,7 @@ import math
 
 import numpy as np
 import pytest
+from conftest import EXAMPLES
 
 import slipbeam
 from slipbeam import design
@@ -162,7 +163,7 @@ def pi4_hand():
 
 
 def test_the_checks_of_a_model_before_the_run():
-    c = design.check_model(slipbeam.Model.from_file(ROOT / "examples" / "pi4.toml"))
+    c = design.check_model(slipbeam.Model.from_file(EXAMPLES / "pi4.toml"))
     h = pi4_hand()
     assert c.available and c.region_from == "statics"
     assert c.design.beam.steel.fy == 240.0 and c.design.beam.slab.to_dict() == {
@@ -228,7 +229,7 @@ def test_a_section_that_cannot_be_read_says_why(newmark_spec):
 
 @pytest.fixture(scope="module")
 def pi4_run():
-    return slipbeam.run(ROOT / "examples" / "pi4.toml")
+    return slipbeam.run(EXAMPLES / "pi4.toml")
 
 
 def test_the_fe_peak_beside_the_resistances(pi4_run):
@@ -293,7 +294,7 @@ def test_a_continuous_beam_finds_its_zero_moment_point():
     """CTB1 (examples/ctb1.toml, reconstructed inputs): the load P at 2000 mm of the 4000 mm span;
     with the end reaction R_A, M = R_A x up to the load and R_A x − P (x − 2000) beyond, zero at
     x₀ = 2000 P/(P − R_A): the sagging region is [0, x₀], L_e = x₀."""
-    r = slipbeam.run(ROOT / "examples" / "ctb1.toml")
+    r = slipbeam.run(EXAMPLES / "ctb1.toml")
     c = r.design_check()
     peak = c.fe.peak_step
     r_a = next(x["value"] for x in r.reactions(peak) if x["x"] == 0.0 and x["dof"] == "v")
@@ -307,7 +308,7 @@ def test_a_continuous_beam_finds_its_zero_moment_point():
     assert c.fe.m_sagging == pytest.approx(r_a * 2000.0, rel=1e-9)
     assert c.fe.x_hogging == pytest.approx(4000.0)
     # a continuous beam has no statics before the run
-    before = design.check_model(slipbeam.Model.from_file(ROOT / "examples" / "ctb1.toml"))
+    before = design.check_model(slipbeam.Model.from_file(EXAMPLES / "ctb1.toml"))
     assert before.critical is None and "indeterminate" in " ".join(before.notes)
 
 
@@ -316,7 +317,7 @@ def test_the_command_line_check_prints_them(tmp_path):
 
     from slipbeam.cli import main
 
-    out = CliRunner().invoke(main, ["check", str(ROOT / "examples" / "pi4.toml")])
+    out = CliRunner().invoke(main, ["check", str(EXAMPLES / "pi4.toml")])
     assert out.exit_code == 0, out.output
     h = pi4_hand()
     assert f"M_pl,Rd = {h['m_pl'] / 1e6:.4g} kN·m" in out.output
@@ -340,7 +341,7 @@ def test_staged_and_upward_reference_loads_take_the_peak_of_the_total_load():
     load P = λ at mid-span; λ restarts in each stage, so the peak is that of the total load, and
     M = q L²/8 + P L/4 (statics of both stages' loads with the FE reactions). PI4 with an upward
     reference load and a downward target: λ < 0, M = |P| L/4."""
-    r = slipbeam.run(ROOT / "examples" / "unshored.toml")
+    r = slipbeam.run(EXAMPLES / "unshored.toml")
     fe = r.design_check().fe
     peak = int(np.argmax(np.abs(r.total_load())))
     assert fe.peak_step == peak and r.stage[peak] == 1 and fe.method == "statics"
@@ -428,7 +429,7 @@ def test_a_stage_with_a_duration_holds_its_loads():
     """examples/unshored_50_years.toml with its composite stage held for 100 days (λ = 0 on the
     held steps) and a point load P after it instead of the 50 years: the stages' loads stand at
     q = 0.65 + 2.0 + 8.0 N/mm, so M = q L²/8 + P L/4 by statics of the FE reactions."""
-    spec = slipbeam.Model.from_file(ROOT / "examples" / "unshored_50_years.toml").to_dict()
+    spec = slipbeam.Model.from_file(EXAMPLES / "unshored_50_years.toml").to_dict()
     spec["stages"][2].update(duration=100.0, time_steps=2)
     spec["stages"][3] = {
         "name": "point load",
@@ -444,7 +445,7 @@ def test_a_stage_with_a_duration_holds_its_loads():
 def test_a_resumed_run_takes_the_integration_points(tmp_path):
     """A run resumed after the first stage does not hold the loads before its checkpoint: its
     moment comes from the integration points, and says so."""
-    spec = slipbeam.Model.from_file(ROOT / "examples" / "unshored.toml").to_dict()
+    spec = slipbeam.Model.from_file(EXAMPLES / "unshored.toml").to_dict()
     spec["stages"][1]["analysis"].update(target=-10.0, steps=10)
     cp = tmp_path / "after.ckpt"
     slipbeam.Model.from_dict(spec).run(save_after=0, checkpoint=cp)

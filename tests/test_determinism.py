@@ -10,10 +10,12 @@ import subprocess
 import sys
 from pathlib import Path
 
+from conftest import EXAMPLES
+
 import slipbeam
 
 ROOT = Path(__file__).resolve().parent.parent
-MODEL = ROOT / "examples" / "pi4.toml"  # fibre sections, contact with Uzawa updates, step cutting
+MODEL = EXAMPLES / "pi4.toml"  # fibre sections, contact with Uzawa updates, step cutting
 
 
 def digest(folder: Path) -> dict[str, str]:

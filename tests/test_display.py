@@ -4,11 +4,13 @@ the closed-form mid-span deflection 4.1297 mm, theory.md §8.4), and the HTML is
 
 import html
 
+from conftest import EXAMPLES
+
 import slipbeam
 from slipbeam import Sweep, run_sweep
 from tests.conftest import ROOT, newmark_dict, pi4_spec
 
-NEWMARK = ROOT / "examples" / "newmark.toml"
+NEWMARK = EXAMPLES / "newmark.toml"
 
 
 def test_model_shows_its_parts_escaped():

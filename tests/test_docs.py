@@ -1,8 +1,9 @@
 """The documentation runs as written, and the generated reference is current.
 
 * Every ```python block of docs/tutorial.md and docs/howto/*.md is executed, in order, one
-  namespace per file, in a temporary working directory holding a copy of examples/ (so the
-  relative paths of the text work and the outputs land there); the blocks state their checks
+  namespace per file, in a temporary working directory holding a copy of the examples (made by
+  the file's own `slipbeam examples examples` if it has one; so the relative paths of the text
+  work and the outputs land there); the blocks state their checks
   as assertions (references: closed forms, statics, hand formulas; see each file).
 * ```sh blocks: every `slipbeam ...` line runs (as `python -m slipbeam ...`) and must exit 0;
   `pip ...` lines are skipped; any other command is an error (the docs show only what is tested).
@@ -21,7 +22,6 @@ import json
 import os
 import re
 import shlex
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -30,7 +30,7 @@ import matplotlib
 import pytest
 
 import slipbeam
-from slipbeam import _reference
+from slipbeam import _examples, _reference
 
 matplotlib.use("Agg")
 
@@ -79,7 +79,8 @@ def check_output(expected: str, printed: str, where: str) -> None:
 def test_doc_runs(path: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     found = blocks(path)
     assert any(lang == "python" for lang, _, _ in found), f"{path.name}: no python block"
-    shutil.copytree(ROOT / "examples", tmp_path / "examples")
+    if not any(lang == "sh" and "slipbeam examples examples" in code for lang, code, _ in found):
+        _examples.copy_to(tmp_path / "examples")  # as `slipbeam examples examples` does
     monkeypatch.chdir(tmp_path)
     namespace: dict = {"__name__": "__doc__"}
     printed: str | None = None

@@ -1,12 +1,10 @@
 """Every example runs and shows what its header says (closed-form values stated there)."""
 
-from pathlib import Path
-
 import pytest
+from conftest import EXAMPLES
 
 import slipbeam
-
-EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
+from slipbeam import _examples
 
 
 def test_every_example_runs():
@@ -36,16 +34,18 @@ def test_two_span_example():
 
 
 def test_readme_python_examples_run(monkeypatch, tmp_path):
-    """Both Python examples of the README execute as written; the builder example writes its
-    figure, and its beam carries the load statics require (sum of the reactions = λ)."""
-    readme = (EXAMPLES.parent / "README.md").read_text(encoding="utf-8")
+    """Both Python examples of the README execute as written, in a folder where
+    ``slipbeam examples examples`` was run; the builder example writes its figure, and its beam
+    carries the load statics require (sum of the reactions = λ)."""
+    readme = (EXAMPLES.parents[2] / "README.md").read_text(encoding="utf-8")
+    _examples.copy_to(tmp_path / "examples")
     blocks = [part.split("```", 1)[0] for part in readme.split("```python\n")[1:]]
     assert len(blocks) == 2
     spaces = []
     for code in blocks:
         namespace: dict = {}
         monkeypatch.chdir(tmp_path)
-        exec(compile(code.replace('"examples/', f'"{EXAMPLES}/'), "README.md", "exec"), namespace)
+        exec(compile(code, "README.md", "exec"), namespace)
         spaces.append(namespace)
     r = spaces[0]["results"]
     assert r.completed
@@ -62,7 +62,7 @@ def test_every_example_file_validates_against_the_json_schema():
 
     tomllib = pytest.importorskip("tomllib")  # Python ≥ 3.11 (tomli is the same API on 3.10)
 
-    schema = json.loads((EXAMPLES.parent / "schema" / "model.schema.json").read_text(encoding="utf-8"))
+    schema = json.loads((EXAMPLES.parents[2] / "schema" / "model.schema.json").read_text(encoding="utf-8"))
     validator = jsonschema.validators.validator_for(schema)(schema)
     files = sorted(f for f in EXAMPLES.glob("*.toml") if not f.name.startswith("sweep_"))
     assert len(files) >= 4
@@ -133,3 +133,11 @@ def test_unshored_50_years_example(tmp_path):
     doc = json.loads((out / "results.json").read_text())
     assert doc["units"]["time"] == "days"
     assert np.array_equal(slipbeam.Results.load(out).time, r.time)
+
+
+def test_the_examples_are_plain_files_of_the_package():
+    """No links (a copied link breaks); every file the package lists is one a copy writes."""
+    assert not [f.name for f in EXAMPLES.iterdir() if f.is_symlink()]
+    assert _examples.names() == sorted(f.name for f in EXAMPLES.glob("*.toml"))
+    with pytest.raises(FileNotFoundError, match=r"no example 'nope\.toml'; the examples are ctb1\.toml"):
+        _examples.text("nope.toml")

@@ -80,7 +80,7 @@ ROOT = Path(__file__).resolve().parent.parent
 def _example_models() -> dict[str, Path]:
     """The example files that are models (examples/ also holds other files, e.g. sweeps)."""
     found = {}
-    for p in sorted(ROOT.glob("examples/*.toml")):
+    for p in sorted(ROOT.glob("python/slipbeam/examples/*.toml")):
         try:
             slipbeam.Model.from_file(p)
         except slipbeam.ModelError:
@@ -801,7 +801,7 @@ def test_sweep_files(data):
         for path in chosen
     ]
     doc: dict[str, Any] = {
-        "model": str(ROOT / "examples" / "newmark.toml"),
+        "model": str(EXAMPLES / "newmark.toml"),
         "sampling": {"method": method},
         "parameters": parameters,
         "outputs": {"names": ["n_steps", "max_slip"]},

@@ -12,13 +12,14 @@ import time
 from pathlib import Path
 
 import pytest
+from conftest import EXAMPLES
 
 import slipbeam
 from slipbeam._files import MAX_INPUT_BYTES
 from slipbeam.sweep import Sweep, SweepError
 
 ROOT = Path(__file__).resolve().parent.parent
-NEWMARK = ROOT / "examples" / "newmark.toml"
+NEWMARK = EXAMPLES / "newmark.toml"
 
 
 def cli(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess:

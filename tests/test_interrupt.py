@@ -14,6 +14,7 @@ import time
 from pathlib import Path
 
 import pytest
+from conftest import EXAMPLES
 
 import slipbeam
 
@@ -23,7 +24,7 @@ ROOT = Path(__file__).resolve().parent.parent
 def long_model(tmp_path: Path) -> Path:
     """Newmark's elastic beam with 4000 elements in 1000 load increments (about a minute here):
     long enough to be interrupted while stepping, with small tables for the steps done before."""
-    spec = slipbeam.Model.from_file(ROOT / "examples" / "newmark.toml").to_dict()
+    spec = slipbeam.Model.from_file(EXAMPLES / "newmark.toml").to_dict()
     spec["mesh"] = {"elements_per_span": 4000}
     spec["analysis"]["steps"] = 1000
     path = tmp_path / "long.json"
@@ -96,7 +97,7 @@ def test_a_killed_run_leaves_the_previous_output_complete(tmp_path: Path) -> Non
             "-m",
             "slipbeam",
             "run",
-            str(ROOT / "examples" / "newmark.toml"),
+            str(EXAMPLES / "newmark.toml"),
             "-o",
             str(out),
             "-q",
@@ -121,7 +122,7 @@ def test_the_progress_callback_can_stop_a_run_at_a_step_boundary() -> None:
         if step == 10:
             raise KeyboardInterrupt
 
-    r = slipbeam.Model.from_file(ROOT / "examples" / "pi4.toml").run(progress=stop_at_ten)
+    r = slipbeam.Model.from_file(EXAMPLES / "pi4.toml").run(progress=stop_at_ten)
     assert r.interrupted and not r.completed
     assert r.n_steps == 10
     assert r.stopped == "interrupted by the user after step 10 (the converged steps are kept)"
@@ -129,7 +130,7 @@ def test_the_progress_callback_can_stop_a_run_at_a_step_boundary() -> None:
 
 def test_progress_reports_every_step_with_its_fraction_of_the_target() -> None:
     seen: list[tuple[int, float, int, float]] = []
-    r = slipbeam.Model.from_file(ROOT / "examples" / "pi4.toml").run(progress=lambda *a: seen.append(a))
+    r = slipbeam.Model.from_file(EXAMPLES / "pi4.toml").run(progress=lambda *a: seen.append(a))
     assert [s[0] for s in seen] == list(range(1, r.n_steps + 1))
     assert [s[1] for s in seen] == list(r.load_factor)
     assert [s[2] for s in seen] == list(r.iterations)
@@ -142,4 +143,4 @@ def test_an_error_in_the_progress_callback_is_raised() -> None:
         raise ValueError("broken callback")
 
     with pytest.raises(ValueError, match="broken callback"):
-        slipbeam.Model.from_file(ROOT / "examples" / "pi4.toml").run(progress=broken)
+        slipbeam.Model.from_file(EXAMPLES / "pi4.toml").run(progress=broken)

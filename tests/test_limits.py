@@ -9,6 +9,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from conftest import EXAMPLES
 
 import slipbeam
 
@@ -16,7 +17,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 
 def huge() -> dict:
-    spec = slipbeam.Model.from_file(ROOT / "examples" / "pi4.toml").to_dict()
+    spec = slipbeam.Model.from_file(EXAMPLES / "pi4.toml").to_dict()
     spec["mesh"] = {"elements_per_span": 20_000}
     spec["analysis"]["steps"] = 1_000_000
     return spec
@@ -34,7 +35,7 @@ def test_results_that_cannot_fit_in_memory_are_refused_before_solving() -> None:
 
 def test_the_limit_follows_the_available_memory(tmp_path: Path) -> None:
     """PI4 (100 steps × about 60 kB) fits in any machine, but not in 5 MB."""
-    model = ROOT / "examples" / "pi4.toml"
+    model = EXAMPLES / "pi4.toml"
     ok = subprocess.run(
         [sys.executable, "-m", "slipbeam", "check", str(model)], capture_output=True, text=True, timeout=120
     )

@@ -5,14 +5,13 @@ steepest slope, and the model says so in a note. Reference: the input curve itse
 connector loaded monotonically carries σ_b(|s|) of the points, exactly), and the law-level
 identity with the curve made valid by hand once past its second point (Rust unit tests)."""
 
-from pathlib import Path
-
 import numpy as np
 import pytest
+from conftest import EXAMPLES
 
 import slipbeam
 
-PI4 = Path(__file__).resolve().parent.parent / "examples" / "pi4.toml"
+PI4 = EXAMPLES / "pi4.toml"
 
 # per stud [mm, N]: slopes 150, 200, 100, 30, 10, 1.75 kN/mm — the second steeper than the first
 MEASURED = [[0.1, 15e3], [0.25, 45e3], [0.5, 70e3], [1.0, 85e3], [2.0, 95e3], [6.0, 102e3]]

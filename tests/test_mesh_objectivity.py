@@ -26,13 +26,13 @@ tension, which stops where the hogging slab cracks.
 from __future__ import annotations
 
 from functools import cache
-from importlib import resources
 from typing import Any
 
 import pytest
 import tomllib
 
 import slipbeam
+from slipbeam import _examples
 from slipbeam.validation import objectivity
 from slipbeam.validation.common import Run
 
@@ -100,7 +100,7 @@ def test_elements_too_long_for_their_fracture_energy_are_noted() -> None:
     N/mm, so the compression line is in elements longer than G_fc E₀/((1 − r²) f_c²) =
     52.06 · 33 600 / (0.96 · 35²) = 1487 mm (E₀ = 1.05 E_cm, r = 0.2). Two elements on each 5 m
     span are 2500 mm long (both noted); twelve are 417 mm (no note)."""
-    text = resources.files("slipbeam.validation").joinpath("models", "pi4.toml").read_text("utf-8")
+    text = _examples.text("pi4.toml")
     gf, gfc = 73.0 * 35.0**0.18 * 1e-3, 8.8 * 35.0**0.5
     assert 417.0 < gf * 32000.0 / 2.7**2 < gfc * 1.05 * 32000.0 / (0.96 * 35.0**2) < 2500.0
     notes = {}

@@ -11,6 +11,7 @@ import json
 
 import numpy as np
 import pytest
+from conftest import EXAMPLES
 
 import slipbeam
 from slipbeam.results import STATUS_NAMES
@@ -18,8 +19,7 @@ from slipbeam.results import STATUS_NAMES
 
 @pytest.fixture(scope="module")
 def pi4(request):
-    root = request.config.rootpath
-    return slipbeam.run(root / "examples" / "pi4.toml")
+    return slipbeam.run(EXAMPLES / "pi4.toml")
 
 
 def test_pi4_runs_to_its_target(pi4):
@@ -56,8 +56,7 @@ def test_connector_values(pi4):
 
 
 def test_outputs_of_a_nonlinear_run(tmp_path, request):
-    root = request.config.rootpath
-    r = slipbeam.run(root / "examples" / "pi4.toml")
+    r = slipbeam.run(EXAMPLES / "pi4.toml")
     slipbeam.output.write_results(r, tmp_path / "out", formats=("csv",))
     for name in ("connectors.csv", "fibers.csv", "steps.csv"):
         assert (tmp_path / "out" / name).is_file()

@@ -14,7 +14,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 import pytest
-from conftest import pi4_spec
+from conftest import EXAMPLES, pi4_spec
 from matplotlib.figure import Figure
 
 import slipbeam
@@ -40,7 +40,7 @@ def coupled(request):
 
 @pytest.fixture(scope="module")
 def newmark(request):
-    return run_with_spec(slipbeam.Model.from_file(request.config.rootpath / "examples" / "newmark.toml").spec)
+    return run_with_spec(slipbeam.Model.from_file(EXAMPLES / "newmark.toml").spec)
 
 
 def data_lines(ax) -> list:
@@ -264,7 +264,7 @@ def test_standard_figures(pi4, coupled, newmark, tmp_path):
 def test_time_history(request, newmark, tmp_path):
     """The curve is the results' history at the section against their times (those after age 0),
     on a log axis; results without times are refused."""
-    r = slipbeam.run(request.config.rootpath / "examples" / "unshored_50_years.toml")
+    r = slipbeam.run(EXAMPLES / "unshored_50_years.toml")
     fig = plots.time_history(r)
     ax = fig.axes[0]
     labels_have_units(ax)
@@ -284,7 +284,7 @@ def test_time_history(request, newmark, tmp_path):
 def test_figures_default_to_the_peak(request):
     """examples/ctb1.toml stops once the load has dropped 0.5 % below its peak: the figures show
     the peak (the step of the largest total load) unless told otherwise."""
-    r = slipbeam.run(request.config.rootpath / "examples" / "ctb1.toml")
+    r = slipbeam.run(EXAMPLES / "ctb1.toml")
     total = r.total_load()
     peak = int(np.argmax(total))
     assert peak < r.n_steps - 1 and total[-1] < total[peak]

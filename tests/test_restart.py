@@ -13,12 +13,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import EXAMPLES
 
 import slipbeam
 from slipbeam.results import NODE_FIELDS, POINT_FIELDS
 
 ROOT = Path(__file__).resolve().parent.parent
-MODEL = ROOT / "examples" / "unshored_50_years.toml"
+MODEL = EXAMPLES / "unshored_50_years.toml"
 
 
 @pytest.fixture(scope="module")

@@ -13,7 +13,7 @@ import sys
 
 import numpy as np
 import pytest
-from conftest import pi4_spec
+from conftest import EXAMPLES, pi4_spec
 
 import slipbeam
 from slipbeam import _core
@@ -61,7 +61,7 @@ def pi4(request):
 
 @pytest.fixture(scope="module")
 def newmark(request):
-    return run_with_spec(slipbeam.Model.from_file(request.config.rootpath / "examples" / "newmark.toml").spec)
+    return run_with_spec(slipbeam.Model.from_file(EXAMPLES / "newmark.toml").spec)
 
 
 @pytest.fixture

@@ -5,7 +5,10 @@ I_x = 984 in⁴, Z_x = 110 in³; the catalogue's W table is ArcelorMittal's, whi
 dimensions to millimetres: within 0.5 %). Every row against its own table through the fibre
 model: ``crates/slipbeam-core/tests/fibre_sections_catalogue.rs``."""
 
+from pathlib import Path
+
 import pytest
+from conftest import EXAMPLES
 
 import slipbeam
 from slipbeam import sections
@@ -60,7 +63,7 @@ def test_errors_name_the_field():
 
 def test_a_catalogue_section_builds_a_model():
     """PI4 on a US W shape with a flange material of its own, from the catalogue row."""
-    m = slipbeam.Model.from_file("examples/pi4.toml").to_dict()
+    m = slipbeam.Model.from_file(EXAMPLES / "pi4.toml").to_dict()
     steel = {"type": "steel_bilinear", "E": 200000.0, "fy": 345.0, "Eh": 1000.0}
     flange = dict(steel, fy=380.0)
     m["layers"]["steel"]["section"] = sections.get("W16x40").to_spec(steel, flange_material=flange)
@@ -72,7 +75,6 @@ def test_a_catalogue_section_builds_a_model():
 
 def test_the_docs_page_runs():
     """Every Python block of docs/sections.md executes as written."""
-    from pathlib import Path
 
     text = (Path(__file__).resolve().parent.parent / "docs" / "sections.md").read_text(encoding="utf-8")
     blocks = [b.split("```", 1)[0] for b in text.split("```python\n")[1:]]

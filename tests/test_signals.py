@@ -20,6 +20,7 @@ import time
 from pathlib import Path
 
 import pytest
+from conftest import EXAMPLES
 
 import slipbeam
 from slipbeam import outdir
@@ -68,7 +69,16 @@ def temporary_folders(tmp_path: Path) -> list[str]:
 def previous(tmp_path: Path) -> dict[str, bytes]:
     """A complete earlier output in ``tmp_path/out`` (Newmark's beam), by file."""
     p = subprocess.run(
-        [sys.executable, "-m", "slipbeam", "run", str(ROOT / "examples" / "newmark.toml"), "-o", "out", "-q"],
+        [
+            sys.executable,
+            "-m",
+            "slipbeam",
+            "run",
+            str(EXAMPLES / "newmark.toml"),
+            "-o",
+            "out",
+            "-q",
+        ],
         cwd=tmp_path,
         capture_output=True,
         text=True,
@@ -85,7 +95,7 @@ def files(folder: Path) -> dict[str, bytes]:
 @SIGNALS
 def test_while_reading_the_model(tmp_path, previous, sig):
     """200 000 point loads: reading and checking take seconds after the file has been read."""
-    spec = slipbeam.Model.from_file(ROOT / "examples" / "newmark.toml").to_dict()
+    spec = slipbeam.Model.from_file(EXAMPLES / "newmark.toml").to_dict()
     spec["loads"] = [{"type": "point", "x": 2500.0, "fy": -0.5}] * 200_000
     model = tmp_path / "many_loads.json"
     model.write_text(json.dumps(spec))
@@ -104,7 +114,7 @@ def test_while_reading_the_model(tmp_path, previous, sig):
 @SIGNALS
 def test_while_writing(tmp_path, previous, sig):
     """PI4 (fibre sections, 100 steps): the signal arrives once the temporary folder exists."""
-    p = start(tmp_path, ROOT / "examples" / "pi4.toml", "--force")
+    p = start(tmp_path, EXAMPLES / "pi4.toml", "--force")
     wait_for(p, lambda: temporary_folders(tmp_path) != [], "writing started")
     p.send_signal(sig)
     _, err = p.communicate(timeout=120)
@@ -116,7 +126,7 @@ def test_while_writing(tmp_path, previous, sig):
 
 
 def test_sigkill_while_writing_then_the_next_run_cleans_up(tmp_path, previous):
-    p = start(tmp_path, ROOT / "examples" / "pi4.toml", "--force")
+    p = start(tmp_path, EXAMPLES / "pi4.toml", "--force")
     # writing has started once the temporary folder holds its marker (killed between the folder's
     # creation and the marker, the folder is empty and the next run removes it: outdir._recover)
     wait_for(
@@ -132,7 +142,7 @@ def test_sigkill_while_writing_then_the_next_run_cleans_up(tmp_path, previous):
     assert len(left) == 1 and left[0].startswith(".out.tmp-")
     marker = json.loads((tmp_path / left[0] / outdir.MARKER).read_text())
     assert marker["state"] == "writing" and marker["pid"] == p.pid
-    again = start(tmp_path, ROOT / "examples" / "newmark.toml", "--force")
+    again = start(tmp_path, EXAMPLES / "newmark.toml", "--force")
     _, err = again.communicate(timeout=120)
     assert again.returncode == 0, err
     assert temporary_folders(tmp_path) == []

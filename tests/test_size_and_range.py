@@ -13,6 +13,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from conftest import EXAMPLES
 
 import slipbeam
 
@@ -80,7 +81,7 @@ def test_the_largest_length_and_the_per_span_limit_are_accepted(newmark_spec):
 
 @pytest.mark.parametrize("value", ["abc", "-5", "0", "nan", ""])
 def test_a_bad_memory_limit_is_an_error_naming_the_variable(value):
-    p = cli("check", "examples/newmark.toml", env={"SLIPBEAM_MEMORY_LIMIT_MB": value})
+    p = cli("check", "python/slipbeam/examples/newmark.toml", env={"SLIPBEAM_MEMORY_LIMIT_MB": value})
     assert p.returncode == 3, p.stderr
     expected = "SLIPBEAM_MEMORY_LIMIT_MB: must be a positive number of MiB"
     assert f'{expected} (e.g. SLIPBEAM_MEMORY_LIMIT_MB=4096), got "{value}"' in p.stderr
@@ -122,10 +123,10 @@ def test_the_disk_check_refuses_a_run_that_would_not_fit(tmp_path, monkeypatch):
     usage = namedtuple("usage", "total used free")
     monkeypatch.setattr(cli_module.shutil, "disk_usage", lambda path: usage(10**6, 10**6 - 1000, 1000))
     monkeypatch.chdir(tmp_path)
-    res = CliRunner().invoke(cli_module.main, ["run", str(ROOT / "examples" / "pi4.toml"), "-o", "out"])
+    res = CliRunner().invoke(cli_module.main, ["run", str(EXAMPLES / "pi4.toml"), "-o", "out"])
     assert res.exit_code == 4, res.output
     # the estimate: 6 × the core's bound of the stored results (steps × bytes per step)
-    stored = slipbeam.Model.from_file(ROOT / "examples" / "pi4.toml").check()["result_bytes"]
+    stored = slipbeam.Model.from_file(EXAMPLES / "pi4.toml").check()["result_bytes"]
     need = f"{stored * 6 / 1e9:.3g}"
     assert f"the results would take about {need} GB on disk, more than the 1e-06 GB free" in res.output
     assert not (tmp_path / "out").exists()

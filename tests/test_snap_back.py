@@ -16,6 +16,7 @@ import re
 
 import numpy as np
 import pytest
+from conftest import EXAMPLES
 
 import slipbeam
 
@@ -23,7 +24,7 @@ BRIDGE = re.compile(r"steps (\d+)–(\d+): the controlled DOF could not reach")
 
 
 def fine_pi4(root, snap_back: str | None = None) -> dict:
-    spec = slipbeam.Model.from_file(root / "examples" / "pi4.toml").to_dict()
+    spec = slipbeam.Model.from_file(EXAMPLES / "pi4.toml").to_dict()
     spec["mesh"]["elements_per_span"] = 48
     spec["element"]["axial"] = "quadratic"
     spec["analysis"]["steps"] = 400

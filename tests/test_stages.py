@@ -15,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import EXAMPLES
 
 import slipbeam
 from slipbeam.builder import Beam, BuilderTypeError, elastic_section, linear, zone
@@ -142,7 +143,7 @@ def test_builder_stage_errors_name_the_argument():
 
 
 def test_the_unshored_example_from_the_builder_is_the_example_file():
-    text = (ROOT / "examples" / "unshored.toml").read_text(encoding="utf-8")
+    text = (EXAMPLES / "unshored.toml").read_text(encoding="utf-8")
     example = slipbeam.Model.from_toml(text).to_dict()
     beam = Beam.simply_supported(5000.0, title=example["title"])
     beam.update({k: example[k] for k in ("layers", "connection", "mesh", "element", "contact")})
@@ -175,7 +176,7 @@ def test_the_command_line_writes_the_stages(tmp_path):
     summary = json.loads((out / "summary.json").read_text())
     assert summary["stages"][2]["name"] == "prop removed"
     assert 'stage 3 "prop removed": 2 steps' in (out / "summary.txt").read_text()
-    unshored = slipbeam.run(ROOT / "examples" / "unshored.toml")
+    unshored = slipbeam.run(EXAMPLES / "unshored.toml")
     assert unshored.first_event("steel yields")["stage"] == "composite: point load to 50 mm"
     yields = next(line for line in unshored.summary().splitlines() if line.startswith("steel yields"))
     assert yields.endswith('(stage "composite: point load to 50 mm")')
@@ -192,7 +193,7 @@ def test_shrinkage_strains_the_concrete_not_the_rebars():
     """A reinforced slab shrinking on the composite beam: the bars' strain is the total strain at
     their height (they do not shrink), the concrete fibres' is the total minus ε_sh (kinematics of
     the fibre section), so the bars end in compression; no axial load, so N_a + N_b = 0."""
-    spec = slipbeam.Model.from_file(ROOT / "examples" / "unshored.toml").to_dict()
+    spec = slipbeam.Model.from_file(EXAMPLES / "unshored.toml").to_dict()
     spec["stages"][1].update(loads=[], analysis={"type": "load_control"})
     spec["stages"].append(
         {

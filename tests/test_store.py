@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 import pyarrow.parquet as pq
 import pytest
+from conftest import EXAMPLES
 
 import slipbeam
 from slipbeam.output import write_results
@@ -24,7 +25,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 @pytest.fixture(scope="module")
 def pi4() -> slipbeam.Results:
-    return slipbeam.run(ROOT / "examples" / "pi4.toml")
+    return slipbeam.run(EXAMPLES / "pi4.toml")
 
 
 def same_raw(a: dict, b: dict) -> list[str]:
@@ -50,7 +51,7 @@ def same_raw(a: dict, b: dict) -> list[str]:
 
 @pytest.mark.parametrize("example", ["pi4", "unshored_50_years"])
 def test_a_written_run_reads_back_as_it_was(example, pi4, tmp_path):
-    r = pi4 if example == "pi4" else slipbeam.run(ROOT / "examples" / f"{example}.toml")
+    r = pi4 if example == "pi4" else slipbeam.run(EXAMPLES / f"{example}.toml")
     out = write_results(r, tmp_path / "out")
     loaded = slipbeam.Results.load(out)
     assert same_raw(r._raw, loaded._raw) == []
@@ -131,7 +132,7 @@ def test_a_run_that_stores_less_reads_back_and_says_what_it_lacks(pi4, tmp_path)
     """``[output] fields = ["points", "fibers"], every = 7``: the kept steps hold the numbers of
     the complete run (the live ``pi4``), the others none; the tables, the CSV export, the
     loaded results and the xarray view hold the same rows."""
-    text = (ROOT / "examples" / "pi4.toml").read_text()
+    text = (EXAMPLES / "pi4.toml").read_text()
     thin = slipbeam.Model.from_toml(f'{text}\n[output]\nfields = ["points", "fibers"]\nevery = 7\n').run()
     keep = thin.field_steps
     peak = int(np.argmax(pi4.load_factor))

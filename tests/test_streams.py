@@ -9,10 +9,10 @@ import json
 from pathlib import Path
 
 import pytest
-from conftest import STREAMS, launch
+from conftest import EXAMPLES, STREAMS, launch
 
 ROOT = Path(__file__).resolve().parent.parent
-NEWMARK = ROOT / "examples" / "newmark.toml"
+NEWMARK = EXAMPLES / "newmark.toml"
 
 
 @pytest.mark.parametrize("stream", STREAMS)

@@ -4,9 +4,9 @@ f_c = 30, f_u = 450 MPa) to 4 digits, the EC4 α branch, and invalid inputs reje
 import math
 import subprocess
 import sys
-from pathlib import Path
 
 import pytest
+from conftest import EXAMPLES
 
 import slipbeam
 from slipbeam import studs
@@ -44,7 +44,7 @@ def test_strengths_derived_from_the_stud_geometry_are_reported(tmp_path):
     """PI4 example with `du`/`vu` replaced by the stud geometry (d = 19, d_h = 32, h = 100 mm,
     f_u = 450, f_c = 30 MPa; slab E_cm = 32 000 MPa): EC4 α = 1, min(0.8·450·283.53,
     0.29·19²·√(30·32 000)) = min(102.07, 102.57) kN; ACI 1.4·8·520.72·30 = 174.96 kN."""
-    m = slipbeam.Model.from_file(Path(__file__).resolve().parent.parent / "examples" / "pi4.toml")
+    m = slipbeam.Model.from_file(EXAMPLES / "pi4.toml")
     spec = m.to_dict()
     spec["connection"]["shear"].pop("du")
     spec["connection"]["uplift"].pop("vu")

@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from click.testing import CliRunner
+from conftest import EXAMPLES
 
 import slipbeam
 from slipbeam.output import summary_document
@@ -36,8 +37,8 @@ from slipbeam.sweep import (
 )
 
 ROOT = Path(__file__).resolve().parent.parent
-NEWMARK = ROOT / "examples" / "newmark.toml"
-PI4 = ROOT / "examples" / "pi4.toml"
+NEWMARK = EXAMPLES / "newmark.toml"
+PI4 = EXAMPLES / "pi4.toml"
 W_MID, S_END = 4.129711, 0.4873976
 
 
@@ -368,7 +369,7 @@ def test_progress_callback_counts_every_run():
 
 
 def test_pi4_example_sweep_on_two_workers():
-    s = Sweep.from_file(ROOT / "examples" / "sweep_pi4.toml")
+    s = Sweep.from_file(EXAMPLES / "sweep_pi4.toml")
     assert s.method == "lhs" and s.n_runs == 20 and s.seed == 1
     result = run_sweep(s, workers=2)
     assert result.counts()["completed"] == 20

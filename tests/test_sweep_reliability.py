@@ -32,6 +32,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import EXAMPLES
 
 import slipbeam
 from slipbeam.sweep import (
@@ -46,8 +47,8 @@ from slipbeam.sweep import (
 )
 
 ROOT = Path(__file__).resolve().parent.parent
-NEWMARK = ROOT / "examples" / "newmark.toml"
-PI4 = ROOT / "examples" / "pi4.toml"
+NEWMARK = EXAMPLES / "newmark.toml"
+PI4 = EXAMPLES / "pi4.toml"
 TICK = os.sysconf("SC_CLK_TCK") if hasattr(os, "sysconf") else 100
 SLOW = 10_000  # steps of a sample that runs for about 15 s
 LOST_TWICE = (

@@ -38,7 +38,7 @@ def test_every_packaged_study_is_read_and_checked():
         ("order = 1\n", 'order = "1"\n', "studies/pi4.toml: order: expected int, got str"),
         ("order = 1\n", 'order = 1\ncolour = "red"\n', "studies/pi4.toml: unknown field 'colour'"),
         ('short = "PI4"\n', "", "studies/pi4.toml: missing field 'short'"),
-        ('file = "models/pi4.toml"', 'function = "x:y"\nfile = "m"', "model: give exactly one of"),
+        ('file = "examples/pi4.toml"', 'function = "x:y"\nfile = "m"', "model: give exactly one of"),
         ('id = "db_fine"', 'id = "db_fine"\nmesh = 3', "runs[2]: unknown field 'mesh'"),
         ('id = "db_fine"', 'id = "db"', "runs[2] 'db': 'db' is already runs[0] 'db'"),
         (
@@ -108,7 +108,7 @@ short = "t"
 order = 9
 numbers = ["bad"]
 [model]
-file = "models/pi4.toml"
+file = "examples/pi4.toml"
 [[runs]]
 id = "a"
 each = "n in [2]"

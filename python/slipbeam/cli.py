@@ -1,4 +1,5 @@
-"""Command line: ``slipbeam run``, ``resume``, ``check``, ``schema``, ``validate`` and ``sweep``.
+"""Command line: ``slipbeam run``, ``resume``, ``check``, ``schema``, ``validate``, ``sweep`` and
+``examples``.
 
 Exit codes
 ----------
@@ -25,7 +26,7 @@ from typing import Any
 
 import click
 
-from slipbeam import _core, design
+from slipbeam import _core, _examples, design
 from slipbeam import outdir as _outdir
 from slipbeam.model import Model, check_checkpoint_target, resume
 from slipbeam.output import OUTPUT_BYTES_PER_RESULT_BYTE, write_results
@@ -76,13 +77,13 @@ def _report_model_error(exc: _core.ModelError, path: str) -> None:
     elif any(where in ("stages", "save_after") for where, _ in issues) and "checkpoint" in text:
         hint = "a continued run keeps the model up to the checkpoint's stage and its mesh"
     else:
-        hint = "`slipbeam schema` prints the model format; examples/ has complete models"
+        hint = "`slipbeam schema` prints the model format; `slipbeam examples DIR` copies complete models"
     click.echo(f"hint: {hint}", err=True)
     sys.exit(code)
 
 
 EPILOG = """\b
-Examples:
+Examples (`slipbeam examples examples` copies the example models to ./examples):
   slipbeam run examples/newmark.toml -o out/newmark
   slipbeam run examples/pi4.toml -o out/pi4 --plot
   slipbeam sweep examples/sweep_pi4.toml -o out/sweep
@@ -534,6 +535,30 @@ def validate(output: str, force: bool) -> None:
         hint = "a validation run did not finish: this is a regression, please report it"
         _fail(str(exc), hint, EXIT_STOPPED)
     click.echo(f"report written to {md}")
+
+
+@main.command(epilog=EPILOG)
+@click.argument("folder", type=click.Path())
+@click.option("--force", is_flag=True, help="Replace a previous copy in FOLDER (never other files).")
+def examples(folder: str, force: bool) -> None:
+    """Copy the example models installed with slipbeam into FOLDER.
+
+    FOLDER is created, or must be empty, or a previous copy (replaced only with --force). Each
+    model's comments say what it should show; PI4 and CTB1 hold reconstructed values (marked).
+    """
+    try:
+        written = _examples.copy_to(folder, force=force)
+    except _outdir.OutputFolderError as exc:
+        _fail(str(exc), "give a new or empty folder (or --force to replace a previous copy)", EXIT_IO)
+    except OSError as exc:
+        _fail(
+            f"cannot write the examples to {folder}: {exc.strerror or exc}",
+            "choose a writable folder",
+            EXIT_IO,
+        )
+    click.echo(f"{len(written)} example models written to {folder}:")
+    for path in written:
+        click.echo(f"  {path.name}")
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -149,6 +149,7 @@ def writing(
     target.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{target.name}.tmp-", dir=target.parent))
     try:
+        os.chmod(tmp, 0o777 & ~_umask())  # mkdtemp makes it private (0700); a folder is not
         _write_marker(tmp, {"state": "writing", "kind": kind, "pid": os.getpid()})
         yield tmp
         files = sorted(_entries(tmp) - {MARKER})
@@ -160,6 +161,13 @@ def writing(
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
+
+
+def _umask() -> int:
+    """The process's file-mode creation mask (read by setting it and putting it back)."""
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
 
 
 def _check_missing(given: Path) -> Path:

@@ -481,6 +481,9 @@ def distribution(
 ) -> Figure:
     """A quantity along the beam at one step.
 
+    The largest positive and the most negative value of the main curve (the first drawn; the
+    composite line of ``"M"``) are marked with their value and position.
+
     Parameters
     ----------
     results : Results
@@ -513,9 +516,6 @@ def distribution(
         Where to draw.
     sampled : bool
         With contact, also draw the gap between the contact points (dashed).
-
-    The largest positive and the most negative value of the main curve (the first drawn; the
-    composite line of ``"M"``) are marked with their value and position.
 
     Returns
     -------

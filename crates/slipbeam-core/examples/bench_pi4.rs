@@ -13,7 +13,7 @@ fn main() {
     let path = args
         .get(1)
         .cloned()
-        .unwrap_or_else(|| concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/pi4.toml").into());
+        .unwrap_or_else(|| concat!(env!("CARGO_MANIFEST_DIR"), "/../../python/slipbeam/examples/pi4.toml").into());
     let repeats: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(11);
     let text = match std::fs::read_to_string(&path) {
         Ok(t) => t,

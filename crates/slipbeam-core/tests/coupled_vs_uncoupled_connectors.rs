@@ -10,7 +10,7 @@ use slipbeam_core::spec::ModelSpec;
 use slipbeam_core::Results;
 
 fn pi4(model: &str) -> Results {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/pi4.toml");
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../python/slipbeam/examples/pi4.toml");
     let text = std::fs::read_to_string(path)
         .expect("example")
         .replace("target = -50.0\nsteps = 100", "target = -30.0\nsteps = 30");

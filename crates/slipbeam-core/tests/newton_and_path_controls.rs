@@ -221,7 +221,7 @@ fn revert_restores_the_committed_state_exactly() {
 /// controlled increment can produce that), and the target reached.
 #[test]
 fn displacement_control_bridges_a_local_snap_back() {
-    let text = include_str!("../../../examples/pi4.toml")
+    let text = include_str!("../../../python/slipbeam/examples/pi4.toml")
         .replace("elements_per_span = 12", "elements_per_span = 48")
         .replace("axial = \"linear\"", "axial = \"quadratic\"")
         .replace("steps = 100", "steps = 400");

@@ -11,7 +11,7 @@ use slipbeam_core::Model;
 
 #[test]
 fn a_nan_fibre_stress_is_located_by_layer_height_law_and_position() {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/pi4.toml"))
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../python/slipbeam/examples/pi4.toml"))
         .expect("examples/pi4.toml");
     let spec = ModelSpec::from_toml(&text).expect("valid model");
     let model = Model::from_spec(&spec).expect("model builds");

@@ -19,7 +19,7 @@ fn spec(text: &str) -> ModelSpec {
 }
 
 fn example() -> String {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/unshored_50_years.toml");
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../python/slipbeam/examples/unshored_50_years.toml");
     std::fs::read_to_string(path).expect("the example")
 }
 

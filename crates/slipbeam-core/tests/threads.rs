@@ -13,7 +13,7 @@ use slipbeam_core::Results;
 const ELEMENTS: usize = 96;
 
 fn run_on(threads: usize) -> Results {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/pi4.toml"))
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../python/slipbeam/examples/pi4.toml"))
         .expect("example")
         .replace("elements_per_span = 12", &format!("elements_per_span = {ELEMENTS}"))
         .replace("axial = \"linear\"", "axial = \"quadratic\"")

@@ -57,7 +57,7 @@ def _imposed(values: Any, where: str) -> Spec:
 
 
 def zone(from_: float, to: float) -> Spec:
-    """A zone of the connection, [``from_``, ``to``] [mm], for ``activate`` of a stage.
+    """A zone of the connection, from ``from_`` to ``to`` [mm], for ``activate`` of a stage.
 
     Examples
     --------

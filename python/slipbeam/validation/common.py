@@ -6,19 +6,19 @@ from __future__ import annotations
 import copy
 import time
 from dataclasses import dataclass, field
-from importlib import resources
 from typing import Any
 
 import numpy as np
 
+from slipbeam import _examples
 from slipbeam.model import Model
 from slipbeam.results import Results
 
 
 def packaged_model(name: str) -> dict[str, Any]:
-    """The spec of a packaged validation model (``pi4``, ``ctb1``): the file that
-    ``examples/<name>.toml`` links to."""
-    text = resources.files("slipbeam.validation").joinpath("models", f"{name}.toml").read_text("utf-8")
+    """The spec of the installed example ``examples/<name>.toml`` (``pi4``, ``ctb1``), which the
+    validation studies read."""
+    text = _examples.text(f"{name}.toml")
     return Model.from_toml(text).to_dict()
 
 

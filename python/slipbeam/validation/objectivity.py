@@ -7,7 +7,7 @@ Two beams, each with 8, 16, 32, 64 and 128 elements per span and otherwise the s
   a beam whose slab crushes, to 200 mm (the rule's target, past every mesh's peak) without the
   rule's stop at a load drop; with the crack band (the default) and, for the contrast, with the
   law unregularised (``regularisation = "none"``);
-* the paper's two-span CTB1 (``models/ctb1.toml``) with the crack band in compression (the paper's
+* the paper's two-span CTB1 (``examples/ctb1.toml``) with the crack band in compression (the paper's
   own model keeps the law unregularised) and, in tension, the tension stiffening of its reinforced
   slab, or, for the contrast, the crack band of plain concrete; to 60 mm under
   ``dissipation_control`` from the start, with the program's default (locking-free) element.
@@ -22,11 +22,11 @@ from __future__ import annotations
 
 import sys
 from dataclasses import replace
-from importlib import resources
 from typing import Any
 
 import numpy as np
 
+from slipbeam import _examples
 from slipbeam.validation import chapman
 from slipbeam.validation.common import Run
 
@@ -65,7 +65,7 @@ def ctb1(elements: int, tension: str = "stiffening", target_mm: float = CTB1_TAR
     ``tension = "stiffening"`` (the model of a reinforced slab): the mean tensile stress of the
     concrete between the cracks falls linearly to zero at the rebars' yield strain, 430/200 000;
     ``"softening"``: the crack band of plain concrete in tension too (G_F over each element)."""
-    text = resources.files("slipbeam.validation").joinpath("models", "ctb1.toml").read_text("utf-8")
+    text = _examples.text("ctb1.toml")
     model = tomllib.loads(text)
     model["mesh"] = {"elements_per_span": elements}
     # the paper's element (linear axial) locks on coarse meshes: 8 elements per span peak about
@@ -91,7 +91,7 @@ def ctb1_critical_length() -> float:
     default G_F = 73 f_cm^0.18 N/m of fib MC2010). Solving for L with ρ = A_s/A_c (A_c = b·h,
     the gross slab; E_s ρ = Σ E_s A_s / A_c): L* = 2 G_F / (f_ct (ε_cr + f_ct/(E_s ρ))). The values are
     the model's."""
-    text = resources.files("slipbeam.validation").joinpath("models", "ctb1.toml").read_text("utf-8")
+    text = _examples.text("ctb1.toml")
     slab = tomllib.loads(text)["layers"]["concrete"]["section"]
     concrete = slab["material"]
     fct, ecm = concrete["fct"], concrete["Ecm"]

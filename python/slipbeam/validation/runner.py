@@ -25,6 +25,7 @@ from typing import Any
 
 import numpy as np
 
+from slipbeam import _examples
 from slipbeam.model import Model
 from slipbeam.validation import common, expr
 from slipbeam.validation.common import Figure, Run, Section
@@ -124,7 +125,13 @@ class Study:
 
 
 def resource_text(relative: str) -> str:
-    """A file of the package ``slipbeam.validation`` (``models/pi4.toml``) as text."""
+    """A file of the package ``slipbeam.validation`` (``models/fracture_beam.toml``), or an
+    installed example (``examples/pi4.toml``), as text."""
+    if relative.startswith("examples/"):
+        try:
+            return _examples.text(relative.removeprefix("examples/"))
+        except FileNotFoundError as exc:
+            raise StudyError(f"{relative}: {exc}") from None
     node = resources.files(PACKAGE)
     for part in relative.split("/"):
         node = node.joinpath(part)
