@@ -34,6 +34,7 @@ nav:
       - Design checks: design.md
       - Sweeps and Monte Carlo: sweeps.md
       - Output folders: output-folders.md
+      - Cross-check in OpenSees: opensees.md
   - Reference:
       - Model file: model-file.md
       - Model-file reference (generated): reference.md

@@ -9,6 +9,9 @@ Install and run (Linux, Python 3.10+; slipbeam installed)::
 OpenSeesPy's ``opensees.so`` needs the libraries bundled in ``site-packages/openseespylinux/lib``;
 :func:`opensees` preloads them with ctypes, so ``LD_LIBRARY_PATH`` need not be set.
 :func:`equivalence` returns the largest relative load difference of the two codes (for a test).
+The OpenSees model is :func:`slipbeam.opensees.equivalent` of the slipbeam model (the same
+calls that ``Model.to_opensees()`` writes as a script); only the alternative connectors
+(``"link"``, ``"rigid"``, ``"arms"``) are built here.
 
 The mechanical model (both codes; N, mm, MPa):
 
@@ -17,10 +20,11 @@ The mechanical model (both codes; N, mm, MPa):
   equal steps, full Newton;
 * steel IPE400 (h 400, b 180, t_w 8.6, t_f 13.5, r 21) as slipbeam's catalogue fibres (4 layers
   per flange, 16 in the web, the root fillets as two lumped fibres; OpenSees gets the same
-  fibres), bilinear with kinematic hardening E = 210 000, f_y = 240, post-yield slope
-  E_h = 1050: slipbeam ``steel_bilinear`` Eh = E_h, OpenSees ``Steel01(f_y, E, b)`` with
-  b = E_h / E = 0.005 -- both take the post-yield *tangent* (bilinear.rs derives the plastic
-  modulus H = E E_h / (E - E_h) itself; Eh = b E / (1 - b) would give a wrong slope);
+  fibres, read from slipbeam's core), bilinear with kinematic hardening E = 210 000,
+  f_y = 240, post-yield slope E_h = 1050: slipbeam ``steel_bilinear`` Eh = E_h, OpenSees
+  ``Steel01(f_y, E, b)`` with b = E_h / E = 0.005 -- both take the post-yield *tangent*
+  (bilinear.rs derives the plastic modulus H = E E_h / (E - E_h) itself; Eh = b E / (1 - b)
+  would give a wrong slope);
 * slab 800 x 100 in 20 elastic fibre layers (E = 32 000) and two rebar layers of 628 mm2, 25 mm
   from each face (E = 200 000, f_y = 500, E_h = 2000, i.e. ``Steel01(500, 2e5, 0.01)``);
 * reference axes at the steel centroid and the slab mid-depth: h_a = 200, h_b = 50, d = 250 mm;
@@ -35,7 +39,7 @@ The mechanical model (both codes; N, mm, MPa):
 The studs in OpenSees (``connector="stud"``, the default): one element per stud from the steel
 node to the slab node above it -- a ``forceBeamColumn`` of length d, ``Corotational``, with a
 single ``UserDefined`` integration point at h_a / d from the steel node (weight 1) and the
-section ``Aggregator(P: k_v d, Mz: 1e6, Vy: k_s d)``. Three section forces for three basic
+section ``Aggregator(P: k_v d, Mz: 1e-9 k_s d^3, Vy: k_s d)``. Three section forces for three basic
 forces make it a kinematic map: elongation = gap, h_a theta_i + h_b theta_j of its basic
 rotations = slip u_b - u_a + h_a theta_a + h_b theta_b at the interface, and the (almost) free
 hinge makes the end moments D h_a and D h_b: the rigid offsets from the layer axes to the
@@ -47,8 +51,9 @@ section tangent, which is 0 once ElasticPP yields). Alternatives for comparison:
 (stiff co-rotational elastic beams as offsets + ``zeroLength``).
 
 What it shows (report in the project's notes): with small-displacement kinematics in both codes
-the whole nonlinear path agrees to ~1e-12 (laws, fibres, integration, studs and offsets are the
-same); with co-rotational kinematics the codes differ by a second-order geometric term that
+the whole nonlinear path agrees to ~1e-12 with the ``link`` and to 6e-11 with the ``stud``
+element, whose almost free hinge is the one extra term (laws, fibres, integration, studs and
+offsets are the same); with co-rotational kinematics the codes differ by a second-order geometric term that
 grows linearly with the deflection in the elastic range (5e-5 at 0.5 mm, 1.2e-3 at 12.5 mm,
 within 0.13 % over the path) and does not fall with the mesh: slipbeam measures the slab in the
 steel chord's frame with a geometrically linear local element, so the slab force N_b has no
@@ -60,10 +65,7 @@ own chords. The term vanishes when the layers cannot separate (studs at every no
 from __future__ import annotations
 
 import argparse
-import ctypes
-import glob
-import importlib.util
-import math
+import functools
 import os
 import statistics
 import time
@@ -74,6 +76,15 @@ from typing import Any
 import numpy as np
 
 import slipbeam
+from slipbeam.opensees import (
+    NORM_DISP_INCR,
+    REFERENCE_PATTERN,
+    TRANSFORMATION,
+    Equivalent,
+    equivalent,
+    load_openseespy,
+    run_calls,
+)
 
 # ---------------------------------------------------------------------------------------------
 # The model's data (N, mm, MPa)
@@ -81,7 +92,6 @@ import slipbeam
 L = 5000.0
 HA, HB = 200.0, 50.0
 D = HA + HB
-IPE400 = {"h": 400.0, "b": 180.0, "tw": 8.6, "tf": 13.5, "r": 21.0}
 FLANGE_LAYERS, WEB_LAYERS = 4, 16
 STEEL = {"E": 210000.0, "fy": 240.0, "Eh": 1050.0}
 SLAB_WIDTH, SLAB_DEPTH, SLAB_LAYERS = 800.0, 100.0, 20
@@ -94,10 +104,7 @@ TARGET, STEPS = -50.0, 100
 #: slipbeam's Newton tolerances (its defaults): residual and last correction, relative
 NEWTON_TOL = 1e-6
 #: OpenSees' test: NormDispIncr (mm and rad), comparable in solves per step to slipbeam's
-OPS_TOL = 1e-8
-#: E I of the OpenSees stud's hinge [N mm2]: its moment (< 1 N mm) is negligible against D h_a
-#: (~2e7 N mm) and keeps the element's flexibility well conditioned (1e-3 would lose 14 digits)
-HINGE_EI = 1e6
+OPS_TOL = NORM_DISP_INCR
 
 #: A mesh: a number of equal elements (two equal halves, as slipbeam meshes a span with a
 #: mid-span load), or "studs" = nodes only at the supports, the studs and the mid-span (14).
@@ -127,31 +134,6 @@ def node_positions(mesh: Mesh) -> list[float]:
 
 def elements(mesh: Mesh) -> int:
     return len(node_positions(mesh)) - 1
-
-
-def steel_fibres() -> list[tuple[float, float]]:
-    """(y, area) of slipbeam's I-section builder (crates/slipbeam-core/src/section/builders.rs)."""
-    h, b, tw, tf, r = (IPE400[k] for k in ("h", "b", "tw", "tf", "r"))
-    out = []
-    t = tf / FLANGE_LAYERS
-    for i in range(FLANGE_LAYERS):
-        y = h / 2 - t * (i + 0.5)
-        out += [(y, b * t), (-y, b * t)]
-    hw = h - 2 * tf
-    t = hw / WEB_LAYERS
-    out += [(-hw / 2 + t * (i + 0.5), tw * t) for i in range(WEB_LAYERS)]
-    e = (10 - 3 * math.pi) / (12 - 3 * math.pi) * r
-    a = 2 * (1 - math.pi / 4) * r * r
-    out += [(h / 2 - tf - e, a), (-(h / 2 - tf - e), a)]
-    return out
-
-
-def slab_fibres() -> list[tuple[float, float, str]]:
-    """(y, area, "concrete" | "rebar") of slipbeam's rectangle builder with its rebars."""
-    t = SLAB_DEPTH / SLAB_LAYERS
-    out = [(-SLAB_DEPTH / 2 + t * (i + 0.5), SLAB_WIDTH * t, "concrete") for i in range(SLAB_LAYERS)]
-    out += [(SLAB_DEPTH / 2 - c, a, "rebar") for a, c in REBARS]
-    return out
 
 
 @dataclass
@@ -264,15 +246,7 @@ def opensees() -> Any:
     """``openseespy.opensees``, after preloading the shared libraries it bundles."""
     global _OPS
     if _OPS is None:
-        spec = importlib.util.find_spec("openseespylinux")
-        if spec is not None and spec.submodule_search_locations:
-            lib = os.path.join(next(iter(spec.submodule_search_locations)), "lib")
-            for pattern in ("libquadmath*", "libgfortran*", "libgomp*", "libblas*", "liblapack*"):
-                for f in sorted(glob.glob(os.path.join(lib, pattern))):
-                    ctypes.CDLL(f, mode=ctypes.RTLD_GLOBAL)
-        import openseespy.opensees as ops
-
-        _OPS = ops
+        _OPS = load_openseespy()
     return _OPS
 
 
@@ -287,67 +261,55 @@ def build_opensees(
 ) -> int:
     """Builds the model in OpenSees' domain (wiping it first); returns the control node.
 
-    ``connector``: ``"stud"`` (co-rotational force-based stud element), ``"link"``
-    (``twoNodeLink`` with ``-shearDist``), ``"rigid"`` (``rigidLink`` + ``zeroLength``, handler
-    ``constraints``: Transformation, Lagrange or Penalty) or ``"arms"`` (stiff co-rotational
-    offset beams + ``zeroLength``)."""
-    xs = node_positions(mesh)
-    at = {x: i for i, x in enumerate(xs)}
-    if any(x not in at for x in stud_positions()):
-        raise ValueError(f"OpenSees needs the studs at nodes: mesh {mesh!r} (use a multiple of 24)")
+    The beam lines, supports, studs and loads are :func:`slipbeam.opensees.equivalent` of
+    :func:`slipbeam_spec`. ``connector``: ``"stud"`` (its co-rotational force-based stud
+    element), or instead ``"link"`` (``twoNodeLink`` with ``-shearDist``), ``"rigid"``
+    (``rigidLink`` + ``zeroLength``, handler ``constraints``: Transformation, Lagrange or
+    Penalty) or ``"arms"`` (stiff co-rotational offset beams + ``zeroLength``)."""
+    eq = opensees_model(mesh, kinematics, target, steps)
     ops = opensees()
-    ops.wipe()
-    ops.model("basic", "-ndm", 2, "-ndf", 3)
-    n = len(xs)
-    steel = list(range(1, n + 1))
-    slab = list(range(1001, 1001 + n))
-    for i, x in enumerate(xs):
-        ops.node(steel[i], x, 0.0)
-        ops.node(slab[i], x, D)
-    ops.fix(steel[0], 1, 1, 0)
-    ops.fix(steel[-1], 0, 1, 0)
-
-    ops.uniaxialMaterial("Steel01", 1, STEEL["fy"], STEEL["E"], STEEL["Eh"] / STEEL["E"])
-    ops.uniaxialMaterial("Elastic", 2, CONCRETE_E)
-    ops.uniaxialMaterial("Steel01", 3, REBAR["fy"], REBAR["E"], REBAR["Eh"] / REBAR["E"])
-    ops.section("Fiber", 1)
-    for y, a in steel_fibres():
-        ops.fiber(y, 0.0, a, 1)
-    ops.section("Fiber", 2)
-    for y, a, what in slab_fibres():
-        ops.fiber(y, 0.0, a, 2 if what == "concrete" else 3)
-    transf = {"corotational": "Corotational", "linear": "Linear"}[kinematics]
-    ops.geomTransf(transf, 1)
-    ops.beamIntegration("Lobatto", 1, 1, 5)
-    ops.beamIntegration("Lobatto", 2, 2, 5)
-    for e in range(n - 1):
-        ops.element("dispBeamColumn", 1 + e, steel[e], steel[e + 1], 1, 1)
-        ops.element("dispBeamColumn", 1001 + e, slab[e], slab[e + 1], 1, 2)
-
-    ops.uniaxialMaterial("ElasticPP", 10, KS, DU / KS)  # shear per stud
-    ops.uniaxialMaterial("Elastic", 11, KV)  # uplift per stud
-    studs = [at[x] for x in stud_positions()]
+    run_calls(ops, eq.beam)
     if connector == "stud":
-        # section strains: gap / d, hinge rotation / d, slip / d
-        ops.uniaxialMaterial("Elastic", 20, KV * D)
-        ops.uniaxialMaterial("Elastic", 21, HINGE_EI)
-        ops.uniaxialMaterial("ElasticPP", 22, KS * D, DU / (KS * D))
-        ops.uniaxialMaterial("Elastic", 23, 1e-10 * KS * D)
-        ops.uniaxialMaterial("Parallel", 24, 22, 23)
-        ops.section("Aggregator", 20, 20, "P", 21, "Mz", 24, "Vy")
-        ops.beamIntegration("UserDefined", 20, 1, 20, HA / D, 1.0)
-        ops.geomTransf(transf, 20)
-        for k, i in enumerate(studs):
-            ops.element("forceBeamColumn", 5001 + k, steel[i], slab[i], 20, 20)
-    elif connector == "link":
-        for k, i in enumerate(studs):
+        run_calls(ops, eq.studs)
+    else:
+        alternative_connectors(ops, eq, connector)
+    run_calls(ops, eq.solver)
+    if connector == "rigid":
+        if constraints == "Penalty":
+            ops.constraints("Penalty", 1e12, 1e12)
+        else:
+            ops.constraints(constraints)
+    run_calls(ops, eq.reference_loads)
+    mid, dof = eq.control
+    ops.integrator("DisplacementControl", mid, dof, target / steps)
+    ops.analysis("Static")
+    return mid
+
+
+@functools.cache
+def opensees_model(mesh: Mesh, kinematics: str, target: float, steps: int) -> Equivalent:
+    """:func:`slipbeam.opensees.equivalent` of :func:`slipbeam_spec` (once per model: the
+    timings are of OpenSees' build and analysis, as they were when the bench built it itself)."""
+    spec = slipbeam_spec(mesh, kinematics=kinematics, target=target, steps=steps)
+    return equivalent(slipbeam.Model.from_dict(spec))
+
+
+def alternative_connectors(ops: Any, eq: Equivalent, connector: str) -> None:
+    """The studs as ``twoNodeLink``, ``rigidLink`` + ``zeroLength`` or offset beams +
+    ``zeroLength`` (material, transformation, node and element tags clear of ``eq``'s)."""
+    xs, transf = eq.x, TRANSFORMATION[eq.kinematics]
+    ops.uniaxialMaterial("ElasticPP", 9010, KS, DU / KS)  # shear per stud
+    ops.uniaxialMaterial("Elastic", 9011, KV)  # uplift per stud
+    steel, slab = eq.steel_nodes, eq.slab_nodes
+    if connector == "link":
+        for k, i in enumerate(eq.stud_nodes):
             ops.element(
-                "twoNodeLink", 5001 + k, steel[i], slab[i], "-mat", 11, 10, "-dir", 1, 2,
+                "twoNodeLink", 5001 + k, steel[i], slab[i], "-mat", 9011, 9010, "-dir", 1, 2,
                 "-orient", 0.0, 1.0, 0.0, -1.0, 0.0, 0.0, "-shearDist", HA / D,
             )  # fmt: skip
     elif connector in ("rigid", "arms"):
         ops.geomTransf(transf, 30)
-        for k, i in enumerate(studs):
+        for k, i in enumerate(eq.stud_nodes):
             a, b = 3001 + k, 4001 + k
             ops.node(a, xs[i], HA)
             ops.node(b, xs[i], HA)
@@ -357,27 +319,9 @@ def build_opensees(
             else:
                 ops.element("elasticBeamColumn", 6001 + k, steel[i], a, 1e6, STEEL["E"], 1e12, 30)
                 ops.element("elasticBeamColumn", 7001 + k, slab[i], b, 1e6, STEEL["E"], 1e12, 30)
-            ops.element("zeroLength", 5001 + k, a, b, "-mat", 10, 11, "-dir", 1, 2)
+            ops.element("zeroLength", 5001 + k, a, b, "-mat", 9010, 9011, "-dir", 1, 2)
     else:
         raise ValueError(f"unknown connector {connector!r}")
-
-    mid = slab[at[L / 2]]
-    ops.timeSeries("Linear", 1)
-    ops.pattern("Plain", 1, 1)
-    ops.load(mid, 0.0, -1.0, 0.0)
-    if connector != "rigid":
-        ops.constraints("Plain")
-    elif constraints == "Penalty":
-        ops.constraints("Penalty", 1e12, 1e12)
-    else:
-        ops.constraints(constraints)
-    ops.numberer("RCM")
-    ops.system("BandGeneral")
-    ops.test("NormDispIncr", OPS_TOL, 25)
-    ops.algorithm("Newton")
-    ops.integrator("DisplacementControl", mid, 2, target / steps)
-    ops.analysis("Static")
-    return mid
 
 
 def run_opensees(mesh: Mesh, **kw: Any) -> Path:
@@ -389,7 +333,7 @@ def run_opensees(mesh: Mesh, **kw: Any) -> Path:
         if ops.analyze(1) != 0:
             raise RuntimeError(f"OpenSees failed after {len(v)} steps")
         v.append(ops.nodeDisp(mid, 2))
-        p.append(ops.getLoadFactor(1))
+        p.append(ops.getLoadFactor(REFERENCE_PATTERN))
         its.append(ops.testIter())
     its_a = np.array(its)
     # DisplacementControl.newStep factorises the tangent and solves once before Newton's

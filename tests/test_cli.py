@@ -56,6 +56,27 @@ def test_run_writes_all_outputs(tmp_path):
     summary = json.loads((out / "summary.json").read_text())
     assert summary["completed"] is True
     assert summary["end_slips_mm"][0] == pytest.approx(-0.4873976, rel=2e-3)
+    # one numbering: the CSV rows carry the Parquet tables' index columns, counted from 0 alike
+    for table, keys in [
+        ("nodes", ["step", "node"]),
+        ("points", ["step", "point"]),
+        ("reactions", ["step", "restraint"]),
+        ("steps", ["step", "stage"]),
+    ]:
+        rows = list(csv.DictReader((out / f"{table}.csv").open()))
+        parquet = pq.read_table(out / "tables" / f"{table}.parquet").to_pydict()
+        for key in keys:
+            assert [int(r[key]) for r in rows] == [int(v) for v in parquet[key]], (table, key)
+        assert int(rows[0]["step"]) == 0
+    # the element columns, which the CSV counted from 1 before: those of the results
+    r = Results.load(out)
+    points = list(csv.DictReader((out / "points.csv").open()))
+    last = [p for p in points if int(p["step"]) == r.n_steps - 1]
+    assert [int(p["element"]) for p in last] == r.point_element.astype(int).tolist()
+    assert [int(p["point"]) for p in last] == list(range(len(r.point_x)))
+    connectors = list(csv.DictReader((out / "connectors.csv").open()))
+    elements = [int(c["element"]) for c in connectors if int(c["step"]) == r.n_steps - 1]
+    assert elements == r.coordinates("connectors")["element"].astype(int).tolist() and min(elements) == 0
     leftovers = [p.name for p in tmp_path.iterdir() if p.name.startswith(".")]
     assert leftovers == []
 
@@ -151,6 +172,11 @@ def test_examples_copies_the_installed_models_and_they_run(tmp_path):
     refused = slipbeam("examples", "ex", "--force", cwd=tmp_path)
     assert refused.returncode == 4 and "other files were added (mine.toml)" in refused.stderr
     assert (tmp_path / "ex" / "mine.toml").exists()
+    # an output of another kind is never replaced, not even with --force
+    assert slipbeam("run", "ex/newmark.toml", "-o", "run", "-q", cwd=tmp_path).returncode == 0
+    other = slipbeam("examples", "run", "--force", cwd=tmp_path)
+    assert other.returncode == 4 and "slipbeam run output, not one of examples" in other.stderr
+    assert (tmp_path / "run" / "results.json").exists()
     (tmp_path / "file").write_text("x")
     p = slipbeam("examples", "file", cwd=tmp_path)
     assert p.returncode == 4 and "error: " in p.stderr and "Traceback" not in p.stderr

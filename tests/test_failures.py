@@ -262,7 +262,7 @@ STOPPED = {
     ),
     "singular_bubble": (
         lambda: singular_spec("default"),
-        ["element 4 failed", "bubble", "after halving the increment down to"],
+        ["element 3 failed", "bubble", "after halving the increment down to"],
     ),
     "cuts_exhausted": (
         cuts_spec,
@@ -292,8 +292,9 @@ def run(name: str) -> slipbeam.Results:
 
 
 def failing_step(r: slipbeam.Results) -> str:
-    """`step N`, N the step that failed: the one after the last converged step."""
-    return f"step {r.n_steps + 1}"
+    """`step N`, N the step that failed: the index it would have had after the last converged
+    step (steps count from 0 everywhere, messages too)."""
+    return f"step {r.n_steps}"
 
 
 @pytest.mark.parametrize("name", STOPPED)
@@ -402,7 +403,7 @@ def test_the_cli_exits_1_and_writes_the_converged_steps(name, tmp_path):
     assert np.array_equal(loaded.history("v_a"), r.history("v_a"))
 
     steps = read_csv(out / "steps.csv")
-    assert [int(row["step"]) for row in steps] == list(range(1, r.n_steps + 1))
+    assert [int(row["step"]) for row in steps] == list(range(r.n_steps))
     assert [float(row["load_factor"]) for row in steps] == pytest.approx(r.load_factor.tolist())
     n_nodes, n_points = len(r.x), len(r.point_x)
     per_step = {
@@ -421,7 +422,7 @@ def test_the_cli_exits_1_and_writes_the_converged_steps(name, tmp_path):
         rows = read_csv(out / f"{table}.csv")
         assert len(rows) == count * r.n_steps, table
     if r.n_steps:
-        last = [row for row in read_csv(out / "nodes.csv") if int(row["step"]) == r.n_steps]
+        last = [row for row in read_csv(out / "nodes.csv") if int(row["step"]) == r.n_steps - 1]
         assert [float(row["v_a"]) for row in last] == pytest.approx(r.node_values("v_a").tolist())
 
 
@@ -437,7 +438,7 @@ def test_singular_tangent_names_the_dof_without_stiffness():
 
 def test_bubble_failure_is_in_words_and_names_the_layer():
     message = run("singular_bubble").stopped or ""
-    assert "element 4" in message
+    assert "element 3" in message  # counted from 0, as in the results
     assert re.search(r"\b[A-Z][a-z]+[A-Z]\w*", message) is None, message  # no CamelCase identifier
     assert "steel" in message, message
 

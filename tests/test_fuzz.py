@@ -67,6 +67,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+from conftest import EXAMPLES as EXAMPLES_DIR
 from conftest import STREAMS, launch
 from hypothesis import HealthCheck, Phase, given, seed, settings
 from hypothesis import strategies as st
@@ -801,7 +802,7 @@ def test_sweep_files(data):
         for path in chosen
     ]
     doc: dict[str, Any] = {
-        "model": str(EXAMPLES / "newmark.toml"),
+        "model": str(EXAMPLES_DIR / "newmark.toml"),
         "sampling": {"method": method},
         "parameters": parameters,
         "outputs": {"names": ["n_steps", "max_slip"]},

@@ -71,7 +71,7 @@ def test_an_interrupted_run_writes_the_converged_part_marked_incomplete(tmp_path
     _, err = p.communicate(timeout=120)
     assert p.returncode == 130, err
     assert "Traceback" not in err
-    assert "interrupted by the user after step" in err
+    assert "interrupted by the user after " in err and " converged steps" in err
     summary = json.loads((out / "summary.json").read_text(encoding="utf-8"))
     assert summary["completed"] is False
     assert "interrupted" in summary["stopped"]
@@ -125,7 +125,7 @@ def test_the_progress_callback_can_stop_a_run_at_a_step_boundary() -> None:
     r = slipbeam.Model.from_file(EXAMPLES / "pi4.toml").run(progress=stop_at_ten)
     assert r.interrupted and not r.completed
     assert r.n_steps == 10
-    assert r.stopped == "interrupted by the user after step 10 (the converged steps are kept)"
+    assert r.stopped == "interrupted by the user after 10 converged steps (they are kept)"
 
 
 def test_progress_reports_every_step_with_its_fraction_of_the_target() -> None:
@@ -144,3 +144,13 @@ def test_an_error_in_the_progress_callback_is_raised() -> None:
 
     with pytest.raises(ValueError, match="broken callback"):
         slipbeam.Model.from_file(EXAMPLES / "pi4.toml").run(progress=broken)
+
+
+def test_progress_true_draws_a_bar_to_the_end(capfd) -> None:
+    """``progress=True``: tqdm's bar (text outside a notebook) reaches 100 % with the steps and
+    the load factor of the last step; anything but a callable, True or None is refused."""
+    r = slipbeam.Model.from_file(EXAMPLES / "newmark.toml").run(progress=True)
+    err = capfd.readouterr().err
+    assert "100/100 %" in err and f"{r.n_steps} steps, λ = {r.load_factor[-1]:.6g}" in err
+    with pytest.raises(TypeError, match="progress: expected a callable, True or None, got str"):
+        slipbeam.Model.from_file(EXAMPLES / "newmark.toml").run(progress="yes")  # type: ignore[arg-type]

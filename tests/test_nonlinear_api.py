@@ -81,5 +81,5 @@ def test_contact_results(newmark_spec, tmp_path):
     slipbeam.output.write_results(r, tmp_path / "out", formats=("csv",))
     with (tmp_path / "out" / "contact.csv").open() as f:
         rows = list(csv.DictReader(f))
-    last = [row for row in rows if int(row["step"]) == r.n_steps]
+    last = [row for row in rows if int(row["step"]) == r.n_steps - 1]
     assert [row["status"] for row in last] == status

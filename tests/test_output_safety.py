@@ -22,6 +22,7 @@ from conftest import newmark_dict
 
 import slipbeam
 from slipbeam import outdir
+from slipbeam.model import _write_atomic
 from slipbeam.output import write_results
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -368,3 +369,18 @@ def test_sigterm_while_writing_leaves_the_previous_output(results, sandbox):
     p.send_signal(signal.SIGTERM)
     assert p.wait(timeout=60) == 130
     assert snapshot(sandbox) == before
+
+
+def test_written_folders_and_files_take_the_umask_mode(results, tmp_path):
+    """An output folder and a file written whole (checkpoint, script) get the modes a plain
+    ``mkdir`` and ``open`` would give under the process's umask (0777 / 0666 masked), not the
+    private 0700 / 0600 of the temporary names they are written under."""
+    old = os.umask(0o027)
+    try:
+        out = write_results(results, tmp_path / "out")
+        assert stat.S_IMODE(out.stat().st_mode) == 0o750
+        assert all(stat.S_IMODE(f.stat().st_mode) == 0o640 for f in out.iterdir() if f.is_file())
+        _write_atomic(tmp_path / "c.ckpt", b"whole")  # checkpoints, Model.to_opensees(path)
+        assert stat.S_IMODE((tmp_path / "c.ckpt").stat().st_mode) == 0o640
+    finally:
+        os.umask(old)

@@ -5,6 +5,7 @@ Runs on PI4 (fibre sections, contact) to 20 mm in 20 steps, its coupled-connecto
 interaction diagram, and the elastic Newmark example.
 """
 
+import copy
 import re
 
 import matplotlib
@@ -156,7 +157,7 @@ def test_distribution_of_forces(pi4):
     assert np.nanmax(ax.lines[0].get_ydata()) == pytest.approx(pi4.point_values("N_a").max() / 1e3)
     assert np.nanmin(ax.lines[1].get_ydata()) == pytest.approx(pi4.point_values("N_b").min() / 1e3)
     ax = plots.distribution(pi4, "M").axes[0]
-    assert "[kN·m]" in ax.get_ylabel() and len(data_lines(ax)) == 3  # steel, slab, composite
+    assert "[kN·m]" in ax.get_ylabel() and len(data_lines(ax)) == 4  # steel, slab, composite, M_pl,Rd
     # the composite moment by statics: P L/4 under the mid-span load P (the sum of the reactions)
     assert "statics" in ax.lines[2].get_label()
     assert np.nanmax(ax.lines[2].get_ydata()) == pytest.approx(
@@ -241,6 +242,41 @@ def test_shear_force_is_the_static_shear(newmark):
     m = newmark.moment_diagram()
     assert m["method"] == "statics"
     assert np.allclose(m["M"], 50e3 * np.minimum(m["x"], 5000 - m["x"]), rtol=1e-9, atol=1e-9 * 125e6)
+
+
+def test_shear_force_of_each_layer_by_its_own_statics(newmark, request):
+    """V_a and V_b: each layer's free body with the forces across the interface.
+
+    Newmark's beam (small displacements; the load P = 100 kN on the slab, the supports on the
+    steel): the slab's forces close, so the interface passes the whole of P to the steel (statics;
+    to round-off); V_b jumps by −P at the load and V_a not at all (the load is on the slab); V_a
+    takes the reactions' jumps at the supports; V_a + V_b = V. PI4 to 20 mm with co-rotational
+    kinematics: the same closure within 1e-4 of P, which needs the vertical part D sin β of the
+    connectors' shear in the rotated chord frame (without it the slab would pass 6 % more at 50
+    mm). The figure draws the arrays."""
+    from slipbeam.design import statics
+
+    d = newmark.shear_diagram()
+    x, v_a, v_b = d["x"], d["V_a"], d["V_b"]
+    transfer = statics.interface_forces(newmark, newmark.n_steps - 1)
+    assert -sum(f for _, f in transfer) == pytest.approx(100e3, rel=1e-9)
+    assert np.allclose(v_a + v_b, d["V"], rtol=0, atol=1e-6 * 50e3)
+    left, right = np.flatnonzero(x < 2500.0)[-1], np.flatnonzero(x > 2500.0)[0]
+    # across the load: the slab's shear drops by P and by what the connectors at x = 2500 pass
+    # down (T on the steel), the steel's rises by T: the load counts on the slab alone
+    t = sum(f for xf, f in transfer if x[left] < xf < x[right])
+    assert v_b[right] - v_b[left] == pytest.approx(-100e3 - t, rel=1e-9)
+    assert v_a[right] - v_a[left] == pytest.approx(t, rel=1e-9)
+    assert v_a[0] == pytest.approx(50e3 - v_b[0], rel=1e-9) and abs(v_b[0]) < 0.2 * 50e3
+    ax = plots.distribution(newmark, "shear_force").axes[0]
+    drawn = {ln.get_label(): ln.get_ydata() for ln in ax.lines}
+    assert np.array_equal(drawn["steel V_a"], v_a * 1e-3) and np.array_equal(drawn["slab V_b"], v_b * 1e-3)
+    pi4 = slipbeam.Model.from_file(EXAMPLES / "pi4.toml").to_dict()
+    pi4["analysis"].update(target=-20.0, steps=20)
+    r = slipbeam.Model.from_dict(pi4).run()
+    transfer = statics.interface_forces(r, r.n_steps - 1)
+    assert -sum(f for _, f in transfer) == pytest.approx(r.load_factor[-1], rel=1e-4)
+    assert r.shear_diagram()["V_a"] is not None
 
 
 def test_standard_figures(pi4, coupled, newmark, tmp_path):
@@ -335,3 +371,50 @@ def test_thinned_output_and_overlays(request):
     with pytest.raises(IndexError, match="out of range"):
         plots.distribution(r, "slip", step=20)
     plt.close("all")
+
+
+def _lines(fig, word: str) -> list:
+    return [ln for a in fig.axes for ln in a.lines if word in str(ln.get_label())]
+
+
+def test_capacity_lines_where_they_exist(pi4, newmark):
+    """The connector strengths, f_y and M_pl,Rd are drawn where the model has them: PI4's smeared
+    studs of D_u = 102 kN every 400 mm are 255 N/mm (hand: 102 000 / 400), V_u as the model
+    resolves it; the steel's f_y = 240 MPa (pi4.toml); M_pl,Rd the design check's (EN 1994-1-1,
+    checked by hand in tests/test_design.py), drawn for sagging only on a simply supported beam.
+    Newmark's linear connection has no strength, and no lines."""
+    (du_line,) = _lines(plots.distribution(pi4, "shear"), "D_u")
+    assert sorted(du_line.get_ydata()) == pytest.approx([255.0, 255.0])
+    shear_fig = plots.distribution(pi4, "shear")
+    ys = sorted(float(ln.get_ydata()[0]) for ln in shear_fig.axes[0].lines if ln.get_linestyle() == "--")
+    assert ys == pytest.approx([-255.0, 255.0])
+    (vu_line,) = _lines(plots.distribution(pi4, "tension"), "V_u")
+    assert vu_line.get_ydata()[0] == pytest.approx(pi4.connector_strength()[1])
+    (fy_line,) = _lines(plots.section_profile(pi4, 2500.0), "f_y")
+    assert fy_line.get_xdata()[0] == pytest.approx(240.0)
+    m_fig = plots.distribution(pi4, "M")
+    (m_line,) = _lines(m_fig, "M_pl,Rd")
+    assert m_line.get_ydata()[0] == pytest.approx(pi4.design_check()["sagging"]["m_pl_rd"] * 1e-6)
+    assert not _lines(m_fig, "hogging")
+    assert not _lines(plots.distribution(newmark, "shear"), "D_u")
+
+
+@pytest.mark.parametrize("per_row", [1, 2])
+def test_layer_shears_with_discrete_stud_rows(newmark, per_row):
+    """Newmark's beam on discrete rows of ``per_row`` studs every 250 mm (each stud k / per_row,
+    so the connection is the same): the interface passes the whole 100 kN to the steel (statics),
+    counting every stud of a row."""
+    from slipbeam.design import statics
+
+    spec = copy.deepcopy(newmark.spec)
+    spec["connection"]["shear"] = {"type": "linear", "k": 100.0 * 250.0 / per_row}
+    spec["connection"]["uplift"] = {"type": "linear", "k": 1e6 * 250.0 / per_row}
+    spec["connection"]["studs"] = {
+        "per_row": per_row,
+        "spacing": 250.0,
+        "first": 125.0,
+        "placement": "discrete",
+    }
+    r = slipbeam.Model.from_dict(spec).run()
+    assert -sum(f for _, f in statics.interface_forces(r, -1)) == pytest.approx(100e3, rel=1e-9)
+    assert r.shear_diagram()["V_a"] is not None

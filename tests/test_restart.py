@@ -64,7 +64,7 @@ def test_a_continued_run_with_other_later_stages(tmp_path):
     ten = slipbeam.Model.from_dict(spec)
     same_tail(ten.run(), slipbeam.resume(cp, ten))
     spec["stages"][2]["loads"][0]["qy"] = -9.0
-    with pytest.raises(slipbeam.ModelError, match="differs from the checkpoint's up to its stage 3"):
+    with pytest.raises(slipbeam.ModelError, match="differs from the checkpoint's up to its stage 2"):
         slipbeam.resume(cp, spec)
 
 
@@ -105,7 +105,7 @@ def test_the_command_line_saves_and_resumes(full, tmp_path):
         "run",
         str(MODEL),
         "--save-after",
-        "3",
+        "2",  # stages count from 0, as in Python (save_after=2) and the results
         "--checkpoint",
         str(cp),
         "-o",
@@ -128,7 +128,7 @@ def test_the_command_line_saves_and_resumes(full, tmp_path):
     # a file that is not a checkpoint is never replaced; a wrong stage is a usage error
     other = tmp_path / "notes.txt"
     other.write_text("mine")
-    p = cli("run", str(MODEL), "--save-after", "2", "--checkpoint", str(other))
+    p = cli("run", str(MODEL), "--save-after", "1", "--checkpoint", str(other))
     assert p.returncode == 4 and "is not a slipbeam checkpoint" in p.stderr
     assert other.read_text() == "mine"
     p = cli("run", str(MODEL), "--save-after", "curing", "--checkpoint", str(cp))

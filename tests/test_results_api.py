@@ -240,7 +240,10 @@ def test_summary_dict(pi4):
     assert d["max_abs_slip_all_steps_mm"] == np.abs(pi4.history("slip")).max()
     first = d["first_yield"]
     assert first["kind"] == "steel_yields" and first["layer"] == "steel"
-    assert first["what"].startswith("steel yields") and first["x"] == pytest.approx(2428.0, abs=0.5)
+    # at the governing point: under the load, where statics puts the largest moment; the span of
+    # the yielded points is symmetric about it (a symmetric beam and mesh)
+    assert first["what"].startswith("steel yields at x = 2500 mm") and first["x"] == 2500.0
+    assert first["x_start"] + first["x_end"] == pytest.approx(5000.0, abs=1e-6) and first["count"] >= 1
     assert first["x"] in pi4.point_x  # at an integration point, not parsed from the sentence
     assert first["load_factor"] == next(e["load_factor"] for e in pi4.events if "yield" in e["what"])
     assert d["first_nonlinearity"]["what"].startswith("concrete cracks")

@@ -169,7 +169,7 @@ def test_while_a_step_keeps_failing(tmp_path, previous, sig):
     _, err = p.communicate(timeout=120)
     assert p.returncode == 130, err
     # interrupted, not "cuts exhausted": the signal was taken between two attempts of the step
-    assert "interrupted by the user after step 0" in err
+    assert "interrupted by the user after 0 converged steps" in err
     assert "Traceback" not in err and "panicked" not in err
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
     assert summary["completed"] is False and summary["steps"] == 0

@@ -41,7 +41,7 @@ def bridged(request):
 
 def bridges(r) -> list[tuple[int, int]]:
     """(first, last) 0-based step indices of every bridge the notes report."""
-    return [(int(m.group(1)) - 1, int(m.group(2)) - 1) for n in r.notes if (m := BRIDGE.search(n))]
+    return [(int(m.group(1)), int(m.group(2))) for n in r.notes if (m := BRIDGE.search(n))]
 
 
 def test_the_bridged_run_reaches_its_target(bridged):

@@ -107,7 +107,7 @@ def test_an_absent_slab_is_a_load_on_the_bare_steel():
     assert [s["name"] for s in d["stages"]] == ["wet concrete", "composite"]
     assert d["stages"][0]["max_deflection_mm"] == pytest.approx(w, rel=1e-12)
     text = r.summary()
-    assert 'stage 1 "wet concrete": 1 step (steps 0–0), at its end: sum of vertical reactions 30 kN' in text
+    assert 'stage 0 "wet concrete": 1 step (steps 0–0), at its end: sum of vertical reactions 30 kN' in text
 
 
 def test_zones_of_the_connection_join_where_they_are():
@@ -168,14 +168,14 @@ def test_the_command_line_writes_the_stages(tmp_path):
     )
     assert p.returncode == 0, p.stderr
     rows = list(csv.DictReader((out / "steps.csv").open()))
-    assert [int(r["stage"]) for r in rows] == [1, 2, 3, 3, 4]
-    # results.json and the tables count from 0, as the Python API does
+    # the CSV, results.json and the Parquet tables count from 0, as the Python API does
+    assert [int(r["stage"]) for r in rows] == [0, 1, 2, 2, 3]
     doc = json.loads((out / "results.json").read_text())
     assert [s["first_step"] for s in doc["run"]["stages"]] == [0, 1, 2, 4]
     assert slipbeam.Results.load(out).stage.tolist() == [0, 1, 2, 2, 3]
     summary = json.loads((out / "summary.json").read_text())
     assert summary["stages"][2]["name"] == "prop removed"
-    assert 'stage 3 "prop removed": 2 steps' in (out / "summary.txt").read_text()
+    assert 'stage 2 "prop removed": 2 steps' in (out / "summary.txt").read_text()
     unshored = slipbeam.run(EXAMPLES / "unshored.toml")
     assert unshored.first_event("steel yields")["stage"] == "composite: point load to 50 mm"
     yields = next(line for line in unshored.summary().splitlines() if line.startswith("steel yields"))

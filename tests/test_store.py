@@ -156,7 +156,7 @@ def test_a_run_that_stores_less_reads_back_and_says_what_it_lacks(pi4, tmp_path)
     assert sorted(set(points["step"])) == keep.tolist()
     assert pq.read_table(out / "tables" / "connectors.parquet").num_rows == 0
     assert not (out / "connectors.csv").exists() and not (out / "contact.csv").exists()
-    csv_steps = {int(line.split(",")[0]) - 1 for line in (out / "points.csv").read_text().splitlines()[1:]}
+    csv_steps = {int(line.split(",")[0]) for line in (out / "points.csv").read_text().splitlines()[1:]}
     assert csv_steps == set(keep.tolist())
     if importlib.util.find_spec("xarray") is not None:
         ds = thin.to_xarray()

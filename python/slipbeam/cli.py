@@ -230,7 +230,7 @@ def _output_options(command: Callable[..., None]) -> Callable[..., None]:
     "--save-after",
     "save_after",
     metavar="STAGE",
-    help="With stages: write a checkpoint at the end of this stage (its number, from 1, or its name).",
+    help="With stages: write a checkpoint at the end of this stage (its index, from 0, or its name).",
 )
 @click.option(
     "--checkpoint",
@@ -293,14 +293,14 @@ def run(
 
 
 def _stage_of(m: Model, stage: str) -> int:
-    """The 0-based index of the stage given on the command line by number (from 1) or name."""
+    """The index of the stage given on the command line by index (from 0, as everywhere) or name."""
     stages = m.spec.get("stages", [])
-    names = [s.get("name", f"stage {k + 1}") for k, s in enumerate(stages)]
-    if stage.isdigit() and 1 <= int(stage) <= len(stages):
-        return int(stage) - 1
+    names = [s.get("name", f"stage {k}") for k, s in enumerate(stages)]
+    if stage.isdigit() and 0 <= int(stage) < len(stages):
+        return int(stage)
     if stage in names:
         return names.index(stage)
-    listed = ", ".join(f"{k + 1} {n!r}" for k, n in enumerate(names)) or "the model has no stages"
+    listed = ", ".join(f"{k} {n!r}" for k, n in enumerate(names)) or "the model has no stages"
     _fail(f"--save-after: no stage {stage!r}", f"stages: {listed}", EXIT_USAGE)
     raise AssertionError("unreachable: _fail exits")  # pragma: no cover
 

@@ -17,8 +17,9 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from slipbeam import _core
+from slipbeam import _core, _progress, outdir
 from slipbeam._files import read_input_bytes, read_input_text
+from slipbeam.opensees import to_opensees as _to_opensees
 from slipbeam.results import Results
 
 
@@ -116,6 +117,33 @@ class Model:
         """The spec as TOML text; ``Model.from_toml(m.to_toml())`` is the same model."""
         return _core.json_to_toml(json.dumps(self._spec))
 
+    def to_opensees(self, path: str | Path | None = None) -> str:
+        """The equivalent OpenSeesPy script: two lines of ``dispBeamColumn`` with the same fibres,
+        one stud element per stud row, the same supports, loads and path control
+        (:func:`slipbeam.opensees.to_opensees`, docs/opensees.md).
+
+        Parameters
+        ----------
+        path : str or Path, optional
+            Where to write the script as well (whole or not at all: a temporary file in the same
+            folder, renamed over it).
+
+        Returns
+        -------
+        str
+            The script's text; ``python script.py steps.csv`` writes its converged steps.
+
+        Raises
+        ------
+        slipbeam.opensees.NotEquivalentError
+            A :class:`ValueError` naming the field that has no faithful OpenSees equivalent
+            (e.g. ``element.axial = "quadratic"``, smeared studs, concrete laws, contact).
+        """
+        script = _to_opensees(self)
+        if path is not None:
+            _write_atomic(Path(path), script.encode("utf-8"))
+        return script
+
     def check(self) -> dict[str, Any]:
         """Validates and meshes the model without solving.
 
@@ -149,7 +177,7 @@ class Model:
         ]
         if s.get("stages"):
             facts.append(
-                ("stages", ", ".join(st.get("name") or f"stage {k + 1}" for k, st in enumerate(s["stages"])))
+                ("stages", ", ".join(st.get("name") or f"stage {k}" for k, st in enumerate(s["stages"])))
             )
         else:
             facts.append(("analysis", s["analysis"]["type"]))
@@ -167,7 +195,7 @@ class Model:
 
     def run(
         self,
-        progress: Callable[[int, float, int, float], object] | None = None,
+        progress: Callable[[int, float, int, float], object] | bool | None = None,
         *,
         save_after: int | str | None = None,
         checkpoint: str | Path | None = None,
@@ -182,7 +210,8 @@ class Model:
             the Newton iterations of that increment and how far along the path the run is
             (0–1; the control over its target, for arc length the increments over
             ``max_steps``; with construction stages, over the whole run: (k + that)/n in stage k
-            of n). Raising :class:`KeyboardInterrupt` in it stops the run.
+            of n). Raising :class:`KeyboardInterrupt` in it stops the run. ``True`` shows a
+            progress bar instead (tqdm's: a widget in a notebook, text elsewhere).
         save_after : int or str, optional
             With construction stages: the stage (0-based index or name) at whose end the run's
             state is written to ``checkpoint``, to continue from there later with
@@ -223,7 +252,8 @@ class Model:
         k = None if save_after is None else self._stage_index(save_after)
         if checkpoint is not None:
             check_checkpoint_target(checkpoint)
-        raw = _core.run(json.dumps(self._spec), progress, k)
+        with _progress.bar(progress) as callback:
+            raw = _core.run(json.dumps(self._spec), callback, k)
         results = Results(raw, spec=self.spec)
         if checkpoint is not None:
             if raw["checkpoint"] is None:
@@ -246,7 +276,7 @@ class Model:
             if stage < 0:
                 raise ValueError(f"save_after: a stage's index counts from 0, got {stage}")
             return stage
-        names = [s.get("name", f"stage {k + 1}") for k, s in enumerate(self._spec.get("stages", []))]
+        names = [s.get("name", f"stage {k}") for k, s in enumerate(self._spec.get("stages", []))]
         if stage not in names:
             raise ValueError(
                 f"save_after: no stage is named {stage!r} (stages: {', '.join(map(repr, names))})"
@@ -336,6 +366,7 @@ def _write_atomic(path: Path, data: bytes) -> None:
     disk and renamed over it: the file is complete or absent."""
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
+        os.fchmod(fd, 0o666 & ~outdir.umask())  # mkstemp makes it private (0600); a file is not
         with os.fdopen(fd, "wb") as f:
             f.write(data)
             f.flush()
@@ -352,14 +383,14 @@ MAX_CHECKPOINT_BYTES = 2**30
 def resume(
     checkpoint: str | Path,
     model: Model | dict[str, Any] | str | Path | None = None,
-    progress: Callable[[int, float, int, float], object] | None = None,
+    progress: Callable[[int, float, int, float], object] | bool | None = None,
 ) -> Results:
     """Continues a run from a checkpoint (:meth:`Model.run` with ``save_after``) with the
     stages after the checkpoint's stage: of its own model, or of ``model``, the same model up to
     and including that stage (only the title and the later stages may differ) on the same mesh.
 
-    The results hold the stages run here (their steps numbered from 1); they equal, bit for bit,
-    the same stages of the uninterrupted run.
+    The results hold the stages run here (their steps counted from 0 again); they equal, bit for
+    bit, the same stages of the uninterrupted run. ``progress`` is that of :meth:`Model.run`.
 
     Raises
     ------
@@ -370,7 +401,8 @@ def resume(
     if model is not None and not isinstance(model, Model):
         model = Model.from_dict(model) if isinstance(model, dict) else Model.from_file(model)
     spec_json = None if model is None else json.dumps(model._spec)
-    raw = _core.resume(data, spec_json, progress)
+    with _progress.bar(progress) as callback:
+        raw = _core.resume(data, spec_json, callback)
     spec = json.loads(raw["spec"]) if model is None else model.spec
     return Results(raw, spec=spec)
 

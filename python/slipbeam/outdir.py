@@ -123,6 +123,11 @@ def check(path: str | os.PathLike[str], kind: str, force: bool = False) -> Path:
             f"{text} is a previous slipbeam output to which other files were added ({shown}): "
             "move them away or give another folder; slipbeam never deletes files it did not write"
         )
+    if marker.get("kind", kind) != kind:
+        raise OutputFolderError(
+            f"{text} holds a previous slipbeam {marker.get('kind')} output, not one of {kind}: "
+            "give another folder (--force replaces only an output of the same kind)"
+        )
     if not force:
         raise OutputFolderError(
             f"{text} holds a previous slipbeam {marker.get('kind', 'output')} output: "
@@ -149,7 +154,7 @@ def writing(
     target.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{target.name}.tmp-", dir=target.parent))
     try:
-        os.chmod(tmp, 0o777 & ~_umask())  # mkdtemp makes it private (0700); a folder is not
+        os.chmod(tmp, 0o777 & ~umask())  # mkdtemp makes it private (0700); a folder is not
         _write_marker(tmp, {"state": "writing", "kind": kind, "pid": os.getpid()})
         yield tmp
         files = sorted(_entries(tmp) - {MARKER})
@@ -163,8 +168,16 @@ def writing(
         raise
 
 
-def _umask() -> int:
-    """The process's file-mode creation mask (read by setting it and putting it back)."""
+def umask() -> int:
+    """The process's file-mode creation mask: read from ``/proc/self/status`` on Linux (no change
+    to the process), elsewhere by setting it and putting it back."""
+    try:
+        with open("/proc/self/status", encoding="ascii") as f:
+            for line in f:
+                if line.startswith("Umask:"):
+                    return int(line.split()[1], 8)
+    except (OSError, ValueError, IndexError):
+        pass
     mask = os.umask(0o022)
     os.umask(mask)
     return mask

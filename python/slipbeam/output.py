@@ -12,7 +12,8 @@ Files (``OUTDIR/``):
   layers, slip, gap), ``points.csv`` (per step and integration point: generalised strains and
   stresses), ``reactions.csv``, ``steps.csv`` (load factor, Newton iterations, cuts and final
   residual of every step), ``contact.csv`` (with contact only), ``connectors.csv`` and
-  ``fibers.csv`` (fibre sections only); steps and elements counted from 1; the field tables
+  ``fibers.csv`` (fibre sections only); everything counted from 0, with the Parquet tables'
+  index columns (docs/output-folders.md); the field tables
   (points, connectors, contact, fibres) only as the model's ``[output]`` stores them: a table
   left out has no file, and their rows are those of the steps that keep them;
 * ``summary.json`` and ``summary.txt`` — key numbers and whether the run completed.
@@ -105,26 +106,62 @@ def _dump(path: Path, doc: Any) -> None:
 
 
 def _write_csv(r: Results, folder: Path) -> None:
-    """Writes the tables step by step (memory stays at one step's rows whatever the run length)."""
+    """Writes the tables step by step (memory stays at one step's rows whatever the run length).
+
+    The columns are those of the Parquet tables (:mod:`slipbeam.store`) with their readable
+    companions (``load_factor`` in every table, ``x``, ``layer``, ``dof``, ``y``, status names in
+    words): steps, nodes, integration points, elements, connectors, restraints, fibres and stages
+    count from 0, as in the Python API. The ``point`` and ``element`` columns tell apart the rows
+    of two element ends at one x (Gauss–Lobatto points).
+    """
     # the field tables the run stored (the model's [output]), with rows at its field steps
     stored, keeps = set(r.tables), set(r.field_steps.tolist())
     tables = {
-        "nodes": ["step", "load_factor", "x", *NODE_FIELDS],
-        "reactions": ["step", "load_factor", "x", "layer", "dof", "value"],
+        "nodes": ["step", "load_factor", "node", "x", *NODE_FIELDS],
+        "reactions": ["step", "load_factor", "restraint", "node", "x", "layer", "dof", "value"],
         # the per-step columns of Results but the total load (the reactions table has it)
         "steps": ["step", *(f for f in STEP_FIELDS if f != "total_load")],
     }
     if "points" in stored:
-        tables["points"] = ["step", "load_factor", "element", "x", *POINT_FIELDS]
+        tables["points"] = ["step", "load_factor", "point", "element", "x", *POINT_FIELDS]
     if "connectors" in stored:
-        tables["connectors"] = ["step", "load_factor", *CONNECTOR_FIELDS, "shear_status", "uplift_status"]
+        tables["connectors"] = [
+            "step",
+            "load_factor",
+            "connector",
+            *CONNECTOR_FIELDS,
+            "shear_status",
+            "uplift_status",
+        ]
     has_contact = "contact" in stored and len(keeps) > 0 and len(r.contact_values("x", min(keeps))) > 0
     if has_contact:
-        tables["contact"] = ["step", "load_factor", "x", "gap", "force", "status"]
+        tables["contact"] = [
+            "step",
+            "load_factor",
+            "point",
+            "element",
+            "x",
+            "gap",
+            "force",
+            "weight",
+            "status",
+        ]
     fiber_layers = [(layer, r.fiber_layout(layer)["y"].tolist()) for layer in ("steel", "concrete")]
     fiber_layers = [(layer, y) for layer, y in fiber_layers if y and "fibers" in stored]
     if fiber_layers:
-        tables["fibers"] = ["step", "load_factor", "x", "layer", "y", "strain", "stress", "status"]
+        tables["fibers"] = [
+            "step",
+            "load_factor",
+            "point",
+            "element",
+            "x",
+            "layer",
+            "fiber",
+            "y",
+            "strain",
+            "stress",
+            "status",
+        ]
     with ExitStack() as stack:
         writers = {}
         for name, header in tables.items():
@@ -132,55 +169,59 @@ def _write_csv(r: Results, folder: Path) -> None:
             writers[name] = csv.writer(f)
             writers[name].writerow(header)
         x, px = r.x.tolist(), r.point_x.tolist()
-        pe = (r.point_element + 1).tolist()
-        for s in range(r.n_steps):
-            step, lam = s + 1, float(r.load_factor[s])
-            nodes = np.column_stack([r.node_values(f, s) for f in NODE_FIELDS]).tolist()
-            writers["nodes"].writerows([step, lam, xi, *row] for xi, row in zip(x, nodes, strict=True))
-            fields = s in keeps
+        pe = r.point_element.astype(int).tolist()
+        for step in range(r.n_steps):
+            lam = float(r.load_factor[step])
+            nodes = np.column_stack([r.node_values(f, step) for f in NODE_FIELDS]).tolist()
+            writers["nodes"].writerows(
+                [step, lam, n, xi, *row] for n, (xi, row) in enumerate(zip(x, nodes, strict=True))
+            )
+            fields = step in keeps
             if fields and "points" in writers:
-                pts = np.column_stack([r.point_values(f, s) for f in POINT_FIELDS]).tolist()
+                pts = np.column_stack([r.point_values(f, step) for f in POINT_FIELDS]).tolist()
                 writers["points"].writerows(
-                    [step, lam, e, xi, *row] for e, xi, row in zip(pe, px, pts, strict=True)
+                    [step, lam, p, e, xi, *row]
+                    for p, (e, xi, row) in enumerate(zip(pe, px, pts, strict=True))
                 )
             writers["reactions"].writerows(
-                [step, lam, q["x"], q["layer"], q["dof"], q["value"]] for q in r.reactions(s)
+                [step, lam, i, q["node"], q["x"], q["layer"], q["dof"], q["value"]]
+                for i, q in enumerate(r.reactions(step))
             )
-            newton = [int(r.iterations[s]), int(r.cuts[s]), int(r.uzawa[s])]
+            newton = [int(r.iterations[step]), int(r.cuts[step]), int(r.uzawa[step])]
             writers["steps"].writerow(
                 [
                     step,
                     lam,
                     *newton,
-                    float(r.max_penetration[s]),
-                    float(r.residuals[s][-1]),
-                    int(r.bridge[s]),
-                    int(r.snap_back[s]),
-                    int(r.stage[s]) + 1,
-                    "" if np.isnan(r.time[s]) else float(r.time[s]),
+                    float(r.max_penetration[step]),
+                    float(r.residuals[step][-1]),
+                    int(r.bridge[step]),
+                    int(r.snap_back[step]),
+                    int(r.stage[step]),
+                    "" if np.isnan(r.time[step]) else float(r.time[step]),
                 ]
             )
             if not fields:
                 continue
             if has_contact:
-                cx, cg, cf = (r.contact_values(f, s).tolist() for f in ("x", "gap", "force"))
-                writers["contact"].writerows(
-                    [step, lam, *row] for row in zip(cx, cg, cf, r.contact_status(s), strict=True)
-                )
+                cx, cg, cf, cw = (r.contact_values(f, step).tolist() for f in ("x", "gap", "force", "weight"))
+                ce = r.contact_values("element", step).astype(int).tolist()
+                rows = zip(ce, cx, cg, cf, cw, r.contact_status(step), strict=True)
+                writers["contact"].writerows([step, lam, p, *row] for p, row in enumerate(rows))
             if "connectors" in writers:
-                conn = np.column_stack([r.connector_values(f, s) for f in CONNECTOR_FIELDS]).tolist()
+                conn = np.column_stack([r.connector_values(f, step) for f in CONNECTOR_FIELDS]).tolist()
                 writers["connectors"].writerows(
-                    [step, lam, *row[:5], int(row[5]) + 1, a, b]
-                    for row, (a, b) in zip(conn, r.connector_status(s), strict=True)
+                    [step, lam, c, *row[:5], int(row[5]), a, b]
+                    for c, (row, (a, b)) in enumerate(zip(conn, r.connector_status(step), strict=True))
                 )
             for layer, y in fiber_layers:
-                eps = r.fiber_values(layer, "strain", s).tolist()
-                sig = r.fiber_values(layer, "stress", s).tolist()
-                st = r.fiber_values(layer, "status", s).astype(int).tolist()
-                for p, xp in enumerate(px):
+                eps = r.fiber_values(layer, "strain", step).tolist()
+                sig = r.fiber_values(layer, "stress", step).tolist()
+                st = r.fiber_values(layer, "status", step).astype(int).tolist()
+                for p, (e, xp) in enumerate(zip(pe, px, strict=True)):
                     writers["fibers"].writerows(
-                        [step, lam, xp, layer, yf, e, sg, STATUS_NAMES[k]]
-                        for yf, e, sg, k in zip(y, eps[p], sig[p], st[p], strict=True)
+                        [step, lam, p, e, xp, layer, i, yf, ef, sg, STATUS_NAMES[k]]
+                        for i, (yf, ef, sg, k) in enumerate(zip(y, eps[p], sig[p], st[p], strict=True))
                     )
 
 

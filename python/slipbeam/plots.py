@@ -503,8 +503,9 @@ def distribution(
           (:meth:`Results.moment_diagram`; where they do not close, M_a + M_b − N_b (h_a + h_b)
           at the integration points);
         * ``"shear_force"``: the transverse shear force of the composite section [kN] by statics
-          (:meth:`Results.shear_diagram`; V of the connectors' normal force is the point field
-          ``V``);
+          (:meth:`Results.shear_diagram`), and of each layer (V_a, V_b, by statics of each
+          layer with the forces across the interface) where the step keeps its connector table
+          (V of the connectors' normal force is the point field ``V``);
         * any other nodal field (``u_a``, ``v_b``, ``theta_a``, …) sampled along the elements,
           or integration-point field (``N_a``, ``M_b``, ``kappa_a``, ``D``, ``V``, …) at the
           integration points (forces in kN, moments in kN·m).
@@ -566,6 +567,13 @@ def distribution(
             ax.plot(cx[yielded], value[yielded], "x", color="red", ls="none", label="yielded")
         ax.axhline(0.0, color="k", lw=0.5)
         unit = "kN per stud" if per_stud else "N/mm"
+        strength = results.connector_strength()
+        if strength is not None:
+            du, vu = (v / 1e3 if per_stud else v for v in strength)
+            if col == "shear":
+                _capacity(ax, [du, -du], f"±D_u = {du:.4g} {unit} (shear strength)")
+            else:
+                _capacity(ax, [vu], f"V_u = {vu:.4g} {unit} (tensile strength)")
         ax.set_ylabel(f"{'shear D' if col == 'shear' else 'normal force V (tension > 0)'} [{unit}]")
         text = "connector shear" if col == "shear" else "connector normal force"
     elif field in ("N", "M"):
@@ -585,6 +593,7 @@ def distribution(
             else:
                 xs_, ys_ = _by_element(results, results.composite_moment(step) * scale)
                 ax.plot(xs_, ys_, color="k", label="composite M_a + M_b − N_b d")
+            _moment_capacities(ax, results, scale, np.asarray(ax.lines[-1].get_ydata(), dtype=float))
         ax.axhline(0.0, color="k", lw=0.5)
         ax.set_ylabel(f"{'axial force N' if field == 'N' else 'bending moment M'} [{unit}]")
         text = "layer axial forces" if field == "N" else "bending moments"
@@ -601,8 +610,17 @@ def distribution(
             color="k",
             label="shear force V (statics of loads and reactions)",
         )
+        if diagram["V_a"] is not None:
+            for layer, key in (("steel", "V_a"), ("concrete", "V_b")):
+                ax.plot(
+                    diagram["x"],
+                    diagram[key] * 1e-3,
+                    color=_COLOURS[layer],
+                    lw=1.0,
+                    label=f"{_LAYER_WORD[layer]} {key}",
+                )
         ax.axhline(0.0, color="k", lw=0.5)
-        ax.set_ylabel("shear force V [kN] (forces left of the section, upward positive)")
+        ax.set_ylabel("shear force V [kN] (left of the cut, upward +)")
         text = "shear force"
     elif field in POINT_FIELDS:
         unit, scale = _POINT_UNITS.get(UNITS[field], (UNITS[field], 1.0))
@@ -733,6 +751,12 @@ def section_profile(
     for a in (ax_eps, ax_sig):
         a.axhline(0.0, color="k", lw=0.6)
         a.axvline(0.0, color="k", lw=0.4)
+    fy = _steel_yield_stress(results)
+    if fy is not None and _layer_profile(results, "steel", k, s) is not None:
+        for v in (fy, -fy):
+            ax_sig.axvline(
+                v, color="red", ls="--", lw=0.8, label=f"±f_y = {fy:.4g} MPa (steel)" if v > 0 else None
+            )
     ax_eps.set_xlabel("strain ε [‰] (tension > 0)")
     ax_sig.set_xlabel("stress σ [MPa] (tension > 0)")
     ax_eps.set_ylabel("height z above the interface [mm]")
@@ -828,6 +852,42 @@ def interaction_diagram(
     ax.set_ylabel("tension V / V_u [-] (> 0: stud in tension)")
     _finish(ax, f"connectors, {_step_text(results, step)}: max utilisation {util.max(initial=0.0):.3f}", True)
     return fig
+
+
+def _capacity(ax: Axes, values: Sequence[float], label: str) -> None:
+    """Horizontal lines at the capacities ``values`` (one legend entry)."""
+    for i, v in enumerate(values):
+        ax.axhline(v, color="red", ls="--", lw=0.8, label=label if i == 0 else None)
+
+
+def _design(results: Results) -> dict[str, Any] | None:
+    """The design checks of the model's own section (EN 1994-1-1, γ = 1), or None."""
+    if results.spec is None:
+        return None
+    check = results.design_check()
+    return check if check is not None and check["available"] else None
+
+
+def _moment_capacities(ax: Axes, results: Results, scale: float, moments: np.ndarray) -> None:
+    """M_pl,Rd sagging (> 0) and hogging (< 0) of the model's section (EN 1994-1-1, γ = 1),
+    each where the composite ``moments`` (as plotted) reach that sign (1 % of the largest)."""
+    check = _design(results)
+    if check is None or not len(moments):
+        return
+    big = float(np.max(np.abs(moments)))
+    sag = check["sagging"]["m_pl_rd"] if check.get("sagging") else None
+    hog = check["hogging"]["m_pl_rd"] if check.get("hogging") else None
+    if sag and float(np.max(moments)) > 0.01 * big:
+        _capacity(ax, [sag * scale], f"M_pl,Rd = {sag * scale:.4g} kN·m (sagging, EN 1994, γ = 1)")
+    if hog and float(np.min(moments)) < -0.01 * big:
+        value = abs(hog) * scale
+        ax.axhline(-value, color="red", ls=":", lw=0.8, label=f"M_pl,Rd⁻ = {value:.4g} kN·m (hogging, γ = 1)")
+
+
+def _steel_yield_stress(results: Results) -> float | None:
+    """f_y of the steel section as the design checks read it from the model (γ = 1: f_yd = f_y)."""
+    check = _design(results)
+    return float(check["sagging"]["fyd"]) if check is not None and check.get("sagging") else None
 
 
 def _design_lines(ax: Axes, results: Results, to_plot: float) -> None:

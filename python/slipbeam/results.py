@@ -90,11 +90,15 @@ class Results:
         First occurrences along the path, in order: ``step``, ``load_factor``, ``kind``
         (``steel_yields``, ``reinforcement_yields``, ``concrete_cracks``, ``concrete_crushes``,
         ``connectors_yield_in_shear``, ``connectors_yield_in_uplift``), ``layer`` (``steel``,
-        ``concrete`` or ``interface``), ``x`` [mm] and ``what`` (a sentence); then every
-        ``connectors_fracture`` at the step where connectors pass their ultimate slip, with
-        ``slip`` [mm] and ``count`` as well: one per stud row (discrete studs, ``count`` 1); with a
-        smeared connection one per step and contiguous zone of integration points, from ``x`` to
-        ``x_end`` [mm], ``count`` points, ``slip`` the largest in magnitude.
+        ``concrete`` or ``interface``), ``x`` [mm] the governing point (of the points where it
+        happens at that step, the one of largest |strain| for yielding, tensile strain for
+        cracking, compressive strain for crushing, |slip| or |gap| for connectors), ``x_start``
+        and ``x_end`` [mm] the first and last of those points, ``count`` their number, and
+        ``what`` (a sentence); then every ``connectors_fracture`` at the step where connectors
+        pass their ultimate slip, with ``slip`` [mm] as well: one per stud row (discrete studs,
+        ``count`` 1); with a smeared connection one per step and contiguous zone of integration
+        points, from ``x_start`` to ``x_end``, ``count`` points, ``slip`` the largest in
+        magnitude (at ``x``).
     derived : list of dict
         Values the core derived from the input (stud strengths): ``field``, ``value``, ``unit``,
         ``source``.
@@ -839,14 +843,20 @@ class Results:
     def shear_diagram(self, step: int = -1) -> dict[str, Any] | None:
         """Transverse shear force of the composite section along the beam at ``step``, V = dM/dx
         by statics (the forces left of the cut, upward positive; :meth:`moment_diagram`): ``x``,
-        ``V`` [N]; None where the loads and reactions do not close (no element shear is stored
-        to fall back on)."""
+        ``V`` [N]; and ``V_a``, ``V_b`` [N], the part of each layer, by statics of each layer's
+        free body with the forces the connectors and the contact pass across the interface
+        (:func:`slipbeam.design.statics.layer_shears`; None where the step keeps no connector
+        table). None where the loads and reactions do not close (no element shear is stored to
+        fall back on)."""
         from slipbeam.design import statics
 
         x, loads, length = self._diagram(step)
         if loads is None:
             return None
-        return {"x": x, "V": statics.shears(x, loads, length), "method": "statics"}
+        k = self._step(step)
+        layers = statics.layer_shears(self.spec, self, k, x) if self.spec is not None else None
+        v_a, v_b = layers if layers is not None else (None, None)
+        return {"x": x, "V": statics.shears(x, loads, length), "V_a": v_a, "V_b": v_b, "method": "statics"}
 
     def composite_moment(self, step: int = -1) -> np.ndarray:
         """Bending moment of the composite section at the integration points [N·mm] (sagging
@@ -1068,7 +1078,7 @@ class Results:
             * ``reactions``: step, load_factor, x, layer, dof, value [N or N·mm].
 
             Steps, elements, points and nodes count from 0, as in the rest of the Python API
-            (the CSV files count steps and elements from 1). Units: :data:`UNITS`.
+            (the CSV files too). Units: :data:`UNITS`.
 
         Returns
         -------
@@ -1189,7 +1199,7 @@ class Results:
             return f"{(v if abs(v) > noise else 0.0) / 1e3:.4g}"
 
         for k, st in enumerate(d.get("stages", [])):
-            head = f'stage {k + 1} "{st["name"]}": {st["steps"]} step{"s" if st["steps"] != 1 else ""}'
+            head = f'stage {k} "{st["name"]}": {st["steps"]} step{"s" if st["steps"] != 1 else ""}'
             if st["steps"]:
                 head += (
                     f" (steps {st['first_step']}–{st['end_step']}), at its end: sum of vertical reactions "

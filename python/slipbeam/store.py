@@ -10,10 +10,10 @@ A run written by :func:`slipbeam.output.write_results` (``slipbeam run -o OUT``)
   ======================  ==========================================================  =========
   ``steps``               step, load_factor, iterations, cuts, uzawa, stage, time,   steps
                           max_penetration, bridge, snap_back, residuals (list)
-  ``nodes``               step, node, x, u_a … gap (:data:`~slipbeam.results.         steps ×
+  ``nodes``               step, node, u_a … gap (:data:`~slipbeam.results.            steps ×
                           NODE_FIELDS`)                                               nodes
-  ``points``              step, point, element, x, eps_a … V (:data:`~slipbeam.       steps ×
-                          results.POINT_FIELDS`)                                      points
+  ``points``              step, point, eps_a … V (:data:`~slipbeam.results.           steps ×
+                          POINT_FIELDS`)                                              points
   ``connectors``          step, connector, x, slip, gap, shear, normal, element,     steps ×
                           shear_status, uplift_status                                 connectors
   ``contact``             step, point, x, gap, force, weight, element                steps ×
@@ -27,7 +27,10 @@ A run written by :func:`slipbeam.output.write_results` (``slipbeam run -o OUT``)
                                                                                       fibres
   ======================  ==========================================================  =========
 
-  Steps, points, elements and fibres count from 0 as in the Python API; the values are the
+  The positions and elements of the nodes and points are in ``results.json`` (``node_x``,
+  ``point_x``, ``point_element``),
+  once. Steps, points, elements and fibres count from 0 as in the Python API and the CSV
+  export; the values are the
   float64 numbers of the run, bit for bit (status codes and element indices as integers).
   The field tables (``points``, ``connectors``, ``contact``, the fibres) have rows only for
   the steps that keep them (the model's ``[output]``: ``field_steps`` in ``results.json``,

@@ -85,7 +85,7 @@ pub enum SolveError {
         unmet(*.residual, *.tolerance, *.correction, *.correction_tolerance)
     )]
     NotConverged {
-        /// 1-based step number.
+        /// The step, numbered from 0 as in the results (the index it would have had).
         step: usize,
         /// Load factor attempted.
         load_factor: f64,
@@ -107,7 +107,7 @@ pub enum SolveError {
     /// The tangent stiffness could not be factorised.
     #[error("step {step}: the tangent stiffness is singular ({detail})")]
     Singular {
-        /// 1-based step number.
+        /// The step, numbered from 0 as in the results (the index it would have had).
         step: usize,
         /// Where / why.
         detail: String,
@@ -115,9 +115,9 @@ pub enum SolveError {
     /// An element failed in its state determination (its internal bubble DOFs).
     #[error("step {step}: element {element} failed: {error}")]
     ElementFailed {
-        /// 1-based step number.
+        /// The step, numbered from 0 as in the results (the index it would have had).
         step: usize,
-        /// 1-based element number.
+        /// The element, numbered from 0 as in the results.
         element: usize,
         /// What failed.
         error: crate::element::ElementError,
@@ -125,7 +125,7 @@ pub enum SolveError {
     /// The arc-length constraint has no real root (the arc does not cut the equilibrium path).
     #[error("step {step}: the arc-length equation has no real root at iteration {iteration}")]
     NoArcRoot {
-        /// 1-based step number.
+        /// The step, numbered from 0 as in the results (the index it would have had).
         step: usize,
         /// Iteration.
         iteration: usize,
@@ -154,7 +154,7 @@ pub enum SolveError {
          {updates} Uzawa updates (raise contact.penalty or contact.max_updates)"
     )]
     UzawaNotConverged {
-        /// 1-based step number.
+        /// The step, numbered from 0 as in the results (the index it would have had).
         step: usize,
         /// Largest penetration [mm].
         penetration: f64,
@@ -164,15 +164,15 @@ pub enum SolveError {
         tolerance: f64,
     },
     /// The run was stopped at a step boundary on request (Ctrl-C).
-    #[error("interrupted by the user after step {step} (the converged steps are kept)")]
+    #[error("interrupted by the user after {step} converged steps (they are kept)")]
     Interrupted {
-        /// Converged steps when it stopped.
+        /// Converged steps when it stopped (their indices are 0 to `step` − 1).
         step: usize,
     },
     /// A state produced NaN or infinity.
     #[error("step {step}: {what} is not finite")]
     NonFinite {
-        /// 1-based step number.
+        /// The step, numbered from 0 as in the results (the index it would have had).
         step: usize,
         /// Which quantity.
         what: String,

@@ -135,8 +135,7 @@ pub fn resume(
             format!(
                 "the model differs from the checkpoint's up to its stage {} (\"{}\"): a continued run needs the same \
                  model up to there; only the title and the stages after it may change",
-                k + 1,
-                checkpoint.stage_name
+                k, checkpoint.stage_name
             ),
         ));
     }
@@ -145,8 +144,7 @@ pub fn resume(
             "stages",
             format!(
                 "the model has no stage after the checkpoint's stage {} (\"{}\"): add the stages to continue with",
-                k + 1,
-                checkpoint.stage_name
+                k, checkpoint.stage_name
             ),
         ));
     }
@@ -166,8 +164,7 @@ pub fn resume(
                 "the later stages change what the stages up to the checkpoint's stage {} (\"{}\") were: a part they \
                  activate was present there, or absent from the start (give the parts present at the checkpoint \
                  the same stages of activation)",
-                k + 1,
-                checkpoint.stage_name
+                k, checkpoint.stage_name
             ),
         ));
     }

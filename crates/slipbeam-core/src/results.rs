@@ -452,34 +452,53 @@ pub struct Event {
     pub load_factor: f64,
     /// What happened.
     pub kind: EventKind,
-    /// Where [mm]: the integration point (fibres) or the connector.
+    /// Where [mm]: the governing point, the one of largest exceedance among the points where it
+    /// happens at that step (the fibre of largest |strain| for yielding, of largest tensile
+    /// strain for cracking, of largest compressive strain for crushing, the connector of largest
+    /// |slip| for yielding in shear, |gap| in uplift, and for a fracture).
     pub x: f64,
-    /// The connector's slip at that step [mm], for a fracture (`None` for the other kinds);
-    /// the slip of largest magnitude in a smeared zone.
+    /// The largest slip in magnitude [mm] (with its sign) for a fracture; `None` for the other kinds.
     pub slip: Option<f64>,
-    /// How many connectors break in the event, for a fracture: 1 for a stud row, the number of
-    /// integration points of a smeared zone (`None` for the other kinds).
+    /// How many points it happens at, at that step: integration points (fibres; a point with
+    /// several such fibres counts once, and the two Gauss–Lobatto points of neighbouring
+    /// elements at one node count as two), connectors (stud rows, or the points of a smeared
+    /// connection).
     pub count: Option<usize>,
-    /// The last position of a smeared zone [mm] (`x` is its first), for a fracture (`None` for
-    /// a stud row and the other kinds).
-    pub x_end: Option<f64>,
+    /// The first and last position of those points [mm] (`x_start = x_end = x` for one point).
+    pub x_start: f64,
+    /// See [`Self::x_start`].
+    pub x_end: f64,
 }
 
 impl Event {
-    /// A sentence: "steel yields at x = 2428 mm", "connectors fracture at x = 150 mm (slip
-    /// 6.020 mm)", "connectors fracture at x = 1950–2050 mm (12 points, largest slip 6.020 mm)".
+    /// A sentence: "steel yields at x = 2500 mm (largest strain; 3 points at x = 2375–2625 mm)",
+    /// "connectors fracture at x = 150 mm (slip 6.020 mm)", "connectors fracture at x =
+    /// 1950–2050 mm (12 points, largest slip 6.020 mm at x = 2000 mm)".
     pub fn what(&self) -> String {
-        let at = match self.x_end {
-            Some(end) if (end - self.x).abs() >= 0.5 => {
-                format!("{} at x = {:.0}–{:.0} mm", self.kind.description(), self.x, end)
+        let n = self.count.unwrap_or(1);
+        let spread = n > 1 && self.x_end - self.x_start >= 0.5;
+        let span = format!("{:.0}–{:.0}", self.x_start, self.x_end);
+        let what = self.kind.description();
+        match self.slip {
+            Some(s) if spread => {
+                format!(
+                    "{what} at x = {span} mm ({n} points, largest slip {s:.3} mm at x = {:.0} mm)",
+                    self.x
+                )
             }
-            _ => format!("{} at x = {:.0} mm", self.kind.description(), self.x),
-        };
-        match (self.slip, self.x_end, self.count) {
-            (Some(s), Some(_), Some(1)) => format!("{at} (1 point, slip {s:.3} mm)"),
-            (Some(s), Some(_), Some(n)) => format!("{at} ({n} points, largest slip {s:.3} mm)"),
-            (Some(s), _, _) => format!("{at} (slip {s:.3} mm)"),
-            _ => at,
+            Some(s) => format!("{what} at x = {:.0} mm (slip {s:.3} mm)", self.x),
+            None if spread => {
+                let measure = match self.kind {
+                    EventKind::ConnectorsYieldInShear => "slip",
+                    EventKind::ConnectorsYieldInUplift => "gap",
+                    _ => "strain",
+                };
+                format!(
+                    "{what} at x = {:.0} mm (largest {measure}; {n} points at x = {span} mm)",
+                    self.x
+                )
+            }
+            None => format!("{what} at x = {:.0} mm", self.x),
         }
     }
 }
@@ -560,12 +579,14 @@ impl Results {
 
     /// First occurrences along the path: steel yielding, concrete cracking and crushing,
     /// reinforcement yielding, connectors yielding in shear or in uplift; with the step, the load
-    /// factor and the position. Then every connector fracture, at the step where the connector
-    /// passes its ultimate slip, in the order of x within a step: with discrete studs one event
-    /// per row, with its slip; with a smeared connection (a connector at every integration
-    /// point, [`Results::smeared_connection`]) one event per contiguous zone of points that
-    /// break at that step (no unbroken-before point between them), at its first position `x`,
-    /// with its last `x_end`, the number of points `count` and the slip of largest magnitude.
+    /// factor, the governing point `x` (largest exceedance, [`Event::x`]) and the span
+    /// `x_start`–`x_end` of the `count` points where it happens at that step. Then every
+    /// connector fracture, at the step where the connector passes its ultimate slip, in the order
+    /// of x within a step: with discrete studs one event per row, with its slip; with a smeared
+    /// connection (a connector at every integration point, [`Results::smeared_connection`]) one
+    /// event per contiguous zone of points that break at that step (no unbroken-before point
+    /// between them), from `x_start` to `x_end`, with the number of points `count` and the slip
+    /// of largest magnitude (at `x`).
     /// Found from every step's complete state as it is recorded ([`Self::record`]), whatever
     /// the tables the steps keep.
     pub fn events(&self) -> &[Event] {
@@ -645,9 +666,60 @@ impl Results {
     }
 }
 
-/// Finds the events of step `k` ([`Results::events`]) and appends them to `out`: the first
-/// occurrence of each kind not in `out` yet, and the fractures of the connectors not `broken`
-/// before (marked now); whether any was found.
+/// Where an event of `kind` is, among the points that have its status at one step: the
+/// governing point (largest measure), the span of all of them and how many they are.
+#[derive(Debug, Clone)]
+struct Spot {
+    /// The governing point [mm] and its measure.
+    x: f64,
+    measure: f64,
+    /// The first and last position of the points with the status [mm].
+    first: f64,
+    last: f64,
+    /// Which points (integration points, or connectors) have it: a point with several fibres of
+    /// the status counts once.
+    points: Vec<bool>,
+}
+
+impl Spot {
+    fn new(n: usize) -> Self {
+        Self {
+            x: f64::NAN,
+            measure: f64::NEG_INFINITY,
+            first: f64::INFINITY,
+            last: f64::NEG_INFINITY,
+            points: vec![false; n],
+        }
+    }
+
+    /// Adds point `index` at `x` with `measure`.
+    fn add(&mut self, index: usize, x: f64, measure: f64) {
+        if index >= self.points.len() {
+            self.points.resize(index + 1, false);
+        }
+        self.points[index] = true;
+        self.first = self.first.min(x);
+        self.last = self.last.max(x);
+        if measure > self.measure {
+            self.x = x;
+            self.measure = measure;
+        }
+    }
+
+    fn count(&self) -> usize {
+        self.points.iter().filter(|&&p| p).count()
+    }
+}
+
+/// The events of step `k` (each kind's first occurrence, every fracture); true when there is one.
+///
+/// Where a first occurrence is: the **governing point**, the one of largest exceedance among
+/// the points that have the status at that step — the fibre of largest |ε| for yielding steel
+/// and reinforcement (for one material, the largest strain beyond the yield strain), of largest
+/// tensile ε for cracking, largest compressive |ε| for crushing, the connector of largest |s|
+/// (slip) for yielding in shear and largest |g| (gap) in uplift — plus the span from the first to
+/// the last of those points and their number (`x_start`, `x_end`, `count`). A fracture event is
+/// one stud row, or one contiguous smeared zone of newly broken points, with its largest slip.
 fn find_events(
     k: usize,
     s: &StepResult,
@@ -657,41 +729,58 @@ fn find_events(
     out: &mut Vec<Event>,
 ) -> bool {
     let before = out.len();
-    let mut note = |kind: EventKind, x: f64| {
-        if !out.iter().any(|e| e.kind == kind) {
-            out.push(Event {
-                step: k,
-                load_factor: s.load_factor,
-                kind,
-                x,
-                slip: None,
-                count: None,
-                x_end: None,
-            });
+    let mut found: Vec<(EventKind, Spot)> = Vec::new();
+    let mut note = |kind: EventKind, n: usize, index: usize, x: f64, measure: f64| {
+        if out.iter().any(|e| e.kind == kind) {
+            return;
         }
+        let at = match found.iter().position(|(kd, _)| *kd == kind) {
+            Some(at) => at,
+            None => {
+                found.push((kind, Spot::new(n)));
+                found.len() - 1
+            }
+        };
+        found[at].1.add(index, x, measure);
     };
+    let n_points = s.points.len();
     for (field, info, layer) in [(&s.fibers_a, layout_a, 0), (&s.fibers_b, layout_b, 1)] {
         let nf = info.len().max(1);
-        for (i, st) in field.status.iter().enumerate() {
+        for (i, (st, &eps)) in field.status.iter().zip(&field.strain).enumerate() {
             let (point, fiber) = (i / nf, i % nf);
             let x = s.points.get(point).map_or(0.0, |p| p.state.x);
             let concrete = info[fiber].concrete;
-            match (st, concrete, layer) {
-                (Status::Yielded, false, 0) => note(EventKind::SteelYields, x),
-                (Status::Yielded, false, _) => note(EventKind::ReinforcementYields, x),
-                (Status::Cracked, true, _) => note(EventKind::ConcreteCracks, x),
-                (Status::Crushed, true, _) => note(EventKind::ConcreteCrushes, x),
-                _ => {}
-            }
+            let kind = match (st, concrete, layer) {
+                (Status::Yielded, false, 0) => (EventKind::SteelYields, eps.abs()),
+                (Status::Yielded, false, _) => (EventKind::ReinforcementYields, eps.abs()),
+                (Status::Cracked, true, _) => (EventKind::ConcreteCracks, eps),
+                (Status::Crushed, true, _) => (EventKind::ConcreteCrushes, -eps),
+                _ => continue,
+            };
+            note(kind.0, n_points, point, x, kind.1);
         }
     }
-    for c in s.connectors.iter().map(|c| &c.state) {
+    let n_connectors = s.connectors.len();
+    for (i, c) in s.connectors.iter().map(|c| &c.state).enumerate() {
         if c.shear_status == Status::Yielded {
-            note(EventKind::ConnectorsYieldInShear, c.x);
+            note(EventKind::ConnectorsYieldInShear, n_connectors, i, c.x, c.slip.abs());
         }
         if c.uplift_status == Status::Yielded {
-            note(EventKind::ConnectorsYieldInUplift, c.x);
+            note(EventKind::ConnectorsYieldInUplift, n_connectors, i, c.x, c.gap.abs());
         }
+    }
+    // in the order of the kinds' first points along the mesh, as before
+    for (kind, spot) in found {
+        out.push(Event {
+            step: k,
+            load_factor: s.load_factor,
+            kind,
+            x: spot.x,
+            slip: None,
+            count: Some(spot.count()),
+            x_start: spot.first,
+            x_end: spot.last,
+        });
     }
     broken.resize(s.connectors.len(), false);
     // connectors newly broken at this step, in the order of x (element by element)
@@ -711,19 +800,23 @@ fn find_events(
     }
     for z in zones {
         let states: Vec<_> = z.iter().map(|&i| &s.connectors[i].state).collect();
+        let mut spot = Spot::new(s.connectors.len());
+        for (&i, c) in z.iter().zip(&states) {
+            spot.add(i, c.x, c.slip.abs());
+        }
         let slip = states
             .iter()
             .map(|c| c.slip)
             .fold(0.0, |m: f64, v| if v.abs() > m.abs() { v } else { m });
-        let (first, last) = (states[0].x, states[states.len() - 1].x);
         out.push(Event {
             step: k,
             load_factor: s.load_factor,
             kind: EventKind::ConnectorsFracture,
-            x: first,
+            x: spot.x,
             slip: Some(slip),
             count: Some(z.len()),
-            x_end: smeared.then_some(last),
+            x_start: spot.first,
+            x_end: spot.last,
         });
     }
     out.len() > before

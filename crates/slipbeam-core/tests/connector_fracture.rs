@@ -317,14 +317,14 @@ fracture = { slip = 4.0, drop = 4.0, residual = 0.5 }"#;
     assert!(events.len() < broken, "{} events for {broken} points", events.len());
     assert_eq!(events.iter().map(|e| e.count.expect("count")).sum::<usize>(), broken);
     for e in &events {
-        let end = e.x_end.expect("a zone has its end");
-        assert!(end >= e.x);
+        let (start, end) = (e.x_start, e.x_end);
+        assert!(start <= e.x && e.x <= end, "{e:?}");
         // every point of the zone breaks at this step, and none broke before
         let broken = |s: usize| {
             r.steps[s]
                 .connectors
                 .iter()
-                .filter(|c| c.state.x >= e.x && c.state.x <= end)
+                .filter(|c| c.state.x >= start && c.state.x <= end)
                 .map(|c| c.state.shear_status == slipbeam_core::material::Status::Fractured)
                 .collect::<Vec<_>>()
         };

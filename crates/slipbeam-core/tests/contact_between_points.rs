@@ -14,8 +14,11 @@ use slipbeam_core::Results;
 const TOLERANCE: f64 = 1e-3;
 
 fn pi4(points: Option<&str>) -> Results {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../python/slipbeam/examples/pi4.toml"))
-        .expect("examples/pi4.toml");
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../python/slipbeam/examples/pi4.toml"
+    ))
+    .expect("examples/pi4.toml");
     assert!(text.contains("points = \"nodes\"\n"), "the example sets its points");
     let text = text.replace(
         "points = \"nodes\"\n",
@@ -87,13 +90,16 @@ fn adaptive_points_change_nothing_where_node_contact_suffices() {
     // a shallow load: node contact keeps the sampled gap within the tolerance, so one run, the
     // same to the last bit as node contact
     let shallow = |points: Option<&str>| {
-        let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../python/slipbeam/examples/pi4.toml"))
-            .expect("examples/pi4.toml")
-            .replace("target = -50.0", "target = -1.0")
-            .replace(
-                "points = \"nodes\"\n",
-                &points.map_or(String::new(), |p| format!("points = \"{p}\"\n")),
-            );
+        let text = std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../python/slipbeam/examples/pi4.toml"
+        ))
+        .expect("examples/pi4.toml")
+        .replace("target = -50.0", "target = -1.0")
+        .replace(
+            "points = \"nodes\"\n",
+            &points.map_or(String::new(), |p| format!("points = \"{p}\"\n")),
+        );
         slipbeam_core::run(&ModelSpec::from_toml(&text).expect("reads")).expect("builds")
     };
     let (nodes, adaptive) = (shallow(Some("nodes")), shallow(None));

@@ -280,8 +280,11 @@ steps = 1
 
 /// PI4 with its steel section replaced by `section` (a TOML inline table).
 fn pi4_with_steel(section: &str) -> Result<slipbeam_core::Model, slipbeam_core::ModelError> {
-    let text =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../python/slipbeam/examples/pi4.toml")).expect("example");
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../python/slipbeam/examples/pi4.toml"
+    ))
+    .expect("example");
     let old = r#"section = { type = "catalogue", name = "IPE400", material = { type = "steel_bilinear", E = 210000.0, fy = 240.0, Eh = 1050.0 } }"#;
     assert!(text.contains(old));
     let spec =

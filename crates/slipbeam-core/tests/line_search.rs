@@ -23,7 +23,11 @@ fn run(text: &str, line_search: bool) -> Results {
 }
 
 fn pi4() -> String {
-    std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../python/slipbeam/examples/pi4.toml")).expect("examples/pi4.toml")
+    std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../python/slipbeam/examples/pi4.toml"
+    ))
+    .expect("examples/pi4.toml")
 }
 
 fn peak(r: &Results) -> f64 {

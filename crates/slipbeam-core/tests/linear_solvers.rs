@@ -26,7 +26,10 @@ const FRACTION: f64 = 0.8;
 const EXAMPLES: [&str; 5] = ["pi4", "ctb1", "newmark", "two_span", "unshored"];
 
 fn example(name: &str) -> ModelSpec {
-    let path = format!("{}/../../python/slipbeam/examples/{name}.toml", env!("CARGO_MANIFEST_DIR"));
+    let path = format!(
+        "{}/../../python/slipbeam/examples/{name}.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
     ModelSpec::from_toml(&std::fs::read_to_string(&path).expect("example")).expect("valid example")
 }
 

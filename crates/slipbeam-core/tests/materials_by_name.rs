@@ -12,8 +12,11 @@ const CONCRETE: &str = "fcm = 35.0, Ecm = 32000.0";
 
 /// PI4 with the steel material and the concrete strength keys replaced.
 fn pi4(steel: &str, concrete: &str) -> Model {
-    let text =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../python/slipbeam/examples/pi4.toml")).expect("example");
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../python/slipbeam/examples/pi4.toml"
+    ))
+    .expect("example");
     assert!(text.contains(STEEL) && text.contains(CONCRETE));
     let text = text
         .replace(STEEL, &format!("material = {steel}"))

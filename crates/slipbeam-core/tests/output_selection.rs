@@ -12,7 +12,11 @@ use slipbeam_core::spec::{FieldTable, ModelSpec};
 use slipbeam_core::Results;
 
 fn example(name: &str) -> String {
-    std::fs::read_to_string(format!("{}/../../python/slipbeam/examples/{name}", env!("CARGO_MANIFEST_DIR"))).expect("example")
+    std::fs::read_to_string(format!(
+        "{}/../../python/slipbeam/examples/{name}",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .expect("example")
 }
 
 fn run(text: &str) -> Results {

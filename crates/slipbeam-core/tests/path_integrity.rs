@@ -223,10 +223,13 @@ fn a_bad_dissipation_names_its_field() {
 }
 
 fn pi4_fine(analysis: Option<&str>) -> Results {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../python/slipbeam/examples/pi4.toml"))
-        .expect("example")
-        .replace("elements_per_span = 12", "elements_per_span = 128")
-        .replace("axial = \"linear\"", "axial = \"quadratic\"");
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../python/slipbeam/examples/pi4.toml"
+    ))
+    .expect("example")
+    .replace("elements_per_span = 12", "elements_per_span = 128")
+    .replace("axial = \"linear\"", "axial = \"quadratic\"");
     let text = match analysis {
         Some(a) => {
             let (head, tail) = text.split_at(text.find("[analysis]").expect("analysis"));

@@ -19,7 +19,10 @@ fn spec(text: &str) -> ModelSpec {
 }
 
 fn example() -> String {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../python/slipbeam/examples/unshored_50_years.toml");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../python/slipbeam/examples/unshored_50_years.toml"
+    );
     std::fs::read_to_string(path).expect("the example")
 }
 
@@ -80,7 +83,7 @@ fn a_continued_run_may_change_the_later_stages_only() {
     let e = resume(&cp, Some(&other), &mut go).expect_err("refused");
     assert!(
         e.to_string()
-            .contains("stages: the model differs from the checkpoint's up to its stage 3"),
+            .contains("stages: the model differs from the checkpoint's up to its stage 2"),
         "{e}"
     );
     // a later load off the mesh's nodes
@@ -101,13 +104,13 @@ fn a_continued_run_may_change_the_later_stages_only() {
     let e = resume(&early.expect("a checkpoint"), Some(&spec(&day_old)), &mut go).expect_err("refused");
     assert!(
         e.to_string()
-            .contains("the later stages change what the stages up to the checkpoint's stage 2"),
+            .contains("the later stages change what the stages up to the checkpoint's stage 1"),
         "{e}"
     );
     // nothing after the checkpoint's stage
     let (_, last) = run_saving(&s, 3, &mut go).expect("runs");
     let e = resume(&last.expect("a checkpoint"), None, &mut go).expect_err("refused");
-    assert!(e.to_string().contains("no stage after the checkpoint's stage 4"), "{e}");
+    assert!(e.to_string().contains("no stage after the checkpoint's stage 3"), "{e}");
     // save_after beyond the stages
     let e = run_saving(&s, 4, &mut go).expect_err("refused");
     assert!(

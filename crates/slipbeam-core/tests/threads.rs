@@ -13,12 +13,15 @@ use slipbeam_core::Results;
 const ELEMENTS: usize = 96;
 
 fn run_on(threads: usize) -> Results {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../python/slipbeam/examples/pi4.toml"))
-        .expect("example")
-        .replace("elements_per_span = 12", &format!("elements_per_span = {ELEMENTS}"))
-        .replace("axial = \"linear\"", "axial = \"quadratic\"")
-        .replace("target = -50.0", "target = -25.0")
-        .replace("steps = 100", "steps = 25");
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../python/slipbeam/examples/pi4.toml"
+    ))
+    .expect("example")
+    .replace("elements_per_span = 12", &format!("elements_per_span = {ELEMENTS}"))
+    .replace("axial = \"linear\"", "axial = \"quadratic\"")
+    .replace("target = -50.0", "target = -25.0")
+    .replace("steps = 100", "steps = 25");
     let spec = ModelSpec::from_toml(&text).expect("valid");
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)

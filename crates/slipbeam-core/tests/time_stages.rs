@@ -9,7 +9,10 @@ use slipbeam_core::spec::ModelSpec;
 use slipbeam_core::Results;
 
 fn example() -> String {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../python/slipbeam/examples/unshored_50_years.toml");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../python/slipbeam/examples/unshored_50_years.toml"
+    );
     std::fs::read_to_string(path).expect("the example")
 }
 

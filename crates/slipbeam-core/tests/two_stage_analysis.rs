@@ -26,8 +26,11 @@ use slipbeam_core::Model;
 const P1: f64 = 150.0e3;
 
 fn pi4_to(target: f64, steps: usize) -> Model {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../python/slipbeam/examples/pi4.toml"))
-        .expect("examples/pi4.toml");
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../python/slipbeam/examples/pi4.toml"
+    ))
+    .expect("examples/pi4.toml");
     let mut spec = ModelSpec::from_toml(&text).expect("valid model");
     match &mut spec.analysis {
         slipbeam_core::spec::AnalysisSpec::DisplacementControl(dc) => {

@@ -545,9 +545,8 @@ fn results_dict<'py>(py: Python<'py>, r: &Results) -> PyResult<Bound<'py, PyDict
         if let Some(count) = e.count {
             item.set_item("count", count)?;
         }
-        if let Some(end) = e.x_end {
-            item.set_item("x_end", end)?;
-        }
+        item.set_item("x_start", e.x_start)?;
+        item.set_item("x_end", e.x_end)?;
         item.set_item("what", e.what())?;
         events.append(item)?;
     }

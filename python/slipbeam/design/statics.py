@@ -32,6 +32,12 @@ if TYPE_CHECKING:
 #: this fraction of their magnitudes, or the diagram is not trusted (see :func:`fe_moments`).
 CLOSURE = 1e-6
 
+#: The same for the free body of one layer (:func:`layer_shears`). Exact with small
+#: displacements (round-off); with co-rotational kinematics the element's frame, the steel chord,
+#: also passes a second-order part of the slab's forces to the steel's nodes through the frame's
+#: rotation (theory.md §5), which no interface force carries: 3e-5 of the load for PI4 at 50 mm.
+LAYER_CLOSURE = 1e-3
+
 
 @dataclass
 class Loads:
@@ -61,17 +67,29 @@ class Loads:
         return float(m + sum(q * (b - a) * ((a + b) / 2 - x0) for a, b, q in self.uniforms))
 
 
+def _layer(name: str) -> str:
+    return "concrete" if name in ("concrete", "b", "slab") else "steel"
+
+
 def layer_lever(lever: float, layer: str) -> float:
     """Height of a layer's reference axis above the steel's [mm]: 0, or ``lever`` = h_a + h_b."""
     return lever if layer in ("concrete", "b", "slab") else 0.0
 
 
 def add_loads(
-    out: Loads, items: list[dict[str, Any]], factor: float, spec: dict[str, Any], lever: float
+    out: Loads,
+    items: list[dict[str, Any]],
+    factor: float,
+    spec: dict[str, Any],
+    lever: float,
+    layer: str | None = None,
 ) -> None:
-    """The load entries ``items`` of the model times ``factor`` added to ``out``."""
+    """The load entries ``items`` of the model times ``factor`` added to ``out`` (only those on
+    ``layer``, ``"steel"`` or ``"concrete"``, when it is given)."""
     length = float(sum(spec["beam"]["spans"]))
     for ld in items:
+        if layer is not None and _layer(ld.get("layer", "concrete")) != layer:
+            continue
         if ld["type"] == "point":
             x = float(ld["x"])
             out.forces.append((x, factor * float(ld.get("fy", 0.0))))
@@ -165,16 +183,18 @@ def held_factor(results: Results, first: int, last: int) -> float:
     return float(lam[nonzero[-1]]) if len(nonzero) else 0.0
 
 
-def applied_at(spec: dict[str, Any], results: Results, step: int, lever: float) -> Loads | None:
+def applied_at(
+    spec: dict[str, Any], results: Results, step: int, lever: float, layer: str | None = None
+) -> Loads | None:
     """The loads acting at ``step``: without stages the constant loads and the others times λ;
     with stages those of the stages before at the λ they were held at and the current stage's at
-    its λ (:func:`held_factor`). None for a resumed run, which does not hold the stages before
-    its checkpoint."""
+    its λ (:func:`held_factor`); only those on ``layer`` when it is given. None for a resumed run,
+    which does not hold the stages before its checkpoint."""
     loads = Loads()
     if not spec.get("stages"):
         lam = float(results.load_factor[step])
         for ld in spec.get("loads", []):
-            add_loads(loads, [ld], 1.0 if ld.get("constant") else lam, spec, lever)
+            add_loads(loads, [ld], 1.0 if ld.get("constant") else lam, spec, lever, layer)
         return loads
     if len(results.stages) != len(spec["stages"]):
         return None
@@ -183,10 +203,23 @@ def applied_at(spec: dict[str, Any], results: Results, step: int, lever: float) 
         st = results.stages[j]
         if st["steps"]:
             final = held_factor(results, st["first_step"], st["first_step"] + st["steps"] - 1)
-            add_loads(loads, spec["stages"][j].get("loads", []), final, spec, lever)
+            add_loads(loads, _stage_loads(spec, j, layer), final, spec, lever, layer)
     current = held_factor(results, results.stages[k]["first_step"], step)
-    add_loads(loads, spec["stages"][k].get("loads", []), current, spec, lever)
+    add_loads(loads, _stage_loads(spec, k, layer), current, spec, lever, layer)
     return loads
+
+
+def _stage_loads(spec: dict[str, Any], j: int, layer: str | None) -> list[dict[str, Any]]:
+    """The loads of stage ``j``; for one layer's free body (``layer`` given), those on the slab
+    count as the steel's while the slab is absent (activated by a later stage: the wet concrete
+    of an unshored beam rests on the steel, and stays there)."""
+    items = spec["stages"][j].get("loads", [])
+    absent = any("slab" in (st.get("activate") or []) for st in spec["stages"][j + 1 :])
+    if layer is None or not absent:
+        return list(items)
+    return [
+        dict(ld, layer="steel") if _layer(ld.get("layer", "concrete")) == "concrete" else ld for ld in items
+    ]
 
 
 def fe_loads(spec: dict[str, Any], results: Results, step: int) -> Loads | None:
@@ -210,6 +243,108 @@ def fe_loads(spec: dict[str, Any], results: Results, step: int) -> Loads | None:
             loads.horizontal += abs(value)
     total, size = loads.vertical_sum()
     return loads if abs(total) <= CLOSURE * max(size, 1.0) else None
+
+
+def _rule_weights(xi: np.ndarray) -> np.ndarray:
+    """Weights on [0, 1] of the interpolatory quadrature on the points ``xi`` (every Gauss rule
+    is one: its weights integrate 1, ξ, …, ξ^(n−1) exactly)."""
+    n = len(xi)
+    vander = np.vander(xi, n, increasing=True).T
+    return np.linalg.solve(vander, 1.0 / np.arange(1, n + 1))
+
+
+def _chord_angles(results: Results, step: int) -> np.ndarray:
+    """β_e [rad] of every element: the rotation of the steel layer's chord, the frame in which
+    a co-rotational element measures its interface (0 with small-displacement kinematics)."""
+    n_el = len(results._raw["elements"])
+    if results._raw["kinematics"] != "corotational":
+        return np.zeros(n_el)
+    ends = np.asarray(results._raw["elements"], dtype=int)
+    x, u, v = results.x, results.node_values("u_a", step), results.node_values("v_a", step)
+    i, j = ends[:, 0], ends[:, 1]
+    return np.arctan2(v[j] - v[i], x[j] - x[i] + u[j] - u[i])
+
+
+def interface_forces(results: Results, step: int) -> list[tuple[float, float]] | None:
+    """The vertical forces the slab puts on the steel across the interface at ``step``, as point
+    forces (x [mm], F [N], upward positive on the steel); the slab takes the opposite ones.
+
+    In the frame of each element's steel chord (rotated by β_e, :func:`_chord_angles`; β_e = 0
+    with small displacements) a connector's normal force N (tension > 0) pulls the steel along
+    the chord's normal, its shear D along the chord, and a contact point's pressure p pushes the
+    steel down the normal, so the vertical force on the steel is N cos β_e + D sin β_e and
+    −p cos β_e. A smeared connection's forces per unit length are multiplied by the integration
+    weight of their point, the contact pressure by the point's tributary length. Under large
+    rotations the D sin β_e terms matter: PI4 at 50 mm passes 6 % of its load through them.
+    A smeared connection's rows are its integration points, a discrete connection's its stud
+    rows (each row's force times the studs in it, ``per_row``). None where the step keeps no
+    connector table, or the model has contact and the step no contact table."""
+    step = results._step(step)
+    if "connectors" not in results.tables or not np.isin(step, results.field_steps):
+        return None
+    has_contact = bool((results.spec or {}).get("contact"))
+    if has_contact and "contact" not in results.tables:
+        return None  # the contact forces were not stored: the transfer is not known
+    beta = _chord_angles(results, step)
+    x = results.connector_values("x", step)
+    normal = results.connector_values("normal", step)
+    shear = results.connector_values("shear", step)
+    element = results.connector_values("element", step).astype(int)
+    studs = ((results.spec or {}).get("connection") or {}).get("studs")
+    discrete = isinstance(studs, dict) and studs.get("placement", "smeared") == "discrete"
+    if not discrete:  # a connector at every integration point
+        lengths = results._raw["element_geometry"][:, 1]
+        xi = results.point_xi
+        weight = np.empty_like(xi)
+        for e in np.unique(element):
+            at = element == e
+            weight[at] = lengths[e] * _rule_weights(xi[at])
+        normal, shear = normal * weight, shear * weight
+    else:  # discrete stud rows: the table holds the forces per stud
+        per_row = float(studs.get("per_row", 1)) if isinstance(studs, dict) else 1.0
+        normal, shear = normal * per_row, shear * per_row
+    vertical = normal * np.cos(beta[element]) + shear * np.sin(beta[element])
+    out = list(zip(x.tolist(), vertical.tolist(), strict=True))
+    cx = results.contact_values("x", step) if has_contact else np.zeros(0)
+    if len(cx):
+        ce = results.contact_values("element", step).astype(int)
+        push = (
+            results.contact_values("force", step) * results.contact_values("weight", step) * np.cos(beta[ce])
+        )
+        out += [(xc, -f) for xc, f in zip(cx.tolist(), push.tolist(), strict=True)]
+    return out
+
+
+def layer_shears(
+    spec: dict[str, Any], results: Results, step: int, x: np.ndarray
+) -> tuple[np.ndarray, np.ndarray] | None:
+    """V_a(x), V_b(x) [N]: the transverse shear force of the steel and of the slab alone, by
+    statics of the free body of each layer left of the cut (upward positive, as :func:`shears`):
+    the loads on that layer, its reactions and the interface forces (:func:`interface_forces`).
+    Their sum is the composite V. None where the loads, reactions and interface forces of a layer
+    do not close (:data:`LAYER_CLOSURE`), or where the step has no connector table."""
+    step = results._step(step)
+    transfer = interface_forces(results, step)
+    if transfer is None:
+        return None
+    h_a, h_b = results.layer_offsets()
+    length = float(sum(spec["beam"]["spans"]))
+    out = []
+    for layer, sign in (("steel", 1.0), ("concrete", -1.0)):
+        loads = applied_at(spec, results, step, h_a + h_b, layer)
+        if loads is None:
+            return None
+        loads.forces += [
+            (float(r["x"]), float(r["value"]))
+            for r in results.reactions(step)
+            if r["dof"] == "v" and _layer(r["layer"]) == layer
+        ]
+        loads.forces += [(xf, sign * f) for xf, f in transfer]
+        total, size = loads.vertical_sum()
+        if abs(total) > LAYER_CLOSURE * max(size, 1.0):
+            return None
+        out.append(shears(x, loads, length))
+    return out[0], out[1]
 
 
 def fe_moments(

@@ -117,6 +117,7 @@ def write(sections: list[Section], outdir: str | Path, version: str, force: bool
         (tmp / "numbers.json").write_text(json.dumps(numbers, indent=1) + "\n", encoding="utf-8")
     md = target / "validation.md"
     fd, name = tempfile.mkstemp(prefix=".validation.md.", dir=target)
+    os.fchmod(fd, 0o666 & ~_outdir.umask())  # mkstemp makes it private (0600)
     with os.fdopen(fd, "w", encoding="utf-8") as fh:
         fh.write(text)
     os.replace(name, md)

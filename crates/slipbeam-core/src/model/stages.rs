@@ -215,7 +215,7 @@ fn support_names(c: &mut Checker, names: &[Option<String>]) {
 /// One stage's fields, with the paths of its loads and analysis under `stages[k]`.
 fn draft(c: &mut Checker, k: usize, s: &StageSpec, names: &[Option<String>], length: f64) -> Draft {
     let path = format!("stages[{k}]");
-    let name = s.name.clone().unwrap_or_else(|| format!("stage {}", k + 1));
+    let name = s.name.clone().unwrap_or_else(|| format!("stage {k}"));
     if name.trim().is_empty() {
         c.push(format!("{path}.name"), "must not be empty");
     }

@@ -180,7 +180,7 @@ fn loading_age(c: &mut Checker, spec: &ModelSpec, t: &TimeSpec) {
         let (at, what) = if first == 0 && !joins(0) {
             ("layers.concrete.time.age".to_string(), "from the start".to_string())
         } else {
-            (format!("stages[{first}]"), format!("from stage {} on", first + 1))
+            (format!("stages[{first}]"), format!("from stage {first} on"))
         };
         c.push(
             at,

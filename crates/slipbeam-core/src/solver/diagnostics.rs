@@ -36,7 +36,7 @@ impl Structure {
             for (layer, sections) in [("steel", sa), ("concrete", sb)] {
                 for (i, section) in sections.iter().enumerate() {
                     let x = g.x_start + el.point_xi(i) * g.length;
-                    let at = format!("x = {x:.1} mm (element {}, point {})", e + 1, i + 1);
+                    let at = format!("x = {x:.1} mm (element {e}, point {i})");
                     if let Section::Fiber(f) = section {
                         for (k, st) in f.fiber_states().iter().enumerate() {
                             if !(st.sig.is_finite() && st.tan.is_finite()) {
@@ -56,7 +56,7 @@ impl Structure {
             for c in el.connectors() {
                 if c.connector.force().iter().any(|v| !v.is_finite()) {
                     let x = g.x_start + c.xi * g.length;
-                    return Some(format!("the connector force at x = {x:.1} mm (element {})", e + 1));
+                    return Some(format!("the connector force at x = {x:.1} mm (element {e})"));
                 }
             }
         }

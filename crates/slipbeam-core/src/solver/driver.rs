@@ -413,7 +413,7 @@ fn analyse_once(
         if model.staging.is_some() {
             run.stage_of = (k, stages_len);
         }
-        outcome = run.change(stage, &mut st, first + 1).and_then(|()| {
+        outcome = run.change(stage, &mut st, first).and_then(|()| {
             if stage.holds_only() {
                 Ok(Ended::target("nothing to load".into()))
             } else {
@@ -445,7 +445,9 @@ fn analyse_once(
         }
     }
     if let Some(k) = last {
-        stages[k].control.closing_note(results.steps.len(), &mut results.notes);
+        stages[k]
+            .control
+            .closing_note(results.steps.len().saturating_sub(1), &mut results.notes);
     }
     match outcome {
         Ok(ended) => results.ended = ended.reason,
@@ -575,7 +577,7 @@ impl Run {
         let mut f_int = vec![0.0; n];
         let failed = |e: crate::solver::assembly::ElementFailure| SolveError::ElementFailed {
             step,
-            element: e.element + 1,
+            element: e.element,
             error: e.error,
         };
         if !ch.released.is_empty() {
@@ -655,7 +657,7 @@ impl Run {
         let mut cuts = 0_u32;
         let mut k = 0;
         while k < times.len() {
-            let step = results.steps.len() + 1;
+            let step = results.steps.len(); // the index it would have in the results (from 0)
             let target = times[k];
             let mut reach = sub.map_or(target, |h| (done + h).min(target));
             if target - reach <= 1e-12 * target {
@@ -794,9 +796,7 @@ impl Run {
         // the elastic compliances with which the dissipation control parametrises the path (none
         // for the constant loads, or when the tangent of the start is singular)
         let compliance = match stage.kind {
-            StageKind::Loading => {
-                Compliance::of_stage(st, &self.u, &stage.load, &self.held, results.steps.len() + 1).ok()
-            }
+            StageKind::Loading => Compliance::of_stage(st, &self.u, &stage.load, &self.held, results.steps.len()).ok(),
             StageKind::ConstantLoads => None,
         };
         // the DOF whose going back marks a snap-back step: the control's, else the largest
@@ -821,7 +821,7 @@ impl Run {
                 return Ok(done);
             }
             // step numbers in messages are those of the results
-            let step = results.steps.len() + 1;
+            let step = results.steps.len(); // the index it would have in the results (from 0)
             let u0 = self.u.clone();
             let lambda0 = self.lambda;
             let attempt = self.increment(stage, st, &u0, lambda0, cut.size, step, compliance);
@@ -973,7 +973,7 @@ impl Run {
             u: u0,
             lambda: lambda0,
             previous: &self.previous,
-            steps: step - 1,
+            steps: step,
         };
         let (constraint, first) = stage.control.constraint(st, &at, &stage.load, size, step, compliance)?;
         match first {
@@ -1066,7 +1066,7 @@ impl Run {
         results.notes.push(format!(
             "step {}: the constant loads alone (load factor 0), applied in {increments} increment{}; \
              from there the load factor multiplies the other loads",
-            results.steps.len(),
+            results.steps.len() - 1,
             if increments == 1 { "" } else { "s" }
         ));
     }

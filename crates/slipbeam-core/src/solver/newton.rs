@@ -31,7 +31,9 @@
 //! times below its tolerance (a linear step is exact after one solve), and the residual test is
 //! waived when the correction is 1000 times below its tolerance while the residual has stopped
 //! falling (the round-off floor of a stiff, finely meshed model under a tiny load, where
-//! ‖r‖ ≈ ε‖K‖‖u‖ exceeds tol · 1 N).
+//! ‖r‖ ≈ ε‖K‖‖u‖ exceeds tol · 1 N), but only while ‖r‖ stays within [`ROUND_OFF_SLACK`] times
+//! its tolerance or below tol times the increment's first residual (a diverged iterate is not at
+//! a round-off floor).
 //!
 //! Line search (Crisfield 1991, *Non-linear Finite Element Analysis of Solids and Structures*
 //! vol. 1, §9.5; off by default, `newton.line_search = true`): along a correction (δu, δλ),
@@ -63,6 +65,15 @@ pub struct NewtonSettings {
     /// Whether corrections that overshoot are shortened by a line search.
     pub line_search: bool,
 }
+
+/// How far above its tolerance the residual may stay at the round-off floor (the waiver of the
+/// residual test, see the module's "Convergence"): 1000, i.e. a relative residual of 1e-3 with the
+/// default tolerance 1e-6 — or, where the reference is the 1 N floor (an imposed strain on a
+/// determinate beam: no load, no reactions), down to the tolerance times the residual the
+/// increment started from. A stiff, finely meshed model under a tiny load stalls within a few
+/// times its tolerance; an iterate that diverged (the load above what the structure carries,
+/// displacements of 1e3 to 1e27 mm) stalls many orders of magnitude above both and is not taken.
+pub const ROUND_OFF_SLACK: f64 = 1e3;
 
 /// The line search's tolerance ψ: a correction is kept when |g(1)| ≤ ψ |g(0)| (Crisfield's 0.8).
 const LINE_SEARCH_PSI: f64 = 0.8;
@@ -202,13 +213,15 @@ pub fn solve_increment(
     // equation of the largest weighted component of the last correction
     let mut largest_correction = None;
     let mut previous_norm = f64::INFINITY;
+    // the residual before the first correction: the imbalance the increment starts from
+    let mut first_norm = f64::INFINITY;
     let mut it = 0;
     let mut line_search: Option<(f64, f64)> = None;
     loop {
         st.assemble(u, &mut ws.f_int, true)
             .map_err(|e| SolveError::ElementFailed {
                 step,
-                element: e.element + 1,
+                element: e.element,
                 error: e.error,
             })?;
         let (norm, reference) = residual(st, ws, f_ref, *lambda);
@@ -224,8 +237,17 @@ pub fn solve_increment(
         // Round-off floor: a correction 1000 times below its tolerance while the residual has
         // stopped falling (less than ×10 in the last iteration) means the state is exact to
         // round-off; the residual of a stiff fine mesh under a tiny load cannot go lower.
-        let at_round_off =
-            it >= 2 && last_du <= 1e-3 * settings.displacement_tolerance * total && norm >= 0.1 * previous_norm;
+        // The residual must still be small, though: within ROUND_OFF_SLACK times its tolerance,
+        // or below the tolerance times the imbalance the increment started from. A diverged
+        // iterate also has a correction tiny against its (huge) distance from the start, and a
+        // residual that no longer falls, but far above both.
+        if it == 0 {
+            first_norm = norm;
+        }
+        let at_round_off = it >= 2
+            && last_du <= 1e-3 * settings.displacement_tolerance * total
+            && norm >= 0.1 * previous_norm
+            && norm <= (ROUND_OFF_SLACK * settings.tolerance * reference).max(settings.tolerance * first_norm);
         if it > 0
             && ((norm <= settings.tolerance * reference
                 && (small_correction || norm <= 1e-3 * settings.tolerance * reference))

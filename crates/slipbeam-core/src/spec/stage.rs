@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct StageSpec {
-    /// Name shown in outputs (default: "stage k", counted from 1).
+    /// Name shown in outputs (default: "stage k", k its index counted from 0).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub name: Option<String>,
     /// Parts joined to the structure at the start of the stage, stress-free in the configuration

@@ -41,7 +41,7 @@ pub struct DisplacementControl {
 struct EnergyBridge {
     control: DissipationControl,
     pass: f64,
-    /// The refused step (1-based, as in the results).
+    /// The refused step (its index from 0, as in the results).
     first_step: usize,
     increments: usize,
 }
@@ -161,7 +161,10 @@ impl DisplacementControl {
                 notes.push(format!(
                     "steps {}–{}: {} increment(s) under the dissipation constraint took the path past the \
                      elastic unloading to {:.6}; displacement control resumed",
-                    e.first_step, at.steps, e.increments, e.pass
+                    e.first_step,
+                    at.steps - 1,
+                    e.increments,
+                    e.pass
                 ));
                 return Ok(true);
             }
@@ -204,7 +207,9 @@ impl DisplacementControl {
             notes.push(format!(
                 "steps {}–{}: the increments under the dissipation constraint failed before the controlled DOF \
                  came back to {:.6}",
-                e.first_step, at.steps, e.pass
+                e.first_step,
+                at.steps.saturating_sub(1),
+                e.pass
             ));
             return Err(failure);
         }

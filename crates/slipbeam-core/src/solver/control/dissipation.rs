@@ -327,7 +327,8 @@ impl DissipationControl {
                 notes.push(format!(
                     "step {}: the increment dissipated {dg:.6e} N·mm ≥ Δτ = {:.6e} N·mm; from here every \
                      increment dissipates Δτ (analysis.type = \"dissipation_control\")",
-                    at.steps, self.tau
+                    at.steps - 1,
+                    self.tau
                 ));
                 true
             }
@@ -358,9 +359,7 @@ impl DissipationControl {
         notes.push(format!(
             "step {}: {why} after {:.6e} N·mm had dissipated; from here every increment dissipates \
              Δτ = {:.6e} N·mm (analysis.type = \"dissipation_control\")",
-            at.steps + 1,
-            self.total,
-            self.tau
+            at.steps, self.total, self.tau
         ));
         true
     }

@@ -234,10 +234,11 @@ impl PathControl {
         let reason = format!(
             "step {step}: the equilibrium {how} found next lies on an elastic unloading branch (the load factor \
              fell from {:.6} while the increment dissipated {dg:.4e} N·mm ≤ 0): it is not the response to the \
-             loading and was not stored; the run ends at step {} (analysis.type = \"dissipation_control\" follows \
+             loading and was not stored; the run ends {} (analysis.type = \"dissipation_control\" follows \
              a snap-back by the energy dissipated)",
             at.lambda,
-            step - 1
+            step.checked_sub(1)
+                .map_or_else(|| "before its first step".to_string(), |last| format!("at step {last}"))
         );
         notes.push(reason.clone());
         Err(Ended { reason, target: false })

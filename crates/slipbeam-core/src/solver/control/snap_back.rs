@@ -58,7 +58,7 @@ pub struct Bridge {
     opening: f64,
     /// Largest increment of the measure (∞ for a hinge, Δs/4 for a connector).
     max_dl: f64,
-    /// Number of the first bridged step (1-based, as in the results).
+    /// Index of the first bridged step (from 0, as in the results).
     first_step: usize,
     /// Converged bridging increments so far.
     increments: usize,
@@ -144,7 +144,8 @@ impl Bridge {
     /// that started the bridge when the stage has bridged [`BRIDGE_MAX_INCREMENTS`] times.
     pub(super) fn passed(&mut self, at: &At<'_>, bridged: usize, notes: &mut Vec<String>) -> Result<bool, SolveError> {
         self.increments += 1;
-        let (first, last) = (self.first_step, at.steps);
+        // `at.steps` steps are stored, this increment's the last: its index is one less
+        let (first, last) = (self.first_step, at.steps - 1);
         if (at.u[self.dof] - self.pass) * self.sign >= 0.0 {
             notes.push(format!(
                 "steps {first}–{last}: the controlled DOF could not reach {:.6} (a snap-back of \
@@ -178,9 +179,11 @@ impl Bridge {
             return self.cause;
         }
         notes.push(format!(
-            "steps {}–{steps}: the bridge of a snap-back of the controlled DOF failed before the DOF came \
+            "steps {}–{}: the bridge of a snap-back of the controlled DOF failed before the DOF came \
              back to {:.6}",
-            self.first_step, self.pass
+            self.first_step,
+            steps.saturating_sub(1),
+            self.pass
         ));
         failure
     }
