@@ -1,8 +1,10 @@
 """Shared fixtures: paths of the repository."""
 
+import importlib.util
 import subprocess
 import sys
 from pathlib import Path
+from types import ModuleType
 
 import pytest
 
@@ -73,3 +75,16 @@ def launch(args: list[str], stream: str, cwd: Path, timeout: float = 300) -> sub
     finally:
         if stream == "full-stdout":
             stdout.close()  # type: ignore[attr-defined]
+
+
+def opensees_bench() -> ModuleType:
+    """``bench/opensees_pi4.py`` as a module (its PI4-size model and the OpenSeesPy loader),
+    loaded once."""
+    if "opensees_pi4" in sys.modules:
+        return sys.modules["opensees_pi4"]
+    spec = importlib.util.spec_from_file_location("opensees_pi4", ROOT / "bench" / "opensees_pi4.py")
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    sys.modules["opensees_pi4"] = module
+    spec.loader.exec_module(module)
+    return module

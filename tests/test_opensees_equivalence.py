@@ -7,22 +7,12 @@ cannot be installed (the test extras install it on Linux with Python 3.11)."""
 
 from __future__ import annotations
 
-import importlib.util
-import sys
-from pathlib import Path
-
 import pytest
-
-ROOT = Path(__file__).resolve().parent.parent
+from conftest import opensees_bench
 
 
 def bench() -> object:
-    spec = importlib.util.spec_from_file_location("opensees_pi4", ROOT / "bench" / "opensees_pi4.py")
-    assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["opensees_pi4"] = module
-    spec.loader.exec_module(module)
-    return module
+    return opensees_bench()
 
 
 @pytest.fixture(scope="module")

@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import copy
 import csv
-import importlib.util
 import os
 import subprocess
 import sys
@@ -19,7 +18,7 @@ from typing import Any
 
 import numpy as np
 import pytest
-from conftest import EXAMPLES
+from conftest import EXAMPLES, opensees_bench
 
 import slipbeam
 from slipbeam.opensees import NotEquivalentError, to_opensees
@@ -29,14 +28,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 def bench() -> Any:
     """``bench/opensees_pi4.py`` as a module (its PI4-size model)."""
-    if "opensees_pi4" in sys.modules:
-        return sys.modules["opensees_pi4"]
-    spec = importlib.util.spec_from_file_location("opensees_pi4", ROOT / "bench" / "opensees_pi4.py")
-    assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["opensees_pi4"] = module
-    spec.loader.exec_module(module)
-    return module
+    return opensees_bench()
 
 
 @pytest.fixture(scope="module")
