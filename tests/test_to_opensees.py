@@ -126,6 +126,22 @@ def test_every_mapped_feature_reproduces_slipbeam(openseespy: None, tmp_path: Pa
     assert largest_difference(model, tmp_path, 2500.0, "v_b(x=2500)") <= 1e-8
 
 
+@pytest.mark.parametrize("ribs", ["parallel", "transverse"])
+def test_a_deck_slab_reproduces_slipbeam(openseespy: None, tmp_path: Path, ribs: str) -> None:
+    # the slab as a profiled-deck section: topping layers, rib layers (parallel ribs), rebars in
+    # slipbeam's fibre order (opensees.fibre_materials)
+    spec = mapped_everything()
+    concrete = spec["layers"]["concrete"]["section"]
+    h = concrete["depth"]
+    spec["layers"]["concrete"]["section"] = {
+        "type": "deck_slab", "width": concrete["width"], "depth": h, "rib_depth": 0.4 * h,
+        "ribs": ribs, "rib_width": 150.0, "rib_pitch": 300.0, "layers": 12, "rib_layers": 6,
+        "material": concrete["material"], "rebars": [{**concrete["rebars"][0], "from_top": 0.2 * h}],
+    }  # fmt: skip
+    model = slipbeam.Model.from_dict(spec)
+    assert largest_difference(model, tmp_path, 2500.0, "v_b(x=2500)") <= 1e-8
+
+
 def test_two_span_uniform_load_under_load_control(openseespy: None, tmp_path: Path) -> None:
     # uniform load as consistent nodal loads, three supports, load control in 4 steps
     model = discrete_variant("two_span.toml", {"type": "load_control", "steps": 4})

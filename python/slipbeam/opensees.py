@@ -270,7 +270,7 @@ def unsupported(spec: dict[str, Any]) -> list[Issue]:
 def section_materials(section: dict[str, Any], path: str) -> list[tuple[dict[str, Any], str]]:
     """Every fibre material of a section spec, with its field path."""
     kind = section["type"]
-    if kind == "rectangle":
+    if kind in ("rectangle", "deck_slab"):
         bars = section.get("rebars", [])
         return [(section["material"], f"{path}.material")] + [
             (b["material"], f"{path}.rebars[{i}].material") for i, b in enumerate(bars)
@@ -493,12 +493,18 @@ class Materials:
 
 def fibre_materials(section: dict[str, Any], count: int) -> list[dict[str, Any]]:
     """The material of each of the ``count`` fibres slipbeam built for a section, in its order:
-    a rectangle's layers, then its rebars; an I-section's flange layers (top and bottom
-    alternately), its web layers, then its two lumped root fillets (if r > 0) with the flanges'
-    material; a fibre list as listed."""
+    a rectangle's layers, then its rebars; a deck slab's topping layers, its rib layers (parallel
+    ribs only), then its rebars; an I-section's flange layers (top and bottom alternately), its
+    web layers, then its two lumped root fillets (if r > 0) with the flanges' material; a fibre
+    list as listed."""
     kind = section["type"]
     if kind == "rectangle":
         out = [section["material"]] * int(section["layers"]) + [
+            b["material"] for b in section.get("rebars", [])
+        ]
+    elif kind == "deck_slab":
+        ribs = int(section.get("rib_layers", 8)) if section.get("ribs") == "parallel" else 0
+        out = [section["material"]] * (int(section.get("layers", 20)) + ribs) + [
             b["material"] for b in section.get("rebars", [])
         ]
     elif kind in ("i_section", "catalogue"):

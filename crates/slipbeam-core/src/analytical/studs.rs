@@ -9,6 +9,12 @@
 //!   with the cap R_g R_p A_sc F_u.
 //! * ACI 318-05 D.5.3 pull-out: N_pn = ψ_c,P · 8 A_brg f'_c, A_brg = π(d_h² − d²)/4,
 //!   ψ_c,P = 1.4 uncracked (the coefficient 8 is unit-free).
+//! * EN 1994-1-1 §6.6.4, studs in profiled steel sheeting (the reduction of the §6.6.3.1
+//!   resistance; used by the design checks and by the model's derived D_u): ribs parallel to the
+//!   beam k_l = 0.6 (b_0/h_p)(h_sc/h_p − 1) ≤ 1.0 with h_sc ≤ h_p + 75 mm in the formula
+//!   (§6.6.4.1, Eq. 6.22); ribs transverse k_t = (0.7/√n_r)(b_0/h_p)(h_sc/h_p − 1) ≤ k_t,max
+//!   (§6.6.4.2, Eq. 6.23; n_r ≤ 2 in the formula, h_p ≤ 85 mm, b_0 ≥ h_p, k_t,max of Table 6.2),
+//!   with f_u taken at most 450 MPa (§6.6.4.2(1)).
 
 use std::f64::consts::PI;
 
@@ -91,6 +97,66 @@ pub fn ec4_components(d: f64, h_sc: f64, fu: f64, fck: f64, ecm: f64, gamma_v: f
     let shank = 0.8 * fu * PI * d * d / 4.0;
     let concrete = 0.29 * alpha * d * d * (fck * ecm).sqrt();
     Ok((shank / gamma_v, concrete / gamma_v))
+}
+
+/// f_u of a stud in ribs transverse to the beam is not taken above 450 MPa (EN 1994-1-1
+/// §6.6.4.2(1)) [MPa].
+pub const TRANSVERSE_FU_MAX: f64 = 450.0;
+
+/// b_0/h_p of a rib, checked: both > 0 and the stud `h_sc` above the rib.
+fn rib_ratio(b_0: f64, h_p: f64, h_sc: f64) -> Result<f64, StudError> {
+    positive("deck.b_0", b_0)?;
+    positive("deck.h_p", h_p)?;
+    positive("h_sc", h_sc)?;
+    if h_sc <= h_p {
+        return Err(StudError {
+            field: "h_sc",
+            message: format!("the stud ({h_sc} mm) must project above the ribs (h_p = {h_p} mm)"),
+        });
+    }
+    Ok(b_0 / h_p)
+}
+
+/// EN 1994-1-1 §6.6.4.1, Eq. (6.22): the reduction factor of a stud in a rib parallel to the
+/// beam, k_l = 0.6 (b_0/h_p)(h/h_p − 1) ≤ 1.0 with h = min(h_sc, h_p + 75) [mm]; returns
+/// (k_l, h).
+pub fn k_l(b_0: f64, h_p: f64, h_sc: f64) -> Result<(f64, f64), StudError> {
+    let ratio = rib_ratio(b_0, h_p, h_sc)?;
+    let h = h_sc.min(h_p + 75.0);
+    Ok(((0.6 * ratio * (h / h_p - 1.0)).min(1.0), h))
+}
+
+/// EN 1994-1-1 §6.6.4.2, Eq. (6.23): the reduction factor of `n_r` studs in a rib transverse to
+/// the beam, k_t = (0.7/√n_r)(b_0/h_p)(h_sc/h_p − 1) ≤ k_t,max (n_r ≤ 2 in the formula), for
+/// h_p ≤ 85 mm and b_0 ≥ h_p; k_t,max of Table 6.2 in (0, 1].
+pub fn k_t(b_0: f64, h_p: f64, h_sc: f64, n_r: u32, k_t_max: f64) -> Result<f64, StudError> {
+    let ratio = rib_ratio(b_0, h_p, h_sc)?;
+    if h_p > 85.0 {
+        return Err(StudError {
+            field: "deck.h_p",
+            message: format!("k_t applies for h_p ≤ 85 mm, got {h_p}"),
+        });
+    }
+    if b_0 < h_p {
+        return Err(StudError {
+            field: "deck.b_0",
+            message: format!("k_t applies for b_0 ≥ h_p = {h_p} mm, got {b_0}"),
+        });
+    }
+    if n_r == 0 {
+        return Err(StudError {
+            field: "deck.n_r",
+            message: "at least one stud per rib".into(),
+        });
+    }
+    if !(k_t_max > 0.0 && k_t_max <= 1.0) {
+        return Err(StudError {
+            field: "deck.k_t_max",
+            message: format!("must lie in (0, 1] (EN 1994-1-1 Table 6.2), got {k_t_max}"),
+        });
+    }
+    let n = f64::from(n_r.min(2));
+    Ok((0.7 / n.sqrt() * ratio * (h_sc / h_p - 1.0)).min(k_t_max))
 }
 
 /// AASHTO LRFD: 0.5 A_sc √(f'_c E_c) ≤ A_sc f_u [N] (AISC I8.2a with R_g = R_p = 1).

@@ -3,7 +3,8 @@
 //! * Effective width, §5.4.1.2: b_eff = b_0 + Σ b_ei, b_ei = min(L_e/8, b_i) (Eq. 5.3); at an
 //!   end support b_eff,0 = b_0 + Σ β_i b_ei, β_i = 0.55 + 0.025 L_e/b_ei ≤ 1.0 (Eq. 5.4, 5.5).
 //! * Stud resistance, §6.6.3.1: P_Rd = min(0.8 f_u π d²/4, 0.29 α d² √(f_ck E_cm))/γ_V
-//!   ([`crate::analytical::studs::ec4_components`]), times the decking factor of §6.6.4:
+//!   ([`crate::analytical::studs::ec4_components`]), times the decking factor of §6.6.4
+//!   ([`crate::analytical::studs::k_l`], [`crate::analytical::studs::k_t`]):
 //!   ribs parallel to the beam k_l = 0.6 (b_0/h_p)(h_sc/h_p − 1) ≤ 1.0 with h_sc ≤ h_p + 75 in
 //!   the formula (Eq. 6.22); ribs transverse k_t = (0.7/√n_r)(b_0/h_p)(h_sc/h_p − 1) ≤ k_t,max
 //!   (Eq. 6.23, n_r ≤ 2 in the formula, h_p ≤ 85 mm, b_0 ≥ h_p; k_t,max from Table 6.2, an input).
@@ -134,62 +135,26 @@ pub fn stud_resistance(
     let mut notes = Vec::new();
     // §6.6.4.2(1): with ribs transverse to the beam f_u is not taken above 450 MPa
     let fu_used = match deck {
-        Deck::Transverse { .. } if fu > 450.0 => {
+        Deck::Transverse { .. } if fu > studs::TRANSVERSE_FU_MAX => {
             notes.push(format!(
-                "f_u = {fu} MPa taken as 450 MPa with ribs transverse to the beam (§6.6.4.2(1))"
+                "f_u = {fu} MPa taken as {} MPa with ribs transverse to the beam (§6.6.4.2(1))",
+                studs::TRANSVERSE_FU_MAX
             ));
-            450.0
+            studs::TRANSVERSE_FU_MAX
         }
         _ => fu,
     };
     let (shank, concrete) = studs::ec4_components(d, h_sc, fu_used, fck, ecm, factors.gamma_v)?;
-    let rib = |b_0: f64, h_p: f64| -> Result<f64, DesignError> {
-        positive("deck.b_0", b_0)?;
-        positive("deck.h_p", h_p)?;
-        if h_sc <= h_p {
-            return Err(DesignError::new(
-                "h_sc",
-                format!("the stud ({h_sc} mm) must project above the ribs (h_p = {h_p} mm)"),
-            ));
-        }
-        Ok(b_0 / h_p)
-    };
     let k = match deck {
         Deck::None => 1.0,
         Deck::Parallel { b_0, h_p } => {
-            let ratio = rib(b_0, h_p)?;
-            let h = h_sc.min(h_p + 75.0);
+            let (k, h) = studs::k_l(b_0, h_p, h_sc)?;
             if h < h_sc {
                 notes.push(format!("h_sc limited to h_p + 75 = {h} mm in k_l"));
             }
-            (0.6 * ratio * (h / h_p - 1.0)).min(1.0)
+            k
         }
-        Deck::Transverse { b_0, h_p, n_r, k_t_max } => {
-            let ratio = rib(b_0, h_p)?;
-            if h_p > 85.0 {
-                return Err(DesignError::new(
-                    "deck.h_p",
-                    format!("k_t applies for h_p ≤ 85 mm, got {h_p}"),
-                ));
-            }
-            if b_0 < h_p {
-                return Err(DesignError::new(
-                    "deck.b_0",
-                    format!("k_t applies for b_0 ≥ h_p = {h_p} mm, got {b_0}"),
-                ));
-            }
-            if n_r == 0 {
-                return Err(DesignError::new("deck.n_r", "at least one stud per rib"));
-            }
-            if !(k_t_max > 0.0 && k_t_max <= 1.0) {
-                return Err(DesignError::new(
-                    "deck.k_t_max",
-                    format!("must lie in (0, 1] (EN 1994-1-1 Table 6.2), got {k_t_max}"),
-                ));
-            }
-            let n = f64::from(n_r.min(2));
-            (0.7 / n.sqrt() * ratio * (h_sc / h_p - 1.0)).min(k_t_max)
-        }
+        Deck::Transverse { b_0, h_p, n_r, k_t_max } => studs::k_t(b_0, h_p, h_sc, n_r, k_t_max)?,
     };
     Ok(StudResistance {
         d,

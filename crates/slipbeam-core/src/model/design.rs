@@ -129,6 +129,7 @@ fn section_type(s: &SectionSpec) -> &'static str {
     match s {
         SectionSpec::Elastic(_) => "elastic",
         SectionSpec::Rectangle(_) => "rectangle",
+        SectionSpec::DeckSlab(_) => "deck_slab",
         SectionSpec::ISection(_) => "i_section",
         SectionSpec::Catalogue(_) => "catalogue",
         SectionSpec::Fibres(_) => "fibres",

@@ -321,6 +321,10 @@ fn transform(spec: &ModelSpec, d: f64) -> Transform {
             matches!(r.material, MaterialSpec::Elastic(_))
                 && r.rebars.iter().all(|b| matches!(b.material, MaterialSpec::Elastic(_)))
         }
+        SectionSpec::DeckSlab(r) => {
+            matches!(r.material, MaterialSpec::Elastic(_))
+                && r.rebars.iter().all(|b| matches!(b.material, MaterialSpec::Elastic(_)))
+        }
         SectionSpec::ISection(i) => [Some(&i.material), i.flange_material.as_ref(), i.web_material.as_ref()]
             .iter()
             .all(|m| m.is_none_or(|m| matches!(m, MaterialSpec::Elastic(_)))),

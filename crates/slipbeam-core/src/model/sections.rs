@@ -11,8 +11,8 @@ use crate::material::{
 use crate::section::builders::{catalogue, i_section_parts, rectangle, IDims};
 use crate::section::{ElasticSection, Fiber, FiberSection, Section};
 use crate::spec::{
-    ConcreteEc2Spec, ElasticMaterialSpec, LayerSpec, MaterialSpec, MultilinearSpec, SectionSpec, SteelBilinearSpec,
-    SteelTrilinearSpec,
+    ConcreteEc2Spec, ElasticMaterialSpec, LayerSpec, MaterialSpec, MultilinearSpec, RebarSpec, RibDirection,
+    SectionSpec, SteelBilinearSpec, SteelTrilinearSpec,
 };
 
 /// The [`IParts`] of an `i_section` or `catalogue` spec (the same five fields in both).
@@ -62,38 +62,109 @@ pub(super) fn layer(c: &mut Checker, path: &str, layer: &LayerSpec) -> Option<(S
             c.length(&format!("{p}.depth"), s.depth, MIN_LENGTH);
             c.count(&format!("{p}.layers"), s.layers, 1, 1000);
             let mut laws = vec![material(c, &format!("{p}.material"), &s.material)];
-            let mut bars = Vec::new();
-            for (i, bar) in s.rebars.iter().enumerate() {
-                let bp = format!("{p}.rebars[{i}]");
-                c.positive(&format!("{bp}.area"), bar.area, "[mm²]");
-                if !(bar.from_top > 0.0 && bar.from_top < s.depth) {
-                    c.push(
-                        format!("{bp}.from_top"),
-                        format!(
-                            "must lie inside the section (0 < from_top < depth = {} mm), got {}",
-                            s.depth, bar.from_top
-                        ),
-                    );
-                }
-                laws.push(material(c, &format!("{bp}.material"), &bar.material));
-                bars.push(Fiber {
-                    y: s.depth / 2.0 - bar.from_top,
-                    area: bar.area,
-                    law: i + 1,
-                });
-            }
+            let inside = (s.depth, "depth", "inside the section");
+            let bars = rebars(c, &p, &s.rebars, s.depth, inside, &mut laws);
             let laws: Option<Vec<UniaxialLaw>> = laws.into_iter().collect();
             let laws = laws.map(|l| stiffening_ends(c, l, |_| format!("{p}.material")));
             (c.issues.len() == before).then(|| {
                 let mut fibers = rectangle(s.width, s.depth, s.layers, 0);
                 fibers.extend(bars);
-                let section = FiberSection::new(fibers, laws.unwrap_or_default());
-                // the slab's rectangle's own material is its concrete, also when it is elastic
-                let section = Section::Fiber(if path == "layers.concrete" {
-                    section.with_concrete_law(0)
-                } else {
-                    section
-                });
+                let section = slab_fibres(path, fibers, laws.unwrap_or_default());
+                (section, layer.h.unwrap_or(s.depth / 2.0))
+            })
+        }
+        SectionSpec::DeckSlab(s) => {
+            c.positive(&format!("{p}.width"), s.width, "[mm]");
+            c.positive(&format!("{p}.depth"), s.depth, "[mm]");
+            c.length(&format!("{p}.width"), s.width, MIN_LENGTH);
+            c.length(&format!("{p}.depth"), s.depth, MIN_LENGTH);
+            c.positive(&format!("{p}.rib_depth"), s.rib_depth, "[mm]");
+            if s.rib_depth.is_finite() && s.depth.is_finite() && s.rib_depth >= s.depth {
+                c.push(
+                    format!("{p}.rib_depth"),
+                    format!(
+                        "must be less than the total depth = {} mm (the topping, depth − rib_depth, must be > 0), got {}",
+                        crate::check::short(s.depth),
+                        crate::check::short(s.rib_depth)
+                    ),
+                );
+            }
+            c.count(&format!("{p}.layers"), s.layers, 1, 1000);
+            // the ribs' concrete counts with parallel ribs only: its width and pitch are needed there
+            let rib_width = match s.ribs {
+                RibDirection::Transverse => {
+                    for (name, v) in [("rib_width", s.rib_width), ("rib_pitch", s.rib_pitch)] {
+                        if let Some(v) = v {
+                            c.positive(&format!("{p}.{name}"), v, "[mm]");
+                        }
+                    }
+                    0.0
+                }
+                RibDirection::Parallel => {
+                    c.count(&format!("{p}.rib_layers"), s.rib_layers, 1, 1000);
+                    let mut given = |name: &str, v: Option<f64>| match v {
+                        Some(v) => {
+                            c.positive(&format!("{p}.{name}"), v, "[mm]");
+                            v
+                        }
+                        None => {
+                            c.push(
+                                format!("{p}.{name}"),
+                                "missing: ribs parallel to the beam count the concrete in the ribs, which needs the \
+                                 mean rib width rib_width and the rib pitch rib_pitch [mm]",
+                            );
+                            f64::NAN
+                        }
+                    };
+                    let (b0, pitch) = (given("rib_width", s.rib_width), given("rib_pitch", s.rib_pitch));
+                    if b0 > pitch {
+                        c.push(
+                            format!("{p}.rib_width"),
+                            format!(
+                                "the mean rib width must not exceed the rib pitch = {} mm, got {}",
+                                crate::check::short(pitch),
+                                crate::check::short(b0)
+                            ),
+                        );
+                    }
+                    s.width * b0 / pitch
+                }
+            };
+            let topping = s.depth - s.rib_depth;
+            let lowest = match s.ribs {
+                RibDirection::Transverse => (
+                    topping,
+                    "depth − rib_depth",
+                    "in the topping (the concrete below the top of the sheeting is not counted with transverse ribs)",
+                ),
+                RibDirection::Parallel => (s.depth, "depth", "inside the section"),
+            };
+            let mut laws = vec![material(c, &format!("{p}.material"), &s.material)];
+            let bars = rebars(c, &p, &s.rebars, s.depth, lowest, &mut laws);
+            let laws: Option<Vec<UniaxialLaw>> = laws.into_iter().collect();
+            let laws = laws.map(|l| stiffening_ends(c, l, |_| format!("{p}.material")));
+            (c.issues.len() == before).then(|| {
+                // the topping: a rectangle whose mid-depth lies h_p/2 above the section's axis
+                let mut fibers: Vec<Fiber> = rectangle(s.width, topping, s.layers, 0)
+                    .into_iter()
+                    .map(|f| Fiber {
+                        y: f.y + s.rib_depth / 2.0,
+                        ..f
+                    })
+                    .collect();
+                if s.ribs == RibDirection::Parallel {
+                    // the ribs: a rectangle of width b·b_0/pitch, mid-depth (h_p − h)/2
+                    fibers.extend(
+                        rectangle(rib_width, s.rib_depth, s.rib_layers, 0)
+                            .into_iter()
+                            .map(|f| Fiber {
+                                y: f.y + (s.rib_depth - s.depth) / 2.0,
+                                ..f
+                            }),
+                    );
+                }
+                fibers.extend(bars);
+                let section = slab_fibres(path, fibers, laws.unwrap_or_default());
                 (section, layer.h.unwrap_or(s.depth / 2.0))
             })
         }
@@ -294,6 +365,52 @@ fn stiffening_ends(c: &mut Checker, laws: Vec<UniaxialLaw>, path_of: impl Fn(usi
             }
         }
         out.push(law);
+    }
+    out
+}
+
+/// The fibre section of a slab builder (`rectangle`, `deck_slab`): its own material (law 0) is
+/// the concrete of the slab layer, also when it is elastic (it shrinks and creeps).
+fn slab_fibres(path: &str, fibers: Vec<Fiber>, laws: Vec<UniaxialLaw>) -> Section {
+    let section = FiberSection::new(fibers, laws);
+    Section::Fiber(if path == "layers.concrete" {
+        section.with_concrete_law(0)
+    } else {
+        section
+    })
+}
+
+/// Checks the rebar layers of a slab section at `p` (area > 0, 0 < from_top < the bound of
+/// `lowest` = (its value [mm], its name, where that is), and the material) and returns their
+/// fibres (y = depth/2 − from_top, law i + 1), pushing their laws onto `laws`.
+fn rebars(
+    c: &mut Checker,
+    p: &str,
+    bars: &[RebarSpec],
+    depth: f64,
+    lowest: (f64, &str, &str),
+    laws: &mut Vec<Option<UniaxialLaw>>,
+) -> Vec<Fiber> {
+    let (bound, name, place) = lowest;
+    let mut out = Vec::new();
+    for (i, bar) in bars.iter().enumerate() {
+        let bp = format!("{p}.rebars[{i}]");
+        c.positive(&format!("{bp}.area"), bar.area, "[mm²]");
+        if !(bar.from_top > 0.0 && bar.from_top < bound) {
+            c.push(
+                format!("{bp}.from_top"),
+                format!(
+                    "must lie {place} (0 < from_top < {name} = {bound} mm), got {}",
+                    bar.from_top
+                ),
+            );
+        }
+        laws.push(material(c, &format!("{bp}.material"), &bar.material));
+        out.push(Fiber {
+            y: depth / 2.0 - bar.from_top,
+            area: bar.area,
+            law: laws.len() - 1,
+        });
     }
     out
 }

@@ -1,7 +1,8 @@
 //! Connector strengths from stud geometry (theory.md §4.6, [P-Eq.9–12]).
 //!
 //! When `connection.studs.stud` is given, a shear law without `du` gets the stud shear strength
-//! of the chosen formula (EC4 by default, Kim et al. or AASHTO) and a `tension_plastic` uplift
+//! of the chosen formula (EC4 by default, Kim et al. or AASHTO; EC4 with `deck` times the
+//! decking factor k_l or k_t of EN 1994-1-1 §6.6.4) and a `tension_plastic` uplift
 //! law without `vu` gets the ACI 318 pull-out strength ψ 8 A_brg f_c. Values given in the model
 //! are kept. Units: N per stud (the laws are per stud whenever studs are given).
 //!
@@ -15,7 +16,7 @@
 use crate::analytical::studs;
 use crate::error::Issue;
 use crate::material::{ec2_table_3_1, UniaxialLaw, FCM_MINUS_FCK};
-use crate::spec::{ModelSpec, SectionSpec, StudShearFormula, StudSpec, UpliftLawSpec};
+use crate::spec::{ModelSpec, RibDirection, SectionSpec, StudDeckSpec, StudShearFormula, StudSpec, UpliftLawSpec};
 
 /// A value derived from the input: `field` = `value` `unit` from `source`.
 #[derive(Debug, Clone, PartialEq)]
@@ -73,6 +74,9 @@ pub fn resolve(spec: &ModelSpec) -> (ModelSpec, Vec<Derived>, Vec<Issue>) {
         ("ec", stud.ec, "[MPa]"),
         ("gamma_v", Some(stud.gamma_v), ""),
         ("psi", Some(stud.psi), ""),
+        ("deck.b0", stud.deck.map(|k| k.b0), "[mm]"),
+        ("deck.hp", stud.deck.map(|k| k.hp), "[mm]"),
+        ("deck.kt_max", stud.deck.and_then(|k| k.kt_max), ""),
     ];
     let before = issues.len();
     for (name, value, unit) in given {
@@ -153,9 +157,18 @@ pub fn resolve(spec: &ModelSpec) -> (ModelSpec, Vec<Derived>, Vec<Issue>) {
     (out, notes, issues)
 }
 
-/// D_u [N] of the chosen formula, with a description of how it was obtained.
+/// D_u [N] of the chosen formula, with a description of how it was obtained; with `deck`, the
+/// EC4 resistance times the decking factor k_l or k_t of EN 1994-1-1 §6.6.4
+/// ([`studs::k_l`], [`studs::k_t`], shared with the design checks).
 fn shear_strength(stud: &StudSpec, fc: f64, fc_is: &str, slab_e: Option<f64>) -> Result<(f64, String), Issue> {
     let (d, fu) = (stud.d, stud.fu);
+    if stud.deck.is_some() && stud.shear_strength != StudShearFormula::Ec4 {
+        return Err(Issue::new(
+            "connection.studs.stud.deck",
+            "the decking factors k_l and k_t are those of EN 1994-1-1 §6.6.4, for its stud resistance: use \
+             shear_strength = \"ec4\" with a deck, or give the strength du in the shear law",
+        ));
+    }
     match stud.shear_strength {
         StudShearFormula::Kim => studs::kim(d, fu)
             .map(|v| (v, format!("Kim et al. 0.725 A_sc f_u (d = {d} mm, f_u = {fu} MPa)")))
@@ -171,14 +184,30 @@ fn shear_strength(stud: &StudSpec, fc: f64, fc_is: &str, slab_e: Option<f64>) ->
                 .ec
                 .or(slab_e)
                 .unwrap_or_else(|| ec2_table_3_1(fc + FCM_MINUS_FCK).e_cm);
-            studs::ec4(d, h, fu, fc, ec, stud.gamma_v)
+            // §6.6.4.2(1): f_u ≤ 450 MPa in ribs transverse to the beam
+            let transverse = stud.deck.is_some_and(|k| k.ribs == RibDirection::Transverse);
+            let fu_used = if transverse {
+                fu.min(studs::TRANSVERSE_FU_MAX)
+            } else {
+                fu
+            };
+            let (k, deck_how) = match stud.deck {
+                None => (1.0, String::new()),
+                Some(deck) => deck_factor(&deck, h)?,
+            };
+            studs::ec4(d, h, fu_used, fc, ec, stud.gamma_v)
                 .map(|v| {
                     let g = stud.gamma_v;
+                    let fu_is = if fu_used < fu {
+                        format!("f_u = {fu_used} MPa (of {fu}; at most 450 in transverse ribs, §6.6.4.2(1))")
+                    } else {
+                        format!("f_u = {fu} MPa")
+                    };
                     let how = format!(
-                        "EN 1994-1-1 §6.6.3.1 (d = {d} mm, h_sc = {h} mm, f_u = {fu} MPa, {fc_is} = {fc} MPa, \
-                         E_cm = {ec:.0} MPa, γ_V = {g})"
+                        "EN 1994-1-1 §6.6.3.1 (d = {d} mm, h_sc = {h} mm, {fu_is}, {fc_is} = {fc} MPa, \
+                         E_cm = {ec:.0} MPa, γ_V = {g}){deck_how}"
                     );
-                    (v, how)
+                    (k * v, how)
                 })
                 .map_err(stud_issue)
         }
@@ -197,12 +226,54 @@ fn shear_strength(stud: &StudSpec, fc: f64, fc_is: &str, slab_e: Option<f64>) ->
     }
 }
 
+/// The decking factor of EN 1994-1-1 §6.6.4 for a stud of height `h` [mm] and its description
+/// (" × k_t = … (§6.6.4.2, Eq. 6.23: …)").
+fn deck_factor(deck: &StudDeckSpec, h: f64) -> Result<(f64, String), Issue> {
+    let (b0, hp) = (deck.b0, deck.hp);
+    match deck.ribs {
+        RibDirection::Parallel => {
+            let (k, used) = studs::k_l(b0, hp, h).map_err(stud_issue)?;
+            let limited = if used < h {
+                format!(", h_sc = h_p + 75 = {used} mm in the formula")
+            } else {
+                String::new()
+            };
+            Ok((
+                k,
+                format!(" × k_l = {k:.4} (§6.6.4.1 Eq. 6.22, ribs parallel: b_0 = {b0} mm, h_p = {hp} mm{limited})"),
+            ))
+        }
+        RibDirection::Transverse => {
+            let Some(kt_max) = deck.kt_max else {
+                return Err(Issue::new(
+                    "connection.studs.stud.deck.kt_max",
+                    "missing: ribs transverse to the beam need k_t,max of EN 1994-1-1 Table 6.2 (e.g. 0.85 for one \
+                     stud per rib welded through sheeting of t ≤ 1 mm, d ≤ 20 mm)",
+                ));
+            };
+            let nr = deck.nr;
+            let k = studs::k_t(b0, hp, h, nr, kt_max).map_err(stud_issue)?;
+            Ok((
+                k,
+                format!(
+                    " × k_t = {k:.4} (§6.6.4.2 Eq. 6.23, ribs transverse: b_0 = {b0} mm, h_p = {hp} mm, n_r = {nr}, \
+                     k_t,max = {kt_max})"
+                ),
+            ))
+        }
+    }
+}
+
 /// The issue of a formula's input error, at its field under `connection.studs.stud`.
 fn stud_issue(e: studs::StudError) -> Issue {
     let field = match e.field {
         "h_sc" => "h",
         "fck" => "fc",
         "Ecm" | "Ec" => "ec",
+        "deck.b_0" => "deck.b0",
+        "deck.h_p" => "deck.hp",
+        "deck.n_r" => "deck.nr",
+        "deck.k_t_max" => "deck.kt_max",
         other => other,
     };
     Issue::new(format!("connection.studs.stud.{field}"), e.message)
@@ -212,6 +283,7 @@ fn stud_issue(e: studs::StudError) -> Issue {
 fn slab_concrete(section: &SectionSpec) -> Option<UniaxialLaw> {
     match section {
         SectionSpec::Rectangle(r) => r.material.concrete_law(),
+        SectionSpec::DeckSlab(r) => r.material.concrete_law(),
         SectionSpec::ISection(i) => i.material.concrete_law(),
         SectionSpec::Catalogue(c) => c.material.concrete_law(),
         SectionSpec::Fibres(f) => f.fibres.iter().find_map(|f| f.material.concrete_law()),

@@ -128,6 +128,33 @@ pub struct StudSpec {
     /// ψ_c,P of the ACI pull-out strength (default 1.4, uncracked concrete).
     #[serde(default = "psi")]
     pub psi: f64,
+    /// The stud stands in the rib of profiled steel decking: the derived D_u (`ec4` only) is
+    /// multiplied by the reduction factor of EN 1994-1-1 §6.6.4, k_l (ribs parallel) or k_t
+    /// (ribs transverse, with f_u ≤ 450 MPa).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub deck: Option<StudDeckSpec>,
+}
+
+/// Profiled steel decking at a stud (EN 1994-1-1 §6.6.4, Figures 6.12 and 6.13).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct StudDeckSpec {
+    /// Direction of the ribs relative to the beam: `parallel` (k_l, Eq. 6.22) or `transverse`
+    /// (k_t, Eq. 6.23).
+    pub ribs: super::RibDirection,
+    /// Width b_0 of the rib [mm]: the mean width of a trapezoidal rib, the minimum of a
+    /// re-entrant one.
+    pub b0: f64,
+    /// Depth h_p of the sheeting [mm] (transverse: at most 85 mm, and b_0 ≥ h_p).
+    pub hp: f64,
+    /// Studs per rib n_r (transverse; default 1; at most 2 count in the formula).
+    #[serde(default = "one_u32")]
+    pub nr: u32,
+    /// k_t,max of EN 1994-1-1 Table 6.2 (transverse ribs; required there): for studs welded
+    /// through the sheeting, d ≤ 20 mm, 0.85 (n_r = 1, t ≤ 1 mm) or 1.0 (t > 1 mm), 0.70 or
+    /// 0.80 (n_r = 2); for sheeting with holes, 19 or 22 mm studs, 0.75 (n_r = 1) or 0.60 (2).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub kt_max: Option<f64>,
 }
 
 /// Shear strength formula of a stud.
@@ -289,6 +316,9 @@ pub struct TensionPlasticSpec {
 }
 
 fn one() -> usize {
+    1
+}
+fn one_u32() -> u32 {
     1
 }
 fn one_f() -> f64 {

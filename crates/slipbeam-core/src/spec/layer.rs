@@ -41,6 +41,9 @@ pub enum SectionSpec {
     Elastic(ElasticSectionSpec),
     /// Solid rectangle (a slab) in fibre layers, with reinforcement layers.
     Rectangle(RectangleSpec),
+    /// A slab cast on profiled steel decking: the topping over the full width, the concrete in
+    /// the ribs where it counts (ribs parallel to the beam), with reinforcement layers.
+    DeckSlab(DeckSlabSpec),
     /// Doubly symmetric I-section from its dimensions, with root fillets.
     ISection(ISectionSpec),
     /// A rolled section by name from the catalogue (IPE, HEA/HEB/HEM, W, UB, UC: docs/sections.md).
@@ -52,6 +55,7 @@ pub enum SectionSpec {
 tagged_enum!(SectionSpec {
     "elastic" => Elastic(ElasticSectionSpec),
     "rectangle" => Rectangle(RectangleSpec),
+    "deck_slab" => DeckSlab(DeckSlabSpec),
     "i_section" => ISection(ISectionSpec),
     "catalogue" => Catalogue(CatalogueSpec),
     "fibres" => Fibres(FibresSpec),
@@ -73,6 +77,59 @@ pub struct RectangleSpec {
     /// Reinforcement layers.
     #[serde(default)]
     pub rebars: Vec<RebarSpec>,
+}
+
+/// A composite slab on profiled steel decking (docs/model-file.md). Reference axis at mid-depth
+/// of the total depth, like a rectangle's, so the default interface distance h = depth/2 puts
+/// the interface at the underside of the ribs (the top of the steel flange); y upward.
+///
+/// Fibres: the topping, of depth `depth − rib_depth`, over the full `width` in `layers` layers;
+/// with `ribs = "parallel"` the ribs' concrete in `rib_layers` layers of width
+/// `width · rib_width / rib_pitch` (each rib a rectangle of its mean width: the area is the
+/// trapezoid's, its centroid the rectangle's); with `ribs = "transverse"` none (AISC 360-22
+/// §I3.2c.2: the concrete below the top of the deck is neglected for ribs perpendicular to the
+/// beam, §I3.2c.3 permits it for ribs parallel; EN 1994-1-1 likewise takes the concrete above
+/// the sheeting for ribs transverse to the beam). The steel sheeting is not counted.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct DeckSlabSpec {
+    /// Width of the slab [mm], 0.001 to 1e7 mm.
+    pub width: f64,
+    /// Total depth h of the slab, from the underside of the ribs to the top [mm], 0.001 to 1e7 mm.
+    pub depth: f64,
+    /// Depth h_p of the ribs (of the profiled sheeting) [mm], 0 < rib_depth < depth.
+    pub rib_depth: f64,
+    /// Direction of the ribs relative to the beam: `transverse` or `parallel`.
+    pub ribs: RibDirection,
+    /// Mean width b_0 of a concrete rib [mm] (needed with `ribs = "parallel"`), at most
+    /// `rib_pitch`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rib_width: Option<f64>,
+    /// Centre-to-centre distance of the ribs [mm] (needed with `ribs = "parallel"`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rib_pitch: Option<f64>,
+    /// Number of fibre layers through the topping (default 20).
+    #[serde(default = "twenty")]
+    pub layers: usize,
+    /// Number of fibre layers through the ribs (default 8; with `ribs = "parallel"`).
+    #[serde(default = "eight")]
+    pub rib_layers: usize,
+    /// Material of the concrete.
+    pub material: MaterialSpec,
+    /// Reinforcement layers (`from_top` below the top face; with transverse ribs inside the
+    /// topping).
+    #[serde(default)]
+    pub rebars: Vec<RebarSpec>,
+}
+
+/// Direction of the ribs of profiled steel decking relative to the beam.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum RibDirection {
+    /// Ribs perpendicular to the beam (the sheeting spans between the beams).
+    Transverse,
+    /// Ribs parallel to the beam.
+    Parallel,
 }
 
 /// One layer of bars.
@@ -171,6 +228,9 @@ fn twenty() -> usize {
 }
 fn four() -> usize {
     4
+}
+fn eight() -> usize {
+    8
 }
 fn sixteen() -> usize {
     16

@@ -30,14 +30,14 @@ pub use analysis::{
 };
 pub use connection::{
     ConnectionSpec, ConnectorModel, ElasticPlasticSpec, FractureParams, HardeningSpec, InteractionHardening,
-    LinearLawSpec, OllgaardSpec, Placement, PointsSpec, ShearLawSpec, StudShearFormula, StudSpec, StudsSpec,
-    TensionPlasticSpec, UpliftLawSpec,
+    LinearLawSpec, OllgaardSpec, Placement, PointsSpec, ShearLawSpec, StudDeckSpec, StudShearFormula, StudSpec,
+    StudsSpec, TensionPlasticSpec, UpliftLawSpec,
 };
 pub use contact::ContactSpec;
 pub use element::{ElementSpec, IntegrationSpec};
 pub use layer::{
-    CatalogueSpec, ElasticSectionSpec, FibreSpec, FibresSpec, ISectionSpec, LayerSpec, LayersSpec, RebarSpec,
-    RectangleSpec, SectionSpec,
+    CatalogueSpec, DeckSlabSpec, ElasticSectionSpec, FibreSpec, FibresSpec, ISectionSpec, LayerSpec, LayersSpec,
+    RebarSpec, RectangleSpec, RibDirection, SectionSpec,
 };
 pub use load::{LoadSpec, PointLoadSpec, UniformLoadSpec};
 pub use material::{
