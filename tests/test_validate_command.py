@@ -1,7 +1,10 @@
-"""`slipbeam validate` end to end: runs every study and writes the report with its figures and
-numbers (the CI run of the whole validation). It runs in a folder outside the repository, so the
-study files and the models they name come from the package (importlib.resources), as from a
-wheel."""
+"""The validation's studies (``studies/*.toml``: the paper's examples, the Chapman deep-dive, mesh
+objectivity, stud fracture) end to end: run and written as a report with its figures and
+numbers, in a folder outside the repository, so the study files and the models they name come
+from the package (importlib.resources), as from a wheel. ``slipbeam validate`` in full adds the
+suite of five test programmes to these; the suite and the command's ``--quick`` are tested in
+``tests/test_validation_suite.py`` (the full run is not repeated in CI: its time is in the
+report)."""
 
 import json
 import os
@@ -14,8 +17,12 @@ import slipbeam
 
 def test_validate_writes_the_report(tmp_path):
     env = {**os.environ, "PYTHONPATH": str(Path(slipbeam.__file__).resolve().parents[1])}
+    script = (
+        "from slipbeam import __version__; from slipbeam.validation import report, sections; "
+        "report.write(sections(), 'report', __version__)"
+    )
     out = subprocess.run(
-        [sys.executable, "-m", "slipbeam.cli", "validate", "-o", "report"],
+        [sys.executable, "-c", script],
         capture_output=True,
         text=True,
         check=False,

@@ -32,6 +32,7 @@ from slipbeam.model import Model, check_checkpoint_target, resume
 from slipbeam.output import OUTPUT_BYTES_PER_RESULT_BYTE, write_results
 from slipbeam.results import Results
 from slipbeam.sweep import sweep_command
+from slipbeam.validation.suite import PROGRAMMES as _PROGRAMMES
 
 EXIT_STOPPED, EXIT_USAGE, EXIT_MODEL, EXIT_IO, EXIT_INTERNAL, EXIT_INTERRUPTED = 1, 2, 3, 4, 70, 130
 
@@ -82,6 +83,9 @@ def _report_model_error(exc: _core.ModelError, path: str) -> None:
     sys.exit(code)
 
 
+#: The test programmes of the validation suite (``validate --only``).
+_VALIDATION_PROGRAMMES = tuple(p.key for p in _PROGRAMMES)
+
 EPILOG = """\b
 Examples (`slipbeam examples examples` copies the example models to ./examples):
   slipbeam run examples/newmark.toml -o out/newmark
@@ -90,6 +94,7 @@ Examples (`slipbeam examples examples` copies the example models to ./examples):
   slipbeam check examples/newmark.toml
   slipbeam schema > model.schema.json
   slipbeam validate -o docs
+  slipbeam validate --quick --only viest -o /tmp/report
 Units: N, mm, MPa. Exit codes: 0 ok, 1 stopped early, 2 usage, 3 invalid model, 4 file error,
 130 interrupted (converged steps written).
 """
@@ -516,8 +521,22 @@ def schema(output: str | None) -> None:
     help="Folder for validation.md and validation/ (figures, CSV, JSON).",
 )
 @click.option("--force", is_flag=True, help="Replace a previous report in OUTPUT (never other files).")
-def validate(output: str, force: bool) -> None:
-    """Run PI4, CTB1 and Chapman & Balakrishnan A1–A6 and write the validation report.
+@click.option(
+    "--only",
+    "only",
+    multiple=True,
+    type=click.Choice(_VALIDATION_PROGRAMMES),
+    help="Run only this test programme of the suite (repeat for several); implies the suite only.",
+)
+@click.option(
+    "--quick",
+    is_flag=True,
+    help="The suite's comparisons only (every beam, without the studies and extra checks; CI).",
+)
+def validate(output: str, force: bool, only: tuple[str, ...], quick: bool) -> None:
+    """Run the validation and write the report: the paper's examples (PI4, CTB1), the studies
+    (mesh objectivity, stud fracture) and the suite of five test programmes (Chapman &
+    Balakrishnan, Viest, Slutter & Driscoll, Sheehan, Suwaed: 22 beams).
 
     OUTPUT may hold other files; its validation/ and validation.md are replaced only with
     --force and only when slipbeam wrote them.
@@ -525,7 +544,13 @@ def validate(output: str, force: bool) -> None:
     from slipbeam.validation import validate as run_all
 
     try:
-        md = run_all(output, progress=lambda what: click.echo(what, err=True), force=force)
+        md = run_all(
+            output,
+            progress=lambda what: click.echo(what, err=True),
+            force=force,
+            only=only or None,
+            quick=quick,
+        )
     except _outdir.OutputFolderError as exc:
         _fail(str(exc), "nothing was written", EXIT_IO)
     except OSError as exc:

@@ -40,6 +40,8 @@ from typing import Any
 import numpy as np
 
 from slipbeam import _core, studs, units
+from slipbeam.validation import connectors
+from slipbeam.validation import suite as suite_
 from slipbeam.validation.common import Run, i_beam_and_slab, run
 
 #: The six beams.
@@ -92,11 +94,11 @@ class Rule:
     bar_hardening: float = 0.01
     include_rebar: bool = True
     # shear connection
+    # the stud law is connectors.stud (the suite's rule for studs); these two are its values,
+    # varied only by the sensitivity study
     du_n: float | None = None
-    beta: float = 18.0 / 25.4
-    alpha: float = 0.4
-    s0_mm: float = 0.03
-    kv_n_per_mm: float = 50_000.0
+    beta: float = connectors.OLLGAARD_BETA
+    kv_n_per_mm: float = connectors.STUD_UPLIFT_K
     head_diameter_in: float = 1.25
     placement: str = "smeared"
     contact: bool = True
@@ -106,6 +108,9 @@ class Rule:
     step_mm: float = 0.5
     target_mm: float = 200.0
     stop_at_load_drop: float = 0.1
+    # Crisfield's line search (a solver setting, the suite's for every run to failure: without it
+    # A3–A5 stopped after their peaks; with it the peaks move by at most 0.4 %)
+    line_search: bool = True
 
 
 #: The rule of the validation.
@@ -301,14 +306,9 @@ def spec(beam: str, rule: Rule = RULE) -> dict[str, Any]:
         "beam": {"spans": [length]},
         "layers": i_beam_and_slab(g, rule.fillet_r_mm, rule.concrete_layers, steel, concrete, rebars),
         "connection": {
-            "shear": {
-                "type": "ollgaard",
-                "du": stud_strength(rule),
-                "beta": rule.beta,
-                "alpha": rule.alpha,
-                "s0": rule.s0_mm,
-            },
-            "uplift": {"type": "tension_plastic", "k": rule.kv_n_per_mm, "vu": vu},
+            **connectors.stud(
+                connectors.PushOut(stud_strength(rule)), vu, uplift_k=rule.kv_n_per_mm, beta=rule.beta
+            ),
             "studs": studs_spec,
         },
         "supports": [
@@ -326,7 +326,7 @@ def spec(beam: str, rule: Rule = RULE) -> dict[str, Any]:
             "control": {"x": mid, "layer": "concrete", "dof": "v"},
             "target": -rule.target_mm,
             "steps": round(rule.target_mm / rule.step_mm),
-            "newton": {"stop_at_load_drop": rule.stop_at_load_drop},
+            "newton": {"stop_at_load_drop": rule.stop_at_load_drop, "line_search": rule.line_search},
         },
     }
     if rule.contact:
@@ -701,3 +701,86 @@ def main(argv: list[str] | None = None) -> None:
 
 if __name__ == "__main__":
     main()
+
+
+# ----------------------------------------------------------------------------- the suite
+_UK_LOAD = ("ton", TON)
+_UK_W = ("in", INCH)
+_UK_K = ("ton/in", TON / INCH)
+
+
+def suite_row(row: dict[str, Any]) -> suite_.BeamResult:
+    """One beam of the validation suite from a row of :func:`compare`: the secant stiffness at
+    5 tons (the measured service point), the deflections at 5 and 20 tons, the ultimate load and
+    the end slip at the ultimate."""
+    p, m = row["predicted"], row["measured"]
+
+    def finite(v: float | None) -> float | None:
+        return None if v is None or not math.isfinite(v) else float(v)
+
+    w5 = finite(p["deflection_5t"])
+    k5 = None if w5 is None else LOAD_5T / w5
+    slip = m["end_slip_ultimate"]
+    comps = [
+        suite_.Comparison("stiffness", "at 5 t", LOAD_5T / m["deflection_5t"], k5, _UK_K),
+        suite_.Comparison("ultimate", "", m["ultimate"], p["ultimate"], _UK_LOAD),
+        suite_.Comparison("deflection", "P = 5 t", m["deflection_5t"], w5, _UK_W),
+        suite_.Comparison("deflection", "P = 20 t", m["deflection_20t"], finite(p["deflection_20t"]), _UK_W),
+        suite_.Comparison("slip", "end, at the ultimate", slip, p["end_slip_ultimate"], _UK_W),
+    ]
+    return suite_.BeamResult(
+        programme="chapman",
+        beam=row["beam"],
+        comparisons=comps,
+        measured=suite_.Curve(
+            np.array([0.0, m["deflection_5t"], m["deflection_20t"]]), np.array([0.0, LOAD_5T, LOAD_20T])
+        ),
+        predicted=suite_.Curve(p["deflection"], p["load"]),
+        completed=p["stopped"] is None,
+        stopped=p["ended"],
+        seconds=p["seconds"],
+        notes=[f"peak at {p['deflection_at_peak']:.0f} mm"],
+    )
+
+
+def suite(quick: bool = False) -> list[suite_.BeamResult]:
+    """The six beams of the suite by the rule (:func:`compare`); ``quick`` changes nothing here
+    (the before/after, mesh and ductility studies are the report's Chapman section)."""
+    return [suite_row(row) for row in compare()]
+
+
+def discussion(rows: list[suite_.BeamResult]) -> str:
+    """What limits the agreement, from the suite's numbers (Markdown)."""
+
+    def errs(q: str) -> list[tuple[str, float]]:
+        out = []
+        for r in rows:
+            for c in r.get(q):
+                if c.error is not None:
+                    out.append((r.beam, 100.0 * c.error))
+        return out
+
+    ult = errs("ultimate")
+    k = errs("stiffness")
+    slip = errs("slip")
+    worst = max(ult, key=lambda t: abs(t[1]))
+    return "\n".join(
+        [
+            "The rule, its runs and the studies behind it (before/after the crack band, the hand "
+            "stress-block capacity, the concrete-ductility probe) are the Chapman section of the "
+            "[validation report](validation.md).",
+            f"* **Ultimate** ({', '.join(f'{b} {e:+.1f} %' for b, e in ult)}; worst {worst[0]}): the "
+            "peak comes by crushing of the slab at mid-span, after the steel has hardened; the energy "
+            "a crushing slab dissipates under the load plate is the crack band's cylinder value over "
+            "one element, which the data give nothing to check. The spread (over-predicted for the "
+            "closely connected A1–A2, under-predicted for A3–A5) follows the connection: the model's "
+            "studs reach the push-out ultimate, the tests' studs at wide spacing may have carried more.",
+            f"* **Stiffness at 5 t** ({', '.join(f'{b} {e:+.1f} %' for b, e in k)}): the Euler–Bernoulli "
+            "model leaves out the steel's shear deformation, about 10 % of the 5 t deflection by the "
+            "thesis's own calculation.",
+            f"* **End slip at the ultimate** ({', '.join(f'{b} {e:+.0f} %' for b, e in slip)}): the "
+            "measured slips of the closely connected beams are a few hundredths of a millimetre, at "
+            "the dial gauges' resolution (0.0025 mm), so their relative errors say little; the "
+            "model's slips at the peak depend on how far past first slip the peak comes.",
+        ]
+    )

@@ -84,6 +84,8 @@ from typing import Any
 import numpy as np
 
 from slipbeam import units
+from slipbeam.validation import connectors
+from slipbeam.validation import suite as suite_
 from slipbeam.validation.common import Run, i_beam_and_slab, run
 
 #: The four beams.
@@ -115,14 +117,18 @@ class Rule:
     bar_e_mpa: float = 200_000.0
     bar_fy_ksi: float = 40.0
     bar_hardening: float = 0.01
-    # shear connection
-    ultimate_slip_mm: float = 6.0
-    uplift_k_n_per_mm: float = 1e6
+    # shear connection: connectors.channel, the suite's rule for channels (the push-out ultimate
+    # at connectors.ULTIMATE_SLIP = 6 mm, uplift connectors.STIFF_UPLIFT_K = 1e6 N/mm)
     # element, mesh and path
     element_length_mm: float = 150.0
     lobatto_points: int = 5
     beyond_in: float = 1.2
     step_mm: float = 0.5
+    # the suite's run to failure (suite): each beam by the approach of its history, to 20 in of
+    # deflection or its predicted failure (suite.run_end: the load fallen 10 % below its peak, or
+    # the tension steel at f_u), with the line search
+    failure_in: float = 20.0
+    stop_at_load_drop: float = 0.1
 
 
 #: The rule of the validation.
@@ -290,17 +296,23 @@ def beam_derived_stiffness(beam: str) -> float:
     return float(match.group(1)) * 1e6 * units.lbf / INCH
 
 
-def connector_points(beam: str, rule: Rule = RULE) -> list[list[float]]:
-    """The per-connector shear law [[slip mm, force N], ...]: the push-out loads of the file at
-    its slips (missing ones skipped), then the push-out ultimate at ``rule.ultimate_slip_mm``."""
+def pushout(beam: str) -> connectors.PushOut:
+    """The push-out data of the beam's connector specimen, per connector in N and mm: the loads
+    of the file at its slips (missing ones skipped) and the ultimate load."""
     p = _beam(beam)["pushout"]
-    pts = [
-        [slip * INCH, p["load_per_connector_kip"][key] * KIP]
+    pts = tuple(
+        (slip * INCH, p["load_per_connector_kip"][key] * KIP)
         for key, slip in PUSHOUT_SLIPS_IN
         if p["load_per_connector_kip"][key] is not None
-    ]
-    pts.append([rule.ultimate_slip_mm, p["ultimate_kip"] * KIP])
-    return pts
+    )
+    return connectors.PushOut(p["ultimate_kip"] * KIP, pts)
+
+
+def connector_points(beam: str) -> list[list[float]]:
+    """The per-connector shear law [[slip mm, force N], ...] of :func:`connectors.channel`: the
+    push-out loads, then the push-out ultimate at ``connectors.ULTIMATE_SLIP``."""
+    points: list[list[float]] = connectors.channel(pushout(beam))["shear"]["points"]
+    return points
 
 
 def connector_positions(beam: str, rule: Rule = RULE) -> list[float]:
@@ -315,9 +327,16 @@ def target(beam: str, rule: Rule = RULE) -> float:
     return rule.beyond_in * INCH + dead_deflection_by_hand(beam, rule)
 
 
-def spec(beam: str, approach: str = "staged", rule: Rule = RULE) -> dict[str, Any]:
+def history_approach(beam: str) -> str:
+    """The approach nearer the beam's history: ``"staged"`` if the file says unshored, else
+    ``"constant"`` (the dead load on the composite beam)."""
+    return "staged" if _beam(beam)["shoring"] == "unshored" else "constant"
+
+
+def spec(beam: str, approach: str = "staged", rule: Rule = RULE, to_failure: bool = False) -> dict[str, Any]:
     """The model of one beam by one approach (``"staged"`` or ``"constant"``) as a dict for
-    :meth:`slipbeam.Model.from_dict`."""
+    :meth:`slipbeam.Model.from_dict`; ``to_failure``: the suite's run (to ``rule.failure_in``
+    of deflection or a load drop of ``rule.stop_at_load_drop``, with the line search)."""
     if approach not in APPROACHES:
         raise ValueError(f"unknown approach {approach!r}: expected one of {', '.join(APPROACHES)}")
     g, m, b = geometry(beam, rule), materials(beam), _beam(beam)
@@ -344,12 +363,16 @@ def spec(beam: str, approach: str = "staged", rule: Rule = RULE) -> dict[str, An
     ]
     point = {"type": "point", "x": mid, "layer": "concrete", "fy": -1.0}
     w_target = target(beam, rule)
-    analysis = {
+    if to_failure:
+        w_target += (rule.failure_in - rule.beyond_in) * INCH
+    analysis: dict[str, Any] = {
         "type": "displacement_control",
         "control": {"x": mid, "layer": "concrete", "dof": "v"},
         "target": -w_target,
         "steps": math.ceil(w_target / rule.step_mm),
     }
+    if to_failure:
+        analysis["newton"] = {"stop_at_load_drop": rule.stop_at_load_drop, "line_search": True}
     title = (
         f"Viest et al. (1952) beam {beam} ({b['steel']['designation']}, {b['shoring']}), {approach}: "
         f"f_c = {m['fc']:.1f} MPa, E_c = {m['Ec']:.0f} MPa, flange f_y = {m['fy']:.1f} MPa for the whole "
@@ -367,8 +390,7 @@ def spec(beam: str, approach: str = "staged", rule: Rule = RULE) -> dict[str, An
             [{"area": r["area"], "from_top": r["from_top"], "material": bar} for r in rebars(beam)],
         ),
         "connection": {
-            "shear": {"type": "multilinear", "points": connector_points(beam, rule)},
-            "uplift": {"type": "linear", "k": rule.uplift_k_n_per_mm},
+            **connectors.channel(pushout(beam)),
             "studs": {
                 "per_row": 1,
                 "positions": connector_positions(beam, rule),
@@ -404,8 +426,15 @@ def spec(beam: str, approach: str = "staged", rule: Rule = RULE) -> dict[str, An
 def measured(beam: str) -> dict[str, Any]:
     """The test results of one beam in SI: ``load`` [N] and ``deflection`` [mm] (the Fig. 43
     points, applied load only), ``elastic`` (their flags), ``first_yield`` [N], ``extra`` (other
-    series drawn, not compared: label → (deflection, load))."""
+    series drawn, not compared: label → (deflection, load)), ``ultimate`` [N] (the file's
+    ``ultimate_test_kip``, its first number), ``ultimate_stopped`` (True when the text says the test
+    was stopped, not failed: the load is then a lower bound of the ultimate), ``ultimate_note``
+    (the file's words)."""
     b = _beam(beam)
+    note = str(b["ultimate_test_kip"])
+    number = re.match(r"\s*([\d.]+)", note)
+    if number is None:
+        raise ValueError(f"cannot read the ultimate load of {beam}: {note!r}")
     pts = [p for p in b["load_deflection"] if p["series"].startswith("Fig43")]
     extra: dict[str, tuple[np.ndarray, np.ndarray]] = {}
     others = [p for p in b["load_deflection"] if not p["series"].startswith("Fig43")]
@@ -421,6 +450,9 @@ def measured(beam: str) -> dict[str, Any]:
         "elastic": np.array([bool(p["elastic"]) for p in pts]),
         "first_yield": b["first_yield_measured_kip"] * KIP,
         "extra": extra,
+        "ultimate": float(number.group(1)) * KIP,
+        "ultimate_stopped": "stopped" in note,
+        "ultimate_note": note,
     }
 
 
@@ -521,6 +553,132 @@ def compare_beam(beam: str, rule: Rule = RULE) -> dict[str, Any]:
 def compare(rule: Rule = RULE, beams: tuple[str, ...] = BEAMS) -> list[dict[str, Any]]:
     """:func:`compare_beam` of every beam."""
     return [compare_beam(b, rule) for b in beams]
+
+
+# ----------------------------------------------------------------------------- the suite
+_US_LOAD = ("kip", KIP)
+_US_K = ("kip/in", KIP / INCH)
+_US_W = ("in", INCH)
+
+
+def suite_beam(beam: str, rule: Rule = RULE) -> suite_.BeamResult:
+    """One beam of the validation suite: the run to failure by the approach of its history
+    (:func:`history_approach`), compared with the test: the initial stiffness, the first-yield
+    load, the ultimate (a lower bound where the test was stopped) and the deflection at every
+    measured load (on the model's rising branch; None past its peak)."""
+    approach = history_approach(beam)
+    rn = run(f"{beam} {approach}", spec(beam, approach, rule, to_failure=True), must_complete=False)
+    p, m = readings(rn, beam), measured(beam)
+    ok, why = suite_.run_end(rn.results, materials(beam)["fu"])
+    el = m["elastic"]
+    lam, ww = _rising(p["load"], p["deflection"])
+    comps = [
+        suite_.Comparison("stiffness", "", secant(m["load"][el], m["deflection"][el]), p["stiffness"], _US_K),
+        suite_.Comparison("first_yield", "", m["first_yield"], p["first_yield"], _US_LOAD),
+        suite_.Comparison(
+            "ultimate",
+            "",
+            m["ultimate"],
+            float(np.max(p["load"])),
+            _US_LOAD,
+            lower_bound=m["ultimate_stopped"],
+        ),
+    ]
+    for load, w in zip(m["load"], m["deflection"], strict=True):
+        at = float(np.interp(load, lam, ww)) if load <= lam[-1] else None
+        comps.append(suite_.Comparison("deflection", f"P = {load / KIP:.1f} kip", float(w), at, _US_W))
+    k = int(np.argmax(p["load"]))
+    notes = [
+        f"{approach} ({_beam(beam)['shoring']}); peak at {p['deflection'][k]:.0f} mm; "
+        f"ultimate: {m['ultimate_note']}"
+    ]
+    return suite_.BeamResult(
+        programme="viest",
+        beam=beam,
+        comparisons=comps,
+        measured=suite_.Curve(m["deflection"], m["load"]),
+        predicted=suite_.Curve(p["deflection"], p["load"]),
+        completed=ok,
+        stopped=why,
+        seconds=rn.seconds,
+        notes=notes,
+    )
+
+
+def suite(quick: bool = False) -> list[suite_.BeamResult]:
+    """The four beams of the suite (:func:`suite_beam`); ``quick`` changes nothing here (the
+    comparison of the two approaches is this module's own report, :func:`write`)."""
+    return [suite_beam(b) for b in BEAMS]
+
+
+def discussion(rows: list[suite_.BeamResult]) -> str:
+    """What limits the agreement, from the suite's numbers (Markdown)."""
+    by = {r.beam: r for r in rows}
+
+    def err(beam: str, q: str) -> float:
+        e = by[beam].get(q)[0].error
+        return math.nan if e is None else 100.0 * e
+
+    def peak_w(beam: str) -> float:
+        r = by[beam]
+        return float(r.predicted.deflection[int(np.argmax(r.predicted.load))])
+
+    full = [b for b in BEAMS if b != "B21W" and b in by]
+    stopped = [b for b in full if by[b].get("ultimate")[0].lower_bound]
+    failed = [b for b in full if not by[b].get("ultimate")[0].lower_bound]
+    parts = [
+        "Each beam is run by the approach of its history (B21W and B24W unshored: staged; B21S "
+        "and B24S shored: the dead load on the composite beam) to its predicted failure, a 10 % "
+        "load drop after the peak. The two approaches side by side are in "
+        "[the Viest study](validation-viest.md)."
+    ]
+    if "B21W" in by:
+        parts.append(
+            f"* **B21W** (partial connection) is predicted {err('B21W', 'stiffness'):+.1f} % stiff and "
+            f"its ultimate {err('B21W', 'ultimate'):+.1f} %: the test ended when butt welds of the "
+            "longitudinal slab bars fractured (the file's note), a failure the model has no means to "
+            "show (bars are continuous and ductile in it); its push-out specimen kept its natural "
+            "bond, so the push-out law is stiffer than the beam's connectors (see the Viest study)."
+        )
+    if failed:
+        parts.append(
+            "* **Ultimate of the beams that failed** ("
+            + ", ".join(f"{b} {err(b, 'ultimate'):+.1f} %" for b in failed)
+            + "): the model's peak is reached by crushing of the slab at large deflection ("
+            + ", ".join(f"{peak_w(b):.0f} mm" for b in failed)
+            + "), with the steel hardening by the rule's trilinear law; the deflection at the "
+            "test's failure is not in the file, so whether the test failed at the same deflection "
+            "cannot be checked."
+        )
+    if stopped:
+        parts.append(
+            "* **"
+            + " and ".join(stopped)
+            + "** were stopped before failure (the file: "
+            + "; ".join(f"{b}: {measured(b)['ultimate_note']}" for b in stopped)
+            + "): the measured load is a lower bound, which the model's peak exceeds by "
+            + ", ".join(f"{err(b, 'ultimate'):+.1f} %" for b in stopped)
+            + " (at "
+            + ", ".join(f"{peak_w(b):.0f} mm" for b in stopped)
+            + " of deflection)."
+        )
+    if full:
+        parts.append(
+            "* **First yield** is predicted early for the fully connected beams ("
+            + ", ".join(f"{b} {err(b, 'first_yield'):+.1f} %" for b in full)
+            + "): the model's first yield is the first fibre of the bottom flange, while the test's "
+            "is read off the curve's departure from linearity; residual stresses (about 30 ksi at "
+            "mid-depth of the 21 in beams) are not modelled."
+        )
+        parts.append(
+            "* **Stiffness** ("
+            + ", ".join(f"{b} {err(b, 'stiffness'):+.1f} %" for b in full)
+            + "): the Euler–Bernoulli model leaves out the web's shear deflection, 7–8 % of the "
+            "measured elastic deflection (the Viest study's check table), so it is expected to be "
+            "a few per cent stiff; the digitisation (±0.006 in at 0.1–0.5 in) adds 1–6 % at the "
+            "lowest points."
+        )
+    return "\n".join(parts)
 
 
 def _f(v: float | None, fmt: str) -> str:
