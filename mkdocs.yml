@@ -46,6 +46,7 @@ nav:
   - Verification and validation:
       - Verification: verification.md
       - Validation report (generated): validation.md
+      - Validation suite: validation-suite.md
       - Validation study files: validation-studies.md
       - Viest et al. (1952): validation-viest.md
   - Performance: performance.md

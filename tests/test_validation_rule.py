@@ -15,7 +15,7 @@ from importlib import resources
 
 import pytest
 
-from slipbeam.validation import chapman, connectors, slutter, suite, suwaed, viest
+from slipbeam.validation import chapman, connectors, sheehan, slutter, suite, suwaed, viest
 
 INCH = 25.4
 KIP = 4448.2216152605
@@ -141,6 +141,33 @@ def test_every_programme_takes_its_connection_from_the_rule():
         for approach in viest.APPROACHES:
             conn = viest.spec(b, approach)["connection"]
             assert conn["shear"] == want["shear"] and conn["uplift"] == want["uplift"]
+    # Slutter: B5's channels from P2, B9's 3/4 in headed studs from P3 (backbones in in, kip)
+    sdata = _json("slutter1963.json")
+    for beam, key in (("B5-S1", "P2"), ("B9-S1", "P3")):
+        po = sdata["common"]["pushout_programme"][key]
+        p = connectors.PushOut(
+            po["qu"] * KIP, tuple((s * INCH, f * KIP) for s, f in po["envelope_slip_in_load_kip"])
+        )
+        conn = slutter.spec(beam)["connection"]
+        if key == "P2":
+            want = connectors.channel(p)
+        else:
+            fc = sdata["beams"][beam]["fc_psi"] * 6.894757293168361e-3
+            head, d = 1.25 * INCH, 0.75 * INCH  # the AWS head of a 3/4 in stud (the rule)
+            want = connectors.stud(p, 1.4 * 8 * math.pi * (head**2 - d**2) / 4 * fc)
+        got, exp = conn["shear"]["points"], want["shear"]["points"]
+        assert len(got) == len(exp)
+        for a, b in zip(got, exp, strict=True):
+            assert a == pytest.approx(b, rel=1e-12)
+        _same_law(conn["uplift"], want["uplift"], 1e-9)
+    # Sheehan: studs from DISCCO's stiffness and resistance (kN/mm, kN)
+    hdata = _json("sheehan2018.json")["common"]["studs"]
+    shear = sheehan.spec()["connection"]["shear"]
+    assert shear == {
+        "type": "elastic_plastic",
+        "k": hdata["k_kN_per_mm_DISCCO"] * 1e3,
+        "du": hdata["resistance_kN"] * 1e3,
+    }
     # Suwaed: friction bolts
     assert {k: suwaed.spec()["connection"][k] for k in ("shear", "uplift")} == connectors.friction_bolt(
         suwaed.pushout()

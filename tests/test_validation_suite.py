@@ -30,7 +30,9 @@ BEAMS = {
 
 #: (programme, beam, target) → the finding that explains the miss (see the report's discussions).
 SHEAR = (
-    "the Euler–Bernoulli model leaves out the web's shear deflection (12.7–18.2 % of these beams' deflection)"
+    "the Euler–Bernoulli model leaves out the web's shear deflection (12.7–18.2 % of these beams' "
+    "deflection; added by hand, B7, B9, B11, B12 come within −0.6 to +5.8 % while the four that pass "
+    "fall to −10 to −13 %: natural bond, not modelled, offsets it there)"
 )
 MISSES = {
     (
@@ -52,6 +54,9 @@ MISSES = {
         "ultimate",
     ): "the crushing slab's dissipation under the load plate (crack band over one "
     "element) and the studs' strength above the push-out values are not known from the data",
+    ("suwaed", "FBSC-beam", "ultimate"): "the cycle-1 peak is a lower bound (unloaded, not failed), and "
+    "over the same deflection the model carries 7 % less: the bolts' friction above the fit's 72 kN "
+    "(the test's ends did not slip to ~500 kN·m) and slab–flange friction are not in the model",
     ("all", "all", "ultimate_mean"): "B21W (+33 %) and A5 (−17 %) above",
     (
         "sheehan",
@@ -224,3 +229,23 @@ def test_an_unknown_programme_is_refused_naming_the_option_and_the_choices(tmp_p
     with pytest.raises(ValueError, match="unknown programme 'nope'"):
         slipbeam.validation.validate(tmp_path / "r", only=["nope"])
     assert not (tmp_path / "r").exists()
+
+
+def test_a_validation_model_refused_for_memory_is_an_error_not_a_traceback(tmp_path):
+    env = {
+        **os.environ,
+        "PYTHONPATH": str(Path(slipbeam.__file__).resolve().parents[1]),
+        "SLIPBEAM_MEMORY_LIMIT_MB": "1",
+    }
+    out = subprocess.run(
+        [sys.executable, "-m", "slipbeam.cli", "validate", "--quick", "--only", "suwaed", "-o", "report"],
+        capture_output=True,
+        text=True,
+        check=False,
+        cwd=tmp_path,
+        env=env,
+    )
+    assert out.returncode == 1, out.stderr
+    assert "error: " in out.stderr and "memory" in out.stderr and "nothing was written" in out.stderr
+    assert "Traceback" not in out.stderr
+    assert not (tmp_path / "report").exists()

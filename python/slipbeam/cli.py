@@ -556,6 +556,14 @@ def validate(output: str, force: bool, only: tuple[str, ...], quick: bool) -> No
     except OSError as exc:
         message = f"cannot write the report to {output}: {exc.strerror or exc}"
         _fail(message, "choose a writable folder", EXIT_IO)
+    except _core.ModelError as exc:
+        # e.g. a study's run refused before solving because this machine's free memory cannot
+        # hold its steps (another large run at the same time): nothing was written
+        hint = (
+            "a validation model was refused before solving; nothing was written "
+            "(for memory: run one validation at a time, or set SLIPBEAM_MEMORY_LIMIT_MB)"
+        )
+        _fail(str(exc), hint, EXIT_STOPPED)
     except RuntimeError as exc:
         hint = "a validation run did not finish: this is a regression, please report it"
         _fail(str(exc), hint, EXIT_STOPPED)

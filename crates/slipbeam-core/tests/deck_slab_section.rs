@@ -313,3 +313,35 @@ fn bad_deck_inputs_name_the_field() {
     let kim = t("b0 = 150.0, hp = 80.0, kt_max = 0.85").replace("fc = 30.0", "fc = 30.0, shear_strength = \"kim\"");
     refused(&section, &kim, &format!("{s}.deck"), "ec4");
 }
+
+#[test]
+fn the_deck_is_checked_when_d_u_is_given_too() {
+    // the geometry is checked whenever it is given, used or not (a given D_u is kept)
+    let section = slab("transverse", 30.0);
+    let s = "connection.studs.stud";
+    for (rest, field, fragment) in [
+        ("nr = 0, kt_max = 0.85", "deck.nr", "one stud"),
+        ("nr = 1, kt_max = 1.5", "deck.kt_max", "Table 6.2"),
+    ] {
+        let stud = format!("{STUD}, deck = {{ ribs = \"transverse\", b0 = 150.0, hp = 80.0, {rest} }} }}");
+        let text = model_text(&section, &stud).replace("k = 100.0e3 }", "k = 100.0e3, du = 50.0e3 }");
+        let found = match Model::from_spec(&ModelSpec::from_toml(&text).expect("toml")) {
+            Err(ModelError::Invalid { issues }) => issues,
+            other => panic!("{rest}: expected a field error, got {other:?}"),
+        };
+        assert!(
+            found
+                .iter()
+                .any(|i| i.path == format!("{s}.{field}") && i.message.contains(fragment)),
+            "{rest}: {found:?}"
+        );
+    }
+}
+
+#[test]
+fn rib_dimensions_below_the_smallest_length_are_refused() {
+    let thin = slab("parallel", 30.0).replace("rib_depth = 50.0", "rib_depth = 129.9999");
+    refused(&thin, "", "layers.concrete.section.rib_depth", "topping");
+    let tiny = slab("parallel", 30.0).replace("rib_width = 150.0", "rib_width = 1e-9");
+    refused(&tiny, "", "layers.concrete.section.rib_width", "");
+}

@@ -718,11 +718,11 @@ def discussion(rows: list[suite_.BeamResult]) -> str:
         "millimetre, where bond and friction carry the interface (not modelled), so the relative "
         "errors are large and say little about the studs; from 10 to 15 kN/m², once the end studs "
         "have passed their resistance (the model's first stud reaches D_u "
-        f"{_note_load(row, 'stud')}), the model's slips follow the test's "
+        f"{_note_load(row, 'stud')}), the model's slips come nearer the test's but stay smaller "
         f"(against the cycle-max rows: {against(pred_s, m['slip_cycle'])}). At 18 kN/m² the test's "
-        f"slip ({m['slip'][-1]:.1f} mm) is past the studs' 6 mm slip capacity (EN 1994-1-1 §6.6.1.1): "
-        "they were failing, and the model's studs keep their 68 kN to any slip (no fracture in the "
-        "rule).",
+        f"slip ({m['slip'][-1]:.1f} mm) is well past 6 mm, the slip capacity EN 1994-1-1 §6.6.1.1(5) "
+        "asks of a ductile connector (no capacity was measured for these studs), and the model's "
+        "studs keep their 68 kN to any slip (no fracture in the rule).",
         f"* **Ultimate** ({_fmt(pct_or_none(u.error), '+.1f')} % against the failure cycle's "
         f"{m['ultimate'] / 1e3:.0f} kN; the model's own {row.notes[0]}): the test load is the highest "
         "level reached, not a peak. At η = 0.33 the capacity is set by the studs' 68 kN times their "

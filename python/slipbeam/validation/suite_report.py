@@ -11,8 +11,9 @@ bounds (a test stopped before failure: checked as predicted ≥ measured, shown,
 
 **The accuracy targets** (issue 22), checked on these numbers by ``tests/test_validation_suite.py``:
 the elastic stiffness within 10 % for every beam with an elastic curve; the ultimate load within
-15 % for every beam with a measured ultimate, their mean absolute error ≤ 8 %; the Sheehan
-deflections and end slips within 15 % at every load level.
+15 % for every beam with a measured ultimate, their mean absolute error ≤ 8 %, and at least the
+measured load where a test was stopped before failure; the Sheehan deflections and end slips
+within 15 % at every load level.
 """
 
 from __future__ import annotations
@@ -104,6 +105,12 @@ def targets(rows: Sequence[BeamResult]) -> list[dict[str, Any]]:
 
     stiff = [(r.beam, c.level, c.error) for r in rows for c in r.get("stiffness")]
     ult = [(r.beam, c.level, c.error) for r in rows for c in r.get("ultimate") if not c.lower_bound]
+    bounds = [
+        (r.beam, f"{c.level} (lower bound)", c.error)
+        for r in rows
+        for c in r.get("ultimate")
+        if c.lower_bound
+    ]
     errs = [abs(e) for _, _, e in ult if e is not None]
     mean = float(np.mean(errs)) if errs else math.nan
     sheehan = [
@@ -116,6 +123,13 @@ def targets(rows: Sequence[BeamResult]) -> list[dict[str, Any]]:
     out = [
         target("elastic stiffness, every beam with an elastic curve", STIFFNESS_BOUND, stiff),
         target("ultimate load, every beam with a measured ultimate", ULTIMATE_BOUND, ult),
+        {
+            "name": "ultimate load, a test stopped before failure: predicted ≥ measured",
+            "bound": 0.0,
+            "values": bounds,
+            "misses": [v for v in bounds if v[2] is None or v[2] < 0.0],
+            "met": all(v[2] is not None and v[2] >= 0.0 for v in bounds),
+        },
         {
             "name": "ultimate load, mean absolute error",
             "bound": ULTIMATE_MEAN_BOUND,
@@ -355,8 +369,8 @@ def programme_section(p: Programme, rows: list[BeamResult], seconds: float) -> S
     module = importlib.import_module(p.module)
     notes = [f"* {r.beam}: " + "; ".join(r.notes) for r in rows if r.notes]
     body = [
-        f"{len(rows)} beams, {p.connectors} (module `{p.module}`; every comparison in "
-        f"`validation/suite_{p.key}.csv`). Run time {seconds:.0f} s.",
+        f"{len(rows)} beam{'' if len(rows) == 1 else 's'}, {p.connectors} (module `{p.module}`; "
+        f"every comparison in `validation/suite_{p.key}.csv`). Run time {seconds:.0f} s.",
         "",
         beam_table(rows),
         "",

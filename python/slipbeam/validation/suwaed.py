@@ -73,7 +73,8 @@ settlements are in the measurement and not in the model).
 * deflection: the model's at every measured load level of the cycle-1 curve (50–800 kN);
 * ultimate: the model's largest load up to a jack-only deflection of 135 mm against the
   cycle-1 peak, 838 kN (only cycle 1 is virgin loading; the later cycles, to 939 kN, are not
-  compared);
+  compared). The test was unloaded there, not failed: 838 kN is a **lower bound** of its
+  ultimate (the suite checks predicted ≥ measured and leaves it out of the error statistics);
 * end slip: the slip at the slab ends (x = 0 and 9000 mm; the larger, from its value at the end
   of the dead load, assuming the gauges were zeroed with the beam under its dead load) at the
   moments the thesis states it, ``M_total`` = 57 + 1.375 P kN·m (the moment *including* the dead
@@ -622,9 +623,15 @@ def suite(quick: bool = False) -> list[BeamResult]:
         Comparison("deflection", f"P = {load / KN:.0f} kN", float(wm), wp)
         for load, wm, wp in zip(m["load"], m["deflection"], p["deflections"], strict=True)
     ]
+    # the test was unloaded at the cycle-1 peak and went on to 939 kN in later cycles: its load
+    # there is a lower bound of the ultimate, against the model's largest load over that range
     comps.append(
         Comparison(
-            "ultimate", f"cycle-1 peak (w ≤ {m['peak_deflection']:.0f} mm)", m["peak_load"], p["ultimate"]
+            "ultimate",
+            f"cycle-1 peak (w ≤ {m['peak_deflection']:.0f} mm; not a failure)",
+            m["peak_load"],
+            p["ultimate"],
+            lower_bound=True,
         )
     )
     comps += [
@@ -831,8 +838,9 @@ def discussion(rows: list[BeamResult]) -> str:
             f"its hardening (ε_sh = 10 ε_y, E_sh = E/50) is the rule's default."
         )
         out.append(
-            f"4. **Ultimate (cycle-1 peak).** {_upper(_note(row, 'peak'))}: {_pct(ult)}. The test's "
-            f"value is the top of the first cycle, not a failure (the later cycles reached 939 kN); "
+            f"4. **Ultimate (cycle-1 peak, a lower bound).** {_upper(_note(row, 'peak'))}: {_pct(ult)}. "
+            f"The test's value is the top of the first cycle, not a failure (the later cycles reached "
+            f"939 kN), so it bounds the ultimate from below, and the model stays under it; "
             f"the model's load still rises there, by {rise / KN:.1f} kN over the last 10 mm, so the "
             f"comparison is one of the resistance at the same deflection, with the limits of item 3. "
             f"Table 7.1's {w_cap:.0f} mm may include the self-weight deflection "

@@ -79,11 +79,12 @@ pub(super) fn layer(c: &mut Checker, path: &str, layer: &LayerSpec) -> Option<(S
             c.length(&format!("{p}.width"), s.width, MIN_LENGTH);
             c.length(&format!("{p}.depth"), s.depth, MIN_LENGTH);
             c.positive(&format!("{p}.rib_depth"), s.rib_depth, "[mm]");
-            if s.rib_depth.is_finite() && s.depth.is_finite() && s.rib_depth >= s.depth {
+            c.length(&format!("{p}.rib_depth"), s.rib_depth, MIN_LENGTH);
+            if s.rib_depth.is_finite() && s.depth.is_finite() && s.depth - s.rib_depth < MIN_LENGTH {
                 c.push(
                     format!("{p}.rib_depth"),
                     format!(
-                        "must be less than the total depth = {} mm (the topping, depth − rib_depth, must be > 0), got {}",
+                        "must be less than the total depth = {} mm (the topping, depth − rib_depth, must be at least {MIN_LENGTH} mm), got {}",
                         crate::check::short(s.depth),
                         crate::check::short(s.rib_depth)
                     ),
@@ -105,6 +106,7 @@ pub(super) fn layer(c: &mut Checker, path: &str, layer: &LayerSpec) -> Option<(S
                     let mut given = |name: &str, v: Option<f64>| match v {
                         Some(v) => {
                             c.positive(&format!("{p}.{name}"), v, "[mm]");
+                            c.length(&format!("{p}.{name}"), v, MIN_LENGTH);
                             v
                         }
                         None => {
@@ -117,7 +119,7 @@ pub(super) fn layer(c: &mut Checker, path: &str, layer: &LayerSpec) -> Option<(S
                         }
                     };
                     let (b0, pitch) = (given("rib_width", s.rib_width), given("rib_pitch", s.rib_pitch));
-                    if b0 > pitch {
+                    if pitch > 0.0 && b0 > pitch {
                         c.push(
                             format!("{p}.rib_width"),
                             format!(

@@ -89,6 +89,20 @@ pub fn resolve(spec: &ModelSpec) -> (ModelSpec, Vec<Derived>, Vec<Issue>) {
             ));
         }
     }
+    if let Some(deck) = stud.deck {
+        if deck.nr == 0 {
+            issues.push(Issue::new(
+                "connection.studs.stud.deck.nr",
+                "must be at least one stud per rib, got 0",
+            ));
+        }
+        if let Some(m) = deck.kt_max.filter(|m| *m > 1.0) {
+            issues.push(Issue::new(
+                "connection.studs.stud.deck.kt_max",
+                format!("must be at most 1 (EN 1994-1-1 Table 6.2: 0.60 to 1.0), got {m}"),
+            ));
+        }
+    }
     if issues.len() > before {
         return (out, notes, issues);
     }
@@ -199,7 +213,10 @@ fn shear_strength(stud: &StudSpec, fc: f64, fc_is: &str, slab_e: Option<f64>) ->
                 .map(|v| {
                     let g = stud.gamma_v;
                     let fu_is = if fu_used < fu {
-                        format!("f_u = {fu_used} MPa (of {fu}; at most 450 in transverse ribs, §6.6.4.2(1))")
+                        format!(
+                            "f_u = {fu_used} MPa (of {fu}; at most {} in transverse ribs, §6.6.4.2(1))",
+                            studs::TRANSVERSE_FU_MAX
+                        )
                     } else {
                         format!("f_u = {fu} MPa")
                     };
