@@ -14,11 +14,10 @@ do not follow one path, and whether the 128-element mesh goes on to 200 mm, and 
 climbs there, depends on the round-off of the linear solver: it stopped at 136 mm with faer's
 sparse LU and reaches 200 mm at 447 kN with the band LU of issue 19); CTB1, whose reinforced
 slab has tension stiffening in tension and the crack band in compression, reaching 60 mm on
-every mesh with its largest load within 2 % and its work within 5 % of the finest mesh. What the
-issue asks and the program does not yet do is asserted as strict expected failures, so that the
-day it holds the tests say so: A3 reaching 200 mm with 64 elements (that mesh stops after its
-peak, where the slab of one element has crushed through its depth and sits on
-its residual plateau at strains of 65–95 %; docs/validation.md says what was tried).
+every mesh with its largest load within 2 % and its work within 5 % of the finest mesh; and A3
+reaching 200 mm with 64 elements (it stopped after its peak, where the slab of one element has
+crushed through its depth, until the Chapman rule took the line search in issue 22; it was a
+strict expected failure until then).
 docs/validation.md gives the numbers, and those of CTB1 with the crack band of plain concrete in
 tension, which stops where the hogging slab cracks.
 """
@@ -64,9 +63,6 @@ def test_a3_peaks_and_work_agree_on_every_mesh() -> None:
 
 
 @pytest.mark.parametrize("n", [64])
-@pytest.mark.xfail(
-    strict=True, reason="issue 17: the 64-element mesh stops after the peak (module documentation)"
-)
 def test_a3_fine_meshes_reach_the_target(n: int) -> None:
     r = reading("A3", n)
     assert r["completed"], f"stopped at {r['reached']:.1f} mm: {r['ended']}"
