@@ -26,6 +26,7 @@ from slipbeam.builder import (
     catalogue,
     concrete_ec2,
     concrete_popovics,
+    deck_slab,
     elastic,
     elastic_plastic,
     elastic_section,
@@ -41,6 +42,7 @@ from slipbeam.builder import (
     rectangle,
     steel_bilinear,
     steel_trilinear,
+    stud_deck,
     stud_rows,
     tension_plastic,
     time_dependent,
@@ -382,6 +384,7 @@ def _kitchen_sinks() -> list[Beam]:
             shear_strength="ec4",
             gamma_v=1.25,
             psi=1.4,
+            deck=stud_deck("transverse", 150.0, 80.0, nr=1, kt_max=0.85),
         ),
         model="coupled",
         hardening=isotropic_hardening(0.8, 5.0),
@@ -478,7 +481,22 @@ def _kitchen_sinks() -> list[Beam]:
         f.uniform_load(-10.0)
     with f.stage("30 years", duration=10957.5, time_steps=10):
         pass
-    return [pi4(), a, b, c, d, e, f]
+    g = pi4()  # a slab on profiled decking with parallel ribs
+    g.slab(
+        deck_slab(
+            800,
+            150,
+            60,
+            "parallel",
+            rib_width=150.0,
+            rib_pitch=300.0,
+            layers=12,
+            rib_layers=6,
+            material=concrete_ec2(fcm=30),
+            rebars=[rebar(200, 30, steel_bilinear(E=200e3, fy=500))],
+        )
+    )
+    return [pi4(), a, b, c, d, e, f, g]
 
 
 def _keys(obj, out: set[str]) -> set[str]:

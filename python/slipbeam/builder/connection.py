@@ -4,10 +4,10 @@ the coupled model and the stud layout (``connection.studs``).
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-from typing import Literal
+from collections.abc import Mapping, Sequence
+from typing import Any, Literal
 
-from slipbeam.builder._checks import Spec, _int, _num, _nums, _str, _Table
+from slipbeam.builder._checks import Spec, _int, _num, _nums, _str, _Table, _table
 
 
 def linear(k: float) -> Spec:
@@ -144,6 +144,7 @@ def stud_rows(
     shear_strength: Literal["ec4", "kim", "aashto"] | None = None,
     gamma_v: float | None = None,
     psi: float | None = None,
+    deck: Mapping[str, Any] | None = None,
 ) -> Spec:
     """Stud layout ``connection.studs``, with the stud geometry ``connection.studs.stud``.
 
@@ -182,6 +183,8 @@ def stud_rows(
         Partial factor; model-file default 1.
     psi : float, optional
         Pull-out factor ψ; model-file default 1.4.
+    deck : dict, optional
+        Studs in profiled decking (:func:`stud_deck`): EN 1994-1-1 k_l or k_t on the derived D_u.
 
     Examples
     --------
@@ -195,6 +198,28 @@ def stud_rows(
     s = _Table("stud_rows", call=True).add("d", d, _num).add("h", h, _num).add("dh", dh, _num)
     s.add("fu", fu, _num).add("fc", fc, _num).add("ec", ec, _num)
     s.add("shear_strength", shear_strength, _str).add("gamma_v", gamma_v, _num).add("psi", psi, _num)
+    s.add("deck", deck, _table)
     if s.spec:
         t.spec["stud"] = s.spec
     return t.spec
+
+
+def stud_deck(
+    ribs: Literal["parallel", "transverse"],
+    b0: float,
+    hp: float,
+    *,
+    nr: int | None = None,
+    kt_max: float | None = None,
+) -> Spec:
+    """Studs in profiled decking ``connection.studs.stud.deck`` (EN 1994-1-1 §6.6.4): ribs
+    parallel (k_l, Eq. 6.22) or transverse (k_t, Eq. 6.23, with ``kt_max`` of Table 6.2 and
+    ``nr`` studs per rib) to the beam; ``b0`` the mean rib width and ``hp`` the sheeting depth [mm].
+
+    Examples
+    --------
+    >>> stud_deck("transverse", 150, 80, kt_max=0.85)
+    {'ribs': 'transverse', 'b0': 150.0, 'hp': 80.0, 'kt_max': 0.85}
+    """
+    t = _Table("stud_deck", call=True).need("ribs", ribs, _str).need("b0", b0, _num).need("hp", hp, _num)
+    return t.add("nr", nr, _int).add("kt_max", kt_max, _num).spec

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numbers
 from collections.abc import Mapping, Sequence
-from typing import Any, Protocol
+from typing import Any, Literal, Protocol
 
 from slipbeam.builder._checks import (
     BuilderTypeError,
@@ -98,6 +98,37 @@ def rectangle(
     t = _Table("rectangle", call=True, kind="rectangle")
     t.need("width", width, _num).need("depth", depth, _num).add("layers", layers, _int)
     t.add("material", material, _table)
+    return t.add("rebars", rebars, _tables).spec
+
+
+def deck_slab(
+    width: float,
+    depth: float,
+    rib_depth: float,
+    ribs: Literal["parallel", "transverse"],
+    *,
+    rib_width: float | None = None,
+    rib_pitch: float | None = None,
+    layers: int | None = None,
+    rib_layers: int | None = None,
+    material: Mapping[str, Any] | None = None,
+    rebars: Sequence[Mapping[str, Any]] | None = None,
+) -> Spec:
+    """Slab on profiled steel decking ``{type = "deck_slab"}`` in fibres: the topping
+    (depth − rib_depth) over the full width; with ribs parallel to the beam the ribs' concrete as
+    width × rib_width / rib_pitch, with transverse ribs none (docs/model-file.md). Reference axis
+    at mid-depth of the total depth, so ``h`` defaults to ``depth / 2`` (interface at the
+    underside of the ribs).
+
+    Examples
+    --------
+    >>> deck_slab(2800, 150, 80, "transverse")
+    {'type': 'deck_slab', 'width': 2800.0, 'depth': 150.0, 'rib_depth': 80.0, 'ribs': 'transverse'}
+    """
+    t = _Table("deck_slab", call=True, kind="deck_slab")
+    t.need("width", width, _num).need("depth", depth, _num).need("rib_depth", rib_depth, _num)
+    t.need("ribs", ribs, _str).add("rib_width", rib_width, _num).add("rib_pitch", rib_pitch, _num)
+    t.add("layers", layers, _int).add("rib_layers", rib_layers, _int).add("material", material, _table)
     return t.add("rebars", rebars, _tables).spec
 
 
